@@ -1,0 +1,18 @@
+# hpu: reproduction of Leonov, Kuznetsov, Solovyeva, "A dynamical model of
+# Sayano-Shushenskaya hydropower plant: stability, oscillations, and accident".
+#
+# This file only includes the stages and names the targets; the science lives
+# in the hpu package, the settings in config.yaml. `snakemake -n` shows the plan.
+
+configfile: "config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/parameters.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        REPORT_PDF,

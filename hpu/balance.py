@@ -1,0 +1,121 @@
+"""The balance equation (balance) M_T(mu_0, omega_0) = M_G(U, theta_0) and the power P(U, theta).
+
+Sec. "Mathematical model of hydropower unit. Operating modes".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hpu.model import steady_currents
+from hpu.params import Parameters
+
+
+def turbine_torque_st(mu_0, p: Parameters):
+    """M_T(mu_0, omega_0) = k C (p_u - p_l)^(3/2) mu_0 / omega_0^2 (eq. balance)."""
+    return p.k * p.C * (p.p_u - p.p_l) ** 1.5 * mu_0 / p.omega_0**2
+
+
+def generator_torque_st(U, theta, p: Parameters):
+    """M_G(U, theta) = psi_d i_q - psi_q i_d at the steady state, from the steady currents.
+
+    With E_q = E_r and E_rd = E_rq = 0: psi_d = x_d i_d + E_r, psi_q = x_q i_q, so
+    M_G = (x_d - x_q) i_d i_q + E_r i_q. The same for both flux readings.
+    """
+    i_d, i_q = steady_currents(U, theta, p)
+    return (p.x_d - p.x_q) * i_d * i_q + p.E_r * i_q
+
+
+def generator_torque_printed(U, theta, p: Parameters):
+    """The paper's closed-form M_G(U, theta), as printed under (balance).
+
+    The printed first fraction, r (x_d - x_q) / (r^2 + x_d x_q))^2, has an unbalanced
+    parenthesis; it is read as r (x_d - x_q) / (r^2 + x_d x_q)^2.
+    """
+    r, xd, xq, E = p.r, p.x_d, p.x_q, p.E_r
+    det = r**2 + xd * xq
+    sin, cos = np.sin(theta), np.cos(theta)
+    bracket = (
+        -(U**2) * xd * sin**2
+        + U**2 * xq * cos**2
+        - (r**2 - xd * xq) / r * U**2 * sin * cos
+        - E * (xd * xq - r**2) / r * U * sin
+        + 2 * xq * E * U * cos
+    )
+    return (
+        r * (xd - xq) / det**2 * bracket
+        - E / det * (-xd * U * sin + r * U * cos)
+        + r * xq * E * (xd - xq) / det**2
+        - r * E**2 / det
+    )
+
+
+def power(U, theta, p: Parameters, form: str = "printed"):
+    """Instantaneous power P(U, theta) at the steady state (Sec. "Operating modes").
+
+    ``form="printed"``: P = -3/2 (i_d U sin(theta) + i_q U cos(theta)), as printed.
+    ``form="park"``: P = 3/2 (u_d i_d + u_q i_q) with u_d = -U sin(theta), u_q = U cos(theta).
+    """
+    i_d, i_q = steady_currents(U, theta, p)
+    if form == "printed":
+        return -1.5 * (i_d * U * np.sin(theta) + i_q * U * np.cos(theta))
+    if form == "park":
+        return 1.5 * (-U * np.sin(theta) * i_d + U * np.cos(theta) * i_q)
+    raise ValueError(f"power: form {form!r} is not one of 'printed', 'park'")
+
+
+MG_FORMS = {"currents": generator_torque_st, "printed": generator_torque_printed}
+
+
+@dataclass(frozen=True)
+class BalanceSolution:
+    """Solution of the balance equation at one voltage."""
+
+    U: float
+    mu_0: float  # guide-vane setting, clamped to [mu_min, mu_max]
+    theta: float  # theta_0 + theta_D^st, = theta_0 unless mu_0 saturates
+    saturated: str  # "", "mu_min" or "mu_max"
+    status: str  # "ok" or the reason for failure
+
+
+def solve_balance(U: float, p: Parameters, mg_form: str = "currents") -> BalanceSolution:
+    """Solve M_T(mu_0) = M_G(U, theta_0) for mu_0 (eq. balance).
+
+    M_T is linear in mu_0, so mu_0 = M_G(U, theta_0) / M_T(1). Where mu_0 falls outside
+    [mu_min, mu_max] it is clamped and the balance is attained by theta instead
+    (M_T(mu_clamped) = M_G(U, theta)), as the paper describes; the root in theta nearest
+    theta_0 on the stable side is taken. If no theta balances, status says so.
+    """
+    mg = MG_FORMS[mg_form]
+    mu = float(mg(U, p.theta_0, p) / turbine_torque_st(1.0, p))
+    if p.mu_min <= mu <= p.mu_max:
+        return BalanceSolution(U, mu, p.theta_0, "", "ok")
+    which = "mu_min" if mu < p.mu_min else "mu_max"
+    mu_c = p.mu_min if which == "mu_min" else p.mu_max
+    target = turbine_torque_st(mu_c, p)
+    theta = _theta_balancing(U, target, p, mg)
+    if theta is None:
+        return BalanceSolution(U, mu_c, float("nan"), which, "no theta balances M_T(mu clamped)")
+    return BalanceSolution(U, mu_c, theta, which, "ok")
+
+
+def _theta_balancing(U, target, p, mg):
+    """Root of M_G(U, theta) = target nearest theta_0 on [-pi/2, theta of max M_G]."""
+    grid = np.linspace(-np.pi / 2, np.pi, 2001)
+    g = mg(U, grid, p) - target
+    i_max = int(np.argmax(g))
+    # scan the rising branch through theta_0 (the operating side of the torque-angle curve)
+    for i in range(i_max):
+        if g[i] == 0.0:
+            return float(grid[i])
+        if g[i] * g[i + 1] < 0.0:
+            return float(brentq(lambda t: mg(U, t, p) - target, grid[i], grid[i + 1], xtol=1e-14))
+    return None
+
+
+def mu_0_of_U(U_values, p: Parameters, mg_form: str = "currents") -> list[BalanceSolution]:
+    """:func:`solve_balance` over a sequence of voltages."""
+    return [solve_balance(float(U), p, mg_form) for U in U_values]

@@ -1,0 +1,46 @@
+"""Figure conventions: one style, vector PDF plus PNG, no timestamps.
+
+Figures are functions of results files (see ``workflow/scripts/fig_*.py``); this
+module holds only the shared style and the saving.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from hpu.io import atomic_path  # noqa: E402
+
+STYLE = Path(__file__).with_name("data") / "hpu.mplstyle"
+STABLE_STYLE = dict(marker="+", color="tab:blue", linestyle="none", label="stable")
+UNSTABLE_STYLE = dict(marker="x", color="tab:red", linestyle="none", label="unstable")
+
+
+def use_style() -> None:
+    """Apply the project's matplotlib style."""
+    plt.style.use(STYLE)
+
+
+def figure(**kwargs):
+    """``plt.subplots`` under the project style."""
+    use_style()
+    return plt.subplots(**kwargs)
+
+
+def save_figure(fig, pdf_path: str | os.PathLike, png_path: str | os.PathLike | None = None) -> None:
+    """Save ``fig`` as vector PDF and as PNG, atomically and without timestamps.
+
+    The PDF gets fixed metadata (no CreationDate), so two builds are byte-identical.
+    """
+    pdf_path = Path(pdf_path)
+    png_path = Path(png_path) if png_path is not None else pdf_path.with_suffix(".png")
+    with atomic_path(pdf_path) as tmp:
+        fig.savefig(tmp, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Producer": "hpu", "Creator": "hpu"})
+    with atomic_path(png_path) as tmp:
+        fig.savefig(tmp, format="png", metadata={"Software": None})
+    plt.close(fig)

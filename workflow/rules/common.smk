@@ -1,0 +1,32 @@
+# Validation of the configuration and the paths shared by all stages.
+import glob
+import sys
+
+from snakemake.utils import validate
+
+from hpu.config import ConfigError, validate_config
+
+try:
+    validate(config, schema="../schemas/config.schema.yaml")
+except Exception:
+    try:
+        validate_config(config)
+    except ConfigError as err:
+        sys.exit(f"hpu: invalid configuration: {err}")
+    raise
+try:
+    validate_config(config)  # cross-field rules (mu_min < mu_max, ...)
+except ConfigError as err:
+    sys.exit(f"hpu: invalid configuration: {err}")
+
+RESULTS = "results"
+TEX = f"{RESULTS}/tex"
+FIG = f"{RESULTS}/figures"
+REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
+# Every generated file the report \inputs; each stage's rule file appends to it.
+REPORT_INPUTS = []
+
+
+def figure(label):
+    """The PDF and PNG outputs of a figure named after the paper's label."""
+    return multiext(f"{FIG}/{label}", ".pdf", ".png")
