@@ -59,6 +59,7 @@ parameters:
     P_rated: {value: 640.0e+6, unit: W, source: "assumption: renatyv/hydropower-model GenModel.m, rated active power"}
 
 model:
+  variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model (issue 7)
   reading:
     flux: closed_form          # printed | closed_form: psi_rd, psi_rq equations as printed, or as implied by the paper's closed-form inverses (X_d ... P_rq)
     deadband: neglected        # respected | neglected: chi_s with the deadband z, or chi_s(s) = s as in the paper's Jacobian (j_92 = 1/T_c)

@@ -78,7 +78,7 @@ def validate_config(config: dict) -> dict:
     Returns the config unchanged. Raises :class:`ConfigError` with a one-line
     message on the first problem found (the most specific error first).
     """
-    validator = jsonschema.Draft7Validator(load_schema())
+    validator = jsonschema.Draft202012Validator(load_schema())
     errors = sorted(validator.iter_errors(config), key=lambda e: (-len(e.absolute_path), str(e.absolute_path)))
     if errors:
         raise ConfigError(explain(errors[0]))
@@ -150,6 +150,29 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
             node[last]["value"] = value
         else:
             node[last] = value
+    return config
+
+
+def expand_set_key(config: dict) -> dict:
+    """Apply the ``set`` key of ``snakemake --config set="a.b=1;c.d=x"`` in place.
+
+    Snakemake's ``--config`` accepts top-level identifiers only and parses nested
+    values as strings, so dotted overrides travel in one ``set`` entry: ``;``-separated
+    ``dotted.key=value`` pairs, applied with :func:`apply_overrides` (a key naming a
+    parameter entry sets its ``value``; values are parsed as YAML). Returns ``config``.
+    """
+    spec = config.pop("set", None)
+    if spec is None:
+        return config
+    pairs = {}
+    for item in filter(None, (s.strip() for s in str(spec).split(";"))):
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"config key set: entry {item!r} is not of the form dotted.key=value")
+        pairs[key.strip()] = value.strip()
+    merged = apply_overrides(config, pairs)
+    config.clear()
+    config.update(merged)
     return config
 
 

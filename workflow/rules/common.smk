@@ -4,8 +4,12 @@ import sys
 
 from snakemake.utils import validate
 
-from hpu.config import ConfigError, validate_config
+from hpu.config import ConfigError, expand_set_key, validate_config
 
+try:
+    expand_set_key(config)  # --config set="parameters.governor.T_c=6;model.variant=consistent"
+except ConfigError as err:
+    sys.exit(f"hpu: invalid configuration: {err}")
 try:
     validate(config, schema="../schemas/config.schema.yaml")
 except Exception:
@@ -25,6 +29,20 @@ FIG = f"{RESULTS}/figures"
 REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
 # Every generated file the report \inputs; each stage's rule file appends to it.
 REPORT_INPUTS = []
+
+
+def stage_config(*stages):
+    """The parts of the config a rule depends on.
+
+    Rules pass this as ``params: config=...`` and scripts read
+    ``snakemake.params.config`` (never ``snakemake.config``), so that a changed
+    value re-runs exactly the rules that depend on it.
+    """
+    return {
+        "parameters": config["parameters"],
+        "model": config["model"],
+        "analysis": {s: config["analysis"][s] for s in stages},
+    }
 
 
 def figure(label):

@@ -8,8 +8,13 @@ rule derived_parameters:
     output:
         csv=f"{RESULTS}/tables/derived_parameters.csv",
         tex=f"{TEX}/derived_parameters.tex",
+    log:
+        f"{RESULTS}/logs/derived_parameters.log",
     params:
         which="derived_parameters",
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -18,8 +23,13 @@ rule table1:
     output:
         csv=f"{RESULTS}/tables/table1.csv",
         tex=f"{TEX}/table1.tex",
+    log:
+        f"{RESULTS}/logs/table1.log",
     params:
         which="table1",
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -28,8 +38,13 @@ rule table2:
     output:
         csv=f"{RESULTS}/tables/table2.csv",
         tex=f"{TEX}/table2.tex",
+    log:
+        f"{RESULTS}/logs/table2.log",
     params:
         which="table2",
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -38,8 +53,13 @@ rule assumptions:
     output:
         csv=f"{RESULTS}/tables/assumptions.csv",
         tex=f"{TEX}/assumptions.tex",
+    log:
+        f"{RESULTS}/logs/assumptions.log",
     params:
         which="assumptions",
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 

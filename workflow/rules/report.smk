@@ -11,5 +11,7 @@ rule report:
         REPORT_PDF,
     log:
         f"{RESULTS}/logs/report.log",
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/build_report.py"

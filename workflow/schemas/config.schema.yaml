@@ -1,7 +1,7 @@
-# JSON schema of config.yaml (Draft 7), used by snakemake.utils.validate in
+# JSON schema of config.yaml (Draft 2020-12, as Snakemake uses), used by snakemake.utils.validate in
 # workflow/rules/common.smk and by hpu.config.validate_config (CLI, tests).
 # Every key is listed; unknown keys are errors.
-$schema: "http://json-schema.org/draft-07/schema#"
+$schema: "https://json-schema.org/draft/2020-12/schema"
 description: hpu configuration
 type: object
 additionalProperties: false
@@ -146,6 +146,7 @@ properties:
     additionalProperties: false
     required: [reading]
     properties:
+      variant: {enum: [faithful, consistent]}
       reading:
         type: object
         additionalProperties: false

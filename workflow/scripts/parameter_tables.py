@@ -3,9 +3,10 @@
 from hpu.io import write_csv, write_text
 from hpu.tables import derived_parameters, group_table
 from hpu.tex import tabular
+from hpu.workflow import script_config
 
 which = snakemake.params.which  # noqa: F821 (injected by Snakemake)
-config = snakemake.config  # noqa: F821
+config = script_config(snakemake)  # noqa: F821
 
 if which == "derived_parameters":
     df = derived_parameters(config)
