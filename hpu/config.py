@@ -68,7 +68,11 @@ def explain(error: jsonschema.ValidationError) -> str:
     if error.validator == "required":
         missing = [k for k in error.validator_value if k not in error.instance]
         return f"config key {_key(path + [missing[0]])}: missing; required here: {_allowed(error)}"
-    value = json.dumps(error.instance) if not isinstance(error.instance, (dict, list)) or len(str(error.instance)) < 60 else "..."
+    value = (
+        json.dumps(error.instance)
+        if not isinstance(error.instance, (dict, list)) or len(str(error.instance)) < 60
+        else "..."
+    )
     return f"config key {_key(path)}: value {value} is invalid; allowed: {_allowed(error)}"
 
 
@@ -90,15 +94,19 @@ def _check_cross_field(config: dict) -> None:
     gov = parameter_values(config, "governor")
     if not gov["mu_min"] < gov["mu_max"]:
         raise ConfigError(
-            f"config key parameters.governor.mu_min: value {gov['mu_min']} must be < parameters.governor.mu_max = {gov['mu_max']}"
+            f"config key parameters.governor.mu_min: value {gov['mu_min']} "
+            f"must be < parameters.governor.mu_max = {gov['mu_max']}"
         )
     if not gov["rho_o"] < 0.0 < gov["rho_c"]:
         raise ConfigError(
-            f"config key parameters.governor.rho_o/rho_c: values {gov['rho_o']}, {gov['rho_c']} must satisfy rho_o < 0 < rho_c"
+            f"config key parameters.governor.rho_o/rho_c: values {gov['rho_o']}, {gov['rho_c']} "
+            "must satisfy rho_o < 0 < rho_c"
         )
     tur = parameter_values(config, "turbine")
     if not tur["p_u"] > tur["p_l"]:
-        raise ConfigError(f"config key parameters.turbine.p_u: value {tur['p_u']} must be > parameters.turbine.p_l = {tur['p_l']}")
+        raise ConfigError(
+            f"config key parameters.turbine.p_u: value {tur['p_u']} must be > parameters.turbine.p_l = {tur['p_l']}"
+        )
 
 
 def load_config(path: str | Path | None = None, overrides: dict | None = None) -> dict:
@@ -139,13 +147,13 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
             value = yaml.safe_load(value)
         keys = dotted.split(".")
         node = config
-        for k in keys[:-1]:
+        for depth, k in enumerate(keys):
             if not isinstance(node, dict) or k not in node:
-                raise ConfigError(f"config key {dotted}: unknown key {k!r}")
-            node = node[k]
+                allowed = ", ".join(sorted(node)) if isinstance(node, dict) else "none (not a mapping)"
+                raise ConfigError(f"config key {'.'.join(keys[: depth + 1])}: unknown key; allowed here: {allowed}")
+            if depth < len(keys) - 1:
+                node = node[k]
         last = keys[-1]
-        if not isinstance(node, dict) or last not in node:
-            raise ConfigError(f"config key {dotted}: unknown key {last!r}")
         if isinstance(node[last], dict) and "value" in node[last] and not isinstance(value, dict):
             node[last]["value"] = value
         else:

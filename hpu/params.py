@@ -124,20 +124,47 @@ def derivation_table(config: dict) -> list[dict]:
     published = {"omega_0": 14.954, **parameter_values(config, "derived")}  # text: "omega_0 = 14,954 rad/s"
     omega_0 = omega_0_from(gen["n_0"], config["model"]["reading"]["omega_0"])
     computed = derive_generator_parameters(gen, omega_0)
-    entries = [(name, formula, unit, published[name], computed[name]) for name, (formula, unit) in DERIVED_FORMULAS.items()]
+    entries = [
+        (name, formula, unit, published[name], computed[name]) for name, (formula, unit) in DERIVED_FORMULAS.items()
+    ]
     r_rd_alt = r_rd_with_x_d_pp(gen, omega_0, computed["x_rd"], computed["x_ad"])
     entries += [
-        ("T_rd | printed r_rd", "x_rd / (omega_0 r_rd), r_rd = 0.1246", "s", published["T_rd"],
-         computed["x_rd"] / (omega_0 * published["r_rd"])),
-        ("r_rd | x_d'' variant", "(x_rd x_d - x_ad^2) x_d'' / (omega_0 x_d x_d' T_d'')", "p.u.", published["r_rd"], r_rd_alt),
-        ("T_rd | x_d'' variant", "x_rd / (omega_0 r_rd), r_rd of the x_d'' variant", "s", published["T_rd"],
-         computed["x_rd"] / (omega_0 * r_rd_alt)),
+        (
+            "T_rd | printed r_rd",
+            "x_rd / (omega_0 r_rd), r_rd = 0.1246",
+            "s",
+            published["T_rd"],
+            computed["x_rd"] / (omega_0 * published["r_rd"]),
+        ),
+        (
+            "r_rd | x_d'' variant",
+            "(x_rd x_d - x_ad^2) x_d'' / (omega_0 x_d x_d' T_d'')",
+            "p.u.",
+            published["r_rd"],
+            r_rd_alt,
+        ),
+        (
+            "T_rd | x_d'' variant",
+            "x_rd / (omega_0 r_rd), r_rd of the x_d'' variant",
+            "s",
+            published["T_rd"],
+            computed["x_rd"] / (omega_0 * r_rd_alt),
+        ),
     ]
     rows = []
     for name, formula, unit, pub, comp in entries:
         status = "reproduced" if abs(comp - pub) <= _half_last_digit(pub) * (1 + 1e-9) else "deviates"
-        rows.append({"name": name, "unit": unit, "formula": formula, "published": pub, "computed": comp,
-                     "rel_error": abs(comp - pub) / abs(pub), "status": status})
+        rows.append(
+            {
+                "name": name,
+                "unit": unit,
+                "formula": formula,
+                "published": pub,
+                "computed": comp,
+                "rel_error": abs(comp - pub) / abs(pub),
+                "status": status,
+            }
+        )
     return rows
 
 

@@ -40,7 +40,9 @@ def save_figure(fig, pdf_path: str | os.PathLike, png_path: str | os.PathLike | 
     pdf_path = Path(pdf_path)
     png_path = Path(png_path) if png_path is not None else pdf_path.with_suffix(".png")
     with atomic_path(pdf_path) as tmp:
-        fig.savefig(tmp, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Producer": "hpu", "Creator": "hpu"})
+        fig.savefig(
+            tmp, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Producer": "hpu", "Creator": "hpu"}
+        )
     with atomic_path(png_path) as tmp:
         fig.savefig(tmp, format="png", metadata={"Software": None})
     plt.close(fig)

@@ -28,6 +28,8 @@ def build_pdf(main_tex: str, output_pdf: str, log_path: str, epoch: str = "0") -
     with open(log_path, "w") as log:
         proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, check=False)
     if proc.returncode != 0:
-        raise RuntimeError(f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log")
+        raise RuntimeError(
+            f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log"
+        )
     with atomic_path(out) as tmp:
         shutil.copyfile(build / f"{main.stem}.pdf", tmp)

@@ -38,12 +38,21 @@ def group_table(config: dict, groups: tuple[str, ...], assumptions: bool | None 
             if assumptions is not None and is_assumption(e) != assumptions:
                 continue
             rows.append(
-                {"group": g, "name": name, "symbol": SYMBOLS.get(name, name), "value": e["value"], "unit": e["unit"],
-                 "source": e["source"], "note": e.get("note", "")}
+                {
+                    "group": g,
+                    "name": name,
+                    "symbol": SYMBOLS.get(name, name),
+                    "value": e["value"],
+                    "unit": e["unit"],
+                    "source": e["source"],
+                    "note": e.get("note", ""),
+                }
             )
     return pd.DataFrame(rows, columns=["group", "name", "symbol", "value", "unit", "source", "note"])
 
 
 def derived_parameters(config: dict) -> pd.DataFrame:
     """The derived-parameter comparison (columns name, unit, formula, published, computed, rel_error, status)."""
-    return pd.DataFrame(derivation_table(config), columns=["name", "unit", "formula", "published", "computed", "rel_error", "status"])
+    return pd.DataFrame(
+        derivation_table(config), columns=["name", "unit", "formula", "published", "computed", "rel_error", "status"]
+    )

@@ -77,7 +77,9 @@ def macros(values: dict[str, object], digits: int = 4) -> str:
     return "\n".join(lines) + "\n"
 
 
-def tabular(df: pd.DataFrame, columns: dict[str, str], align: str | None = None, digits: int = 4, math_cols=(), raw_cols=()) -> str:
+def tabular(
+    df: pd.DataFrame, columns: dict[str, str], align: str | None = None, digits: int = 4, math_cols=(), raw_cols=()
+) -> str:
     """A ``tabular`` (booktabs) from ``df``.
 
     Parameters

@@ -31,18 +31,27 @@ REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
 REPORT_INPUTS = []
 
 
-def stage_config(*stages):
-    """The parts of the config a rule depends on.
+def config_subset(*paths):
+    """The config restricted to the given dotted paths, e.g. ``"parameters.generator"``."""
+    out = {}
+    for path in paths:
+        src, dst = config, out
+        keys = path.split(".")
+        for k in keys[:-1]:
+            src = src[k]
+            dst = dst.setdefault(k, {})
+        dst[keys[-1]] = src[keys[-1]]
+    return out
 
-    Rules pass this as ``params: config=...`` and scripts read
-    ``snakemake.params.config`` (never ``snakemake.config``), so that a changed
-    value re-runs exactly the rules that depend on it.
+
+def stage_config(*stages):
+    """The parts of the config an analysis rule depends on: the model and its stages.
+
+    Rules pass this (or a narrower :func:`config_subset`) as ``params: config=...``
+    and scripts read ``snakemake.params.config`` (never ``snakemake.config``), so
+    that a changed value re-runs exactly the rules that depend on it.
     """
-    return {
-        "parameters": config["parameters"],
-        "model": config["model"],
-        "analysis": {s: config["analysis"][s] for s in stages},
-    }
+    return config_subset("parameters", "model", *(f"analysis.{s}" for s in stages))
 
 
 def figure(label):

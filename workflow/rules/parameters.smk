@@ -12,7 +12,7 @@ rule derived_parameters:
         f"{RESULTS}/logs/derived_parameters.log",
     params:
         which="derived_parameters",
-        config=stage_config(),
+        config=config_subset("parameters.generator", "parameters.derived", "model.reading.omega_0"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -27,7 +27,7 @@ rule table1:
         f"{RESULTS}/logs/table1.log",
     params:
         which="table1",
-        config=stage_config(),
+        config=config_subset("parameters.generator"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -42,7 +42,7 @@ rule table2:
         f"{RESULTS}/logs/table2.log",
     params:
         which="table2",
-        config=stage_config(),
+        config=config_subset("parameters.turbine", "parameters.governor"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -57,7 +57,7 @@ rule assumptions:
         f"{RESULTS}/logs/assumptions.log",
     params:
         which="assumptions",
-        config=stage_config(),
+        config=config_subset("parameters"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -1,0 +1,56 @@
+"""Helpers for end-to-end Snakemake runs in a scratch copy of the repository."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+TEST_CONFIG = "tests/config.test.yaml"
+
+
+def copy_repo(dest: Path) -> Path:
+    """Copy the tracked and new (not ignored) files of the repository to ``dest``."""
+    files = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
+        cwd=REPO, check=True, capture_output=True, text=True,
+    ).stdout.split("\0")  # fmt: skip
+    for rel in filter(None, files):
+        src = REPO / rel
+        if src.is_file():
+            (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / rel)
+    return dest
+
+
+def env_for(workdir: Path) -> dict:
+    """Environment of a run: the copy's hpu first on the path, fixed dates, no user matplotlib config."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(workdir) + os.pathsep + env.get("PYTHONPATH", "")
+    env["SOURCE_DATE_EPOCH"] = "0"
+    env["MPLBACKEND"] = "Agg"
+    env["NUMBA_CACHE_DIR"] = str(workdir / ".numba-cache")
+    return env
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True, **kw) -> subprocess.CompletedProcess:
+    """Run snakemake in ``workdir`` with the test config."""
+    cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG, *args]
+    proc = subprocess.run(cmd, cwd=workdir, env=env_for(workdir), capture_output=True, text=True, **kw)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
+    return proc
+
+
+def result_files(workdir: Path, suffixes=(".csv", ".parquet", ".tex", ".pdf", ".png")) -> dict[str, bytes]:
+    """The generated files under results/ (without logs and LaTeX build files), by relative path."""
+    out = {}
+    for f in sorted((workdir / "results").rglob("*")):
+        rel = f.relative_to(workdir).as_posix()
+        if f.is_file() and f.suffix in suffixes and "/logs/" not in rel and "/build/" not in rel:
+            out[rel] = f.read_bytes()
+    return out

@@ -1,0 +1,81 @@
+"""Configuration validation: one-line errors naming the key, the value and what is allowed."""
+
+import copy
+
+import pytest
+import yaml
+
+from hpu.config import ConfigError, apply_overrides, expand_set_key, load_config, validate_config
+
+
+@pytest.mark.parametrize(
+    "override, message",
+    [
+        (
+            {"parameters.governor.T_c": -1},
+            r"parameters\.governor\.T_c\.value: value -1 is invalid; allowed: a number > 0",
+        ),
+        ({"parameters.generator.J": 0}, r"parameters\.generator\.J\.value: value 0 is invalid; allowed: a number > 0"),
+        ({"parameters.generator.J": "heavy"}, r"parameters\.generator\.J\.value: value \"heavy\".*type number"),
+        ({"model.reading.flux": "both"}, r"model\.reading\.flux: value \"both\".*one of 'printed', 'closed_form'"),
+        ({"analysis.balance.gamma_grid.num": 0}, r"analysis\.balance\.gamma_grid\.num: value 0"),
+        ({"analysis.balance.statics_gammas": []}, r"analysis\.balance\.statics_gammas: value \[\].*at least 1"),
+        ({"analysis.balance.statics_gammas": [0.5, 2.5]}, r"statics_gammas\.1: value 2\.5.*<= 2"),
+        (
+            {"parameters.governor.mu_min": 0.9},
+            r"parameters\.governor\.mu_min: value 0\.9 must be < parameters\.governor\.mu_max",
+        ),
+    ],
+)
+def test_bad_values(base_config, override, message):
+    with pytest.raises(ConfigError, match=message) as info:
+        validate_config(apply_overrides(base_config, override))
+    assert "\n" not in str(info.value)
+
+
+def test_unknown_and_missing_keys(base_config):
+    c = copy.deepcopy(base_config)
+    c["parameters"]["generator"]["x_z"] = {"value": 1.0, "unit": "p.u.", "source": "?"}
+    with pytest.raises(ConfigError, match=r"parameters\.generator\.x_z: unknown key"):
+        validate_config(c)
+    c = copy.deepcopy(base_config)
+    del c["parameters"]["turbine"]["k"]
+    with pytest.raises(ConfigError, match=r"parameters\.turbine\.k: missing"):
+        validate_config(c)
+    with pytest.raises(ConfigError, match=r"model\.readingz: unknown key"):
+        apply_overrides(base_config, {"model.readingz.flux": "printed"})
+
+
+def test_every_parameter_has_provenance(base_config):
+    for group, entries in base_config["parameters"].items():
+        for name, e in entries.items():
+            assert e["source"].strip(), f"{group}.{name}"
+            assert "unit" in e
+
+
+def test_set_key(base_config):
+    c = copy.deepcopy(base_config)
+    c["set"] = "parameters.governor.T_c=6; model.reading.deadband=respected"
+    expand_set_key(c)
+    assert c["parameters"]["governor"]["T_c"]["value"] == 6
+    assert c["model"]["reading"]["deadband"] == "respected"
+    with pytest.raises(ConfigError, match="set: entry 'nonsense'"):
+        expand_set_key({**copy.deepcopy(base_config), "set": "nonsense"})
+
+
+def test_load_config_file_errors(tmp_path):
+    with pytest.raises(ConfigError, match="does not exist"):
+        load_config(tmp_path / "none.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a: [1, 2\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(bad)
+
+
+def test_scientific_notation_without_dot_is_caught(base_config, tmp_path):
+    """PyYAML reads 25.5e6 as a string; the schema catches it rather than the model failing later."""
+    text = yaml.safe_dump(base_config).replace("25500000.0", "25.5e6")
+    f = tmp_path / "c.yaml"
+    f.write_text(text)
+    with pytest.raises(ConfigError, match=r"parameters\.generator\.J\.value: value \"25\.5e6\""):
+        load_config(f)

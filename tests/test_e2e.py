@@ -1,0 +1,87 @@
+"""End-to-end: the whole DAG on the small test config, determinism, interruption and re-runs.
+
+These run real ``snakemake`` processes in scratch copies of the repository.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+
+import pytest
+
+from .e2e import SNAKEMAKE, TEST_CONFIG, copy_repo, env_for, result_files, snakemake
+
+pytestmark = pytest.mark.e2e
+
+
+@pytest.fixture(scope="module")
+def build(tmp_path_factory):
+    """One clean build of the test config; returns its directory."""
+    work = copy_repo(tmp_path_factory.mktemp("build"))
+    snakemake(work)
+    return work
+
+
+def test_report_pdf_is_built(build):
+    pdf = build / "results" / "report" / "hpu-report.pdf"
+    assert pdf.exists() and pdf.read_bytes().startswith(b"%PDF")
+
+
+def test_derived_parameters_table(build):
+    import pandas as pd
+
+    df = pd.read_csv(build / "results" / "tables" / "derived_parameters.csv")
+    assert list(df.columns) == ["name", "unit", "formula", "published", "computed", "rel_error", "status"]
+    assert set(df["status"]) <= {"reproduced", "deviates"}
+    assert df.set_index("name").loc["r_rd", "status"] == "deviates"
+
+
+def test_dry_run_after_build_is_empty(build):
+    out = snakemake(build, "-n").stdout
+    assert "Nothing to be done" in out
+
+
+def test_parameter_change_reruns_only_dependants(build):
+    """k (turbine) changes Table 2 and the assumptions-free tables stay; Table 1 and derived stay."""
+    out = snakemake(build, "-n", "--config", "set=parameters.turbine.k=41").stdout
+    planned = {line.split()[1].rstrip(":") for line in out.splitlines() if line.startswith("rule ")}
+    assert "table2" in planned
+    assert "table1" not in planned and "derived_parameters" not in planned
+
+
+def test_bad_config_fails_with_one_line(build):
+    proc = snakemake(build, "-n", "--config", "set=parameters.governor.T_c=-1", check=False)
+    assert proc.returncode != 0
+    msg = [line for line in (proc.stdout + proc.stderr).splitlines() if "invalid configuration" in line]
+    expected = "config key parameters.governor.T_c.value: value -1 is invalid; allowed: a number > 0"
+    assert msg == [f"hpu: invalid configuration: {expected}"]
+
+
+def test_two_clean_builds_are_byte_identical(build, tmp_path):
+    other = copy_repo(tmp_path)
+    snakemake(other)
+    a, b = result_files(build), result_files(other)
+    assert a.keys() == b.keys()
+    differing = [k for k in a if a[k] != b[k]]
+    assert not differing, f"non-deterministic outputs: {differing}"
+
+
+def test_interrupted_run_resumes_to_the_same_outputs(build, tmp_path):
+    """Kill snakemake part-way, re-run it, compare with the uninterrupted build."""
+    work = copy_repo(tmp_path)
+    cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG]
+    proc = subprocess.Popen(cmd, cwd=work, env=env_for(work), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)  # fmt: skip
+    deadline = time.time() + 120
+    while time.time() < deadline and not any((work / "results" / "tables").glob("*.csv")):
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    snakemake(work, "--unlock")  # a killed run leaves its lock, as after a power loss
+    snakemake(work, "--rerun-incomplete")
+    a, b = result_files(build), result_files(work)
+    assert a.keys() == b.keys()
+    assert [k for k in a if a[k] != b[k]] == []
