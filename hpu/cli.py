@@ -81,7 +81,9 @@ def cmd_params(args):
         return rows
     lines = [f"{'quantity':24s} {'printed':>10s} {'computed':>12s} {'rel.err':>9s}  status"]
     for r in rows:
-        lines.append(f"{r['name']:24s} {r['published']:10.5g} {r['computed']:12.6g} {r['rel_error']:9.2e}  {r['status']}")
+        lines.append(
+            f"{r['name']:24s} {r['published']:10.5g} {r['computed']:12.6g} {r['rel_error']:9.2e}  {r['status']}"
+        )
     return "\n".join(lines)
 
 
@@ -122,7 +124,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="hpu", description=__doc__.split("\n\n")[0])
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--config", metavar="FILE", help="config file (default: the repository's config.yaml)")
-    common.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], help="override a config key (repeatable)")
+    common.add_argument(
+        "--set", metavar="KEY=VALUE", action="append", default=[], help="override a config key (repeatable)"
+    )
     common.add_argument("--json", action="store_true", help="print JSON")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, fn in COMMANDS.items():

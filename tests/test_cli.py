@@ -32,7 +32,9 @@ def test_eig_reports_stability_consistently(capsys):
 def test_set_override_is_validated(capsys):
     code, _, err = run(capsys, "eig", "--set", "parameters.governor.T_c=-1")
     assert code == 2
-    assert err.strip() == "hpu eig: config key parameters.governor.T_c.value: value -1 is invalid; allowed: a number > 0"
+    assert (
+        err.strip() == "hpu eig: config key parameters.governor.T_c.value: value -1 is invalid; allowed: a number > 0"
+    )
 
 
 def test_set_override_changes_the_answer(capsys):
