@@ -85,3 +85,9 @@ def test_interrupted_run_resumes_to_the_same_outputs(build, tmp_path):
     a, b = result_files(build), result_files(work)
     assert a.keys() == b.keys()
     assert [k for k in a if a[k] != b[k]] == []
+
+
+def test_slurm_profile_dry_run(build):
+    """The SLURM profile plans the whole DAG (no cluster needed for a dry run)."""
+    out = snakemake(build, "-n", "-F", "--profile", "profiles/slurm").stdout
+    assert "rule report:" in out and "rule derived_parameters:" in out
