@@ -57,6 +57,15 @@ parameters:
   base:                 # per-unit bases the paper leaves open
     S_b:     {value: 711.111e+6, unit: VA, source: "assumption: rated apparent power 640 MW / 0.9 (renatyv/hydropower-model GenModel.m)", note: "The paper defines T_J = J omega_0^2 / S_b but never gives S_b."}
     P_rated: {value: 640.0e+6, unit: W, source: "assumption: renatyv/hydropower-model GenModel.m, rated active power"}
+  consistent:           # model.variant = consistent (issue 7): per-unit bases, rated point, typical governor (hpu.consistent)
+    cos_phi_rated: {value: 0.9, unit: "1", source: "paper Sec. 3: nominal power factor cos = 0.8 ... 0.9 (Karapetyan), 0.9 for the Sayano-Shushenskaya generators", note: "Used as a power factor (S_b = P_rated / 0.9, Q_rated = P_rated tan(phi)), not as the load angle theta_0 the paper makes of it; theta_0 and E_r then follow from the rated point."}
+    R_p:     {value: 0.04, unit: p.u., source: "IEEE Working Group, Hydraulic turbine and turbine control models for system dynamic studies, IEEE Trans. PWRS 7(1), 1992 (typical permanent droop R = 0.04, as carried into the IEC CIM GovHydro1 model)", note: "sigma = 1/R_p: the rigid feedback of the paper's governor is the permanent droop."}
+    T_g:     {value: 0.5, unit: s, source: "IEEE Working Group 1992 (typical gate-servo time constant T_g = 0.5 s of the PI hydro governor)", note: "T_c of the paper's governor: with the unit rigid feedback, T_c mu' = -sigma s - mu is a first-order lag of time constant T_c from speed to gate."}
+    r_temp:  {value: 0.3, unit: p.u., source: "IEEE Working Group 1992 (typical temporary droop r = 0.3, washout T_r = 5 s)", note: "The paper's governor has no transient droop; above 1/T_r = 0.2 rad/s the PI governor acts with gain 1/r. sigma = 1/r is marked in the governor scan, not used in the nominal parameter set."}
+    gate_rate: {value: 0.1, unit: p.u./s, source: "IEEE Working Group 1992 (gate opening and closing velocity limits, of order 0.1 p.u./s)", note: "rho_c = -rho_o = gate_rate T_c; the limiter does not act at an equilibrium, so it does not enter the eigenvalues."}
+    mu_min:  {value: 0.0, unit: p.u., source: "IEEE Working Group 1992 (gate position limits G_min = 0, G_max = 1 p.u.)"}
+    mu_max:  {value: 1.0, unit: p.u., source: "IEEE Working Group 1992 (G_max = 1 p.u., full gate)", note: "With the paper's C = 0.27 the rated flow 358 m^3/s at p_u - p_l is reached at mu = 0.865."}
+    z:       {value: 0.0006, unit: p.u., source: "paper Sec. governor: deadband 30 mHz; 30 mHz / 50 Hz = 0.0006", note: "The faithful z = 0.002 (printed) corresponds to 100 mHz. Only used with model.reading.deadband = respected."}
 
 model:
   variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model (issue 7)
@@ -74,3 +83,12 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
+  consistent:                  # hpu.consistent.comparison_tables: both variants side by side (issue 7)
+    gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
+    spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors
+    mg_form: currents
+    em_band_Hz: [0.5, 2.0]     # range expected for the local electromechanical mode of such a unit
+    governor_scan:             # consistent variant: sigma = 1/R_p and T_c over typical and extreme values
+      sigma: [1.0, 2.0, 3.333, 5.0, 10.0, 15.0, 25.0, 35.0, 50.0]
+      T_c: [0.2, 0.3, 0.5, 1.0, 2.0, 4.0, 8.0]
+      gamma_grid: {start: 0.05, stop: 1.5, num: 59}

@@ -96,6 +96,13 @@ def _check_cross_field(config: dict) -> None:
         raise ConfigError(
             f"config key parameters.governor.rho_o/rho_c: values {gov['rho_o']}, {gov['rho_c']} must satisfy rho_o < 0 < rho_c"
         )
+    if "consistent" in config["parameters"]:
+        con = parameter_values(config, "consistent")
+        if not con["mu_min"] < con["mu_max"]:
+            raise ConfigError(
+                f"config key parameters.consistent.mu_min: value {con['mu_min']} must be < "
+                f"parameters.consistent.mu_max = {con['mu_max']}"
+            )
     tur = parameter_values(config, "turbine")
     if not tur["p_u"] > tur["p_l"]:
         raise ConfigError(f"config key parameters.turbine.p_u: value {tur['p_u']} must be > parameters.turbine.p_l = {tur['p_l']}")

@@ -233,11 +233,21 @@ def inertia_constant(J: float, omega_0: float, S_b: float, reading: str) -> floa
 def build_parameters(config: dict) -> Parameters:
     """Assemble :class:`Parameters` from a validated config, following ``model.reading``.
 
+    With ``model.variant: consistent`` the parameter set is that of the dimensionally
+    consistent per-unit model, :func:`hpu.consistent.build_consistent_parameters`.
+
     Parameters
     ----------
     config : dict
         The validated configuration (see ``workflow/schemas/config.schema.yaml``).
     """
+    variant = config["model"].get("variant", "faithful")
+    if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)
+        from hpu.consistent import build_consistent_parameters
+
+        return build_consistent_parameters(config)
+    if variant != "faithful":
+        raise ValueError(f"model.variant: {variant!r} is not one of 'faithful', 'consistent'")
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
     tur = parameter_values(config, "turbine")

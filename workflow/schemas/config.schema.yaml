@@ -69,7 +69,7 @@ properties:
   parameters:
     type: object
     additionalProperties: false
-    required: [generator, derived, turbine, governor, base]
+    required: [generator, derived, turbine, governor, base, consistent]
     properties:
       generator:
         type: object
@@ -141,6 +141,26 @@ properties:
         properties:
           S_b: {$ref: '#/$defs/positive'}
           P_rated: {$ref: '#/$defs/positive'}
+      consistent:
+        description: "model.variant = consistent (hpu.consistent, hpu.units): per-unit bases, rated point, typical governor"
+        type: object
+        additionalProperties: false
+        required: [cos_phi_rated, R_p, T_g, r_temp, gate_rate, mu_min, mu_max, z]
+        properties:
+          cos_phi_rated: {$ref: '#/$defs/unit_interval'}
+          R_p:
+            type: object
+            additionalProperties: false
+            required: [value, unit, source]
+            properties:
+              value: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+              <<: *entry_common
+          T_g: {$ref: '#/$defs/positive'}
+          r_temp: {$ref: '#/$defs/positive'}
+          gate_rate: {$ref: '#/$defs/positive'}
+          mu_min: {$ref: '#/$defs/nonnegative'}
+          mu_max: {$ref: '#/$defs/positive'}
+          z: {$ref: '#/$defs/nonnegative'}
   model:
     type: object
     additionalProperties: false
@@ -172,3 +192,25 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
+      consistent:
+        description: "comparison of the faithful and consistent variants (hpu.consistent.comparison_tables)"
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, spectrum_gammas, mg_form, em_band_Hz, governor_scan]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          spectrum_gammas: {$ref: '#/$defs/gamma_list'}
+          mg_form: {enum: [currents, printed]}
+          em_band_Hz:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {$ref: '#/$defs/positive_number'}
+          governor_scan:
+            type: object
+            additionalProperties: false
+            required: [sigma, T_c, gamma_grid]
+            properties:
+              sigma: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              T_c: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              gamma_grid: {$ref: '#/$defs/gamma_grid'}

@@ -1,0 +1,60 @@
+# Beyond the paper (issue 7): the dimensionally consistent per-unit model beside the
+# faithful reading. The analyses run for BOTH variants whatever model.variant is; the
+# rest of the DAG follows model.variant through hpu.params.build_parameters.
+
+CONSISTENT_TABLES = ["equilibria", "intervals", "spectra", "governor_scan", "parameters"]
+
+
+rule consistent_comparison:
+    output:
+        **{name: f"{RESULTS}/comparison/{name}.csv" for name in CONSISTENT_TABLES},
+    log:
+        f"{RESULTS}/logs/consistent_comparison.log",
+    params:
+        config=stage_config("consistent"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/consistent_comparison.py"
+
+
+rule consistent_tex:
+    input:
+        **{name: f"{RESULTS}/comparison/{name}.csv" for name in CONSISTENT_TABLES},
+    output:
+        macros=f"{TEX}/macros_consistent.tex",
+        table=f"{TEX}/consistent_parameters.tex",
+    log:
+        f"{RESULTS}/logs/consistent_tex.log",
+    params:
+        config=stage_config("consistent"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/consistent_tex.py"
+
+
+rule consistent_figure:
+    input:
+        equilibria=f"{RESULTS}/comparison/equilibria.csv",
+        intervals=f"{RESULTS}/comparison/intervals.csv",
+        governor_scan=f"{RESULTS}/comparison/governor_scan.csv",
+    output:
+        figure("consistent_comparison"),
+    log:
+        f"{RESULTS}/logs/consistent_figure.log",
+    params:
+        config=stage_config("consistent"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/fig_consistent_comparison.py"
+
+
+REPORT_INPUTS.extend(
+    [
+        f"{TEX}/macros_consistent.tex",
+        f"{TEX}/consistent_parameters.tex",
+        f"{FIG}/consistent_comparison.pdf",
+    ]
+)

@@ -1,0 +1,16 @@
+"""Macros and the parameter table of the consistent-model section. Thin: calls hpu."""
+
+from hpu.consistent import report_macros, summary_table
+from hpu.io import read_table, write_text
+from hpu.tex import macros, tabular
+from hpu.workflow import script_config
+
+config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+inp = snakemake.input  # noqa: F821
+tables = {name: read_table(inp[name]) for name in ("equilibria", "intervals", "spectra", "governor_scan", "parameters")}
+values = report_macros(tables, config["analysis"]["consistent"])
+write_text(macros(values), snakemake.output.macros)  # noqa: F821
+df = summary_table(tables["parameters"])
+body = tabular(df, {"symbol": "symbol", "meaning": "meaning", "value": "value", "unit": "unit"},
+               align="llrl", raw_cols=("symbol",))  # fmt: skip
+write_text(body, snakemake.output.table)  # noqa: F821

@@ -1,0 +1,16 @@
+"""Figure consistent_comparison: faithful vs consistent variant. Thin: reads results, calls hpu."""
+
+from hpu.consistent import comparison_figure
+from hpu.io import read_table
+from hpu.plots import save_figure
+from hpu.workflow import script_config
+
+config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+inp = snakemake.input  # noqa: F821
+fig = comparison_figure(
+    read_table(inp.equilibria, ("variant", "gamma", "crit_real", "crit_freq_Hz", "em_freq_Hz", "status")),
+    read_table(inp.intervals, ("variant", "n_intervals")),
+    read_table(inp.governor_scan, ("sigma", "T_c", "n_unstable", "gamma_unstable_min", "gamma_unstable_max")),
+    config["analysis"]["consistent"],
+)
+save_figure(fig, snakemake.output[0], snakemake.output[1])  # noqa: F821
