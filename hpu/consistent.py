@@ -685,11 +685,18 @@ def report_macros(tables: dict, ana: dict) -> dict[str, object]:
     return m
 
 
-def comparison_figure(eq, intervals, scan, ana):
-    """Rightmost real part and mode frequencies over gamma for both variants, and the governor scan."""
+def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=None):
+    """Rightmost real part and mode frequencies over gamma for both variants, and the governor scan.
+
+    ``nominal`` = (sigma, T_c) of the consistent parameter set and ``sigma_transient`` = 1/r are
+    marked in the scan panel.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+
     from hpu.plots import figure
 
-    fig, axes = figure(nrows=3, figsize=(6.0, 7.6))
+    fig, axes = figure(nrows=3, figsize=(6.5, 7.8))
     colors = {"faithful": "tab:red", "consistent": "tab:blue"}
     ax = axes[0]
     for variant in ("faithful", "consistent"):
@@ -702,7 +709,7 @@ def comparison_figure(eq, intervals, scan, ana):
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.set_xlabel(r"$\gamma = U/U_{nom}$")
     ax.set_ylabel(r"$\max\,\mathrm{Re}\,\lambda$ [1/s]")
-    ax.legend(loc="lower right")
+    ax.legend(loc="upper right")
     ax = axes[1]
     lo, hi = ana["em_band_Hz"]
     ax.axhspan(lo, hi, color="0.85", lw=0, label="expected electromechanical band")
@@ -725,23 +732,48 @@ def comparison_figure(eq, intervals, scan, ana):
         )
     ax.set_xlabel(r"$\gamma = U/U_{nom}$")
     ax.set_ylabel("frequency [Hz]")
-    ax.legend(loc="upper left", ncol=1)
+    ax.set_ylim(0.0, 3.6)
+    ax.legend(loc="upper left", ncol=1, fontsize=7)
     ax = axes[2]
     s = scan[scan["status"] == "ok"]
     un = s[s["n_unstable"] > 0]
     st = s[s["n_unstable"] == 0]
-    ax.plot(
-        st["T_c"], st["sigma"], marker="+", color="tab:blue", ls="none", label=r"stable for all $\gamma$ of the grid"
-    )
+    ax.plot(st["T_c"], st["sigma"], marker="+", color="tab:blue", ls="none", label=r"stable on the $\gamma$ grid")
     width = un["gamma_unstable_max"] - un["gamma_unstable_min"]
-    label = r"unstable for some $\gamma$ (colour: width of the unstable $\gamma$ range)"
-    sc = ax.scatter(un["T_c"], un["sigma"], c=width, marker="x", cmap="Reds", vmin=0, label=label)
+    reds = ListedColormap(plt.get_cmap("Reds")(np.linspace(0.35, 1.0, 256)))  # no near-white markers
+    sc = ax.scatter(
+        un["T_c"],
+        un["sigma"],
+        c=width,
+        marker="x",
+        cmap=reds,
+        vmin=0.0,
+        label="unstable for some $\\gamma$",
+    )
     fig.colorbar(sc, ax=ax, label=r"unstable $\gamma$ range")
+    if nominal is not None:
+        ax.plot(
+            [nominal[1]],
+            [nominal[0]],
+            marker="o",
+            mfc="none",
+            color="k",
+            ms=9,
+            ls="none",
+            label="nominal $1/R_p$, $T_g$",
+        )
+    if sigma_transient is not None:
+        ax.axhline(sigma_transient, color="0.4", lw=0.8, ls="--", label="$1/r$ (transient droop)")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_xticks(sorted(s["T_c"].unique()))
+    ax.set_xticklabels([f"{v:g}" for v in sorted(s["T_c"].unique())])
+    ax.set_yticks(sorted(s["sigma"].unique()))
+    ax.set_yticklabels([f"{v:g}" for v in sorted(s["sigma"].unique())])
+    ax.minorticks_off()
     ax.set_xlabel(r"$T_c$ [s]")
     ax.set_ylabel(r"$\sigma$ (= $1/R_p$)")
     ax.set_title("consistent variant: governor scan")
-    ax.legend(loc="lower right", fontsize=7)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.25, 1.0), fontsize=7)
     fig.tight_layout()
     return fig

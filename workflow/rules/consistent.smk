@@ -39,6 +39,7 @@ rule consistent_figure:
         equilibria=f"{RESULTS}/comparison/equilibria.csv",
         intervals=f"{RESULTS}/comparison/intervals.csv",
         governor_scan=f"{RESULTS}/comparison/governor_scan.csv",
+        parameters=f"{RESULTS}/comparison/parameters.csv",
     output:
         figure("consistent_comparison"),
     log:
