@@ -302,7 +302,7 @@ def participation(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues and participation factors p_ki = |v_ki w_ik| (normalised per mode).
 
     Right eigenvectors v from ``numpy.linalg.eig``; left eigenvectors W = V^-1 (rows).
-    Columns of the returned (n_states x n_modes) matrix sum to 1 (Kundur 1994, Sec. 12.2.6).
+    Columns of the returned (n_states x n_modes) matrix sum to 1 (Kundur 1994, Sec. 12.2).
     """
     lam, V = np.linalg.eig(J)
     W = np.linalg.inv(V)
@@ -561,25 +561,25 @@ SUMMARY_UNITS = {
 
 #: symbol and meaning of the consistent mapping's entries shown in the report table
 SUMMARY_ROWS = {
-    "S_b": (r"$S_\mathrm{b}$", "base power P_rated / cos phi"),
-    "omega_b": (r"$\omega_\mathrm{b}$", "electrical base frequency 2 pi f (packed omega_0)"),
-    "omega_m": (r"$\omega_m$", "mechanical synchronous speed 2 pi f / p"),
-    "T_J": (r"$T_J = 2H$", "J omega_m^2 / S_b"),
-    "E_r": (r"$E_r$", "field EMF at the rated point"),
-    "theta_0": (r"$\theta_0$", "load angle at the rated point"),
-    "theta_0_paper": (r"$\arccos 0.9$", "the paper's theta_0 (a power-factor angle)"),
-    "M_T_rated": (r"$M_T$", "rated mechanical torque (= M_G at the rated point)"),
-    "k": ("$k$", "turbine coefficient from the rated point"),
-    "eta": (r"$\eta$", "efficiency implied by k: M_T S_b / (Q_nom (p_u - p_l))"),
-    "mu_rated": (r"$\mu_0$", "guide-vane opening at the rated flow"),
-    "T_w": ("$T_w$", "water-starting time rho l Q_nom / (S (p_u - p_l))"),
-    "T_rd": ("$T_{rd}$", "d-damper time constant (base-frequency independent)"),
-    "T_rq": ("$T_{rq}$", "q-damper time constant (base-frequency independent)"),
-    "r_rd_omega_b": ("$r_{rd}$", "d-damper resistance with omega_b (not used by the model)"),
-    "sigma": (r"$\sigma$", "governor gain 1/R_p"),
-    "T_c": ("$T_c$", "governor time constant (gate servo T_g)"),
-    "rho_c": (r"$\rho_c = -\rho_o$", "rate limit gate_rate T_c"),
-    "sigma_transient": (r"$1/r$", "gain of the PI governor above 1/T_r (scan marker)"),
+    "S_b": (r"$S_\mathrm{b}$", r"base power $P_\mathrm{rated}/\cos\varphi$"),
+    "omega_b": (r"$\omega_\mathrm{b}$", r"electrical base frequency $2\pi f$ (the packed $\omega_0$)"),
+    "omega_m": (r"$\omega_m$", r"mechanical synchronous speed $2\pi f/p$"),
+    "T_J": (r"$T_J = 2H$", r"$J\omega_m^2/S_\mathrm{b}$"),
+    "E_r": (r"$E_r$", r"field EMF at the rated point"),
+    "theta_0": (r"$\theta_0$", r"load angle at the rated point"),
+    "theta_0_paper": (r"$\arccos 0.9$", r"the paper's $\theta_0$ (a power-factor angle)"),
+    "M_T_rated": (r"$M_T$", r"rated mechanical torque ($=M_G$ at the rated point)"),
+    "k": ("$k$", r"turbine coefficient from the rated point"),
+    "eta": (r"$\eta$", r"efficiency implied by $k$: $M_T S_\mathrm{b}/(Q_{nom}(p_u-p_l))$"),
+    "mu_rated": (r"$\mu_0$", r"guide-vane opening at the rated flow"),
+    "T_w": ("$T_w$", r"water-starting time $\rho l Q_{nom}/(S(p_u-p_l))$"),
+    "T_rd": ("$T_{rd}$", r"d-damper time constant (independent of the base frequency)"),
+    "T_rq": ("$T_{rq}$", r"q-damper time constant (independent of the base frequency)"),
+    "r_rd_omega_b": ("$r_{rd}$", r"d-damper resistance with $\omega_\mathrm{b}$ (not used by the model)"),
+    "sigma": (r"$\sigma$", r"governor gain $1/R_p$"),
+    "T_c": ("$T_c$", r"governor time constant (gate servo $T_g$)"),
+    "rho_c": (r"$\rho_c = -\rho_o$", r"rate limit: gate velocity limit times $T_c$"),
+    "sigma_transient": (r"$1/r$", r"gain of the PI governor above $1/T_r$ (marked in the scan)"),
 }
 
 
@@ -591,7 +591,8 @@ def summary_table(parameters) -> "pd.DataFrame":  # noqa: F821
     rows = []
     for name, (symbol, meaning) in SUMMARY_ROWS.items():
         r = by_name[name]
-        rows.append({"symbol": symbol, "meaning": meaning, "value": float(r["value"]), "unit": r["unit"]})
+        unit = {"p.u.": "p.u.", "1": "--"}.get(r["unit"], r["unit"].replace("^2", "$^2$"))
+        rows.append({"symbol": symbol, "meaning": meaning, "value": float(r["value"]), "unit": unit})
     return pd.DataFrame(rows)
 
 
@@ -602,16 +603,38 @@ def _interval_values(intervals, variant):
     return iv.iloc[0]
 
 
-def report_macros(tables: dict, ana: dict) -> dict[str, object]:
+def report_macros(tables: dict, config: dict) -> dict[str, object]:
     """The numbers of the consistent-model section (``results/tex/macros_consistent.tex``).
 
-    Every value is read from the comparison results files.
+    Every value is read from the comparison results files, except the inputs quoted from
+    ``config`` (rated power, power factor, voltage, flow, pole pairs, governor limits).
     """
+    ana = config["analysis"]["consistent"]
     eq, intervals, spectra, scan, par = (
         tables[k] for k in ("equilibria", "intervals", "spectra", "governor_scan", "parameters")
     )
     par = {r["name"]: float(r["value"]) for _, r in par.iterrows()}
     m: dict[str, object] = {}
+    gen = parameter_values(config, "generator")
+    con = parameter_values(config, "consistent")
+    inputs = {
+        "in_P_rated_MW": parameter_values(config, "base")["P_rated"] / 1e6,
+        "in_cos_phi": con["cos_phi_rated"],
+        "in_U_b_kV": gen["U_nom"] / 1e3,
+        "in_f": gen["f"],
+        "in_p": gen["p"],
+        "in_Q_nom": parameter_values(config, "turbine")["Q_nom"],
+        "in_gate_rate": con["gate_rate"],
+        "in_mu_min": con["mu_min"],
+        "in_mu_max": con["mu_max"],
+        "in_R_p": con["R_p"],
+        "in_r_temp": con["r_temp"],
+        "in_E_r_faithful": gen["E_r"],
+        "in_k_faithful": parameter_values(config, "turbine")["k"],
+    }
+    m.update({k: f"{float(v):g}" for k, v in inputs.items()})  # inputs as given, not rounded
+    grid = ana["gamma_grid"]
+    m["grid_step"] = (grid["stop"] - grid["start"]) / (grid["num"] - 1) if grid["num"] > 1 else 0.0
     lo, hi = ana["em_band_Hz"]
     m["consistent_em_band_lo"] = float(lo)
     m["consistent_em_band_hi"] = float(hi)

@@ -98,7 +98,7 @@ def bases(P_rated: float, cos_phi: float, U_b: float, f: float, p: int) -> Bases
 
 
 def inertia_constant_2H(J: float, omega_m: float, S_b: float) -> float:
-    """T_J = 2H = J omega_m^2 / S_b [s] (Kundur 1994, eq. 3.209 with H = J omega_m^2 / (2 S_b))."""
+    """T_J = 2H = J omega_m^2 / S_b [s] (Kundur 1994, Sec. 3.9: H = J omega_m^2 / (2 S_b))."""
     return J * omega_m**2 / S_b
 
 
@@ -115,7 +115,7 @@ def head_metres(dp: float, rho: float) -> float:
 def water_starting_time(l: float, S: float, rho: float, Q: float, dp: float) -> float:
     """T_w = rho l Q / (S dp) [s], the water-starting time of the penstock.
 
-    The same quantity as Kundur's T_W = L U_0 / (a_g H_0) (Sec. 9.1.1) written with
+    The same quantity as Kundur's T_W = L U_0 / (a_g H_0) (Sec. 9.1) written with
     pressure instead of head: linearising the paper's dQ/dt = S/(l rho) (dp - h) at Q, dp.
     """
     return rho * l * Q / (S * dp)

@@ -8,9 +8,9 @@ from hpu.workflow import script_config
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
 inp = snakemake.input  # noqa: F821
 tables = {name: read_table(inp[name]) for name in ("equilibria", "intervals", "spectra", "governor_scan", "parameters")}
-values = report_macros(tables, config["analysis"]["consistent"])
+values = report_macros(tables, config)
 write_text(macros(values), snakemake.output.macros)  # noqa: F821
 df = summary_table(tables["parameters"])
 body = tabular(df, {"symbol": "symbol", "meaning": "meaning", "value": "value", "unit": "unit"},
-               align="llrl", raw_cols=("symbol",))  # fmt: skip
+               align="lp{0.5\\linewidth}rl", raw_cols=("symbol", "meaning", "unit"))  # fmt: skip
 write_text(body, snakemake.output.table)  # noqa: F821
