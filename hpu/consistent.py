@@ -518,13 +518,19 @@ def comparison_tables(config: dict) -> dict[str, list[dict]]:
         params[variant] = p
         rows = equilibrium_scan(p, gammas, mg_form)
         out["equilibria"] += [{"variant": variant} | r for r in rows]
-        intervals = instability_intervals(p, rows, mg_form)
-        if not intervals:
-            out["intervals"].append({"variant": variant, "n_intervals": 0, "status": "stable on the grid"})
-        for i, iv in enumerate(intervals):
-            out["intervals"].append(
-                {"variant": variant, "n_intervals": len(intervals), "index": i} | iv | {"status": "ok"}
-            )
+        fine = np.linspace(grid["start"], grid["stop"], 2 * grid["num"] - 1)  # half the step: a convergence check
+        for label, rows_g in (("base", rows), ("half_step", equilibrium_scan(p, fine, mg_form))):
+            intervals = instability_intervals(p, rows_g, mg_form)
+            if not intervals:
+                out["intervals"].append(
+                    {"variant": variant, "grid": label, "n_intervals": 0, "status": "stable on the grid"}
+                )
+            for i, iv in enumerate(intervals):
+                out["intervals"].append(
+                    {"variant": variant, "grid": label, "n_intervals": len(intervals), "index": i}
+                    | iv
+                    | {"status": "ok"}
+                )
         for g in ana["spectrum_gammas"]:
             out["spectra"] += [{"variant": variant} | r for r in spectrum_rows(p, float(g), mg_form)]
     scan = ana["governor_scan"]
@@ -596,8 +602,8 @@ def summary_table(parameters) -> "pd.DataFrame":  # noqa: F821
     return pd.DataFrame(rows)
 
 
-def _interval_values(intervals, variant):
-    iv = intervals[(intervals["variant"] == variant)]
+def _interval_values(intervals, variant, grid="base"):
+    iv = intervals[(intervals["variant"] == variant) & (intervals["grid"] == grid)]
     if iv.empty or int(iv["n_intervals"].iloc[0]) == 0:
         return None
     return iv.iloc[0]
@@ -641,6 +647,14 @@ def report_macros(tables: dict, config: dict) -> dict[str, object]:
     for variant, tag in (("faithful", "faithful"), ("consistent", "cons")):
         iv = _interval_values(intervals, variant)
         m[f"{tag}_n_intervals"] = 0 if iv is None else int(iv["n_intervals"])
+        fine = _interval_values(intervals, variant, "half_step")
+        same_count = (fine is None) == (iv is None) and (
+            iv is None or int(fine["n_intervals"]) == int(iv["n_intervals"])
+        )
+        m[f"{tag}_grid_check"] = "agree" if same_count else "disagree"
+        if iv is not None and fine is not None:
+            m[f"{tag}_grid_diff"] = max(abs(float(iv["gamma_1"]) - float(fine["gamma_1"])),
+                                        abs(float(iv["gamma_2"]) - float(fine["gamma_2"])))  # fmt: skip
         if iv is not None:
             m[f"{tag}_gamma_1"] = float(iv["gamma_1"])
             m[f"{tag}_gamma_2"] = float(iv["gamma_2"])
@@ -725,7 +739,9 @@ def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=No
     for variant in ("faithful", "consistent"):
         g = eq[(eq["variant"] == variant) & (eq["status"] == "ok")].sort_values("gamma")
         ax.plot(g["gamma"], g["crit_real"], color=colors[variant], label=f"{variant}: rightmost eigenvalue")
-        iv = intervals[(intervals["variant"] == variant) & (intervals["n_intervals"] > 0)]
+        iv = intervals[
+            (intervals["variant"] == variant) & (intervals["grid"] == "base") & (intervals["n_intervals"] > 0)
+        ]
         for _, r in iv.iterrows():
             ax.axvspan(r["gamma_1"], r["gamma_2"], color=colors[variant], alpha=0.12, lw=0)
     ax.axhline(0.0, color="k", lw=0.6)

@@ -11,7 +11,7 @@ par = read_table(inp.parameters, ("name", "value"))
 par = dict(zip(par["name"], par["value"], strict=True))
 fig = comparison_figure(
     read_table(inp.equilibria, ("variant", "gamma", "crit_real", "crit_freq_Hz", "em_freq_Hz", "status")),
-    read_table(inp.intervals, ("variant", "n_intervals")),
+    read_table(inp.intervals, ("variant", "grid", "n_intervals")),
     read_table(inp.governor_scan, ("sigma", "T_c", "n_unstable", "gamma_unstable_min", "gamma_unstable_max")),
     config["analysis"]["consistent"],
     nominal=(par["sigma"], par["T_c"]),
