@@ -714,6 +714,14 @@ def report_macros(tables: dict, config: dict) -> dict[str, object]:
         m["scan_freq_lo_Hz"] = float(unstable["max_crit_freq_Hz"].min())
         m["scan_freq_hi_Hz"] = float(unstable["max_crit_freq_Hz"].max())
         m["scan_p_em_min"] = float(unstable["max_crit_p_em"].min())
+        m["scan_lowest_start"] = float(unstable["gamma_unstable_min"].max())  # every unstable range starts below
+        fi = _interval_values(intervals, "faithful")
+        if fi is not None:
+            cover = unstable[
+                (unstable["gamma_unstable_min"] <= fi["gamma_2"]) & (unstable["gamma_unstable_max"] >= fi["gamma_1"])
+            ]
+            m["scan_n_cover_faithful"] = int(len(cover))
+            m["scan_cover_pairs"] = ", ".join(f"({r.sigma:g}, {r.T_c:g} s)" for r in cover.itertuples())
     stable_ratio = ok[ok["n_unstable"] == 0]["sigma"] / ok[ok["n_unstable"] == 0]["T_c"]
     if not stable_ratio.empty:
         m["scan_max_ratio_stable"] = float(stable_ratio.max())

@@ -349,7 +349,7 @@ def test_override_selects_variant_dry_run():
     assert proc.returncode == 0, proc.stderr[-2000:]
 
 
-def test_electromechanical_mode_between_classical_estimates(p):
+def test_electromechanical_mode_between_classical_estimates(config, p):
     """The swing mode at gamma = 1 lies between the classical estimates sqrt(omega_b K_s / 2H).
 
     Lower: K_s = dM_G/dtheta with E_q = E_r constant (synchronous reactances). Upper: the same
@@ -360,7 +360,7 @@ def test_electromechanical_mode_between_classical_estimates(p):
     h = 1e-6
     K_s = (generator_torque_st(1.0, p.theta_0 + h, p) - generator_torque_st(1.0, p.theta_0 - h, p)) / (2 * h)
     f_low = math.sqrt(p.omega_0 * K_s / p.T_J) / (2 * math.pi)
-    f_high = f_low * math.sqrt(p.x_d / 0.30)  # x_d'' of Table 1
+    f_high = f_low * math.sqrt(p.x_d / config["parameters"]["generator"]["x_d_pp"]["value"])
     row = equilibrium_row(p, 1.0)
     assert row["em_p_em"] > 0.5
     assert f_low < row["em_freq_Hz"] < f_high
