@@ -364,3 +364,19 @@ def test_electromechanical_mode_between_classical_estimates(config, p):
     row = equilibrium_row(p, 1.0)
     assert row["em_p_em"] > 0.5
     assert f_low < row["em_freq_Hz"] < f_high
+
+
+def test_jacobian_against_central_differences(p):
+    """The complex-step Jacobian of the consistent variant against central differences."""
+    bal = solve_balance(0.4, p)
+    x = steady_state(0.4, 0.0, bal.mu_0, p)
+    P = pack(p)
+    Jm = jacobian(x, 0.4, bal.mu_0, P)
+    Jfd = np.empty_like(Jm)
+    for k in range(x.size):
+        h = 1e-6 * max(abs(x[k]), 1.0)
+        e = np.zeros_like(x)
+        e[k] = h
+        Jfd[:, k] = (rhs(x + e, 0.4, bal.mu_0, P) - rhs(x - e, 0.4, bal.mu_0, P)) / (2 * h)
+    scale = np.abs(Jm).max(axis=1, keepdims=True)
+    assert np.max(np.abs(Jm - Jfd) / scale) < 1e-6
