@@ -9,6 +9,8 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
+include: "workflow/rules/schematics.smk"
+include: "workflow/rules/audit.smk"
 include: "workflow/rules/report.smk"
 
 
