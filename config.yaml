@@ -74,3 +74,6 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
+  audit:                       # the reproduction audit (paper/published.yaml against the results), issue 5
+    manifest: paper/published.yaml
+    require_all: false         # true: the audit rule fails if any claim is 'not computed' (set in the merged DAG)

@@ -4,3 +4,6 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]
     gamma_grid: {start: 0.1, stop: 1.5, num: 15}
     mg_form: currents
+  audit:
+    manifest: paper/published.yaml
+    require_all: false

@@ -1,1 +1,99 @@
+# The reproduction audit (paper/published.yaml against the results), the figure index,
+# the inconsistencies with evidence, and the provenance block. Issue 5.
+#
+# This file is included after every analysis stage and before report.smk: the audit takes
+# as inputs the manifest's results files that some rule of the workflow can produce (an
+# input function, evaluated once all rules are known); claims whose inputs no rule makes
+# are 'not computed' (with analysis.audit.require_all: true the audit fails instead).
 
+from hpu.audit import load_manifest, manifest_inputs
+from hpu.provenance import git_state
+
+MANIFEST = config["analysis"]["audit"]["manifest"]
+_MANIFEST = load_manifest(MANIFEST)
+AUDIT_OUT = f"{RESULTS}/audit"
+
+
+def producible(path):
+    """True if some rule of the workflow has ``path`` among its outputs."""
+    return any(r.is_producer(path) for r in workflow.rules)
+
+
+def audit_inputs(wildcards):
+    return [p for p in manifest_inputs(_MANIFEST) if producible(p)]
+
+
+def available_figures(wildcards):
+    """Labels of the paper's figures that this build's report includes (results/figures/<label>.pdf)."""
+    return sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS)
+
+
+rule audit:
+    input:
+        manifest=MANIFEST,
+        results=audit_inputs,
+    output:
+        csv=f"{RESULTS}/reproduction.csv",
+        tex=f"{TEX}/audit_table.tex",
+        macros=f"{TEX}/macros_audit.tex",
+    log:
+        f"{RESULTS}/logs/audit.log",
+    params:
+        config=stage_config("audit"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/audit.py"
+
+
+rule figure_index:
+    input:
+        manifest=MANIFEST,
+    output:
+        csv=f"{AUDIT_OUT}/figure_index.csv",
+        tex=f"{TEX}/figure_index.tex",
+    log:
+        f"{RESULTS}/logs/figure_index.log",
+    params:
+        config=stage_config("audit"),
+        available=available_figures,
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/figure_index.py"
+
+
+rule inconsistencies:
+    output:
+        csv=f"{AUDIT_OUT}/inconsistencies.csv",
+        tex=f"{TEX}/inconsistencies_table.tex",
+        macros=f"{TEX}/macros_inconsistencies.tex",
+    log:
+        f"{RESULTS}/logs/inconsistencies.log",
+    params:
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/inconsistencies.py"
+
+
+rule provenance:
+    output:
+        tex=f"{TEX}/provenance.tex",
+        json=f"{AUDIT_OUT}/provenance.json",
+    log:
+        f"{RESULTS}/logs/provenance.log",
+    params:
+        config=stage_config(*config["analysis"]),
+        git=git_state(),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/provenance.py"
+
+
+REPORT_INPUTS.extend(
+    f"{TEX}/{name}.tex"
+    for name in ("audit_table", "macros_audit", "figure_index", "inconsistencies_table", "macros_inconsistencies", "provenance")
+)

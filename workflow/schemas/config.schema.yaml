@@ -172,3 +172,10 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
+      audit:
+        type: object
+        additionalProperties: false
+        required: [manifest, require_all]
+        properties:
+          manifest: {type: string, pattern: "^paper/[A-Za-z0-9_./-]+\\.yaml$"}
+          require_all: {type: boolean}

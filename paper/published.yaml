@@ -1,0 +1,563 @@
+# Published-values manifest: every number the paper states, with its location in the paper,
+# value, unit, tolerance and how we compute it. One source of truth for the audit
+# (hpu/audit.py, rule `audit`), the tests and the report.
+#
+# Paper: Leonov, Kuznetsov, Solovyeva, "A dynamical model of Sayano-Shushenskaya hydropower
+# plant: stability, oscillations, and accident" (../shared/seed/000_b13cb6c54317f30a.txt).
+# Locations cite the paper's sections by number as they appear in the source:
+#   1 Introduction, 2 Components, 3 Synchronous generator, 4 Hydraulic turbine, 5 Speed
+#   governor, 6 Hydropower unit / operating modes, 7 Parameters, 8 Local analysis,
+#   9 Transient processes.
+#
+# Claim keys:
+#   id, group, claim (short text), location, value (number | [a, b] | list | word | bool),
+#   unit, tolerance (absolute; a list gives one per interval end), check: {function: a name
+#   in hpu.audit.CHECKS, inputs: {name: results file}, args: {...}}; optional calibrated:
+#   true when an unpublished value (T_c, sigma) was calibrated to this very claim, and
+#   kind: set when the value is a set of admissible values.
+# Tolerances: half a unit in the last printed digit unless the entry says otherwise.
+
+figures:
+  # label: caption of the paper (shortened), kind: redrawn | regenerated | not regenerable,
+  # source: the TikZ file or the results stage that makes results/figures/<label>.pdf
+  - {label: zones_1, section: "1", kind: not regenerable, source: paper/figures/zones_1.tex,
+     caption: "Operational zones of hydropower unit of the Sayano-Shushenskaya hydropower plant",
+     reason: "field-test chart of technical report No. 1008 (1988), not tabulated in the paper; the slot shows only the 475 MW / 212 m point the text states"}
+  - {label: construction, section: "2", kind: redrawn, source: paper/figures/construction.tex,
+     caption: "Scheme of the plant: 1 upper reservoir, 2 lower reservoir, 3 dam, 4 penstock, 5 blade wheel, 6 guide vanes, 7 rotor, 8 shaft, 9 control gate",
+     reason: "schematic redrawn from the caption's nine numbered elements; not to scale"}
+  - {label: scheme, section: "2", kind: redrawn, source: paper/figures/scheme.tex,
+     caption: "The main structural elements of hydropower unit",
+     reason: "block diagram redrawn from the text: turbine, generator, governor, network; signals s, mu, M_T, M_G, U"}
+  - {label: pic_rotor_stator, section: "3", kind: redrawn, source: paper/figures/pic_rotor_stator.tex,
+     caption: "Synchronous generator. (a) rotor: 1 field winding, 2 damper winding; (b) stator: 3 stator winding",
+     reason: "photographs in the original (presumably); schematic cross-sections redrawn from the caption"}
+  - {label: scheme-coordinates, section: "3", kind: redrawn, source: paper/figures/scheme-coordinates.tex,
+     caption: "The rotating coordinate system (d, q): axes (rd, rq) fixed to the rotor; axes (d, q) fixed to the stator field",
+     reason: "coordinate sketch redrawn from the caption and the definition of theta"}
+  - {label: turbina, section: "5", kind: redrawn, source: paper/figures/turbina.tex,
+     caption: "Scheme of automatic speed governor of hydraulic turbine",
+     reason: "block diagram redrawn from the governor equations of Sec. 5"}
+  - {label: pic_statics, section: "6", kind: regenerated, source: stability,
+     caption: "Graphical solution of the balance equation for gamma = 1, 0.9, 0.8, 0.1"}
+  - {label: mu_0U, section: "6", kind: regenerated, source: stability,
+     caption: "Plot of mu_0 against U, k = 40, theta_0 = arccos(0.9)"}
+  - {label: pic_static, section: "6", kind: regenerated, source: stability,
+     caption: "Plot of theta against U"}
+  - {label: PU, section: "6", kind: regenerated, source: stability,
+     caption: "A plot of P(U, theta_0)"}
+  - {label: eq_lsqnonlin, section: "8", kind: regenerated, source: stability,
+     caption: "Stability of equilibrium states (least squares): stable and unstable equilibria"}
+  - {label: U2, section: "9", kind: regenerated, source: transients,
+     caption: "Stable equilibrium, U = 15.75e3 V"}
+  - {label: U3, section: "9", kind: regenerated, source: transients,
+     caption: "Stable equilibrium, projection onto (theta_D, mu_D, s), U = 15.75e3 V"}
+  - {label: 0.9U2, section: "9", kind: regenerated, source: transients,
+     caption: "Limit cycle, U = 0.89 * 15.75e3 V"}
+  - {label: 0.9U3, section: "9", kind: regenerated, source: transients,
+     caption: "Limit cycle, projection onto (theta_D, mu_D, s), U = 0.89 * 15.75e3 V"}
+  - {label: 0.8U2, section: "9", kind: regenerated, source: transients,
+     caption: "Stable equilibrium, U = 0.7 * 15.75e3 V"}
+  - {label: 0.8U3, section: "9", kind: regenerated, source: transients,
+     caption: "Stable equilibrium, projection onto (theta_D, mu_D, s), U = 0.7 * 15.75e3 V"}
+  - {label: amplituda, section: "9", kind: regenerated, source: cycles,
+     caption: "Amplitude of oscillations for different voltages U = beta U_nom"}
+
+claims:
+  # ---------------------------------------------------------------- rated speed, angle
+  - id: omega_0
+    group: parameters
+    claim: "rated angular speed omega_0"
+    location: "Sec. 6, text (omega_0 = 14,954 rad/s); Sec. 7 (2 pi 142.8/60)"
+    value: 14.954
+    unit: rad/s
+    tolerance: 0.0005
+    check: {function: omega_0, args: {form: rpm_rad_s}}
+  - id: omega_0_poles
+    group: parameters
+    claim: "omega_0 = 2 pi 50/21 = 2 pi 2.38 rad/s"
+    location: "Sec. 3, text"
+    value: 2.38
+    unit: 1/s
+    tolerance: 0.005
+    check: {function: omega_0, args: {form: f_over_p}}
+  - id: omega_0_rev_per_min
+    group: parameters
+    claim: "omega_0 = 2 pi 3000/21 = 2 pi 142.85 rad/min"
+    location: "Sec. 3, text"
+    value: 142.85
+    unit: 1/min
+    tolerance: 0.005
+    check: {function: omega_0, args: {form: rev_per_min}}
+  - id: omega_0_table1
+    group: parameters
+    claim: "omega_0 = 142.8 rad/s (Table 1 label)"
+    location: "Table 1"
+    value: 142.8
+    unit: rad/s
+    tolerance: 0.05
+    check: {function: omega_0, args: {form: table1}}
+  - id: theta_0
+    group: parameters
+    claim: "operating angle theta_0 = arccos(0.9)"
+    location: "Sec. 3 and Sec. 6, text"
+    value: 0.4510
+    unit: rad
+    tolerance: 0.00005
+    check: {function: theta_0}
+  - id: deadband_mHz
+    group: parameters
+    claim: "deadband z = 0.002 is 30 mHz"
+    location: "Sec. 5, text"
+    value: 30.0
+    unit: mHz
+    tolerance: 0.5
+    check: {function: deadband_frequency}
+  - id: penstock_area
+    group: parameters
+    claim: "penstock section S = pi/4 7.5^2"
+    location: "Sec. 7, parameter list"
+    value: 44.18
+    unit: m^2
+    tolerance: 0.005
+    check: {function: penstock_area}
+  - id: C_equals_S_over_sqrt_rho
+    group: parameters
+    claim: "C = S/sqrt(rho), printed C = 0.27"
+    location: "Sec. 4 (definition); Sec. 7 (value)"
+    value: 0.27
+    unit: m^3 m^0.5/kg^0.5
+    tolerance: 0.005
+    check: {function: C_from_S}
+  - id: penstock_length_table2
+    group: parameters
+    claim: "length of penstock l = 212 m"
+    location: "Table 2"
+    value: 212.0
+    unit: m
+    tolerance: 0.5
+    check: {function: penstock_length}
+  - id: penstock_length_list
+    group: parameters
+    claim: "length of penstock l = 192 m"
+    location: "Sec. 7, parameter list"
+    value: 192.0
+    unit: m
+    tolerance: 0.5
+    check: {function: penstock_length}
+  - id: head_212
+    group: parameters
+    claim: "head of 212 m (before the accident)"
+    location: "Sec. 1 and Sec. 9, text (from the Rostechnadzor act)"
+    value: 212.0
+    unit: m
+    tolerance: 0.5
+    check: {function: head_from_pressures}
+  - id: power_475
+    group: operating point
+    claim: "power of 475 MW at a 212 m head (before the accident)"
+    location: "Sec. 1 and Sec. 9, text (from the Rostechnadzor act)"
+    value: 475.0
+    unit: MW
+    tolerance: 0.5
+    check: {function: operating_power}
+  # ---------------------------------------------------------------- derived parameters
+  - id: derived_x_ad
+    group: derived parameters
+    claim: "derived x_ad (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 1.396
+    unit: p.u.
+    tolerance: 0.0005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_ad}}
+  - id: derived_x_aq
+    group: derived parameters
+    claim: "derived x_aq (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.786
+    unit: p.u.
+    tolerance: 0.0005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_aq}}
+  - id: derived_x_r
+    group: derived parameters
+    claim: "derived x_r (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 1.6946
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_r}}
+  - id: derived_x_sr
+    group: derived parameters
+    claim: "derived x_sr (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.2986
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_sr}}
+  - id: derived_x_rd
+    group: derived parameters
+    claim: "derived x_rd (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 1.6155
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_rd}}
+  - id: derived_x_rq
+    group: derived parameters
+    claim: "derived x_rq (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.9361
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_rq}}
+  - id: derived_r_rd
+    group: derived parameters
+    claim: "derived r_rd (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.1246
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: r_rd, variants: ["r_rd | x_d'' variant"]}}
+  - id: derived_r_rq
+    group: derived parameters
+    claim: "derived r_rq (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.0823
+    unit: p.u.
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: r_rq, assumes: "T_q'' = 0.243 s"}}
+  - id: derived_T_rd
+    group: derived parameters
+    claim: "derived T_rd (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.8666
+    unit: s
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: T_rd, variants: ["T_rd | printed r_rd", "T_rd | x_d'' variant"]}}
+  - id: derived_T_rq
+    group: derived parameters
+    claim: "derived T_rq (printed formula)"
+    location: "Sec. 7, parameter list"
+    value: 0.7604
+    unit: s
+    tolerance: 0.00005
+    check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: T_rq, assumes: "T_q'' = 0.243 s"}}
+  # ---------------------------------------------------------------- equilibria and stability
+  - id: n_equilibria
+    group: stability
+    claim: "0, 1, 2, 3 or 4 equilibria on [0, 2 pi)"
+    location: "Sec. 8, text"
+    value: [0, 1, 2, 3, 4]
+    kind: set
+    unit: "1"
+    tolerance: exact
+    check: {function: equilibria_count, inputs: {equilibria: results/stability/equilibria.csv}}
+  - id: other_equilibria_unstable
+    group: stability
+    claim: "the other three equilibria are always unstable"
+    location: "Sec. 8, text"
+    value: 0
+    unit: "stable equilibria"
+    tolerance: exact
+    check: {function: other_equilibria_unstable, inputs: {equilibria: results/stability/equilibria.csv}}
+  - id: mu0_not_saturated
+    group: stability
+    claim: "mu_0(U) does not saturate for the allowed U (taken as gamma in [0.7, 1], the simulated range)"
+    location: "Sec. 6, text"
+    value: 0
+    unit: "saturated points"
+    tolerance: exact
+    check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/mu_0.csv}, args: {gamma_min: 0.7, gamma_max: 1.0}}
+  - id: interval_lsq_rh
+    group: stability
+    claim: "theta_0 unstable for gamma in [0.86, 0.90] (least squares, then Routh-Hurwitz)"
+    location: "Sec. 8, text and Fig. eq_lsqnonlin"
+    value: [0.86, 0.9]
+    unit: gamma
+    tolerance: [0.005, 0.05]
+    calibrated: true
+    check: {function: hopf_interval, inputs: {hopf: results/stability/hopf_points.csv}}
+  - id: interval_lsq_rh_readings
+    group: stability
+    claim: "[0.86, 0.90] under the readings map (least squares + Routh-Hurwitz)"
+    location: "Sec. 8, text"
+    value: [0.86, 0.9]
+    unit: gamma
+    tolerance: [0.005, 0.05]
+    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {method: lsq_rh}}
+  - id: interval_rh_raw
+    group: stability
+    claim: "theta_0 unstable for gamma in [0.84, 1.17] (Routh-Hurwitz, raw Jacobian)"
+    location: "Sec. 8, footnote"
+    value: [0.84, 1.17]
+    unit: gamma
+    tolerance: [0.005, 0.005]
+    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {method: rh_raw}}
+  - id: eig_all_unstable
+    group: stability
+    claim: "plain eig: all equilibria unstable for all gamma"
+    location: "Sec. 8, footnote"
+    value: true
+    unit: "-"
+    tolerance: exact
+    check: {function: readings_all_unstable, inputs: {readings: results/stability/readings_map.csv}, args: {method: eig_raw}}
+  - id: hopf_supercritical
+    group: stability
+    claim: "a small stable limit cycle is born (Andronov-Hopf analogue)"
+    location: "Sec. 9, text"
+    value: true
+    unit: "-"
+    tolerance: exact
+    check: {function: hopf_supercritical, inputs: {hopf: results/stability/hopf_points.csv}}
+  # ---------------------------------------------------------------- transients and cycles
+  - id: interval_transient
+    group: transients
+    claim: "theta_0 unstable for gamma in [0.85, 0.91] (1000 s transients)"
+    location: "Sec. 9, text"
+    value: [0.85, 0.91]
+    unit: gamma
+    tolerance: [0.005, 0.005]
+    calibrated: true
+    check: {function: transient_interval, inputs: {scan: results/transients/stability_scan.csv}}
+  - id: scenario_A
+    group: transients
+    claim: "point A (U = U_nom): stable equilibrium"
+    location: "Sec. 9, Figs. U2, U3"
+    value: equilibrium
+    unit: "-"
+    tolerance: exact
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: A}}
+  - id: scenario_B
+    group: transients
+    claim: "point B (U = 0.89 U_nom): stable limit cycle"
+    location: "Sec. 9, Figs. 0.9U2, 0.9U3"
+    value: cycle
+    unit: "-"
+    tolerance: exact
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: B}}
+  - id: scenario_C
+    group: transients
+    claim: "point C (U = 0.7 U_nom): stable equilibrium"
+    location: "Sec. 9, Figs. 0.8U2, 0.8U3"
+    value: equilibrium
+    unit: "-"
+    tolerance: exact
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: C}}
+  - id: cycle_B_stable
+    group: transients
+    claim: "the limit cycle at U = 0.89 U_nom is stable"
+    location: "Sec. 9, text"
+    value: true
+    unit: "-"
+    tolerance: exact
+    check: {function: cycle_stable, inputs: {amplitude: results/cycles/amplitude.csv}, args: {gamma: 0.89}}
+  - id: amplitude_peak
+    group: transients
+    claim: "maximum oscillation amplitude at U = 0.89 U_nom"
+    location: "Sec. 9, Fig. amplituda"
+    value: 0.89
+    unit: gamma
+    tolerance: 0.005
+    check: {function: amplitude_peak, inputs: {amplitude: results/cycles/amplitude.csv}, args: {column: amplitude_s}}
+  - id: no_hidden
+    group: transients
+    claim: "hidden oscillations are not found numerically"
+    location: "Sec. 9, text and footnote"
+    value: 0
+    unit: "hidden attractors"
+    tolerance: exact
+    check: {function: no_hidden, inputs: {attractors: results/transients/attractors.csv}}
+  # ---------------------------------------------------------------- input parameters (config must hold them)
+  - id: param_r
+    group: parameters
+    claim: "input parameter r"
+    location: "Table 1; parameter list"
+    value: 0.0034
+    unit: "p.u."
+    tolerance: 5e-05
+    check: {function: config_value, args: {group: generator, name: r}}
+  - id: param_x_s
+    group: parameters
+    claim: "input parameter x_s"
+    location: "Table 1"
+    value: 0.184
+    unit: "p.u."
+    tolerance: 0.0005
+    check: {function: config_value, args: {group: generator, name: x_s}}
+  - id: param_x_d
+    group: parameters
+    claim: "input parameter x_d"
+    location: "Table 1; parameter list"
+    value: 1.58
+    unit: "p.u."
+    tolerance: 0.005
+    check: {function: config_value, args: {group: generator, name: x_d}}
+  - id: param_x_q
+    group: parameters
+    claim: "input parameter x_q"
+    location: "Table 1; parameter list"
+    value: 0.97
+    unit: "p.u."
+    tolerance: 0.005
+    check: {function: config_value, args: {group: generator, name: x_q}}
+  - id: param_x_d_p
+    group: parameters
+    claim: "input parameter x_d_p"
+    location: "Table 1 (x_d')"
+    value: 0.43
+    unit: "p.u."
+    tolerance: 0.005
+    check: {function: config_value, args: {group: generator, name: x_d_p}}
+  - id: param_x_d_pp
+    group: parameters
+    claim: "input parameter x_d_pp"
+    location: "Table 1 (x_d'')"
+    value: 0.3
+    unit: "p.u."
+    tolerance: 0.05
+    check: {function: config_value, args: {group: generator, name: x_d_pp}}
+  - id: param_x_q_pp
+    group: parameters
+    claim: "input parameter x_q_pp"
+    location: "Table 1 (x_q'')"
+    value: 0.31
+    unit: "p.u."
+    tolerance: 0.005
+    check: {function: config_value, args: {group: generator, name: x_q_pp}}
+  - id: param_T_r
+    group: parameters
+    claim: "input parameter T_r"
+    location: "Table 1; parameter list"
+    value: 8.21
+    unit: "s"
+    tolerance: 0.005
+    check: {function: config_value, args: {group: generator, name: T_r}}
+  - id: param_T_d_pp
+    group: parameters
+    claim: "input parameter T_d_pp"
+    location: "Table 1 (T_d'')"
+    value: 0.143
+    unit: "s"
+    tolerance: 0.0005
+    check: {function: config_value, args: {group: generator, name: T_d_pp}}
+  - id: param_J
+    group: parameters
+    claim: "input parameter J"
+    location: "Table 1; parameter list"
+    value: 25500000.0
+    unit: "kg m^2"
+    tolerance: 5e+04
+    check: {function: config_value, args: {group: generator, name: J}}
+  - id: param_E_r
+    group: parameters
+    claim: "input parameter E_r"
+    location: "Table 1 (V); parameter list (p.u.)"
+    value: 530.0
+    unit: "V | p.u."
+    tolerance: 0.5
+    check: {function: config_value, args: {group: generator, name: E_r}}
+  - id: param_U_nom
+    group: parameters
+    claim: "input parameter U_nom"
+    location: "Table 1 (15.75 kV); captions of Figs. U2-0.8U3"
+    value: 15750.0
+    unit: "V"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: generator, name: U_nom}}
+  - id: param_f
+    group: parameters
+    claim: "input parameter f"
+    location: "Sec. 3 (generator), text"
+    value: 50.0
+    unit: "Hz"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: generator, name: f}}
+  - id: param_p
+    group: parameters
+    claim: "input parameter p"
+    location: "Sec. 3 (generator), text: 21 pole pairs"
+    value: 21
+    unit: "1"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: generator, name: p}}
+  - id: param_cos_theta_0
+    group: parameters
+    claim: "input parameter cos_theta_0"
+    location: "Sec. 3 (generator), text: theta_0 = arccos(0.9)"
+    value: 0.9
+    unit: "1"
+    tolerance: 0.05
+    check: {function: config_value, args: {group: generator, name: cos_theta_0}}
+  - id: param_l_list
+    group: parameters
+    claim: "input parameter l_list"
+    location: "parameter list (Sec. 7)"
+    value: 192.0
+    unit: "m"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: turbine, name: l_list}}
+  - id: param_D
+    group: parameters
+    claim: "input parameter D"
+    location: "Table 2"
+    value: 7.5
+    unit: "m"
+    tolerance: 0.05
+    check: {function: config_value, args: {group: turbine, name: D}}
+  - id: param_Q_nom
+    group: parameters
+    claim: "input parameter Q_nom"
+    location: "Table 2 (Q_nom); parameter list (Q_max)"
+    value: 358.0
+    unit: "m^3/s"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: turbine, name: Q_nom}}
+  - id: param_C
+    group: parameters
+    claim: "input parameter C"
+    location: "parameter list (Sec. 7)"
+    value: 0.27
+    unit: "m^3 m^0.5/kg^0.5"
+    tolerance: 0.005
+    check: {function: config_value, args: {group: turbine, name: C}}
+  - id: param_rho
+    group: parameters
+    claim: "input parameter rho"
+    location: "parameter list (Sec. 7)"
+    value: 980.0
+    unit: "kg/m^3"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: turbine, name: rho}}
+  - id: param_p_u
+    group: parameters
+    claim: "input parameter p_u"
+    location: "parameter list (Sec. 7)"
+    value: 2700000.0
+    unit: "Pa"
+    tolerance: 5e+04
+    check: {function: config_value, args: {group: turbine, name: p_u}}
+  - id: param_p_l
+    group: parameters
+    claim: "input parameter p_l"
+    location: "parameter list (Sec. 7)"
+    value: 350000.0
+    unit: "Pa"
+    tolerance: 5e+03
+    check: {function: config_value, args: {group: turbine, name: p_l}}
+  - id: param_k
+    group: parameters
+    claim: "input parameter k"
+    location: "parameter list (Sec. 7); caption of Fig. mu_0U"
+    value: 40.0
+    unit: "kg m^2/s^2"
+    tolerance: 0.5
+    check: {function: config_value, args: {group: turbine, name: k}}
+  - id: param_z
+    group: parameters
+    claim: "input parameter z"
+    location: "Sec. 5 (governor), text"
+    value: 0.002
+    unit: "p.u."
+    tolerance: 0.0005
+    check: {function: config_value, args: {group: governor, name: z}}
+

@@ -1,0 +1,10 @@
+"""The index of the paper's 18 figures (manifest `figures`), with the status of each in this build."""
+
+from hpu.audit import figure_index, figure_index_tex, load_manifest
+from hpu.io import write_csv, write_text
+from hpu.workflow import script_config
+
+script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+df = figure_index(load_manifest(snakemake.input.manifest), set(snakemake.params.available))  # noqa: F821
+write_csv(df, snakemake.output.csv)  # noqa: F821
+write_text(figure_index_tex(df), snakemake.output.tex)  # noqa: F821

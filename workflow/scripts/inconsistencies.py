@@ -1,0 +1,11 @@
+"""The paper's inconsistencies with evidence from our computations (CSV, table, macros)."""
+
+from hpu.inconsistencies import evidence, evidence_macros, evidence_tex
+from hpu.io import write_csv, write_text
+from hpu.workflow import script_config
+
+cfg = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+df, numbers = evidence(cfg)
+write_csv(df, snakemake.output.csv)  # noqa: F821
+write_text(evidence_tex(df), snakemake.output.tex)  # noqa: F821
+write_text(evidence_macros(numbers), snakemake.output.macros)  # noqa: F821
