@@ -601,7 +601,7 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
             lines.append(rf"\multicolumn{{6}}{{@{{}}l}}{{\emph{{{_esc(group)}}}}} \\")
         claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
         unit = "" if r["unit"] in ("-", "1", "gamma") else rf" {{\scriptsize {_esc(r['unit'])}}}"
-        lines.append(" & ".join([claim, _esc(r["published"]) + unit, _esc(r["ours"]), _esc(r["tolerance"]),
+        lines.append("{}" + " & ".join([claim, _esc(r["published"]) + unit, _esc(r["ours"]), _esc(r["tolerance"]),
                                  STATUS_TEX[r["status"]], _esc(r["reason"])]) + r" \\")  # fmt: skip
     if len(inputs):
         ok = inputs[inputs["status"] == "reproduced"]
@@ -611,7 +611,7 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
         lines.append(rf"{len(ok)} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
                      r"config.yaml holds the printed value \\")  # fmt: skip
         for _, r in bad.iterrows():
-            lines.append(" & ".join([_esc(r["claim"]), _esc(r["published"]), _esc(r["ours"]), _esc(r["tolerance"]),
+            lines.append("{}" + " & ".join([_esc(r["claim"]), _esc(r["published"]), _esc(r["ours"]), _esc(r["tolerance"]),
                                      STATUS_TEX[r["status"]], _esc(r["reason"])]) + r" \\")  # fmt: skip
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"
