@@ -570,9 +570,10 @@ STATUS_TEX = {
 
 
 def _esc(text: str) -> str:
-    from hpu.tex import escape
+    """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.tables.texify`)."""
+    from hpu.tables import texify
 
-    return escape(text).replace("±", r"$\pm$")
+    return texify(str(text))
 
 
 def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters",)) -> str:
@@ -586,8 +587,8 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
     head = (r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
             r"\textbf{reason} \\")  # fmt: skip
     lines = [
-        r"\begin{longtable}{@{}p{0.25\linewidth}p{0.09\linewidth}p{0.10\linewidth}p{0.07\linewidth}p{0.11\linewidth}"
-        r"p{0.27\linewidth}@{}}",
+        r"\begin{longtable}{@{}" + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}"
+                                           for w in (0.25, 0.095, 0.10, 0.075, 0.10, 0.30)) + "@{}}",
         r"\caption{Reproduction audit: every number of the paper (manifest \texttt{paper/published.yaml}) against "
         r"our results (\texttt{results/reproduction.csv}).}\label{tab:audit}\\",
         r"\toprule", head, r"\midrule", r"\endfirsthead",
@@ -654,14 +655,15 @@ def figure_index_tex(df: pd.DataFrame) -> str:
     """The figure index as a ``longtable``; the label links to the report's figure ``fig:<label>`` if present."""
     head = r"\textbf{label} & \textbf{sec.} & \textbf{caption in the paper} & \textbf{status} & \textbf{how / why} \\"
     lines = [
-        r"\begin{longtable}{@{}p{0.14\linewidth}p{0.04\linewidth}p{0.33\linewidth}p{0.13\linewidth}p{0.29\linewidth}@{}}",
+        r"\begin{longtable}{@{}" + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}"
+                                           for w in (0.15, 0.04, 0.36, 0.12, 0.27)) + "@{}}",
         r"\caption{The 18 figures of the paper, by label.}\label{tab:figures}\\",
         r"\toprule", head, r"\midrule", r"\endfirsthead", r"\toprule", head, r"\midrule", r"\endhead",
         r"\bottomrule", r"\endfoot",
     ]
     for _, r in df.iterrows():
         label = rf"\hpufigref{{{r['label']}}}{{\texttt{{{_esc(r['label'])}}}}}"
-        lines.append(" & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])
+        lines.append("{}" + " & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])
                      + r" \\")  # fmt: skip
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"

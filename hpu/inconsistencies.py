@@ -205,7 +205,8 @@ def evidence_tex(df: pd.DataFrame) -> str:
 
     head = r"\textbf{\#} & \textbf{inconsistency} & \textbf{the paper says} & \textbf{evidence (our computation)} \\"
     lines = [
-        r"\begin{longtable}{@{}p{0.03\linewidth}p{0.20\linewidth}p{0.28\linewidth}p{0.43\linewidth}@{}}",
+        r"\begin{longtable}{@{}" + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}"
+                                           for w in (0.03, 0.20, 0.30, 0.43)) + "@{}}",
         r"\caption{Inconsistencies of the paper, with evidence computed by \texttt{hpu.inconsistencies} "
         r"(\texttt{results/audit/inconsistencies.csv}).}\label{tab:inconsistencies}\\",
         r"\toprule", head, r"\midrule", r"\endfirsthead", r"\toprule", head, r"\midrule", r"\endhead",

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+import re
+
 import pandas as pd
 
 from hpu.params import derivation_table
@@ -47,3 +50,117 @@ def group_table(config: dict, groups: tuple[str, ...], assumptions: bool | None 
 def derived_parameters(config: dict) -> pd.DataFrame:
     """The derived-parameter comparison (columns name, unit, formula, published, computed, rel_error, status)."""
     return pd.DataFrame(derivation_table(config), columns=["name", "unit", "formula", "published", "computed", "rel_error", "status"])
+
+
+# --------------------------------------------------------------------------- presentation
+
+_GREEK = {"theta": r"\theta", "sigma": r"\sigma", "rho": r"\rho", "gamma": r"\gamma", "pi": r"\pi", "mu": r"\mu",
+          "omega": r"\omega", "eta": r"\eta", "xi": r"\xi", "chi": r"\chi", "psi": r"\Psi", "Psi": r"\Psi",
+          "Delta": r"\Delta", "beta": r"\beta", "lambda": r"\lambda"}  # fmt: skip
+_BASES = r"x|r|T|E|i|u|psi|Psi|omega|theta|mu|rho|xi|chi|eta|sigma|j|p|Q|M|U|S|X|Y|Z|P|z|l|C|k|gamma|n|a|b|f|D|J|h|I"
+_TOKEN = re.compile(
+    rf"(?P<sym>(?<![A-Za-z0-9\\])(?P<base>{_BASES})_(?P<sub>Delta|min|max|nom|[A-Za-z0-9]{{1,3}})(?![A-Za-z0-9_])"
+    r"(?P<primes>'{0,2})(?:\^(?P<sup>st|-?\d+(?:\.\d+)?))?)"
+    r"|(?P<prime>(?<![A-Za-z0-9\\])(?P<pbase>x|T)_(?P<psub>[dq])(?P<pp>'{1,2}))"
+    rf"|(?P<greek>(?<![A-Za-z0-9\\])(?:{'|'.join(_GREEK)})(?![A-Za-z0-9_]))"
+    r"|(?P<pow>(?<=[A-Za-z0-9)])\^(?P<exp>st|-?\d+(?:\.\d+)?|\(3/2\)))"
+)
+
+
+def texify(text: str) -> str:
+    """Plain text with the paper's symbols (x_ad, psi_rq^st, omega_0, mu_Delta, theta) set in math.
+
+    Everything else is escaped for LaTeX. ``theta_D`` and ``mu_D`` are the paper's
+    theta_Delta and mu_Delta; ``psi`` is the flux linkage Psi.
+    """
+    from hpu.tex import escape
+
+    out, pos = [], 0
+    for m in _TOKEN.finditer(str(text)):
+        out.append(escape(text[pos : m.start()]))
+        pos = m.end()
+        if m.group("sym"):
+            base = _GREEK.get(m.group("base"), m.group("base"))
+            sub = m.group("sub")
+            if sub == "D" and m.group("base") in ("theta", "mu", "omega"):
+                sub = r"\Delta"
+            sub = _GREEK.get(sub, sub)
+            sup = m.group("sup")
+            out.append(f"${base}_{{{sub}}}{m.group('primes')}" + (f"^{{{sup}}}" if sup else "") + "$")
+        elif m.group("prime"):
+            out.append(f"${m.group('pbase')}_{m.group('psub')}{m.group('pp')}$")
+        elif m.group("greek"):
+            out.append(f"${_GREEK[m.group('greek')]}$")
+        else:
+            out.append(f"$^{{{m.group('exp')}}}$")
+    out.append(escape(text[pos:]))
+    return "".join(out).replace("±", r"$\pm$")
+
+
+def printed_number(x: float) -> str:
+    """A number as the paper prints it (shortest round-trip form), large ones as a x 10^n, in math."""
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return texify(str(x))
+    text = f"{float(x):.10g}"
+    if "e" in text:
+        mant, exp = text.split("e")
+        return f"${mant}\\times 10^{{{int(exp)}}}$"
+    if abs(x) >= 1e5:
+        exp = int(math.floor(math.log10(abs(x))))
+        mant = f"{x / 10**exp:.10g}"
+        return f"${mant}\\times 10^{{{exp}}}$"
+    return f"${text}$"
+
+
+def _decimals(x: float) -> int:
+    text = f"{float(x):.10g}"
+    return len(text.split(".")[1]) if "." in text and "e" not in text else 0
+
+
+def derived_tex(df: pd.DataFrame) -> str:
+    """The derived-parameter comparison as a table: symbol, formula, printed, computed, rel. error, status.
+
+    ``computed`` is shown with two more decimals than the printed value, so that a reader
+    sees how it rounds.
+    """
+    lines = [r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.42\linewidth}rrrl@{}}", r"\toprule",
+             r"quantity & formula (as printed) & printed & computed & rel.\ error & status \\", r"\midrule"]  # fmt: skip
+    for _, r in df.iterrows():
+        name = str(r["name"])
+        if " | " in name:
+            sym, how = name.split(" | ", 1)
+            quantity = SYMBOLS.get(sym, texify(sym)) + r" {\footnotesize(" + texify(how) + ")}"
+        else:
+            quantity = SYMBOLS.get(name, texify(name))
+        d = _decimals(r["published"]) + 2
+        status = {"reproduced": r"\textcolor{green!45!black}{reproduced}", "deviates": r"\textcolor{red!70!black}{deviates}"}
+        rel = float(r["rel_error"])
+        if rel == 0:
+            rel_txt = "0"
+        else:
+            mant, exp = f"{rel:.1e}".split("e")
+            rel_txt = f"${mant}\\times 10^{{{int(exp)}}}$"
+        lines.append(" & ".join([quantity, texify(r["formula"]), printed_number(r["published"]), f"${float(r['computed']):.{d}f}$",
+                                 rel_txt, status.get(r["status"], texify(r["status"]))]) + r" \\")  # fmt: skip
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
+
+
+def group_tex(df: pd.DataFrame, with_note: bool) -> str:
+    """Tables 1, 2 and the assumptions: symbol, value (as printed), unit, source (and note)."""
+    if with_note:
+        spec = (r"@{}l>{\raggedleft\arraybackslash}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.06\linewidth}"
+                r">{\raggedright\arraybackslash}p{0.34\linewidth}>{\raggedright\arraybackslash}p{0.34\linewidth}@{}")
+        head = r"symbol & value & unit & our value rests on & why / note \\"
+    else:
+        spec = r"@{}lr>{\raggedright\arraybackslash}p{0.12\linewidth}>{\raggedright\arraybackslash}p{0.56\linewidth}@{}"
+        head = r"symbol & value & unit & source in the paper \\"
+    lines = [rf"\begin{{tabular}}{{{spec}}}", r"\toprule", head, r"\midrule"]
+    for _, r in df.iterrows():
+        source = re.sub(r"^assumption:\s*", "", str(r["source"]))
+        cells = [str(r["symbol"]), printed_number(r["value"]), texify(r["unit"]), texify(source)]
+        if with_note:
+            cells.append(texify(r["note"]))
+        lines.append(" & ".join(cells) + r" \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,344 @@
+"""The reproduction audit: manifest, check functions on synthetic results, and recomputation.
+
+The check functions for results files of other stages are exercised on small synthetic files
+built here, so that each branch (reproduced / depends on reading / deviates / not computed)
+is seen to fire. The parameter checks run for real, and every claim the audit marks
+reproduced is recomputed independently against the manifest's tolerance.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hpu.audit import (
+    CHECKS,
+    STATUSES,
+    ManifestError,
+    evaluate,
+    load_manifest,
+    manifest_inputs,
+    run_audit,
+    tolerance_of,
+    within,
+)
+from hpu.config import load_config
+from hpu.io import write_csv
+from hpu.params import derive_generator_parameters, omega_0_from
+from hpu.tables import derived_parameters
+
+ROOT = Path(__file__).resolve().parents[1]
+MANIFEST = ROOT / "paper" / "published.yaml"
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+@pytest.fixture(scope="module")
+def manifest():
+    return load_manifest(MANIFEST)
+
+
+def claim(manifest, cid):
+    return copy.deepcopy(next(c for c in manifest["claims"] if c["id"] == cid))
+
+
+def at(claim_, tmp_path, **files):
+    """The claim with its inputs redirected to synthetic files written under tmp_path."""
+    for name, df in files.items():
+        path = tmp_path / f"{name}.csv"
+        write_csv(df, path)
+        claim_["check"]["inputs"][name] = str(path)
+    return claim_
+
+
+# ----------------------------------------------------------------- manifest
+
+
+def test_manifest_covers_the_required_claims(manifest):
+    ids = {c["id"] for c in manifest["claims"]}
+    required = {"omega_0", "omega_0_poles", "theta_0", "param_z", "deadband_mHz", "penstock_area", "interval_lsq_rh",
+                "interval_transient", "interval_rh_raw", "eig_all_unstable", "n_equilibria",
+                "other_equilibria_unstable", "mu0_not_saturated", "scenario_A", "scenario_B", "scenario_C",
+                "amplitude_peak", "power_475", "head_212"}  # fmt: skip
+    assert required <= ids
+    for name in ("x_ad", "x_aq", "x_r", "x_sr", "x_rd", "x_rq", "r_rd", "r_rq", "T_rd", "T_rq"):
+        assert f"derived_{name}" in ids
+
+
+def test_manifest_lists_all_18_figures(manifest):
+    labels = [f["label"] for f in manifest["figures"]]
+    assert labels == ["zones_1", "construction", "scheme", "pic_rotor_stator", "scheme-coordinates", "turbina",
+                      "pic_statics", "mu_0U", "pic_static", "PU", "eq_lsqnonlin", "U2", "U3", "0.9U2", "0.9U3",
+                      "0.8U2", "0.8U3", "amplituda"]  # fmt: skip
+    for f in manifest["figures"]:
+        if f["kind"] != "regenerated":
+            assert (ROOT / f["source"]).exists(), f["label"]
+
+
+def test_manifest_values_match_the_paper_text(manifest):
+    """Spot-check manifest values against the paper's source text (the seed)."""
+    seed = ROOT.parent / "shared" / "seed" / "000_b13cb6c54317f30a.txt"
+    if not seed.exists():
+        pytest.skip(f"paper source {seed} not present")
+    text = seed.read_text(errors="replace")
+    for needle in ("0.86; \\gamma_2 \\approx 0.9", "0.85; \\gamma_2 \\approx 0.91", "0.84; \\gamma_2 \\approx 1.17",
+                   "475~MW", "0.89U_{nom}", "= 1.6155", "= 0.1246", "z = 0,002", "30 \\, \\rm{mHz}"):  # fmt: skip
+        assert needle in text, needle
+
+
+def test_manifest_errors_name_the_claim(tmp_path):
+    bad = tmp_path / "m.yaml"
+    bad.write_text("claims:\n  - {id: x, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, check: {function: nope}}\n")
+    with pytest.raises(ManifestError, match="claim x: check.function 'nope'"):
+        load_manifest(bad)
+    bad.write_text("claims:\n  - {id: y, claim: c, value: 1}\n")
+    with pytest.raises(ManifestError, match="claim y: missing key 'location'"):
+        load_manifest(bad)
+
+
+def test_every_check_function_is_used(manifest):
+    used = {c["check"]["function"] for c in manifest["claims"]}
+    assert used == set(CHECKS)
+
+
+# ----------------------------------------------------------------- parameter checks, for real
+
+
+@pytest.fixture(scope="module")
+def real_audit(tmp_path_factory, config, manifest):
+    """The audit with the derived-parameter table computed now (the other stages' inputs absent)."""
+    root = tmp_path_factory.mktemp("audit")
+    write_csv(derived_parameters(config), root / "results" / "tables" / "derived_parameters.csv")
+    return run_audit(manifest, config, root=root)
+
+
+def test_statuses_are_known(real_audit):
+    assert set(real_audit["status"]) <= set(STATUSES)
+    assert (real_audit["reason"].str.len() > 0).all()
+
+
+def independent_value(c: dict, config: dict) -> float:
+    """Our value of a parameter-type claim, recomputed without hpu.audit."""
+    gen = {k: e["value"] for k, e in config["parameters"]["generator"].items()}
+    tur = {k: e["value"] for k, e in config["parameters"]["turbine"].items()}
+    fn, a = c["check"]["function"], c["check"].get("args", {})
+    if fn == "config_value":
+        return float(config["parameters"][a["group"]][a["name"]]["value"])
+    if fn == "derived_parameter":
+        return derive_generator_parameters(gen, omega_0_from(gen["n_0"], "rpm"))[a["name"]]
+    if fn == "omega_0":
+        return {"rpm_rad_s": 2 * math.pi * gen["n_0"] / 60, "f_over_p": gen["f"] / gen["p"],
+                "rev_per_min": 60 * gen["f"] / gen["p"]}[a["form"]]  # fmt: skip
+    if fn == "theta_0":
+        return math.acos(gen["cos_theta_0"])
+    if fn == "penstock_area":
+        return math.pi * tur["D"] ** 2 / 4
+    if fn == "penstock_length":
+        return tur["l_list"] if config["model"]["reading"]["penstock_length"] == "list" else tur["l_table"]
+    return float("nan")
+
+
+def test_reproduced_rows_are_within_tolerance_recomputed(real_audit, manifest, config):
+    """Every row the audit marks reproduced is recomputed here and must be within tolerance."""
+    checked = 0
+    for _, row in real_audit[real_audit["status"] == "reproduced"].iterrows():
+        c = claim(manifest, row["id"])
+        ours = independent_value(c, config)
+        if math.isnan(ours):
+            continue
+        assert abs(ours - row["value"]) <= 1e-9 * max(1.0, abs(ours)), row["id"]
+        assert within(float(c["value"]), ours, tolerance_of(c)), f"{row['id']}: {ours} vs {c['value']}"
+        checked += 1
+    assert checked >= 30
+
+
+def test_known_parameter_verdicts(real_audit):
+    status = dict(zip(real_audit["id"], real_audit["status"], strict=True))
+    for cid in ("derived_x_ad", "derived_x_rd", "derived_x_rq", "omega_0", "theta_0", "penstock_area"):
+        assert status[cid] == "reproduced", cid
+    assert status["derived_r_rd"] == "deviates"  # printed formula 0.671, x_d'' variant rounds to 0.1247
+    assert status["derived_T_rd"] == "depends on reading"  # the x_d'' variant gives 0.8666
+    assert status["deadband_mHz"] == "deviates"  # 100 mHz, not 30
+    assert status["head_212"] == "deviates"
+    assert status["penstock_length_table2"] == "depends on reading"
+    assert status["omega_0_table1"] == "deviates"
+
+
+def test_audit_detects_a_changed_parameter(manifest, config, tmp_path):
+    """If config.yaml drifts from the printed value, the audit no longer says reproduced."""
+    cfg = copy.deepcopy(config)
+    cfg["parameters"]["generator"]["x_d"]["value"] = 1.6
+    out = evaluate(claim(manifest, "param_x_d"), cfg, tmp_path)
+    assert out.status == "deviates"
+
+
+def test_missing_input_is_not_computed(manifest, config, tmp_path):
+    out = evaluate(claim(manifest, "interval_lsq_rh"), config, tmp_path)
+    assert out.status == "not computed" and "hopf_points.csv" in out.reason
+
+
+def test_manifest_inputs_are_results_files(manifest):
+    assert all(p.startswith("results/") for p in manifest_inputs(manifest))
+
+
+# ----------------------------------------------------------------- stability checks on synthetic files
+
+
+def test_hopf_interval(manifest, config, tmp_path):
+    c = at(claim(manifest, "interval_lsq_rh"), tmp_path, hopf=pd.DataFrame({"gamma": [0.8640, 0.8902]}))
+    out = evaluate(c, config)
+    assert out.status == "depends on reading"  # within tolerance, but T_c, sigma were calibrated to it
+    c["calibrated"] = False
+    assert evaluate(c, config).status == "reproduced"
+    c = at(claim(manifest, "interval_lsq_rh"), tmp_path, hopf=pd.DataFrame({"gamma": [0.80, 0.89]}))
+    assert evaluate(c, config).status == "deviates"
+    c = at(claim(manifest, "interval_lsq_rh"), tmp_path, hopf=pd.DataFrame({"gamma": [0.87]}))
+    assert evaluate(c, config).status == "deviates"
+
+
+def test_hopf_supercritical(manifest, config, tmp_path):
+    c = at(claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, -2e-3]}))
+    assert evaluate(c, config).status == "reproduced"
+    c = at(claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, 2e-3]}))
+    assert evaluate(c, config).status == "deviates"
+
+
+def readings(default_interval, other_interval, method="rh_raw"):
+    return pd.DataFrame({
+        "flux": ["closed_form", "printed"], "T_c": [8.0, 4.0], "method": [method, method], "default": [True, False],
+        "gamma_1": [default_interval[0], other_interval[0]], "gamma_2": [default_interval[1], other_interval[1]],
+        "all_unstable": [False, True],
+    })  # fmt: skip
+
+
+def test_readings_interval(manifest, config, tmp_path):
+    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.841, 1.169), (0.5, 0.6)))
+    assert evaluate(c, config).status == "reproduced"
+    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (0.842, 1.168)))
+    out = evaluate(c, config)
+    assert out.status == "depends on reading" and "flux=printed" in out.reason
+    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (np.nan, np.nan)))
+    assert evaluate(c, config).status == "deviates"
+    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (0.8, 1.0), method="lsq_rh"))
+    assert evaluate(c, config).status == "not computed"  # no rows for this method: contract not met
+
+
+def test_readings_all_unstable(manifest, config, tmp_path):
+    c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=readings((0.86, 0.89), (0, 2), method="eig_raw"))
+    assert evaluate(c, config).status == "depends on reading"
+    df = readings((0.86, 0.89), (0, 2), method="eig_raw")
+    df["all_unstable"] = [True, False]
+    c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=df)
+    assert evaluate(c, config).status == "reproduced"
+    df["all_unstable"] = [False, False]
+    c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+def equilibria(stable_other: bool):
+    rows = []
+    theta_0 = math.acos(0.9)
+    for g in (0.5, 0.87, 1.0):
+        rows.append({"gamma": g, "theta": theta_0, "stable": g != 0.87})
+        for th in (2.0, 3.5, 5.0):
+            rows.append({"gamma": g, "theta": th, "stable": stable_other and th == 2.0})
+    rows.append({"gamma": 1.2, "theta": theta_0, "stable": True})
+    rows.append({"gamma": 1.2, "theta": 3.0, "stable": False})
+    return pd.DataFrame(rows)
+
+
+def test_equilibria_checks(manifest, config, tmp_path):
+    c = at(claim(manifest, "n_equilibria"), tmp_path, equilibria=equilibria(False))
+    out = evaluate(c, config)
+    assert out.status == "reproduced" and out.ours == "counts 2, 4"
+    c = at(claim(manifest, "other_equilibria_unstable"), tmp_path, equilibria=equilibria(False))
+    assert evaluate(c, config).status == "reproduced"
+    c = at(claim(manifest, "other_equilibria_unstable"), tmp_path, equilibria=equilibria(True))
+    assert evaluate(c, config).status == "deviates"
+    five = pd.concat([equilibria(False), pd.DataFrame({"gamma": [1.2] * 3, "theta": [4.0, 4.5, 5.5], "stable": False})])
+    c = at(claim(manifest, "n_equilibria"), tmp_path, equilibria=five)
+    assert evaluate(c, config).status == "deviates"
+
+
+def test_mu0_not_saturated(manifest, config, tmp_path):
+    df = pd.DataFrame({"gamma": [0.1, 0.7, 0.85, 1.0, 1.5], "mu_0": [0.0, 0.1, 0.2, 0.235, 0.865],
+                       "saturated": ["mu_min", "", "", "", "mu_max"]})  # fmt: skip
+    c = at(claim(manifest, "mu0_not_saturated"), tmp_path, mu_0=df)
+    assert evaluate(c, config).status == "reproduced"
+    df.loc[2, "saturated"] = "mu_max"
+    c = at(claim(manifest, "mu0_not_saturated"), tmp_path, mu_0=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+# ----------------------------------------------------------------- transient and cycle checks on synthetic files
+
+
+def test_transient_interval(manifest, config, tmp_path):
+    g = np.round(np.arange(0.80, 0.96, 0.01), 2)
+    df = pd.DataFrame({"gamma": g, "unstable": (g >= 0.85) & (g <= 0.91)})
+    c = at(claim(manifest, "interval_transient"), tmp_path, scan=df)
+    assert evaluate(c, config).status == "depends on reading"  # calibrated T_c
+    df = pd.DataFrame({"gamma": g, "unstable": (g >= 0.87) & (g <= 0.89)})
+    c = at(claim(manifest, "interval_transient"), tmp_path, scan=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+def test_scenario(manifest, config, tmp_path):
+    df = pd.DataFrame({"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "outcome": ["equilibrium", "cycle", "equilibrium"]})
+    for phase in "ABC":
+        c = at(claim(manifest, f"scenario_{phase}"), tmp_path, scenario=df)
+        assert evaluate(c, config).status == "reproduced"
+    df.loc[1, "outcome"] = "equilibrium"
+    c = at(claim(manifest, "scenario_B"), tmp_path, scenario=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+def amplitude(peak: float):
+    g = np.round(np.linspace(0.866, 0.889, 24), 4)
+    amp = 0.01 - (g - peak) ** 2
+    return pd.DataFrame({"gamma": g, "period": 0.42, "amplitude_s": amp, "amplitude_theta": 10 * amp,
+                         "max_abs_floquet": 0.9, "stable": True, "method": "collocation", "status": "ok"})  # fmt: skip
+
+
+def test_amplitude_peak(manifest, config, tmp_path):
+    c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=amplitude(0.888))
+    out = evaluate(c, config)
+    assert out.status == "reproduced" and abs(out.value - 0.888) < 1e-3
+    c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=amplitude(0.875))
+    assert evaluate(c, config).status == "deviates"
+    df = amplitude(0.888)
+    df.loc[df["gamma"] > 0.88, "status"] = "no convergence"  # failed points are not used
+    c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=df)
+    assert evaluate(c, config).value <= 0.88
+
+
+def test_cycle_stable(manifest, config, tmp_path):
+    c = at(claim(manifest, "cycle_B_stable"), tmp_path, amplitude=amplitude(0.888))
+    assert evaluate(c, config).status == "reproduced"
+    df = amplitude(0.888)
+    df["stable"] = False
+    c = at(claim(manifest, "cycle_B_stable"), tmp_path, amplitude=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+def test_no_hidden(manifest, config, tmp_path):
+    df = pd.DataFrame({"gamma": [0.8, 0.88], "classification": ["none", "self-excited"]})
+    c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
+    assert evaluate(c, config).status == "reproduced"
+    df.loc[0, "classification"] = "hidden"
+    c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
+    assert evaluate(c, config).status == "deviates"
+
+
+def test_contract_violation_is_reported_not_fatal(manifest, config, tmp_path):
+    c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=pd.DataFrame({"gamma": [0.88]}))
+    out = evaluate(c, config)
+    assert out.status == "not computed" and "amplitude_s" in out.reason
