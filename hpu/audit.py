@@ -63,8 +63,19 @@ import yaml
 from hpu.io import ResultsFileError, read_table
 
 STATUSES = ("reproduced", "depends on reading", "deviates", "not computed")
-AUDIT_COLUMNS = ["id", "group", "claim", "location", "published", "ours", "unit", "tolerance", "status", "reason",
-                 "value"]  # fmt: skip
+AUDIT_COLUMNS = [
+    "id",
+    "group",
+    "claim",
+    "location",
+    "published",
+    "ours",
+    "unit",
+    "tolerance",
+    "status",
+    "reason",
+    "value",
+]
 
 
 class ManifestError(ValueError):
@@ -164,16 +175,30 @@ def _where(df: pd.DataFrame, where: dict | None) -> pd.DataFrame:
     return df
 
 
-def _numeric(claim, ours: float, text: str | None = None, *, calibrated: bool = False, reason_ok: str = "",
-             reason_bad: str = "", unit: str = "") -> Outcome:  # fmt: skip
+def _numeric(
+    claim,
+    ours: float,
+    text: str | None = None,
+    *,
+    calibrated: bool = False,
+    reason_ok: str = "",
+    reason_bad: str = "",
+    unit: str = "",
+) -> Outcome:
     pub = float(claim["value"])
     tol = tolerance_of(claim)
     text = text or num(ours, 5)
     if within(pub, ours, tol):
         if calibrated or claim.get("calibrated"):
-            return Outcome(text, "depends on reading", reason_ok or "within tolerance, but a value was calibrated to it", ours)
-        return Outcome(text, "reproduced", reason_ok or f"|ours - published| = {num(abs(ours - pub), 2)} {unit}".strip(), ours)
-    return Outcome(text, "deviates", reason_bad or f"|ours - published| = {num(abs(ours - pub), 3)} > {num(tol, 2)}", ours)
+            return Outcome(
+                text, "depends on reading", reason_ok or "within tolerance, but a value was calibrated to it", ours
+            )
+        return Outcome(
+            text, "reproduced", reason_ok or f"|ours - published| = {num(abs(ours - pub), 2)} {unit}".strip(), ours
+        )
+    return Outcome(
+        text, "deviates", reason_bad or f"|ours - published| = {num(abs(ours - pub), 3)} > {num(tol, 2)}", ours
+    )
 
 
 def _interval_outcome(claim, g1: float, g2: float, calibrated: bool, what: str) -> Outcome:
@@ -182,7 +207,9 @@ def _interval_outcome(claim, g1: float, g2: float, calibrated: bool, what: str) 
     text = f"[{num(g1, 4)}, {num(g2, 4)}]"
     value = g2 - g1
     if ok and (calibrated or claim.get("calibrated")):
-        return Outcome(text, "depends on reading", f"{what}; within tolerance because T_c, sigma were calibrated to it", value)
+        return Outcome(
+            text, "depends on reading", f"{what}; within tolerance because T_c, sigma were calibrated to it", value
+        )
     if ok:
         return Outcome(text, "reproduced", what, value)
     return Outcome(text, "deviates", f"{what}; an end is outside the tolerance", value)
@@ -196,8 +223,12 @@ def check_config_value(claim, inputs, config) -> Outcome:
     """An input parameter: config.yaml must hold the printed value (``args: {group, name}``)."""
     a = claim["check"]["args"]
     ours = float(config["parameters"][a["group"]][a["name"]]["value"])
-    return _numeric(claim, ours, reason_ok="input: config.yaml holds the printed value",
-                    reason_bad="config.yaml no longer holds the printed value")  # fmt: skip
+    return _numeric(
+        claim,
+        ours,
+        reason_ok="input: config.yaml holds the printed value",
+        reason_bad="config.yaml no longer holds the printed value",
+    )
 
 
 def check_derived_parameter(claim, inputs, config) -> Outcome:
@@ -239,8 +270,12 @@ def check_omega_0(claim, inputs, config) -> Outcome:
         return _numeric(claim, ours, reason_bad=f"60 f/p = {num(ours, 6)}: printed truncated, not rounded")
     ours = 2.0 * math.pi * g["n_0"] / 60.0
     if form == "table1":  # Table 1 labels 142.8 as rad/s
-        return Outcome(f"{num(ours, 5)} rad/s", "deviates",
-                       "142.8 is the speed in rpm (2 pi 142.8/60 = 14.954 rad/s is what the paper uses)", ours)  # fmt: skip
+        return Outcome(
+            f"{num(ours, 5)} rad/s",
+            "deviates",
+            "142.8 is the speed in rpm (2 pi 142.8/60 = 14.954 rad/s is what the paper uses)",
+            ours,
+        )
     return _numeric(claim, ours, reason_ok="2 pi n_0/60 with n_0 = 142.8 rpm")
 
 
@@ -307,8 +342,12 @@ def check_operating_power(claim, inputs, config) -> Outcome:
     ours = (p.p_u - p.p_l) * Q / 1e6
     t = config["parameters"]["turbine"]
     hyd = t["rho"]["value"] * 9.80665 * 212.0 * t["Q_nom"]["value"] / 1e6
-    return _numeric(claim, ours, f"{num(ours, 4)} MW",
-                    reason_bad=f"model at U_nom: Q = {num(Q, 3)} m^3/s; rho g 212 m Q_nom = {num(hyd, 3)} MW")  # fmt: skip
+    return _numeric(
+        claim,
+        ours,
+        f"{num(ours, 4)} MW",
+        reason_bad=f"model at U_nom: Q = {num(Q, 3)} m^3/s; rho g 212 m Q_nom = {num(hyd, 3)} MW",
+    )
 
 
 def check_hopf_interval(claim, inputs, config) -> Outcome:
@@ -317,7 +356,9 @@ def check_hopf_interval(claim, inputs, config) -> Outcome:
     g = np.sort(df["gamma"].to_numpy(dtype=float))
     if g.size < 2:
         return Outcome("no interval", "deviates", f"{g.size} Hopf point(s) under the default reading", float("nan"))
-    return _interval_outcome(claim, g[0], g[-1], bool(claim.get("calibrated")), f"{g.size} Hopf points, default reading")
+    return _interval_outcome(
+        claim, g[0], g[-1], bool(claim.get("calibrated")), f"{g.size} Hopf points, default reading"
+    )
 
 
 def check_hopf_supercritical(claim, inputs, config) -> Outcome:
@@ -335,8 +376,11 @@ def _readings(inputs, method):
     df = df[df["method"].astype(str) == method]
     if df.empty:
         raise ResultsFileError(f"readings_map has no rows with method {method!r}")
-    reading_cols = [c for c in df.columns if c not in ("method", "default", "gamma_1", "gamma_2", "all_unstable", "status",
-                                                       "reason")]  # fmt: skip
+    reading_cols = [
+        c
+        for c in df.columns
+        if c not in ("method", "default", "gamma_1", "gamma_2", "all_unstable", "status", "reason")
+    ]
     return df, reading_cols
 
 
@@ -357,11 +401,19 @@ def check_readings_interval(claim, inputs, config) -> Outcome:
     text = f"[{num(g1, 4)}, {num(g2, 4)}]" if np.isfinite(g1) else "stable"
     if within(float(pub[0]), g1, t0) and within(float(pub[1]), g2, t1):
         return Outcome(text, "reproduced", "default reading", g2 - g1)
-    hits = df[df.apply(lambda r: within(float(pub[0]), float(r["gamma_1"]), t0)
-                       and within(float(pub[1]), float(r["gamma_2"]), t1), axis=1)]  # fmt: skip
+    hits = df[
+        df.apply(
+            lambda r: within(float(pub[0]), float(r["gamma_1"]), t0) and within(float(pub[1]), float(r["gamma_2"]), t1),
+            axis=1,
+        )
+    ]
     if not hits.empty:
-        return Outcome(text, "depends on reading", f"{len(hits)} of {len(df)} readings, e.g. {_describe(hits.iloc[0], cols)}",
-                       g2 - g1)  # fmt: skip
+        return Outcome(
+            text,
+            "depends on reading",
+            f"{len(hits)} of {len(df)} readings, e.g. {_describe(hits.iloc[0], cols)}",
+            g2 - g1,
+        )
     return Outcome(text, "deviates", f"none of {len(df)} readings gives it", g2 - g1)
 
 
@@ -375,14 +427,21 @@ def check_readings_all_unstable(claim, inputs, config) -> Outcome:
     if d:
         return Outcome("all unstable", "reproduced", "default reading", 1.0)
     if flag.any():
-        return Outcome("not all unstable", "depends on reading", f"{int(flag.sum())} of {len(df)} readings, e.g. "
-                       f"{_describe(df[flag].iloc[0], cols)}", 0.0)  # fmt: skip
+        return Outcome(
+            "not all unstable",
+            "depends on reading",
+            f"{int(flag.sum())} of {len(df)} readings, e.g. {_describe(df[flag].iloc[0], cols)}",
+            0.0,
+        )
     return Outcome("not all unstable", "deviates", f"none of {len(df)} readings", 0.0)
 
 
 def check_transient_interval(claim, inputs, config) -> Outcome:
     """The instability interval from the 1000 s transient test (``args: {where}``)."""
-    df = _where(_ok_rows(read_table(inputs["scan"], required=("gamma", "unstable"))), claim["check"].get("args", {}).get("where"))
+    df = _where(
+        _ok_rows(read_table(inputs["scan"], required=("gamma", "unstable"))),
+        claim["check"].get("args", {}).get("where"),
+    )
     g = df["gamma"].to_numpy(dtype=float)[_bool(df["unstable"]).to_numpy()]
     if g.size == 0:
         return Outcome("stable", "deviates", f"no gamma of {len(df)} leaves the neighbourhood", float("nan"))
@@ -411,8 +470,12 @@ def check_other_equilibria_unstable(claim, inputs, config) -> Outcome:
         n_other += len(others)
         n_stable += int(_bool(others["stable"]).sum())
     ok = n_stable == 0 and n_other > 0
-    return Outcome(f"{n_stable} of {n_other} stable", "reproduced" if ok else "deviates",
-                   "equilibria other than the one nearest theta_0", float(n_stable))  # fmt: skip
+    return Outcome(
+        f"{n_stable} of {n_other} stable",
+        "reproduced" if ok else "deviates",
+        "equilibria other than the one nearest theta_0",
+        float(n_stable),
+    )
 
 
 def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
@@ -424,8 +487,12 @@ def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
     n_sat = int((sat != "").sum())
     rng = f"mu_0 in [{num(sel['mu_0'].min(), 3)}, {num(sel['mu_0'].max(), 3)}]" if len(sel) else "no rows"
     ok = len(sel) > 0 and n_sat == 0
-    return Outcome(f"{n_sat} of {len(sel)} saturated", "reproduced" if ok else "deviates",
-                   f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}", float(n_sat))  # fmt: skip
+    return Outcome(
+        f"{n_sat} of {len(sel)} saturated",
+        "reproduced" if ok else "deviates",
+        f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}",
+        float(n_sat),
+    )
 
 
 def check_scenario_outcome(claim, inputs, config) -> Outcome:
@@ -437,7 +504,9 @@ def check_scenario_outcome(claim, inputs, config) -> Outcome:
     out = str(rows["outcome"].iloc[0])
     ok = out == str(claim["value"])
     extra = f" at gamma = {num(rows['gamma'].iloc[0], 3)}" if "gamma" in rows.columns else ""
-    return Outcome(out, "reproduced" if ok else "deviates", f"phase {claim['check']['args']['phase']}{extra}", float(ok))
+    return Outcome(
+        out, "reproduced" if ok else "deviates", f"phase {claim['check']['args']['phase']}{extra}", float(ok)
+    )
 
 
 def check_amplitude_peak(claim, inputs, config) -> Outcome:
@@ -448,8 +517,12 @@ def check_amplitude_peak(claim, inputs, config) -> Outcome:
     if df.empty:
         return Outcome("no cycles", "deviates", "no computed cycle", float("nan"))
     peak = float(df.loc[df[col].astype(float).idxmax(), "gamma"])
-    return _numeric(claim, peak, reason_ok=f"argmax of {col} over {len(df)} cycles",
-                    reason_bad=f"argmax of {col} over {len(df)} cycles")  # fmt: skip
+    return _numeric(
+        claim,
+        peak,
+        reason_ok=f"argmax of {col} over {len(df)} cycles",
+        reason_bad=f"argmax of {col} over {len(df)} cycles",
+    )
 
 
 def check_cycle_stable(claim, inputs, config) -> Outcome:
@@ -460,16 +533,24 @@ def check_cycle_stable(claim, inputs, config) -> Outcome:
     g = claim["check"]["args"]["gamma"]
     row = df.iloc[int(np.argmin(np.abs(df["gamma"].to_numpy(dtype=float) - g)))]
     stable = bool(_bool(pd.Series([row["stable"]])).iloc[0])
-    return Outcome("stable" if stable else "unstable", "reproduced" if stable == bool(claim["value"]) else "deviates",
-                   f"gamma = {num(row['gamma'], 4)}, max |Floquet| = {num(row['max_abs_floquet'], 4)}", float(stable))  # fmt: skip
+    return Outcome(
+        "stable" if stable else "unstable",
+        "reproduced" if stable == bool(claim["value"]) else "deviates",
+        f"gamma = {num(row['gamma'], 4)}, max |Floquet| = {num(row['max_abs_floquet'], 4)}",
+        float(stable),
+    )
 
 
 def check_no_hidden(claim, inputs, config) -> Outcome:
     """'hidden oscillations are not found numerically': no attractor classified as hidden."""
     df = read_table(inputs["attractors"], required=("gamma", "classification"))
     n_hidden = int((df["classification"].astype(str) == "hidden").sum())
-    return Outcome(f"{n_hidden} hidden", "reproduced" if n_hidden == 0 else "deviates",
-                   f"{len(df)} classified searches", float(n_hidden))  # fmt: skip
+    return Outcome(
+        f"{n_hidden} hidden",
+        "reproduced" if n_hidden == 0 else "deviates",
+        f"{len(df)} classified searches",
+        float(n_hidden),
+    )
 
 
 CHECKS: dict[str, Callable] = {
@@ -546,10 +627,21 @@ def run_audit(manifest: dict, config: dict, root: str | Path = ".") -> pd.DataFr
         o = evaluate(c, config, root)
         if o.status not in STATUSES:
             raise ValueError(f"check {c['check']['function']} returned status {o.status!r}; allowed: {STATUSES}")
-        rows.append({"id": c["id"], "group": c.get("group", ""), "claim": c["claim"], "location": c["location"],
-                     "published": published_text(c), "ours": o.ours, "unit": c["unit"],
-                     "tolerance": tolerance_text(c), "status": o.status, "reason": o.reason,
-                     "value": o.value})  # fmt: skip
+        rows.append(
+            {
+                "id": c["id"],
+                "group": c.get("group", ""),
+                "claim": c["claim"],
+                "location": c["location"],
+                "published": published_text(c),
+                "ours": o.ours,
+                "unit": c["unit"],
+                "tolerance": tolerance_text(c),
+                "status": o.status,
+                "reason": o.reason,
+                "value": o.value,
+            }
+        )
     return pd.DataFrame(rows, columns=AUDIT_COLUMNS)
 
 
@@ -584,16 +676,28 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
     """
     inputs = df[df["id"].str.startswith("param_")]
     body = df[~df["id"].str.startswith("param_")]
-    head = (r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
-            r"\textbf{reason} \\")  # fmt: skip
+    head = (
+        r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
+        r"\textbf{reason} \\"
+    )
     lines = [
-        r"\begin{longtable}{@{}" + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}"
-                                           for w in (0.25, 0.095, 0.10, 0.075, 0.10, 0.30)) + "@{}}",
+        r"\begin{longtable}{@{}"
+        + "".join(
+            rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.25, 0.095, 0.10, 0.075, 0.10, 0.30)
+        )
+        + "@{}}",
         r"\caption{Reproduction audit: every number of the paper (manifest \texttt{paper/published.yaml}) against "
         r"our results (\texttt{results/reproduction.csv}).}\label{tab:audit}\\",
-        r"\toprule", head, r"\midrule", r"\endfirsthead",
-        r"\toprule", head, r"\midrule", r"\endhead",
-        r"\bottomrule", r"\endfoot",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endfirsthead",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endhead",
+        r"\bottomrule",
+        r"\endfoot",
     ]
     group = None
     for _, r in body.iterrows():
@@ -602,18 +706,44 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
             lines.append(rf"\multicolumn{{6}}{{@{{}}l}}{{\emph{{{_esc(group)}}}}} \\")
         claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
         unit = "" if r["unit"] in ("-", "1", "gamma") else rf" {{\scriptsize {_esc(r['unit'])}}}"
-        lines.append("{}" + " & ".join([claim, _esc(r["published"]) + unit, _esc(r["ours"]), _esc(r["tolerance"]),
-                                 STATUS_TEX[r["status"]], _esc(r["reason"])]) + r" \\")  # fmt: skip
+        lines.append(
+            "{}"
+            + " & ".join(
+                [
+                    claim,
+                    _esc(r["published"]) + unit,
+                    _esc(r["ours"]),
+                    _esc(r["tolerance"]),
+                    STATUS_TEX[r["status"]],
+                    _esc(r["reason"]),
+                ]
+            )
+            + r" \\"
+        )
     if len(inputs):
         ok = inputs[inputs["status"] == "reproduced"]
         bad = inputs[inputs["status"] != "reproduced"]
         lines.append(r"\multicolumn{6}{@{}l}{\emph{input parameters}} \\")
-        names = ", ".join(_esc(i[len("param_"):]) for i in ok["id"])
-        lines.append(rf"{len(ok)} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
-                     r"config.yaml holds the printed value \\")  # fmt: skip
+        names = ", ".join(_esc(i[len("param_") :]) for i in ok["id"])
+        lines.append(
+            rf"{len(ok)} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
+            r"config.yaml holds the printed value \\"
+        )
         for _, r in bad.iterrows():
-            lines.append("{}" + " & ".join([_esc(r["claim"]), _esc(r["published"]), _esc(r["ours"]), _esc(r["tolerance"]),
-                                     STATUS_TEX[r["status"]], _esc(r["reason"])]) + r" \\")  # fmt: skip
+            lines.append(
+                "{}"
+                + " & ".join(
+                    [
+                        _esc(r["claim"]),
+                        _esc(r["published"]),
+                        _esc(r["ours"]),
+                        _esc(r["tolerance"]),
+                        STATUS_TEX[r["status"]],
+                        _esc(r["reason"]),
+                    ]
+                )
+                + r" \\"
+            )
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"
 
@@ -646,8 +776,16 @@ def figure_index(manifest: dict, available: set[str]) -> pd.DataFrame:
         else:
             status = kind
             note = f.get("reason") or f"from results files of the {f['source']} stage"
-        rows.append({"label": f["label"], "section": f["section"], "caption": f["caption"], "status": status,
-                     "note": note, "source": f["source"]})  # fmt: skip
+        rows.append(
+            {
+                "label": f["label"],
+                "section": f["section"],
+                "caption": f["caption"],
+                "status": status,
+                "note": note,
+                "source": f["source"],
+            }
+        )
     return pd.DataFrame(rows, columns=["label", "section", "caption", "status", "note", "source"])
 
 
@@ -655,15 +793,27 @@ def figure_index_tex(df: pd.DataFrame) -> str:
     """The figure index as a ``longtable``; the label links to the report's figure ``fig:<label>`` if present."""
     head = r"\textbf{label} & \textbf{sec.} & \textbf{caption in the paper} & \textbf{status} & \textbf{how / why} \\"
     lines = [
-        r"\begin{longtable}{@{}" + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}"
-                                           for w in (0.15, 0.04, 0.36, 0.12, 0.27)) + "@{}}",
+        r"\begin{longtable}{@{}"
+        + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.15, 0.04, 0.36, 0.12, 0.27))
+        + "@{}}",
         r"\caption{The 18 figures of the paper, by label.}\label{tab:figures}\\",
-        r"\toprule", head, r"\midrule", r"\endfirsthead", r"\toprule", head, r"\midrule", r"\endhead",
-        r"\bottomrule", r"\endfoot",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endfirsthead",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endhead",
+        r"\bottomrule",
+        r"\endfoot",
     ]
     for _, r in df.iterrows():
         label = rf"\hpufigref{{{r['label']}}}{{\texttt{{{_esc(r['label'])}}}}}"
-        lines.append("{}" + " & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])
-                     + r" \\")  # fmt: skip
+        lines.append(
+            "{}"
+            + " & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])
+            + r" \\"
+        )
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"

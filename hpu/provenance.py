@@ -15,10 +15,38 @@ import platform
 import subprocess
 from importlib import metadata
 
-PACKAGES = ("numpy", "scipy", "control", "numba", "pandas", "pyarrow", "matplotlib", "snakemake", "pyyaml", "jsonschema")
+PACKAGES = (
+    "numpy",
+    "scipy",
+    "control",
+    "numba",
+    "pandas",
+    "pyarrow",
+    "matplotlib",
+    "snakemake",
+    "pyyaml",
+    "jsonschema",
+)
 #: config keys (anywhere under ``analysis``) that describe solvers and tolerances
-SOLVER_KEYS = ("method", "solver", "rtol", "atol", "tol", "xtol", "ftol", "max_step", "first_step", "residual_tol",
-               "newton_tol", "n_mesh", "mesh", "collocation", "t_end", "dt", "step")  # fmt: skip
+SOLVER_KEYS = (
+    "method",
+    "solver",
+    "rtol",
+    "atol",
+    "tol",
+    "xtol",
+    "ftol",
+    "max_step",
+    "first_step",
+    "residual_tol",
+    "newton_tol",
+    "n_mesh",
+    "mesh",
+    "collocation",
+    "t_end",
+    "dt",
+    "step",
+)
 
 
 def _git(*args: str, cwd: str = ".") -> str:
@@ -35,7 +63,11 @@ def git_state(cwd: str = ".") -> dict[str, str]:
     if not commit:
         return {"commit": "unknown (not a git checkout)", "dirty": "unknown", "commit_epoch": ""}
     status = _git("status", "--porcelain", "--untracked-files=no", cwd=cwd)
-    return {"commit": commit, "dirty": "yes" if status else "no", "commit_epoch": _git("log", "-1", "--format=%ct", cwd=cwd)}
+    return {
+        "commit": commit,
+        "dirty": "yes" if status else "no",
+        "commit_epoch": _git("log", "-1", "--format=%ct", cwd=cwd),
+    }
 
 
 def build_date(commit_epoch: str = "") -> str:
@@ -94,7 +126,9 @@ def collect(config: dict, git: dict[str, str]) -> dict:
         "dirty": git["dirty"],
         "date": build_date(git.get("commit_epoch", "")),
         "config_sha256": config_hash(config),
-        "readings": dict(config.get("model", {}).get("reading", {}), variant=config.get("model", {}).get("variant", "")),
+        "readings": dict(
+            config.get("model", {}).get("reading", {}), variant=config.get("model", {}).get("variant", "")
+        ),
         "packages": package_versions(),
         "solvers": solver_settings(config),
     }
@@ -107,13 +141,18 @@ def provenance_tex(facts: dict) -> str:
     def tt(x):
         return r"\texttt{" + escape(x) + "}"
 
-    lines = [r"\section*{Provenance}", r"\addcontentsline{toc}{section}{Provenance}", r"\begin{small}",
-             r"\begin{tabular}{@{}p{0.26\linewidth}p{0.70\linewidth}@{}}", r"\toprule",
-             rf"git commit & {tt(facts['commit'])} (uncommitted changes: {escape(facts['dirty'])}) \\",
-             rf"build date & {escape(facts['date'])} \\",
-             rf"config (SHA-256) & {tt(facts['config_sha256'])} \\",
-             "model readings & " + ", ".join(tt(f"{k}={v}") for k, v in facts["readings"].items()) + r" \\",
-             "packages & " + ", ".join(f"{escape(k)} {escape(v)}" for k, v in facts["packages"].items()) + r" \\"]  # fmt: skip
+    lines = [
+        r"\section*{Provenance}",
+        r"\addcontentsline{toc}{section}{Provenance}",
+        r"\begin{small}",
+        r"\begin{tabular}{@{}p{0.26\linewidth}p{0.70\linewidth}@{}}",
+        r"\toprule",
+        rf"git commit & {tt(facts['commit'])} (uncommitted changes: {escape(facts['dirty'])}) \\",
+        rf"build date & {escape(facts['date'])} \\",
+        rf"config (SHA-256) & {tt(facts['config_sha256'])} \\",
+        "model readings & " + ", ".join(tt(f"{k}={v}") for k, v in facts["readings"].items()) + r" \\",
+        "packages & " + ", ".join(f"{escape(k)} {escape(v)}" for k, v in facts["packages"].items()) + r" \\",
+    ]
     if facts["solvers"]:
         lines.append("solvers, tolerances & " + "; ".join(f"{tt(k)} = {tt(v)}" for k, v in facts["solvers"]) + r" \\")
     else:

@@ -22,13 +22,23 @@ def build_pdf(main_tex: str, output_pdf: str, log_path: str, epoch: str = "0") -
     build = out.parent / "build"
     build.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, SOURCE_DATE_EPOCH=os.environ.get("SOURCE_DATE_EPOCH", epoch), FORCE_SOURCE_DATE="1")
-    cmd = ["latexmk", "-g", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-           f"-outdir={build}", str(main)]  # fmt: skip
+    cmd = [
+        "latexmk",
+        "-g",
+        "-pdf",
+        "-interaction=nonstopmode",
+        "-halt-on-error",
+        "-file-line-error",
+        f"-outdir={build}",
+        str(main),
+    ]
     Path(log_path).parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w") as log:
         proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, check=False)
     if proc.returncode != 0:
-        raise RuntimeError(f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log")
+        raise RuntimeError(
+            f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log"
+        )
     with atomic_path(out) as tmp:
         shutil.copyfile(build / f"{main.stem}.pdf", tmp)
 
@@ -69,8 +79,14 @@ def compile_standalone(figure_tex: str, output_pdf: str, log_path: str, border_p
     main = build / f"{out.stem}-standalone.tex"
     main.write_text(wrapper)
     env = dict(os.environ, SOURCE_DATE_EPOCH=os.environ.get("SOURCE_DATE_EPOCH", "0"), FORCE_SOURCE_DATE="1")
-    cmd = ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error", f"-output-directory={build}",
-           str(main)]  # fmt: skip
+    cmd = [
+        "pdflatex",
+        "-interaction=nonstopmode",
+        "-halt-on-error",
+        "-file-line-error",
+        f"-output-directory={build}",
+        str(main),
+    ]
     Path(log_path).parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w") as log:
         proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, check=False)
@@ -85,6 +101,9 @@ def pdf_to_png(pdf_path: str, png_path: str, dpi: int = 200) -> None:
     png = Path(png_path)
     with atomic_path(png) as tmp:
         stem = tmp.with_suffix("")
-        subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-singlefile", str(pdf_path), str(stem)], check=True,
-                       capture_output=True)  # fmt: skip
+        subprocess.run(
+            ["pdftoppm", "-png", "-r", str(dpi), "-singlefile", str(pdf_path), str(stem)],
+            check=True,
+            capture_output=True,
+        )
         Path(f"{stem}.png").replace(tmp)

@@ -11,18 +11,53 @@ from hpu.params import derivation_table
 
 #: symbol (LaTeX) of each config key, for the tables
 SYMBOLS = {
-    "n_0": r"$n_0$ ($\omega_0$ in Table 1)", "f": "$f$", "p": "$p$", "r": "$r$", "x_s": "$x_s$",
-    "x_d": "$x_d$", "x_q": "$x_q$", "x_d_p": "$x_d'$", "x_d_pp": "$x_d''$", "x_q_pp": "$x_q''$",
-    "T_r": "$T_r$", "T_d_pp": "$T_d''$", "T_q_pp": "$T_q''$", "J": "$J$", "E_r": "$E_r$",
-    "U_nom": r"$U_{nom}$", "cos_theta_0": r"$\cos\theta_0$", "l_list": "$l$ (parameter list)",
-    "l_table": "$l$ (Table 2)", "D": "$D$", "Q_nom": r"$Q_{nom}$", "C": "$C$", "rho": r"$\rho$",
-    "p_u": "$p_u$", "p_l": "$p_l$", "k": "$k$", "z": "$z$", "sigma": r"$\sigma$", "T_c": "$T_c$",
-    "rho_o": r"$\rho_o$", "rho_c": r"$\rho_c$", "mu_min": r"$\mu_{min}$", "mu_max": r"$\mu_{max}$",
-    "S_b": r"$S_\mathrm{b}$", "P_rated": r"$P_\mathrm{rated}$",
-    "omega_0": r"$\omega_0$", "x_ad": "$x_{ad}$", "x_aq": "$x_{aq}$", "x_r": "$x_r$", "x_sr": "$x_{sr}$",
-    "x_rd": "$x_{rd}$", "x_rq": "$x_{rq}$", "r_rd": "$r_{rd}$", "r_rq": "$r_{rq}$", "T_rd": "$T_{rd}$",
+    "n_0": r"$n_0$ ($\omega_0$ in Table 1)",
+    "f": "$f$",
+    "p": "$p$",
+    "r": "$r$",
+    "x_s": "$x_s$",
+    "x_d": "$x_d$",
+    "x_q": "$x_q$",
+    "x_d_p": "$x_d'$",
+    "x_d_pp": "$x_d''$",
+    "x_q_pp": "$x_q''$",
+    "T_r": "$T_r$",
+    "T_d_pp": "$T_d''$",
+    "T_q_pp": "$T_q''$",
+    "J": "$J$",
+    "E_r": "$E_r$",
+    "U_nom": r"$U_{nom}$",
+    "cos_theta_0": r"$\cos\theta_0$",
+    "l_list": "$l$ (parameter list)",
+    "l_table": "$l$ (Table 2)",
+    "D": "$D$",
+    "Q_nom": r"$Q_{nom}$",
+    "C": "$C$",
+    "rho": r"$\rho$",
+    "p_u": "$p_u$",
+    "p_l": "$p_l$",
+    "k": "$k$",
+    "z": "$z$",
+    "sigma": r"$\sigma$",
+    "T_c": "$T_c$",
+    "rho_o": r"$\rho_o$",
+    "rho_c": r"$\rho_c$",
+    "mu_min": r"$\mu_{min}$",
+    "mu_max": r"$\mu_{max}$",
+    "S_b": r"$S_\mathrm{b}$",
+    "P_rated": r"$P_\mathrm{rated}$",
+    "omega_0": r"$\omega_0$",
+    "x_ad": "$x_{ad}$",
+    "x_aq": "$x_{aq}$",
+    "x_r": "$x_r$",
+    "x_sr": "$x_{sr}$",
+    "x_rd": "$x_{rd}$",
+    "x_rq": "$x_{rq}$",
+    "r_rd": "$r_{rd}$",
+    "r_rq": "$r_{rq}$",
+    "T_rd": "$T_{rd}$",
     "T_rq": "$T_{rq}$",
-}  # fmt: skip
+}
 
 
 def is_assumption(entry: dict) -> bool:
@@ -41,22 +76,45 @@ def group_table(config: dict, groups: tuple[str, ...], assumptions: bool | None 
             if assumptions is not None and is_assumption(e) != assumptions:
                 continue
             rows.append(
-                {"group": g, "name": name, "symbol": SYMBOLS.get(name, name), "value": e["value"], "unit": e["unit"],
-                 "source": e["source"], "note": e.get("note", "")}
+                {
+                    "group": g,
+                    "name": name,
+                    "symbol": SYMBOLS.get(name, name),
+                    "value": e["value"],
+                    "unit": e["unit"],
+                    "source": e["source"],
+                    "note": e.get("note", ""),
+                }
             )
     return pd.DataFrame(rows, columns=["group", "name", "symbol", "value", "unit", "source", "note"])
 
 
 def derived_parameters(config: dict) -> pd.DataFrame:
     """The derived-parameter comparison (columns name, unit, formula, published, computed, rel_error, status)."""
-    return pd.DataFrame(derivation_table(config), columns=["name", "unit", "formula", "published", "computed", "rel_error", "status"])
+    return pd.DataFrame(
+        derivation_table(config), columns=["name", "unit", "formula", "published", "computed", "rel_error", "status"]
+    )
 
 
 # --------------------------------------------------------------------------- presentation
 
-_GREEK = {"theta": r"\theta", "sigma": r"\sigma", "rho": r"\rho", "gamma": r"\gamma", "pi": r"\pi", "mu": r"\mu",
-          "omega": r"\omega", "eta": r"\eta", "xi": r"\xi", "chi": r"\chi", "psi": r"\Psi", "Psi": r"\Psi",
-          "Delta": r"\Delta", "beta": r"\beta", "lambda": r"\lambda"}  # fmt: skip
+_GREEK = {
+    "theta": r"\theta",
+    "sigma": r"\sigma",
+    "rho": r"\rho",
+    "gamma": r"\gamma",
+    "pi": r"\pi",
+    "mu": r"\mu",
+    "omega": r"\omega",
+    "eta": r"\eta",
+    "xi": r"\xi",
+    "chi": r"\chi",
+    "psi": r"\Psi",
+    "Psi": r"\Psi",
+    "Delta": r"\Delta",
+    "beta": r"\beta",
+    "lambda": r"\lambda",
+}
 _BASES = r"x|r|T|E|i|u|psi|Psi|omega|theta|mu|rho|xi|chi|eta|sigma|j|p|Q|M|U|S|X|Y|Z|P|z|l|C|k|gamma|n|a|b|f|D|J|h|I"
 _TOKEN = re.compile(
     rf"(?P<sym>(?<![A-Za-z0-9\\])(?P<base>{_BASES})_(?P<sub>Delta|min|max|nom|[A-Za-z0-9]{{1,3}})(?![A-Za-z0-9_])"
@@ -123,8 +181,12 @@ def derived_tex(df: pd.DataFrame) -> str:
     ``computed`` is shown with two more decimals than the printed value, so that a reader
     sees how it rounds.
     """
-    lines = [r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.42\linewidth}rrrl@{}}", r"\toprule",
-             r"quantity & formula (as printed) & printed & computed & rel.\ error & status \\", r"\midrule"]  # fmt: skip
+    lines = [
+        r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.42\linewidth}rrrl@{}}",
+        r"\toprule",
+        r"quantity & formula (as printed) & printed & computed & rel.\ error & status \\",
+        r"\midrule",
+    ]
     for _, r in df.iterrows():
         name = str(r["name"])
         if " | " in name:
@@ -133,15 +195,29 @@ def derived_tex(df: pd.DataFrame) -> str:
         else:
             quantity = SYMBOLS.get(name, texify(name))
         d = _decimals(r["published"]) + 2
-        status = {"reproduced": r"\textcolor{green!45!black}{reproduced}", "deviates": r"\textcolor{red!70!black}{deviates}"}
+        status = {
+            "reproduced": r"\textcolor{green!45!black}{reproduced}",
+            "deviates": r"\textcolor{red!70!black}{deviates}",
+        }
         rel = float(r["rel_error"])
         if rel == 0:
             rel_txt = "0"
         else:
             mant, exp = f"{rel:.1e}".split("e")
             rel_txt = f"${mant}\\times 10^{{{int(exp)}}}$"
-        lines.append(" & ".join([quantity, texify(r["formula"]), printed_number(r["published"]), f"${float(r['computed']):.{d}f}$",
-                                 rel_txt, status.get(r["status"], texify(r["status"]))]) + r" \\")  # fmt: skip
+        lines.append(
+            " & ".join(
+                [
+                    quantity,
+                    texify(r["formula"]),
+                    printed_number(r["published"]),
+                    f"${float(r['computed']):.{d}f}$",
+                    rel_txt,
+                    status.get(r["status"], texify(r["status"])),
+                ]
+            )
+            + r" \\"
+        )
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
 
@@ -149,8 +225,10 @@ def derived_tex(df: pd.DataFrame) -> str:
 def group_tex(df: pd.DataFrame, with_note: bool) -> str:
     """Tables 1, 2 and the assumptions: symbol, value (as printed), unit, source (and note)."""
     if with_note:
-        spec = (r"@{}l>{\raggedleft\arraybackslash}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.06\linewidth}"
-                r">{\raggedright\arraybackslash}p{0.34\linewidth}>{\raggedright\arraybackslash}p{0.34\linewidth}@{}")
+        spec = (
+            r"@{}l>{\raggedleft\arraybackslash}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.06\linewidth}"
+            r">{\raggedright\arraybackslash}p{0.34\linewidth}>{\raggedright\arraybackslash}p{0.34\linewidth}@{}"
+        )
         head = r"symbol & value & unit & our value rests on & why / note \\"
     else:
         spec = r"@{}lr>{\raggedright\arraybackslash}p{0.12\linewidth}>{\raggedright\arraybackslash}p{0.56\linewidth}@{}"

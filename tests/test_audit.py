@@ -64,10 +64,27 @@ def at(claim_, tmp_path, **files):
 
 def test_manifest_covers_the_required_claims(manifest):
     ids = {c["id"] for c in manifest["claims"]}
-    required = {"omega_0", "omega_0_poles", "theta_0", "param_z", "deadband_mHz", "penstock_area", "interval_lsq_rh",
-                "interval_transient", "interval_rh_raw", "eig_all_unstable", "n_equilibria",
-                "other_equilibria_unstable", "mu0_not_saturated", "scenario_A", "scenario_B", "scenario_C",
-                "amplitude_peak", "power_475", "head_212"}  # fmt: skip
+    required = {
+        "omega_0",
+        "omega_0_poles",
+        "theta_0",
+        "param_z",
+        "deadband_mHz",
+        "penstock_area",
+        "interval_lsq_rh",
+        "interval_transient",
+        "interval_rh_raw",
+        "eig_all_unstable",
+        "n_equilibria",
+        "other_equilibria_unstable",
+        "mu0_not_saturated",
+        "scenario_A",
+        "scenario_B",
+        "scenario_C",
+        "amplitude_peak",
+        "power_475",
+        "head_212",
+    }
     assert required <= ids
     for name in ("x_ad", "x_aq", "x_r", "x_sr", "x_rd", "x_rq", "r_rd", "r_rq", "T_rd", "T_rq"):
         assert f"derived_{name}" in ids
@@ -75,9 +92,26 @@ def test_manifest_covers_the_required_claims(manifest):
 
 def test_manifest_lists_all_18_figures(manifest):
     labels = [f["label"] for f in manifest["figures"]]
-    assert labels == ["zones_1", "construction", "scheme", "pic_rotor_stator", "scheme-coordinates", "turbina",
-                      "pic_statics", "mu_0U", "pic_static", "PU", "eq_lsqnonlin", "U2", "U3", "0.9U2", "0.9U3",
-                      "0.8U2", "0.8U3", "amplituda"]  # fmt: skip
+    assert labels == [
+        "zones_1",
+        "construction",
+        "scheme",
+        "pic_rotor_stator",
+        "scheme-coordinates",
+        "turbina",
+        "pic_statics",
+        "mu_0U",
+        "pic_static",
+        "PU",
+        "eq_lsqnonlin",
+        "U2",
+        "U3",
+        "0.9U2",
+        "0.9U3",
+        "0.8U2",
+        "0.8U3",
+        "amplituda",
+    ]
     for f in manifest["figures"]:
         if f["kind"] != "regenerated":
             assert (ROOT / f["source"]).exists(), f["label"]
@@ -89,14 +123,25 @@ def test_manifest_values_match_the_paper_text(manifest):
     if not seed.exists():
         pytest.skip(f"paper source {seed} not present")
     text = seed.read_text(errors="replace")
-    for needle in ("0.86; \\gamma_2 \\approx 0.9", "0.85; \\gamma_2 \\approx 0.91", "0.84; \\gamma_2 \\approx 1.17",
-                   "475~MW", "0.89U_{nom}", "= 1.6155", "= 0.1246", "z = 0,002", "30 \\, \\rm{mHz}"):  # fmt: skip
+    for needle in (
+        "0.86; \\gamma_2 \\approx 0.9",
+        "0.85; \\gamma_2 \\approx 0.91",
+        "0.84; \\gamma_2 \\approx 1.17",
+        "475~MW",
+        "0.89U_{nom}",
+        "= 1.6155",
+        "= 0.1246",
+        "z = 0,002",
+        "30 \\, \\rm{mHz}",
+    ):
         assert needle in text, needle
 
 
 def test_manifest_errors_name_the_claim(tmp_path):
     bad = tmp_path / "m.yaml"
-    bad.write_text("claims:\n  - {id: x, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, check: {function: nope}}\n")
+    bad.write_text(
+        "claims:\n  - {id: x, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, check: {function: nope}}\n"
+    )
     with pytest.raises(ManifestError, match="claim x: check.function 'nope'"):
         load_manifest(bad)
     bad.write_text("claims:\n  - {id: y, claim: c, value: 1}\n")
@@ -135,8 +180,11 @@ def independent_value(c: dict, config: dict) -> float:
     if fn == "derived_parameter":
         return derive_generator_parameters(gen, omega_0_from(gen["n_0"], "rpm"))[a["name"]]
     if fn == "omega_0":
-        return {"rpm_rad_s": 2 * math.pi * gen["n_0"] / 60, "f_over_p": gen["f"] / gen["p"],
-                "rev_per_min": 60 * gen["f"] / gen["p"]}[a["form"]]  # fmt: skip
+        return {
+            "rpm_rad_s": 2 * math.pi * gen["n_0"] / 60,
+            "f_over_p": gen["f"] / gen["p"],
+            "rev_per_min": 60 * gen["f"] / gen["p"],
+        }[a["form"]]
     if fn == "theta_0":
         return math.acos(gen["cos_theta_0"])
     if fn == "penstock_area":
@@ -205,18 +253,30 @@ def test_hopf_interval(manifest, config, tmp_path):
 
 
 def test_hopf_supercritical(manifest, config, tmp_path):
-    c = at(claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, -2e-3]}))
+    c = at(
+        claim(manifest, "hopf_supercritical"),
+        tmp_path,
+        hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, -2e-3]}),
+    )
     assert evaluate(c, config).status == "reproduced"
-    c = at(claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, 2e-3]}))
+    c = at(
+        claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, 2e-3]})
+    )
     assert evaluate(c, config).status == "deviates"
 
 
 def readings(default_interval, other_interval, method="rh_raw"):
-    return pd.DataFrame({
-        "flux": ["closed_form", "printed"], "T_c": [8.0, 4.0], "method": [method, method], "default": [True, False],
-        "gamma_1": [default_interval[0], other_interval[0]], "gamma_2": [default_interval[1], other_interval[1]],
-        "all_unstable": [False, True],
-    })  # fmt: skip
+    return pd.DataFrame(
+        {
+            "flux": ["closed_form", "printed"],
+            "T_c": [8.0, 4.0],
+            "method": [method, method],
+            "default": [True, False],
+            "gamma_1": [default_interval[0], other_interval[0]],
+            "gamma_2": [default_interval[1], other_interval[1]],
+            "all_unstable": [False, True],
+        }
+    )
 
 
 def test_readings_interval(manifest, config, tmp_path):
@@ -269,8 +329,13 @@ def test_equilibria_checks(manifest, config, tmp_path):
 
 
 def test_mu0_not_saturated(manifest, config, tmp_path):
-    df = pd.DataFrame({"gamma": [0.1, 0.7, 0.85, 1.0, 1.5], "mu_0": [0.0, 0.1, 0.2, 0.235, 0.865],
-                       "saturated": ["mu_min", "", "", "", "mu_max"]})  # fmt: skip
+    df = pd.DataFrame(
+        {
+            "gamma": [0.1, 0.7, 0.85, 1.0, 1.5],
+            "mu_0": [0.0, 0.1, 0.2, 0.235, 0.865],
+            "saturated": ["mu_min", "", "", "", "mu_max"],
+        }
+    )
     c = at(claim(manifest, "mu0_not_saturated"), tmp_path, mu_0=df)
     assert evaluate(c, config).status == "reproduced"
     df.loc[2, "saturated"] = "mu_max"
@@ -292,7 +357,9 @@ def test_transient_interval(manifest, config, tmp_path):
 
 
 def test_scenario(manifest, config, tmp_path):
-    df = pd.DataFrame({"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "outcome": ["equilibrium", "cycle", "equilibrium"]})
+    df = pd.DataFrame(
+        {"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "outcome": ["equilibrium", "cycle", "equilibrium"]}
+    )
     for phase in "ABC":
         c = at(claim(manifest, f"scenario_{phase}"), tmp_path, scenario=df)
         assert evaluate(c, config).status == "reproduced"
@@ -304,8 +371,18 @@ def test_scenario(manifest, config, tmp_path):
 def amplitude(peak: float):
     g = np.round(np.linspace(0.866, 0.889, 24), 4)
     amp = 0.01 - (g - peak) ** 2
-    return pd.DataFrame({"gamma": g, "period": 0.42, "amplitude_s": amp, "amplitude_theta": 10 * amp,
-                         "max_abs_floquet": 0.9, "stable": True, "method": "collocation", "status": "ok"})  # fmt: skip
+    return pd.DataFrame(
+        {
+            "gamma": g,
+            "period": 0.42,
+            "amplitude_s": amp,
+            "amplitude_theta": 10 * amp,
+            "max_abs_floquet": 0.9,
+            "stable": True,
+            "method": "collocation",
+            "status": "ok",
+        }
+    )
 
 
 def test_amplitude_peak(manifest, config, tmp_path):

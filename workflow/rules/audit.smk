@@ -14,24 +14,11 @@ _MANIFEST = load_manifest(MANIFEST)
 AUDIT_OUT = f"{RESULTS}/audit"
 
 
-def producible(path):
-    """True if some rule of the workflow has ``path`` among its outputs."""
-    return any(r.is_producer(path) for r in workflow.rules)
-
-
-def audit_inputs(wildcards):
-    return [p for p in manifest_inputs(_MANIFEST) if producible(p)]
-
-
-def available_figures(wildcards):
-    """Labels of the paper's figures that this build's report includes (results/figures/<label>.pdf)."""
-    return sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS)
-
-
 rule audit:
     input:
         manifest=MANIFEST,
-        results=audit_inputs,
+        # the manifest's results files that some rule of the workflow produces
+        results=lambda wc: [p for p in manifest_inputs(_MANIFEST) if any(r.is_producer(p) for r in workflow.rules)],
     output:
         csv=f"{RESULTS}/reproduction.csv",
         tex=f"{TEX}/audit_table.tex",
@@ -56,7 +43,8 @@ rule figure_index:
         f"{RESULTS}/logs/figure_index.log",
     params:
         config=stage_config("audit"),
-        available=available_figures,
+        # labels of the paper's figures this build's report includes (results/figures/<label>.pdf)
+        available=lambda wc: sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS),
     conda:
         "../envs/hpu.yaml"
     script:

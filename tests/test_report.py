@@ -1,0 +1,200 @@
+"""The report frame: schematics, figure index, inconsistencies evidence, provenance, the DAG."""
+
+from __future__ import annotations
+
+import copy
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hpu.audit import figure_index, figure_index_tex, load_manifest
+from hpu.config import load_config
+from hpu.inconsistencies import COLUMNS, evidence, evidence_tex
+from hpu.params import build_parameters
+from hpu.provenance import build_date, collect, config_hash, provenance_tex, solver_settings
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMATICS = ["zones_1", "construction", "scheme", "pic_rotor_stator", "scheme-coordinates", "turbina"]
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config()
+
+
+# ----------------------------------------------------------------- schematics
+
+
+@pytest.mark.parametrize("label", SCHEMATICS)
+def test_schematic_compiles(label, tmp_path):
+    from hpu.report import compile_standalone, pdf_to_png
+
+    pdf, png = tmp_path / f"{label}.pdf", tmp_path / f"{label}.png"
+    compile_standalone(str(ROOT / "paper" / "figures" / f"{label}.tex"), str(pdf), str(tmp_path / "log"))
+    pdf_to_png(str(pdf), str(png), dpi=50)
+    assert pdf.read_bytes()[:5] == b"%PDF-" and png.read_bytes()[:4] == b"\x89PNG"
+    # a tight page: no empty A4 page
+    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
+    w, h = map(float, re.search(r"Page size:\s+([\d.]+) x ([\d.]+)", info).groups())
+    assert w < 595 and h < 842
+
+
+def test_schematic_compile_error_names_the_log(tmp_path):
+    from hpu.report import compile_standalone
+
+    bad = tmp_path / "bad.tex"
+    bad.write_text(r"\begin{tikzpicture}\draw (0,0) -- \end{tikzpicture}")
+    with pytest.raises(RuntimeError, match="see .*log"):
+        compile_standalone(str(bad), str(tmp_path / "bad.pdf"), str(tmp_path / "log"))
+
+
+# ----------------------------------------------------------------- figure index
+
+
+def test_figure_index_statuses():
+    m = load_manifest(ROOT / "paper" / "published.yaml")
+    df = figure_index(m, available={"U2", "turbina"})
+    status = dict(zip(df["label"], df["status"], strict=True))
+    assert status["zones_1"] == "not regenerable"
+    assert status["turbina"] == "redrawn" and status["scheme"] == "redrawn"
+    assert status["U2"] == "regenerated"
+    assert status["amplituda"] == "not in this build"
+    assert len(df) == 18
+    tex = figure_index_tex(df)
+    assert tex.count(r"\hpufigref{") == 18
+
+
+# ----------------------------------------------------------------- inconsistencies
+
+
+@pytest.fixture(scope="module")
+def inconsistencies(config):
+    return evidence(config)
+
+
+def test_inconsistency_rows(inconsistencies):
+    df, _ = inconsistencies
+    assert list(df.columns) == COLUMNS
+    required = {
+        "penstock",
+        "omega",
+        "E_r",
+        "deadband",
+        "flux",
+        "jac",
+        "psirq",
+        "mg",
+        "iq",
+        "tj",
+        "rrd",
+        "chimu",
+        "xirho",
+        "power",
+        "head",
+    }
+    assert required <= set(df["id"])
+    assert (df["evidence"].str.len() > 20).all()
+    assert r"\begin{longtable}" in evidence_tex(df)
+
+
+def test_flux_evidence(inconsistencies):
+    _, n = inconsistencies
+    assert n["flux.closed_form"] < 1e-12  # the closed forms invert the closed_form reading
+    assert n["flux.printed"] > 0.1  # and not the printed equations
+
+
+def test_jacobian_sign_evidence(inconsistencies, config):
+    """j_29, j_39, j_92 of the paper have the opposite sign of the model's derivatives (sigma = 1)."""
+    _, n = inconsistencies
+    sigma = config["parameters"]["governor"]["sigma"]["value"]
+    for k in ("j_29", "j_39"):
+        assert n[f"jac.{k}.ours"] / n[f"jac.{k}.paper"] == pytest.approx(-1.0, rel=1e-6)
+    assert n["jac.j_92.ours"] / n["jac.j_92.paper"] == pytest.approx(-sigma, rel=1e-6)
+
+
+def test_other_evidence_numbers(inconsistencies, config):
+    _, n = inconsistencies
+    p = build_parameters(config)
+    assert n["psirq.printed"] / n["psirq.model"] == pytest.approx(p.x_rq / p.x_rd, rel=1e-9)
+    assert n["deadband.mHz"] == pytest.approx(100.0)
+    assert n["head.pressures"] == pytest.approx(2.35e6 / (980 * 9.80665))
+    assert n["rrd.variant"] == pytest.approx(0.1246, abs=1e-4) and n["rrd.formula"] > 0.6
+    assert abs(n["mg.rel"]) < 0.02 and n["mg.rel"] != 0
+    assert n["xirho.derivation"] == 0.0 and n["xirho.printed"] > 0.0  # printed form moves through the stop
+
+
+# ----------------------------------------------------------------- provenance
+
+
+def test_config_hash(config):
+    h = config_hash(config)
+    assert h == config_hash(copy.deepcopy(config)) and len(h) == 64
+    other = copy.deepcopy(config)
+    other["parameters"]["governor"]["T_c"]["value"] = 6.0
+    assert config_hash(other) != h
+
+
+def test_build_date_uses_source_date_epoch(monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "86400")
+    assert build_date("0") == "1970-01-02 00:00 UTC (SOURCE_DATE_EPOCH)"
+    monkeypatch.delenv("SOURCE_DATE_EPOCH")
+    assert build_date("0").endswith("(commit date)")
+    assert build_date("") == "unknown"
+
+
+def test_solver_settings_found():
+    cfg = {
+        "analysis": {
+            "transients": {"solver": {"method": "Radau", "rtol": 1e-9}, "t_end": 1000},
+            "balance": {"gamma_grid": {"start": 0.1}},
+        }
+    }
+    keys = dict(solver_settings(cfg))
+    assert "analysis.transients.solver" in keys and "analysis.transients.t_end" in keys
+    assert not any(k.startswith("analysis.balance") for k in keys)
+
+
+def test_provenance_block(config, monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
+    facts = collect(config, {"commit": "abc", "dirty": "no", "commit_epoch": "0"})
+    tex = provenance_tex(facts)
+    assert "abc" in tex and facts["config_sha256"] in tex and "numpy" in tex and "1970-01-01" in tex
+
+
+# ----------------------------------------------------------------- report sources and DAG
+
+
+def test_no_hand_typed_numbers_in_report_sections():
+    """My sections quote no decimal numbers: they come from macros and generated tables."""
+    for name in ("introduction", "model", "figures_schematic", "audit", "inconsistencies", "provenance"):
+        text = (ROOT / "paper" / "sections" / f"{name}.tex").read_text()
+        text = re.sub(r"%.*", "", text)
+        text = re.sub(r"\\(label|ref|texttt|generated|paperfigure\[[^]]*\]|input)\{[^}]*\}", "", text)
+        text = re.sub(r"\[[0-9.]+\\linewidth\]", "", text)
+        text = re.sub(r"No\.~\d+", "", text)  # citation of the technical report, not a number of the model
+        hit = re.search(r".{0,30}(\d\.\d|\d{3,}).{0,30}", text)
+        assert hit is None, f"{name}: {hit.group(0) if hit else ''}"
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="posix only")
+def test_dag_has_every_figure_target_and_lint_is_clean():
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    snakemake = str(Path(sys.executable).with_name("snakemake"))
+    out = subprocess.run(
+        [snakemake, "-n", "--forceall", "--quiet", "rules"],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    for label in SCHEMATICS:
+        assert f"fig_{label.replace('-', '_')}" in out
+    for rule in ("audit", "figure_index", "inconsistencies", "provenance", "report"):
+        assert re.search(rf"\b{rule}\b", out), rule
+    lint = subprocess.run([snakemake, "--lint"], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert "Congratulations" in lint.stdout + lint.stderr, lint.stdout + lint.stderr
