@@ -724,7 +724,9 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
         ok = inputs[inputs["status"] == "reproduced"]
         bad = inputs[inputs["status"] != "reproduced"]
         lines.append(r"\multicolumn{6}{@{}l}{\emph{input parameters}} \\")
-        names = ", ".join(_esc(i[len("param_") :]) for i in ok["id"])
+        from hpu.tables import SYMBOLS
+
+        names = ", ".join(SYMBOLS.get(i[len("param_") :], _esc(i[len("param_") :])) for i in ok["id"])
         lines.append(
             rf"{len(ok)} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
             r"config.yaml holds the printed value \\"

@@ -145,7 +145,7 @@ def provenance_tex(facts: dict) -> str:
         r"\section*{Provenance}",
         r"\addcontentsline{toc}{section}{Provenance}",
         r"\begin{small}",
-        r"\begin{tabular}{@{}p{0.26\linewidth}p{0.70\linewidth}@{}}",
+        r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.22\linewidth}>{\raggedright\arraybackslash}p{0.74\linewidth}@{}}",
         r"\toprule",
         rf"git commit & {tt(facts['commit'])} (uncommitted changes: {escape(facts['dirty'])}) \\",
         rf"build date & {escape(facts['date'])} \\",
