@@ -23,28 +23,29 @@ Statuses (:data:`STATUSES`):
 Results-file contracts
 ----------------------
 The checks need only these columns (other columns are ignored). A ``status`` column, where
-present, selects the rows with ``status == "ok"``.
+present, selects the rows with ``status == "ok"``. Where a file holds several readings,
+:func:`default_rows` keeps the configured one (a ``default`` column, or the reading columns
+``flux``/``reading_flux`` ..., ``variant``, ``T_c``, ``sigma`` matched against the config).
+The paths are the manifest's; the columns are those the stages wrote when this was written.
 
 ``results/tables/derived_parameters.csv``
-    name, published, computed (``hpu.tables.derived_parameters``).
+    name, computed (``hpu.tables.derived_parameters``).
 ``results/stability/hopf_points.csv``
-    gamma (one row per Hopf point of the default reading); optional l1 (first Lyapunov
-    coefficient).
+    gamma (one row per Hopf point), l1 (first Lyapunov coefficient).
 ``results/stability/readings_map.csv``
-    method (``lsq_rh`` | ``rh_raw`` | ``eig_raw`` ...), default (bool: the default
-    reading), gamma_1, gamma_2 (the instability interval of theta = theta_0, NaN if none),
-    all_unstable (bool: every equilibrium unstable for every gamma); every other column
-    describes the reading.
+    method, gamma_1, gamma_2 (NaN if no interval), verdict (``all_unstable`` ...) or
+    all_unstable (bool), the reading columns; ``where`` in the manifest selects point/method.
 ``results/stability/equilibria.csv``
-    gamma, theta, stable (bool), one row per equilibrium of the default reading.
-``results/balance/mu_0.csv``
+    gamma, theta, stability (stable/unstable) or stable (bool).
+``results/balance/balance.csv``
     gamma, mu_0, saturated (empty, ``mu_min`` or ``mu_max``).
-``results/transients/stability_scan.csv``
-    gamma, unstable (bool); optional filter columns (``where`` in the manifest).
-``results/transients/scenario.csv``
-    phase (A | B | C), gamma, outcome (``equilibrium`` | ``cycle`` | other text).
-``results/transients/attractors.csv``
-    gamma, classification (``self-excited`` | ``hidden`` | ``none``).
+``results/transients/stability_test.csv``
+    gamma, a boolean column named by ``args.column`` (e.g. grows_after_100s), deadband.
+``results/transients/scenario_summary.csv``
+    phase (A | B | C), gamma, a column named by ``args.column`` (settled: equilibrium |
+    oscillation | ...), optional operating (bool) and equilibrium_theta.
+``results/cycles/hidden_search.csv``
+    gamma, class or classification (``self-excited`` | ``hidden`` | ...).
 ``results/cycles/amplitude.csv``
     gamma, period, amplitude_s, amplitude_theta, max_abs_floquet, stable, method, status.
 """
@@ -171,8 +172,46 @@ def _where(df: pd.DataFrame, where: dict | None) -> pd.DataFrame:
     for col, val in (where or {}).items():
         if col not in df.columns:
             raise ResultsFileError(f"filter column {col!r} is not in the results file; it has {list(df.columns)}")
-        df = df[df[col].astype(str) == str(val)]
+        allowed = [str(v) for v in val] if isinstance(val, list) else [str(val)]
+        df = df[df[col].astype(str).isin(allowed)]
     return df
+
+
+#: reading columns of the other stages' results files and the config keys they mirror
+_READING_KEYS = ("flux", "deadband", "inertia", "derived", "omega_0", "penstock_length", "governor_form")
+
+
+def default_rows(df: pd.DataFrame, config: dict) -> pd.DataFrame:
+    """The rows of ``df`` that belong to the configured (default) reading.
+
+    A boolean ``default`` column decides if present. Otherwise every reading column
+    (``flux`` or ``reading_flux`` ..., ``variant``) must equal config.model, and ``T_c`` and
+    ``sigma`` columns the governor values (relative 1e-9).
+    """
+    if "default" in df.columns:
+        return df[_bool(df["default"]).to_numpy()]
+    mask = np.ones(len(df), dtype=bool)
+    reading = config["model"]["reading"]
+    for key in _READING_KEYS:
+        for col in (key, f"reading_{key}"):
+            if col in df.columns:
+                mask &= (df[col].astype(str) == str(reading[key])).to_numpy()
+    if "variant" in df.columns and "variant" in config["model"]:
+        mask &= (df["variant"].astype(str) == str(config["model"]["variant"])).to_numpy()
+    for key in ("T_c", "sigma"):
+        if key in df.columns:
+            val = float(config["parameters"]["governor"][key]["value"])
+            mask &= np.isclose(df[key].to_numpy(dtype=float), val, rtol=1e-9, atol=0)
+    return df[mask]
+
+
+def _stable_flags(df: pd.DataFrame) -> pd.Series:
+    """Stability per row from a boolean ``stable`` or a text ``stability`` (stable/unstable) column."""
+    if "stable" in df.columns:
+        return _bool(df["stable"])
+    if "stability" in df.columns:
+        return df["stability"].astype(str) == "stable"
+    raise ResultsFileError(f"no 'stable' or 'stability' column; the file has {list(df.columns)}")
 
 
 def _numeric(
@@ -371,17 +410,30 @@ def check_hopf_supercritical(claim, inputs, config) -> Outcome:
     return Outcome(text, "reproduced" if ok else "deviates", "sign of the first Lyapunov coefficient l1", float(n_sup))
 
 
-def _readings(inputs, method):
-    df = _ok_rows(read_table(inputs["readings"], required=("method", "default", "gamma_1", "gamma_2")))
-    df = df[df["method"].astype(str) == method]
+def _readings(claim, inputs):
+    df = _ok_rows(read_table(inputs["readings"], required=("method", "gamma_1", "gamma_2")))
+    df = _where(df, claim["check"].get("args", {}).get("where"))
     if df.empty:
-        raise ResultsFileError(f"readings_map has no rows with method {method!r}")
-    reading_cols = [
-        c
-        for c in df.columns
-        if c not in ("method", "default", "gamma_1", "gamma_2", "all_unstable", "status", "reason")
-    ]
-    return df, reading_cols
+        raise ResultsFileError(f"readings_map has no rows for {claim['check'].get('args', {}).get('where')}")
+    skip = {
+        "method",
+        "default",
+        "gamma_1",
+        "gamma_2",
+        "all_unstable",
+        "status",
+        "reason",
+        "verdict",
+        "n_intervals",
+        "intervals",
+        "max_alpha",
+        "gamma_at_max_alpha",
+        "omega_at_max_alpha",
+        "n_gamma",
+        "n_failed",
+        "case",
+    }
+    return df, [c for c in df.columns if c not in skip]
 
 
 def _describe(row, cols) -> str:
@@ -389,43 +441,51 @@ def _describe(row, cols) -> str:
 
 
 def check_readings_interval(claim, inputs, config) -> Outcome:
-    """An instability interval from the readings map (``args: {method}``): default, else any reading."""
-    df, cols = _readings(inputs, claim["check"]["args"]["method"])
+    """An instability interval over the readings map (``args: {where: {column: value(s)}}``).
+
+    Reproduced if the default reading's row gives it; depends on reading if another row does.
+    """
+    df, cols = _readings(claim, inputs)
     pub = claim["value"]
     t0, t1 = tolerance_of(claim, 0), tolerance_of(claim, 1)
-    default = df[_bool(df["default"])]
-    if default.empty:
-        raise ResultsFileError("readings_map has no default row for this method")
-    d = default.iloc[0]
-    g1, g2 = float(d["gamma_1"]), float(d["gamma_2"])
-    text = f"[{num(g1, 4)}, {num(g2, 4)}]" if np.isfinite(g1) else "stable"
-    if within(float(pub[0]), g1, t0) and within(float(pub[1]), g2, t1):
-        return Outcome(text, "reproduced", "default reading", g2 - g1)
-    hits = df[
-        df.apply(
-            lambda r: within(float(pub[0]), float(r["gamma_1"]), t0) and within(float(pub[1]), float(r["gamma_2"]), t1),
-            axis=1,
-        )
-    ]
-    if not hits.empty:
+
+    def hit(r):
+        return within(float(pub[0]), float(r["gamma_1"]), t0) and within(float(pub[1]), float(r["gamma_2"]), t1)
+
+    default = default_rows(df, config)
+    hits = df[df.apply(hit, axis=1)] if len(df) else df
+    if len(default):
+        d = default.iloc[0]
+        g1, g2 = float(d["gamma_1"]), float(d["gamma_2"])
+        text = f"[{num(g1, 4)}, {num(g2, 4)}]" if np.isfinite(g1) else "no interval"
+        if hit(d):
+            return Outcome(text, "reproduced", "default reading", g2 - g1)
+    else:
+        text, g1, g2 = "default not in map", float("nan"), float("nan")
+    if len(hits):
+        h = hits.iloc[0]
         return Outcome(
-            text,
+            f"[{num(h['gamma_1'], 4)}, {num(h['gamma_2'], 4)}]" if not len(default) else text,
             "depends on reading",
-            f"{len(hits)} of {len(df)} readings, e.g. {_describe(hits.iloc[0], cols)}",
+            f"{len(hits)} of {len(df)} readings, e.g. {_describe(h, cols)}",
             g2 - g1,
         )
     return Outcome(text, "deviates", f"none of {len(df)} readings gives it", g2 - g1)
 
 
 def check_readings_all_unstable(claim, inputs, config) -> Outcome:
-    """'all equilibria unstable for all gamma' (plain eig): the all_unstable flag of the readings map."""
-    df, cols = _readings(inputs, claim["check"]["args"]["method"])
-    if "all_unstable" not in df.columns:
-        raise ResultsFileError("readings_map lacks column 'all_unstable'")
-    flag = _bool(df["all_unstable"])
-    d = bool(flag[_bool(df["default"])].iloc[0]) if _bool(df["default"]).any() else False
-    if d:
+    """'all equilibria unstable for all gamma': ``all_unstable`` (bool) or ``verdict == all_unstable``."""
+    df, cols = _readings(claim, inputs)
+    if "all_unstable" in df.columns:
+        flag = _bool(df["all_unstable"])
+    elif "verdict" in df.columns:
+        flag = df["verdict"].astype(str) == "all_unstable"
+    else:
+        raise ResultsFileError("readings_map lacks 'all_unstable' and 'verdict'")
+    default = default_rows(df, config)
+    if len(default) and bool(flag[default.index].iloc[0]):
         return Outcome("all unstable", "reproduced", "default reading", 1.0)
+    verdicts = ", ".join(sorted(set(df["verdict"].astype(str)))) if "verdict" in df.columns else ""
     if flag.any():
         return Outcome(
             "not all unstable",
@@ -433,42 +493,52 @@ def check_readings_all_unstable(claim, inputs, config) -> Outcome:
             f"{int(flag.sum())} of {len(df)} readings, e.g. {_describe(df[flag].iloc[0], cols)}",
             0.0,
         )
-    return Outcome("not all unstable", "deviates", f"none of {len(df)} readings", 0.0)
+    return Outcome("not all unstable", "deviates", f"none of {len(df)} readings ({verdicts})".replace(" ()", ""), 0.0)
 
 
 def check_transient_interval(claim, inputs, config) -> Outcome:
-    """The instability interval from the 1000 s transient test (``args: {where}``)."""
-    df = _where(
-        _ok_rows(read_table(inputs["scan"], required=("gamma", "unstable"))),
-        claim["check"].get("args", {}).get("where"),
-    )
-    g = df["gamma"].to_numpy(dtype=float)[_bool(df["unstable"]).to_numpy()]
+    """The instability interval of the 1000 s transient test.
+
+    ``args: {where: {...}, column: <bool column, default 'unstable'>}``: the gammas whose
+    trajectory leaves the neighbourhood.
+    """
+    a = claim["check"].get("args", {})
+    col = a.get("column", "unstable")
+    df = default_rows(_where(_ok_rows(read_table(inputs["scan"], required=("gamma", col))), a.get("where")), config)
+    g = df["gamma"].to_numpy(dtype=float)[_bool(df[col]).to_numpy()]
     if g.size == 0:
         return Outcome("stable", "deviates", f"no gamma of {len(df)} leaves the neighbourhood", float("nan"))
-    return _interval_outcome(claim, g.min(), g.max(), bool(claim.get("calibrated")), f"{len(df)} gammas scanned")
+    return _interval_outcome(
+        claim, g.min(), g.max(), bool(claim.get("calibrated")), f"{len(df)} gammas scanned ({col})"
+    )
+
+
+def _equilibria(inputs, config):
+    df = _ok_rows(read_table(inputs["equilibria"], required=("gamma", "theta")))
+    return default_rows(df, config)
 
 
 def check_equilibria_count(claim, inputs, config) -> Outcome:
     """'0, 1, 2, 3 or 4 equilibria on [0, 2 pi)': the counts per gamma lie in the published set."""
-    df = _ok_rows(read_table(inputs["equilibria"], required=("gamma", "theta", "stable")))
+    df = _equilibria(inputs, config)
     counts = df.groupby("gamma").size()
     allowed = set(int(v) for v in claim["value"])
     seen = sorted(set(int(c) for c in counts))
     text = "counts " + ", ".join(str(c) for c in seen)
-    ok = set(seen) <= allowed
+    ok = len(seen) > 0 and set(seen) <= allowed
     return Outcome(text, "reproduced" if ok else "deviates", f"over {len(counts)} gammas", float(max(seen, default=0)))
 
 
 def check_other_equilibria_unstable(claim, inputs, config) -> Outcome:
     """'the rest three equilibria are always unstable': all but the one nearest theta_0 are unstable."""
-    df = _ok_rows(read_table(inputs["equilibria"], required=("gamma", "theta", "stable")))
+    df = _equilibria(inputs, config)
     theta_0 = math.acos(config["parameters"]["generator"]["cos_theta_0"]["value"])
     n_other = n_stable = 0
     for _, grp in df.groupby("gamma"):
         dist = np.abs(np.angle(np.exp(1j * (grp["theta"].to_numpy(dtype=float) - theta_0))))
         others = grp.iloc[np.argsort(dist)[1:]]
         n_other += len(others)
-        n_stable += int(_bool(others["stable"]).sum())
+        n_stable += int(_stable_flags(others).sum())
     ok = n_stable == 0 and n_other > 0
     return Outcome(
         f"{n_stable} of {n_other} stable",
@@ -495,18 +565,47 @@ def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
     )
 
 
+#: words of the transient stage for what a trajectory does, mapped to the paper's outcomes
+OUTCOME_WORDS = {
+    "equilibrium": "equilibrium",
+    "stable": "equilibrium",
+    "cycle": "cycle",
+    "oscillation": "cycle",
+    "limit cycle": "cycle",
+}
+
+
 def check_scenario_outcome(claim, inputs, config) -> Outcome:
-    """The outcome of one phase of the A -> B -> C scenario (``args: {phase}``)."""
-    df = read_table(inputs["scenario"], required=("phase", "outcome"))
-    rows = df[df["phase"].astype(str) == claim["check"]["args"]["phase"]]
+    """The outcome of one phase of the A -> B -> C scenario (``args: {phase, column}``).
+
+    ``column`` (default ``outcome``; the transient stage writes ``settled``) holds
+    equilibrium / oscillation / ...; with an ``operating`` column an equilibrium must be the
+    operating one (the paper: "the equilibrium state, which corresponds to operating mode").
+    """
+    a = claim["check"]["args"]
+    col = a.get("column", "outcome")
+    df = read_table(inputs["scenario"], required=("phase", col))
+    rows = df[df["phase"].astype(str) == a["phase"]]
     if rows.empty:
-        raise ResultsFileError(f"scenario.csv has no phase {claim['check']['args']['phase']!r}")
-    out = str(rows["outcome"].iloc[0])
-    ok = out == str(claim["value"])
-    extra = f" at gamma = {num(rows['gamma'].iloc[0], 3)}" if "gamma" in rows.columns else ""
-    return Outcome(
-        out, "reproduced" if ok else "deviates", f"phase {claim['check']['args']['phase']}{extra}", float(ok)
-    )
+        raise ResultsFileError(f"scenario file has no phase {a['phase']!r}")
+    r = rows.iloc[0]
+    word = str(r[col])
+    outcome = OUTCOME_WORDS.get(word, word)
+    extra = f" at gamma = {num(r['gamma'], 3)}" if "gamma" in rows.columns else ""
+    if (
+        outcome == "equilibrium"
+        and "operating" in rows.columns
+        and not bool(_bool(pd.Series([r["operating"]])).iloc[0])
+    ):
+        theta = f" theta = {num(r['equilibrium_theta'], 4)}" if "equilibrium_theta" in rows.columns else ""
+        return Outcome(
+            "other equilibrium",
+            "deviates",
+            f"phase {a['phase']}{extra}: settles on a non-operating equilibrium{theta}",
+            0.0,
+        )
+    ok = outcome == str(claim["value"])
+    return Outcome(word, "reproduced" if ok else "deviates", f"phase {a['phase']}{extra}", float(ok))
 
 
 def check_amplitude_peak(claim, inputs, config) -> Outcome:
@@ -536,19 +635,33 @@ def check_cycle_stable(claim, inputs, config) -> Outcome:
     return Outcome(
         "stable" if stable else "unstable",
         "reproduced" if stable == bool(claim["value"]) else "deviates",
-        f"gamma = {num(row['gamma'], 4)}, max |Floquet| = {num(row['max_abs_floquet'], 4)}",
+        f"gamma = {num(row['gamma'], 4)}, max |Floquet| = {num(row['max_abs_floquet'], 6)}",
         float(stable),
     )
 
 
 def check_no_hidden(claim, inputs, config) -> Outcome:
-    """'hidden oscillations are not found numerically': no attractor classified as hidden."""
-    df = read_table(inputs["attractors"], required=("gamma", "classification"))
-    n_hidden = int((df["classification"].astype(str) == "hidden").sum())
+    """'hidden oscillations are not found numerically'.
+
+    With a ``classification`` column: no row says ``hidden``. Otherwise (the transient
+    stage's search) an oscillation is hidden by the paper's definition when it is reached
+    while the operating equilibrium is locally stable (``operating_locally_stable``) and
+    the run ends in an oscillation (``settled``).
+    """
+    df = _ok_rows(read_table(inputs["attractors"], required=("gamma",)))
+    cls = next((c for c in ("classification", "class") if c in df.columns), None)
+    if cls:
+        hidden = df[cls].astype(str) == "hidden"
+    elif {"operating_locally_stable", "settled"} <= set(df.columns):
+        hidden = _bool(df["operating_locally_stable"]) & (df["settled"].astype(str).map(OUTCOME_WORDS) == "cycle")
+    else:
+        raise ResultsFileError("attractors file lacks 'classification'/'class' (or operating_locally_stable + settled)")
+    n_hidden = int(hidden.sum())
+    where = f" at gamma = {num(df.loc[hidden, 'gamma'].iloc[0], 4)}" if n_hidden else ""
     return Outcome(
         f"{n_hidden} hidden",
         "reproduced" if n_hidden == 0 else "deviates",
-        f"{len(df)} classified searches",
+        f"{len(df)} searches{where}",
         float(n_hidden),
     )
 

@@ -267,7 +267,7 @@ claims:
     value: 0
     unit: "saturated points"
     tolerance: exact
-    check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/mu_0.csv}, args: {gamma_min: 0.7, gamma_max: 1.0}}
+    check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/balance.csv}, args: {gamma_min: 0.7, gamma_max: 1.0}}
   - id: interval_lsq_rh
     group: stability
     claim: "theta_0 unstable for gamma in [0.86, 0.90] (least squares, then Routh-Hurwitz)"
@@ -284,7 +284,7 @@ claims:
     value: [0.86, 0.9]
     unit: gamma
     tolerance: [0.005, 0.05]
-    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {method: lsq_rh}}
+    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {where: {point: refined, method: routh_hurwitz}}}
   - id: interval_rh_raw
     group: stability
     claim: "theta_0 unstable for gamma in [0.84, 1.17] (Routh-Hurwitz, raw Jacobian)"
@@ -292,7 +292,8 @@ claims:
     value: [0.84, 1.17]
     unit: gamma
     tolerance: [0.005, 0.005]
-    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {method: rh_raw}}
+    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv},
+             args: {where: {point: [printed_mg, printed_currents, printed_both], method: routh_hurwitz}}}
   - id: eig_all_unstable
     group: stability
     claim: "plain eig: all equilibria unstable for all gamma"
@@ -300,7 +301,7 @@ claims:
     value: true
     unit: "-"
     tolerance: exact
-    check: {function: readings_all_unstable, inputs: {readings: results/stability/readings_map.csv}, args: {method: eig_raw}}
+    check: {function: readings_all_unstable, inputs: {readings: results/stability/readings_map.csv}, args: {where: {method: eig}}}
   - id: hopf_supercritical
     group: stability
     claim: "a small stable limit cycle is born (Andronov-Hopf analogue)"
@@ -318,7 +319,7 @@ claims:
     unit: gamma
     tolerance: [0.005, 0.005]
     calibrated: true
-    check: {function: transient_interval, inputs: {scan: results/transients/stability_scan.csv}}
+    check: {function: transient_interval, inputs: {scan: results/transients/stability_test.csv}, args: {column: grows_after_100s}}
   - id: scenario_A
     group: transients
     claim: "point A (U = U_nom): stable equilibrium"
@@ -326,7 +327,7 @@ claims:
     value: equilibrium
     unit: "-"
     tolerance: exact
-    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: A}}
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: A, column: settled}}
   - id: scenario_B
     group: transients
     claim: "point B (U = 0.89 U_nom): stable limit cycle"
@@ -334,7 +335,7 @@ claims:
     value: cycle
     unit: "-"
     tolerance: exact
-    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: B}}
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: B, column: settled}}
   - id: scenario_C
     group: transients
     claim: "point C (U = 0.7 U_nom): stable equilibrium"
@@ -342,7 +343,7 @@ claims:
     value: equilibrium
     unit: "-"
     tolerance: exact
-    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario.csv}, args: {phase: C}}
+    check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: C, column: settled}}
   - id: cycle_B_stable
     group: transients
     claim: "the limit cycle at U = 0.89 U_nom is stable"
@@ -366,7 +367,7 @@ claims:
     value: 0
     unit: "hidden attractors"
     tolerance: exact
-    check: {function: no_hidden, inputs: {attractors: results/transients/attractors.csv}}
+    check: {function: no_hidden, inputs: {attractors: results/cycles/hidden_search.csv}}
   # ---------------------------------------------------------------- input parameters (config must hold them)
   - id: param_r
     group: parameters

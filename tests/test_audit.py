@@ -265,40 +265,52 @@ def test_hopf_supercritical(manifest, config, tmp_path):
     assert evaluate(c, config).status == "deviates"
 
 
-def readings(default_interval, other_interval, method="rh_raw"):
-    return pd.DataFrame(
-        {
-            "flux": ["closed_form", "printed"],
-            "T_c": [8.0, 4.0],
-            "method": [method, method],
-            "default": [True, False],
-            "gamma_1": [default_interval[0], other_interval[0]],
-            "gamma_2": [default_interval[1], other_interval[1]],
-            "all_unstable": [False, True],
-        }
-    )
+def readings(default_interval, other_interval, method="routh_hurwitz", point="printed_mg", default_col=True):
+    """A two-row readings map; the first row is the default reading (by column or by matching the config)."""
+    df = pd.DataFrame({
+        "flux": ["closed_form", "printed"], "deadband": ["neglected", "neglected"], "inertia": ["J", "J"],
+        "T_c": [8.0, 4.0], "sigma": [1.0, 1.0], "point": [point, point], "method": [method, method],
+        "gamma_1": [default_interval[0], other_interval[0]], "gamma_2": [default_interval[1], other_interval[1]],
+        "verdict": ["interval", "all_unstable"], "status": ["ok", "ok"],
+    })  # fmt: skip
+    if default_col:
+        df["default"] = [True, False]
+    return df
 
 
-def test_readings_interval(manifest, config, tmp_path):
-    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.841, 1.169), (0.5, 0.6)))
-    assert evaluate(c, config).status == "reproduced"
-    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (0.842, 1.168)))
-    out = evaluate(c, config)
+@pytest.mark.parametrize("default_col", [True, False])
+def test_readings_interval(manifest, config, tmp_path, default_col):
+    def run(d, o, **kw):
+        c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings(d, o, default_col=default_col, **kw))
+        return evaluate(c, config)
+
+    assert run((0.841, 1.169), (0.5, 0.6)).status == "reproduced"
+    out = run((0.86, 0.89), (0.842, 1.168))
     assert out.status == "depends on reading" and "flux=printed" in out.reason
-    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (np.nan, np.nan)))
-    assert evaluate(c, config).status == "deviates"
-    c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings((0.86, 0.89), (0.8, 1.0), method="lsq_rh"))
-    assert evaluate(c, config).status == "not computed"  # no rows for this method: contract not met
+    assert run((0.86, 0.89), (np.nan, np.nan)).status == "deviates"
+    assert run((0.841, 1.169), (0.5, 0.6), point="refined").status == "not computed"  # no printed_* rows
+
+
+def test_readings_default_by_config_not_in_map(manifest, config, tmp_path):
+    """With the configured T_c off the map's grid, a match elsewhere is 'depends on reading', never 'reproduced'."""
+    cfg = copy.deepcopy(config)
+    cfg["parameters"]["governor"]["T_c"]["value"] = 5.94
+    df = readings((0.841, 1.169), (0.5, 0.6), default_col=False)
+    out = evaluate(at(claim(manifest, "interval_rh_raw"), tmp_path, readings=df), cfg)
+    assert out.status == "depends on reading" and "T_c=8," in out.reason
+    df = readings((0.7, 0.8), (0.5, 0.6), default_col=False)
+    out = evaluate(at(claim(manifest, "interval_rh_raw"), tmp_path, readings=df), cfg)
+    assert out.status == "deviates" and out.ours == "default not in map"
 
 
 def test_readings_all_unstable(manifest, config, tmp_path):
-    c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=readings((0.86, 0.89), (0, 2), method="eig_raw"))
+    c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=readings((0.86, 0.89), (0, 2), method="eig"))
     assert evaluate(c, config).status == "depends on reading"
-    df = readings((0.86, 0.89), (0, 2), method="eig_raw")
-    df["all_unstable"] = [True, False]
+    df = readings((0.86, 0.89), (0, 2), method="eig")
+    df["verdict"] = ["all_unstable", "interval"]
     c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=df)
     assert evaluate(c, config).status == "reproduced"
-    df["all_unstable"] = [False, False]
+    df["verdict"] = ["interval", "all_stable"]
     c = at(claim(manifest, "eig_all_unstable"), tmp_path, readings=df)
     assert evaluate(c, config).status == "deviates"
 
@@ -313,6 +325,13 @@ def equilibria(stable_other: bool):
     rows.append({"gamma": 1.2, "theta": theta_0, "stable": True})
     rows.append({"gamma": 1.2, "theta": 3.0, "stable": False})
     return pd.DataFrame(rows)
+
+
+def test_equilibria_stability_text_column(manifest, config, tmp_path):
+    df = equilibria(False)
+    df["stability"] = np.where(df.pop("stable"), "stable", "unstable")
+    c = at(claim(manifest, "other_equilibria_unstable"), tmp_path, equilibria=df)
+    assert evaluate(c, config).status == "reproduced"
 
 
 def test_equilibria_checks(manifest, config, tmp_path):
@@ -348,24 +367,28 @@ def test_mu0_not_saturated(manifest, config, tmp_path):
 
 def test_transient_interval(manifest, config, tmp_path):
     g = np.round(np.arange(0.80, 0.96, 0.01), 2)
-    df = pd.DataFrame({"gamma": g, "unstable": (g >= 0.85) & (g <= 0.91)})
+    df = pd.DataFrame({"gamma": np.tile(g, 2), "deadband": ["neglected"] * g.size + ["respected"] * g.size,
+                       "grows_after_100s": np.r_[(g >= 0.85) & (g <= 0.91), g > 0]})  # fmt: skip
     c = at(claim(manifest, "interval_transient"), tmp_path, scan=df)
-    assert evaluate(c, config).status == "depends on reading"  # calibrated T_c
-    df = pd.DataFrame({"gamma": g, "unstable": (g >= 0.87) & (g <= 0.89)})
+    assert evaluate(c, config).status == "depends on reading"  # calibrated T_c; the respected rows are ignored
+    df = pd.DataFrame({"gamma": g, "grows_after_100s": (g >= 0.87) & (g <= 0.89)})
     c = at(claim(manifest, "interval_transient"), tmp_path, scan=df)
     assert evaluate(c, config).status == "deviates"
 
 
 def test_scenario(manifest, config, tmp_path):
-    df = pd.DataFrame(
-        {"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "outcome": ["equilibrium", "cycle", "equilibrium"]}
-    )
+    df = pd.DataFrame({"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "settled": ["equilibrium", "oscillation",
+                       "equilibrium"], "operating": [True, False, True], "equilibrium_theta": [0.451, np.nan, 0.451]})  # fmt: skip
     for phase in "ABC":
         c = at(claim(manifest, f"scenario_{phase}"), tmp_path, scenario=df)
-        assert evaluate(c, config).status == "reproduced"
-    df.loc[1, "outcome"] = "equilibrium"
+        assert evaluate(c, config).status == "reproduced", phase
+    df.loc[1, "settled"] = "decaying oscillation"
     c = at(claim(manifest, "scenario_B"), tmp_path, scenario=df)
     assert evaluate(c, config).status == "deviates"
+    df.loc[0, ["operating", "equilibrium_theta"]] = [False, 3.685]  # settles, but not on the operating equilibrium
+    c = at(claim(manifest, "scenario_A"), tmp_path, scenario=df)
+    out = evaluate(c, config)
+    assert out.status == "deviates" and "3.685" in out.reason
 
 
 def amplitude(peak: float):
@@ -406,11 +429,21 @@ def test_cycle_stable(manifest, config, tmp_path):
     assert evaluate(c, config).status == "deviates"
 
 
+def test_no_hidden_derived_from_runs(manifest, config, tmp_path):
+    df = pd.DataFrame({"gamma": [0.8775, 0.92], "operating_locally_stable": [False, True],
+                       "settled": ["oscillation", "equilibrium"], "status": "ok"})  # fmt: skip
+    c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
+    assert evaluate(c, config).status == "reproduced"  # the oscillation is self-excited (equilibrium unstable)
+    df.loc[1, "settled"] = "oscillation"
+    c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
+    assert evaluate(c, config).status == "deviates"
+
+
 def test_no_hidden(manifest, config, tmp_path):
-    df = pd.DataFrame({"gamma": [0.8, 0.88], "classification": ["none", "self-excited"]})
+    df = pd.DataFrame({"gamma": [0.8, 0.88], "class": ["none", "self-excited"]})
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
     assert evaluate(c, config).status == "reproduced"
-    df.loc[0, "classification"] = "hidden"
+    df.loc[0, "class"] = "hidden"
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
     assert evaluate(c, config).status == "deviates"
 
