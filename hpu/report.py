@@ -22,23 +22,13 @@ def build_pdf(main_tex: str, output_pdf: str, log_path: str, epoch: str = "0") -
     build = out.parent / "build"
     build.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, SOURCE_DATE_EPOCH=os.environ.get("SOURCE_DATE_EPOCH", epoch), FORCE_SOURCE_DATE="1")
-    cmd = [
-        "latexmk",
-        "-g",
-        "-pdf",
-        "-interaction=nonstopmode",
-        "-halt-on-error",
-        "-file-line-error",
-        f"-outdir={build}",
-        str(main),
-    ]
+    cmd = ["latexmk", "-g", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+           f"-outdir={build}", str(main)]  # fmt: skip
     Path(log_path).parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w") as log:
         proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, check=False)
     if proc.returncode != 0:
-        raise RuntimeError(
-            f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log"
-        )
+        raise RuntimeError(f"latexmk failed on {main} (exit {proc.returncode}); see {log_path} and {build}/{main.stem}.log")
     with atomic_path(out) as tmp:
         shutil.copyfile(build / f"{main.stem}.pdf", tmp)
 

@@ -267,12 +267,21 @@ def test_hopf_supercritical(manifest, config, tmp_path):
 
 def readings(default_interval, other_interval, method="routh_hurwitz", point="printed_mg", default_col=True):
     """A two-row readings map; the first row is the default reading (by column or by matching the config)."""
-    df = pd.DataFrame({
-        "flux": ["closed_form", "printed"], "deadband": ["neglected", "neglected"], "inertia": ["J", "J"],
-        "T_c": [8.0, 4.0], "sigma": [1.0, 1.0], "point": [point, point], "method": [method, method],
-        "gamma_1": [default_interval[0], other_interval[0]], "gamma_2": [default_interval[1], other_interval[1]],
-        "verdict": ["interval", "all_unstable"], "status": ["ok", "ok"],
-    })  # fmt: skip
+    df = pd.DataFrame(
+        {
+            "flux": ["closed_form", "printed"],
+            "deadband": ["neglected", "neglected"],
+            "inertia": ["J", "J"],
+            "T_c": [8.0, 4.0],
+            "sigma": [1.0, 1.0],
+            "point": [point, point],
+            "method": [method, method],
+            "gamma_1": [default_interval[0], other_interval[0]],
+            "gamma_2": [default_interval[1], other_interval[1]],
+            "verdict": ["interval", "all_unstable"],
+            "status": ["ok", "ok"],
+        }
+    )
     if default_col:
         df["default"] = [True, False]
     return df
@@ -367,8 +376,13 @@ def test_mu0_not_saturated(manifest, config, tmp_path):
 
 def test_transient_interval(manifest, config, tmp_path):
     g = np.round(np.arange(0.80, 0.96, 0.01), 2)
-    df = pd.DataFrame({"gamma": np.tile(g, 2), "deadband": ["neglected"] * g.size + ["respected"] * g.size,
-                       "grows_after_100s": np.r_[(g >= 0.85) & (g <= 0.91), g > 0]})  # fmt: skip
+    df = pd.DataFrame(
+        {
+            "gamma": np.tile(g, 2),
+            "deadband": ["neglected"] * g.size + ["respected"] * g.size,
+            "grows_after_100s": np.r_[(g >= 0.85) & (g <= 0.91), g > 0],
+        }
+    )
     c = at(claim(manifest, "interval_transient"), tmp_path, scan=df)
     assert evaluate(c, config).status == "depends on reading"  # calibrated T_c; the respected rows are ignored
     df = pd.DataFrame({"gamma": g, "grows_after_100s": (g >= 0.87) & (g <= 0.89)})
@@ -377,8 +391,15 @@ def test_transient_interval(manifest, config, tmp_path):
 
 
 def test_scenario(manifest, config, tmp_path):
-    df = pd.DataFrame({"phase": ["A", "B", "C"], "gamma": [1.0, 0.89, 0.7], "settled": ["equilibrium", "oscillation",
-                       "equilibrium"], "operating": [True, False, True], "equilibrium_theta": [0.451, np.nan, 0.451]})  # fmt: skip
+    df = pd.DataFrame(
+        {
+            "phase": ["A", "B", "C"],
+            "gamma": [1.0, 0.89, 0.7],
+            "settled": ["equilibrium", "oscillation", "equilibrium"],
+            "operating": [True, False, True],
+            "equilibrium_theta": [0.451, np.nan, 0.451],
+        }
+    )
     for phase in "ABC":
         c = at(claim(manifest, f"scenario_{phase}"), tmp_path, scenario=df)
         assert evaluate(c, config).status == "reproduced", phase
@@ -430,8 +451,14 @@ def test_cycle_stable(manifest, config, tmp_path):
 
 
 def test_no_hidden_derived_from_runs(manifest, config, tmp_path):
-    df = pd.DataFrame({"gamma": [0.8775, 0.92], "operating_locally_stable": [False, True],
-                       "settled": ["oscillation", "equilibrium"], "status": "ok"})  # fmt: skip
+    df = pd.DataFrame(
+        {
+            "gamma": [0.8775, 0.92],
+            "operating_locally_stable": [False, True],
+            "settled": ["oscillation", "equilibrium"],
+            "status": "ok",
+        }
+    )
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
     assert evaluate(c, config).status == "reproduced"  # the oscillation is self-excited (equilibrium unstable)
     df.loc[1, "settled"] = "oscillation"
