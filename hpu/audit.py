@@ -796,7 +796,7 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
     lines = [
         r"\begin{longtable}{@{}"
         + "".join(
-            rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.25, 0.095, 0.10, 0.075, 0.10, 0.30)
+            rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.235, 0.105, 0.10, 0.075, 0.11, 0.275)
         )
         + "@{}}",
         r"\caption{Reproduction audit: every number of the paper (manifest \texttt{paper/published.yaml}) against "
@@ -909,7 +909,7 @@ def figure_index_tex(df: pd.DataFrame) -> str:
     head = r"\textbf{label} & \textbf{sec.} & \textbf{caption in the paper} & \textbf{status} & \textbf{how / why} \\"
     lines = [
         r"\begin{longtable}{@{}"
-        + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.15, 0.04, 0.36, 0.12, 0.27))
+        + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.17, 0.04, 0.31, 0.11, 0.26))
         + "@{}}",
         r"\caption{The 18 figures of the paper, by label.}\label{tab:figures}\\",
         r"\toprule",
@@ -924,7 +924,7 @@ def figure_index_tex(df: pd.DataFrame) -> str:
         r"\endfoot",
     ]
     for _, r in df.iterrows():
-        label = rf"\hpufigref{{{r['label']}}}{{\texttt{{{_esc(r['label'])}}}}}"
+        label = rf"\hpufigref{{{r['label']}}}{{\texttt{{\footnotesize {r['label'].replace('_', chr(92) + '_')}}}}}"
         lines.append(
             "{}"
             + " & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])

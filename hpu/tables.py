@@ -182,7 +182,7 @@ def derived_tex(df: pd.DataFrame) -> str:
     sees how it rounds.
     """
     lines = [
-        r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.42\linewidth}rrrl@{}}",
+        r"\begin{tabular}{@{}l>{\raggedright\arraybackslash}p{0.36\linewidth}rrrl@{}}",
         r"\toprule",
         r"quantity & formula (as printed) & printed & computed & rel.\ error & status \\",
         r"\midrule",
@@ -226,12 +226,12 @@ def group_tex(df: pd.DataFrame, with_note: bool) -> str:
     """Tables 1, 2 and the assumptions: symbol, value (as printed), unit, source (and note)."""
     if with_note:
         spec = (
-            r"@{}l>{\raggedleft\arraybackslash}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.06\linewidth}"
-            r">{\raggedright\arraybackslash}p{0.34\linewidth}>{\raggedright\arraybackslash}p{0.34\linewidth}@{}"
+            r"@{}l>{\raggedleft\arraybackslash}p{0.10\linewidth}>{\raggedright\arraybackslash}p{0.06\linewidth}"
+            r">{\raggedright\arraybackslash}p{0.31\linewidth}>{\raggedright\arraybackslash}p{0.31\linewidth}@{}"
         )
         head = r"symbol & value & unit & our value rests on & why / note \\"
     else:
-        spec = r"@{}lr>{\raggedright\arraybackslash}p{0.12\linewidth}>{\raggedright\arraybackslash}p{0.56\linewidth}@{}"
+        spec = r"@{}lr>{\raggedright\arraybackslash}p{0.12\linewidth}>{\raggedright\arraybackslash}p{0.50\linewidth}@{}"
         head = r"symbol & value & unit & source in the paper \\"
     lines = [rf"\begin{{tabular}}{{{spec}}}", r"\toprule", head, r"\midrule"]
     for _, r in df.iterrows():
