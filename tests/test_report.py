@@ -198,3 +198,62 @@ def test_dag_has_every_figure_target_and_lint_is_clean():
         assert re.search(rf"\b{rule}\b", out), rule
     lint = subprocess.run([snakemake, "--lint"], cwd=ROOT, env=env, capture_output=True, text=True)
     assert "Congratulations" in lint.stdout + lint.stderr, lint.stdout + lint.stderr
+
+
+# ----------------------------------------------------------------- end to end
+
+
+def _recompute(c: dict, root: Path, config: dict) -> float | None:
+    """Our value of a results-based claim, recomputed from its input files without hpu.audit (None: no recipe)."""
+    import pandas as pd
+
+    fn = c["check"]["function"]
+    inputs = {k: root / v for k, v in c["check"].get("inputs", {}).items()}
+    if fn == "derived_parameter":
+        df = pd.read_csv(inputs["derived"])
+        return float(df.loc[df["name"] == c["check"]["args"]["name"], "computed"].iloc[0])
+    if fn == "hopf_interval":
+        g = pd.read_csv(inputs["hopf"])["gamma"]
+        return float(g.max() - g.min())
+    if fn == "amplitude_peak":
+        df = pd.read_csv(inputs["amplitude"])
+        df = df[df["status"] == "ok"]
+        return float(df.loc[df["amplitude_s"].idxmax(), "gamma"])
+    return None
+
+
+@pytest.mark.e2e
+def test_clean_build_audit_recomputed(tmp_path, config):
+    """A clean build of a copy of the repository on the test config; every reproduced claim recomputed."""
+    import pandas as pd
+
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    for f in files:
+        dst = tmp_path / f
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        dst.write_bytes((ROOT / f).read_bytes())
+    env = dict(os.environ, PYTHONPATH=str(tmp_path), SOURCE_DATE_EPOCH="0")
+    snakemake = str(Path(sys.executable).with_name("snakemake"))
+    proc = subprocess.run([snakemake, "--cores", "2", "--configfile", "tests/config.test.yaml"], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert (tmp_path / "results" / "report" / "hpu-report.pdf").exists()
+    for label in SCHEMATICS:
+        assert (tmp_path / "results" / "figures" / f"{label}.png").exists()
+    audit = pd.read_csv(tmp_path / "results" / "reproduction.csv", keep_default_na=False)
+    manifest = load_manifest(tmp_path / "paper" / "published.yaml")
+    assert list(audit["id"]) == [c["id"] for c in manifest["claims"]]
+    claims = {c["id"]: c for c in manifest["claims"]}
+    from hpu.audit import tolerance_of, within
+
+    n = 0
+    for _, row in audit[audit["status"] == "reproduced"].iterrows():
+        c = claims[row["id"]]
+        ours = _recompute(c, tmp_path, config)
+        if ours is None or isinstance(c["value"], list):
+            continue
+        assert within(float(c["value"]), ours, tolerance_of(c)), f"{row['id']}: {ours} vs {c['value']}"
+        n += 1
+    assert n >= 8  # at least the derived parameters that reproduce
+    prov = (tmp_path / "results" / "tex" / "provenance.tex").read_text()
+    assert r"1970-01-01 00:00 UTC (SOURCE\_DATE\_EPOCH)" in prov
