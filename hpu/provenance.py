@@ -106,12 +106,19 @@ def solver_settings(config: dict) -> list[tuple[str, str]]:
     """(dotted key, value) of every solver or tolerance setting under ``config['analysis']``."""
     found = []
 
+    def leaves(node, path):
+        if isinstance(node, dict):
+            for k, v in node.items():
+                leaves(v, f"{path}.{k}")
+        else:
+            found.append((path, json.dumps(node) if isinstance(node, list) else str(node)))
+
     def walk(node, path):
         if isinstance(node, dict):
             for k, v in node.items():
                 key = f"{path}.{k}"
                 if k in SOLVER_KEYS or k.endswith(("_tol", "_rtol", "_atol", "_method", "_solver")):
-                    found.append((key, json.dumps(v) if isinstance(v, (dict, list)) else str(v)))
+                    leaves(v, key)
                 else:
                     walk(v, key)
 

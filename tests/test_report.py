@@ -154,7 +154,8 @@ def test_solver_settings_found():
         }
     }
     keys = dict(solver_settings(cfg))
-    assert "analysis.transients.solver" in keys and "analysis.transients.t_end" in keys
+    assert keys["analysis.transients.solver.method"] == "Radau" and keys["analysis.transients.solver.rtol"] == "1e-09"
+    assert keys["analysis.transients.t_end"] == "1000"
     assert not any(k.startswith("analysis.balance") for k in keys)
 
 
