@@ -932,3 +932,29 @@ def figure_index_tex(df: pd.DataFrame) -> str:
         )
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"
+
+
+def findings_tex(df: pd.DataFrame) -> str:
+    """The findings: every claim that deviates or depends on a reading, with its reason, as a list.
+
+    Generated from the audit so that the summary cannot drift from the table.
+    """
+    lines = [r"\begin{itemize}\itemsep1pt"]
+    order = ["stability", "transients", "operating point", "derived parameters", "parameters"]
+    body = df[~df["id"].str.startswith("param_")].copy()
+    body["_g"] = body["group"].map(lambda g: order.index(g) if g in order else len(order))
+    body = body.sort_values("_g", kind="stable")
+    for status, head in (("deviates", "Deviates"), ("depends on reading", "Depends on a reading")):
+        rows = body[body["status"] == status]
+        for _, r in rows.iterrows():
+            lines.append(
+                rf"\item \textbf{{{head}:}} {_esc(r['claim'])} --- published {_esc(r['published'])}, "
+                rf"ours {_esc(r['ours'])}; {_esc(r['reason'])}."
+            )
+    if len(lines) == 1:
+        lines.append(r"\item Every claim of the paper is reproduced under the default reading.")
+    n_nc = int((df["status"] == "not computed").sum())
+    if n_nc:
+        lines.append(rf"\item {n_nc} claims are not computed in this build (their stage is missing).")
+    lines.append(r"\end{itemize}")
+    return "\n".join(lines) + "\n"

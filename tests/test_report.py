@@ -171,7 +171,7 @@ def test_provenance_block(config, monkeypatch):
 
 def test_no_hand_typed_numbers_in_report_sections():
     """My sections quote no decimal numbers: they come from macros and generated tables."""
-    for name in ("introduction", "model", "figures_schematic", "audit", "inconsistencies", "provenance"):
+    for name in ("introduction", "model", "figures_schematic", "findings", "audit", "inconsistencies", "provenance"):
         text = (ROOT / "paper" / "sections" / f"{name}.tex").read_text()
         text = re.sub(r"%.*", "", text)
         text = re.sub(r"\\(label|ref|texttt|generated|paperfigure\[[^]]*\]|input)\{[^}]*\}", "", text)

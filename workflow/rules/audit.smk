@@ -23,6 +23,7 @@ rule audit:
         csv=f"{RESULTS}/reproduction.csv",
         tex=f"{TEX}/audit_table.tex",
         macros=f"{TEX}/macros_audit.tex",
+        findings=f"{TEX}/findings.tex",
     log:
         f"{RESULTS}/logs/audit.log",
     params:
@@ -83,5 +84,13 @@ rule provenance:
 
 REPORT_INPUTS.extend(
     f"{TEX}/{name}.tex"
-    for name in ("audit_table", "macros_audit", "figure_index", "inconsistencies_table", "macros_inconsistencies", "provenance")
+    for name in (
+        "audit_table",
+        "macros_audit",
+        "findings",
+        "figure_index",
+        "inconsistencies_table",
+        "macros_inconsistencies",
+        "provenance",
+    )
 )

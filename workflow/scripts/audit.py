@@ -1,6 +1,6 @@
 """Evaluate the published-values manifest against the results; write the audit CSV, table and macros."""
 
-from hpu.audit import audit_macros, audit_tex, load_manifest, run_audit
+from hpu.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
 from hpu.io import write_csv, write_text
 from hpu.workflow import script_config
 
@@ -13,3 +13,4 @@ if cfg["analysis"]["audit"]["require_all"] and len(missing):
 write_csv(df, snakemake.output.csv)  # noqa: F821
 write_text(audit_tex(df), snakemake.output.tex)  # noqa: F821
 write_text(audit_macros(df, manifest), snakemake.output.macros)  # noqa: F821
+write_text(findings_tex(df), snakemake.output.findings)  # noqa: F821
