@@ -63,6 +63,18 @@ figures:
   - {label: amplituda, section: "9", kind: regenerated, source: cycles,
      caption: "Amplitude of oscillations for different voltages U = beta U_nom"}
 
+context:
+  # Numbers the paper quotes from other sources or uses as settings: recorded for
+  # completeness, not audited (no model computation can confirm or refute them).
+  - {value: "99%, 84%, 59%, 58%, 18%", location: "Sec. 1", what: "share of hydro in the electricity of Norway, Brazil, Austria, Canada, Russia (Wagner 2011)"}
+  - {value: 1988, location: "Abstract; Sec. 1", what: "year of the full-scale tests (technical report No. 1008)"}
+  - {value: 2009, location: "Abstract; Sec. 1", what: "year of the accident"}
+  - {value: "0.8 ... 0.9", location: "Sec. 3", what: "usual nominal power factor cos theta_0 (Karapetyan)"}
+  - {value: "1000 s", location: "Sec. 9", what: "integration time of the transient stability test (a setting of the transient stage)"}
+  - {value: "0.89, 0.7", location: "Sec. 9", what: "voltages of points B and C (inputs of the scenario)"}
+  - {value: "(0, 1, 0, 0, 0, 0, 0, 0, 0)", location: "Sec. 9, item 1", what: "initial data of the scenario (an input)"}
+  - {value: "RO-230/833-B-677, SVF-1285/275-42 UHL4", location: "Sec. 7, Tables 1-2", what: "turbine and generator types"}
+
 claims:
   # ---------------------------------------------------------------- rated speed, angle
   - id: omega_0

@@ -479,3 +479,12 @@ def test_contract_violation_is_reported_not_fatal(manifest, config, tmp_path):
     c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=pd.DataFrame({"gamma": [0.88]}))
     out = evaluate(c, config)
     assert out.status == "not computed" and "amplitude_s" in out.reason
+
+
+def test_findings_list_only_non_reproduced(real_audit):
+    from hpu.audit import findings_tex
+
+    tex = findings_tex(real_audit)
+    assert "30 mHz" in tex  # deviates
+    assert "arccos 0.9 = 25.84" not in tex  # reproduced rows are not findings
+    assert "not computed in this build" in tex
