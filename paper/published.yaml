@@ -31,7 +31,7 @@ figures:
      reason: "block diagram redrawn from the text: turbine, generator, governor, network; signals s, mu, M_T, M_G, U"}
   - {label: pic_rotor_stator, section: "3", kind: redrawn, source: paper/figures/pic_rotor_stator.tex,
      caption: "Synchronous generator. (a) rotor: 1 field winding, 2 damper winding; (b) stator: 3 stator winding",
-     reason: "photographs in the original (presumably); schematic cross-sections redrawn from the caption"}
+     reason: "the original images are not available; schematic cross-sections redrawn from the caption"}
   - {label: scheme-coordinates, section: "3", kind: redrawn, source: paper/figures/scheme-coordinates.tex,
      caption: "The rotating coordinate system (d, q): axes (rd, rq) fixed to the rotor; axes (d, q) fixed to the stator field",
      reason: "coordinate sketch redrawn from the caption and the definition of theta"}
