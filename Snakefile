@@ -10,6 +10,8 @@ configfile: "config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
 include: "workflow/rules/consistent.smk"
+include: "workflow/rules/schematics.smk"
+include: "workflow/rules/audit.smk"
 include: "workflow/rules/report.smk"
 
 

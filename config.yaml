@@ -92,3 +92,6 @@ analysis:
       sigma: [1.0, 2.0, 3.333, 5.0, 10.0, 15.0, 25.0, 35.0, 50.0]
       T_c: [0.2, 0.3, 0.5, 1.0, 2.0, 4.0, 8.0]
       gamma_grid: {start: 0.05, stop: 1.5, num: 59}
+  audit:                       # the reproduction audit (paper/published.yaml against the results), issue 5
+    manifest: paper/published.yaml
+    require_all: false         # true: the audit rule fails if any claim is 'not computed' (set in the merged DAG)

@@ -13,3 +13,6 @@ analysis:
       sigma: [3.333, 25.0]
       T_c: [0.5, 8.0]
       gamma_grid: {start: 0.1, stop: 1.5, num: 15}
+  audit:
+    manifest: paper/published.yaml
+    require_all: false

@@ -45,7 +45,7 @@ def config_subset(*paths):
 
 
 def stage_config(*stages):
-    """The parts of the config an analysis rule depends on: the model and its stages.
+    """The parts of the config that an analysis step depends on (the model and its stages).
 
     Rules pass this (or a narrower :func:`config_subset`) as ``params: config=...``
     and scripts read ``snakemake.params.config`` (never ``snakemake.config``), so

@@ -214,3 +214,10 @@ properties:
               sigma: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
               T_c: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
+      audit:
+        type: object
+        additionalProperties: false
+        required: [manifest, require_all]
+        properties:
+          manifest: {type: string, pattern: "^paper/[A-Za-z0-9_./-]+\\.yaml$"}
+          require_all: {type: boolean}

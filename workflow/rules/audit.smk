@@ -1,0 +1,96 @@
+# The reproduction audit (paper/published.yaml against the results), the figure index,
+# the inconsistencies with evidence, and the provenance block. Issue 5.
+#
+# This file is included after every analysis stage and before report.smk: the audit takes
+# as inputs the manifest's results files that some rule of the workflow can produce (an
+# input function, evaluated once all rules are known); claims whose inputs no rule makes
+# are 'not computed' (with analysis.audit.require_all: true the audit fails instead).
+
+from hpu.audit import load_manifest, manifest_inputs
+from hpu.provenance import git_state
+
+MANIFEST = config["analysis"]["audit"]["manifest"]
+_MANIFEST = load_manifest(MANIFEST)
+AUDIT_OUT = f"{RESULTS}/audit"
+
+
+rule audit:
+    input:
+        manifest=MANIFEST,
+        # the manifest's results files that some rule of the workflow produces
+        results=lambda wc: [p for p in manifest_inputs(_MANIFEST) if any(r.is_producer(p) for r in workflow.rules)],
+    output:
+        csv=f"{RESULTS}/reproduction.csv",
+        tex=f"{TEX}/audit_table.tex",
+        macros=f"{TEX}/macros_audit.tex",
+        findings=f"{TEX}/findings.tex",
+    log:
+        f"{RESULTS}/logs/audit.log",
+    params:
+        config=stage_config("audit"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/audit.py"
+
+
+rule figure_index:
+    input:
+        manifest=MANIFEST,
+    output:
+        csv=f"{AUDIT_OUT}/figure_index.csv",
+        tex=f"{TEX}/figure_index.tex",
+    log:
+        f"{RESULTS}/logs/figure_index.log",
+    params:
+        config=stage_config("audit"),
+        # labels of the paper's figures this build's report includes (results/figures/<label>.pdf)
+        available=lambda wc: sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/figure_index.py"
+
+
+rule inconsistencies:
+    output:
+        csv=f"{AUDIT_OUT}/inconsistencies.csv",
+        tex=f"{TEX}/inconsistencies_table.tex",
+        macros=f"{TEX}/macros_inconsistencies.tex",
+    log:
+        f"{RESULTS}/logs/inconsistencies.log",
+    params:
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/inconsistencies.py"
+
+
+rule provenance:
+    output:
+        tex=f"{TEX}/provenance.tex",
+        json=f"{AUDIT_OUT}/provenance.json",
+    log:
+        f"{RESULTS}/logs/provenance.log",
+    params:
+        config=stage_config(*config["analysis"]),
+        git=git_state(),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/provenance.py"
+
+
+REPORT_INPUTS.extend(
+    f"{TEX}/{name}.tex"
+    for name in (
+        "audit_table",
+        "macros_audit",
+        "findings",
+        "figure_index",
+        "inconsistencies_table",
+        "macros_inconsistencies",
+        "provenance",
+    )
+)
