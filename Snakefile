@@ -9,6 +9,8 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
+include: "workflow/rules/balance.smk"
+include: "workflow/rules/stability.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -74,3 +74,28 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
+  stability:                   # Sec. "Local analysis": equilibria, linearization, Hopf points, readings map
+    gamma_grid: {start: 0.02, stop: 1.6, num: 159}   # equilibria.csv and Fig. eq_lsqnonlin
+    residual_tol: 1.0e-10      # relative residual of a refined equilibrium (hpu.equilibria.relative_residual)
+    linearization:
+      gammas: [0.5, 0.8, 0.86, 0.87, 0.88, 0.89, 0.9, 1.0, 1.2]   # python-control vs complex step, printed Jacobian
+      control_eps: 1.0e-6      # control.linearize step (its default)
+      jacobian_gamma: 0.88     # where the printed Jacobian is compared entry by entry
+      routh_grid: {start: 0.8, stop: 0.95, num: 61}   # eig vs Routh-Hurwitz (float and exact)
+      candidates_grid: {start: 0.5, stop: 1.3, num: 81}  # single sign flips of the printed Jacobian
+    hopf:
+      gamma_grid: {start: 0.5, stop: 1.3, num: 161}
+      xtol: 1.0e-6             # Brent tolerance in gamma
+      h_transversal: 1.0e-5    # central-difference step in gamma for d Re(lambda)/d gamma
+      h_forms: 1.0e-4          # central-difference step (scaled coordinates) for the forms B, C
+    readings_map:
+      gamma_grid: {start: 0.5, stop: 1.3, num: 161}
+      flux: [printed, closed_form]
+      deadband: [respected, neglected]
+      inertia: [J, J_omega_0, base_power]
+      T_c: [4.0, 6.0, 8.0, 10.0, 12.0]
+      sigma: [0.5, 1.0, 2.0]
+      points: [refined, printed_mg, printed_currents, printed_both]
+      chunks: 4                # number of Snakemake chunk jobs of the map
+    calibration:
+      T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed

@@ -119,3 +119,90 @@ def _theta_balancing(U, target, p, mg):
 def mu_0_of_U(U_values, p: Parameters, mg_form: str = "currents") -> list[BalanceSolution]:
     """:func:`solve_balance` over a sequence of voltages."""
     return [solve_balance(float(U), p, mg_form) for U in U_values]
+
+
+def air_gap_power_check(U, theta, p: Parameters) -> dict:
+    """Energy balance at the steady state: which power formula is the generator output.
+
+    At s = 0 the shaft power in per-unit is M_G (omega = 1 p.u.), the stator copper loss is
+    r (i_d^2 + i_q^2), so the electrical output must be M_G - r (i_d^2 + i_q^2). Returns that
+    and (2/3) of both power forms of :func:`power` (the 3/2 is the amplitude-invariant Park factor).
+    """
+    i_d, i_q = steady_currents(U, theta, p)
+    return {
+        "P_shaft": generator_torque_st(U, theta, p),
+        "P_out_energy": generator_torque_st(U, theta, p) - p.r * (i_d**2 + i_q**2),
+        "P_printed_2_3": power(U, theta, p, "printed") / 1.5,
+        "P_park_2_3": power(U, theta, p, "park") / 1.5,
+    }
+
+
+def balance_table(gammas, p: Parameters, mg_form: str = "currents"):
+    """The balance over a gamma grid (Figs. mu_0U, pic_static, PU and the M_G cross-check).
+
+    Columns: gamma, U, mu_0, theta, saturated, status, M_T (at mu_0), M_G_currents and
+    M_G_printed at (U, theta_0), their relative difference, P_printed and P_park at
+    (U, theta_0), P_out_energy (M_G - r |i|^2, times 3/2) and the relative deviation of
+    each power form from it.
+    """
+    import pandas as pd
+
+    rows = []
+    for g in np.asarray(gammas, dtype=float):
+        U = g * p.U_nom
+        sol = solve_balance(U, p, mg_form)
+        mg_c = float(generator_torque_st(U, p.theta_0, p))
+        mg_p = float(generator_torque_printed(U, p.theta_0, p))
+        chk = air_gap_power_check(U, p.theta_0, p)
+        P_out = 1.5 * chk["P_out_energy"]
+        P_pr = float(power(U, p.theta_0, p, "printed"))
+        P_pk = float(power(U, p.theta_0, p, "park"))
+        rows.append(
+            {"gamma": g, "U": U, "mu_0": sol.mu_0, "theta": sol.theta, "saturated": sol.saturated,
+             "status": sol.status, "M_T": float(turbine_torque_st(sol.mu_0, p)), "M_G_currents": mg_c,
+             "M_G_printed": mg_p, "M_G_rel_diff": (mg_p - mg_c) / mg_c if mg_c else float("nan"),
+             "P_printed": P_pr, "P_park": P_pk, "P_out_energy": P_out,
+             "P_printed_rel_dev": (P_pr - P_out) / abs(P_out), "P_park_rel_dev": (P_pk - P_out) / abs(P_out)}
+        )  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str = "currents"):
+    """Fig. pic_statics: M_G(gamma U_nom, theta) over theta in [0, 2 pi) and the levels M_T(mu_0(gamma)).
+
+    Lines i (M_G against theta) and i' (the turbine-torque level at the balance mu_0) for
+    each gamma; their intersections are the balance angles (the equilibria in theta).
+    Returns (curves, levels) DataFrames.
+    """
+    import pandas as pd
+
+    mg = MG_FORMS[mg_form]
+    theta = np.linspace(0.0, 2 * np.pi, n_theta)
+    curves, levels = [], []
+    for i, g in enumerate(gammas, start=1):
+        U = float(g) * p.U_nom
+        sol = solve_balance(U, p, mg_form)
+        curves.append(pd.DataFrame({"line": i, "gamma": float(g), "theta": theta, "M_G": mg(U, theta, p)}))
+        levels.append({"line": i, "gamma": float(g), "mu_0": sol.mu_0, "M_T": float(turbine_torque_st(sol.mu_0, p)),
+                       "theta_balance": sol.theta, "saturated": sol.saturated, "status": sol.status})  # fmt: skip
+    return pd.concat(curves, ignore_index=True), pd.DataFrame(levels)
+
+
+def saturation_gammas(p: Parameters, mg_form: str = "currents") -> dict:
+    """The gamma at which mu_0(gamma) reaches mu_max (and mu_min), by bracketing on (0, 3].
+
+    mu_0 = M_G(U, theta_0) / M_T(1) rises with U; nan where it never reaches the limit.
+    """
+    mg = MG_FORMS[mg_form]
+
+    def mu(g):
+        return float(mg(g * p.U_nom, p.theta_0, p) / turbine_torque_st(1.0, p))
+
+    out = {}
+    grid = np.linspace(1e-3, 3.0, 3001)
+    vals = np.array([mu(g) for g in grid])
+    for name, lim in (("mu_max", p.mu_max), ("mu_min", p.mu_min)):
+        d = vals - lim
+        idx = np.where(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
+        out[name] = float(brentq(lambda g: mu(g) - lim, grid[idx[0]], grid[idx[0] + 1])) if idx.size else float("nan")
+    return out

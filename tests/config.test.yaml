@@ -4,3 +4,28 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]
     gamma_grid: {start: 0.1, stop: 1.5, num: 15}
     mg_form: currents
+  stability:
+    gamma_grid: {start: 0.1, stop: 1.5, num: 15}
+    residual_tol: 1.0e-10
+    linearization:
+      gammas: [0.8, 0.88]
+      control_eps: 1.0e-6
+      jacobian_gamma: 0.88
+      routh_grid: {start: 0.85, stop: 0.9, num: 6}
+      candidates_grid: {start: 0.8, stop: 1.0, num: 5}
+    hopf:
+      gamma_grid: {start: 0.84, stop: 0.92, num: 9}
+      xtol: 1.0e-6
+      h_transversal: 1.0e-5
+      h_forms: 1.0e-4
+    readings_map:
+      gamma_grid: {start: 0.84, stop: 0.92, num: 9}
+      flux: [closed_form]
+      deadband: [neglected]
+      inertia: [J]
+      T_c: [8.0]
+      sigma: [1.0]
+      points: [refined, printed_currents]
+      chunks: 2
+    calibration:
+      T_c_grid: [7.0, 8.0, 9.0]

@@ -172,3 +172,52 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
+      stability:
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, residual_tol, linearization, hopf, readings_map, calibration]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          residual_tol: {$ref: '#/$defs/tolerance'}
+          linearization:
+            type: object
+            additionalProperties: false
+            required: [gammas, control_eps, jacobian_gamma, routh_grid, candidates_grid]
+            properties:
+              gammas: {$ref: '#/$defs/gamma_list'}
+              control_eps: {$ref: '#/$defs/tolerance'}
+              jacobian_gamma: {$ref: '#/$defs/gamma'}
+              routh_grid: {$ref: '#/$defs/gamma_grid'}
+              candidates_grid: {$ref: '#/$defs/gamma_grid'}
+          hopf:
+            type: object
+            additionalProperties: false
+            required: [gamma_grid, xtol, h_transversal, h_forms]
+            properties:
+              gamma_grid: {$ref: '#/$defs/gamma_grid'}
+              xtol: {$ref: '#/$defs/tolerance'}
+              h_transversal: {$ref: '#/$defs/tolerance'}
+              h_forms: {$ref: '#/$defs/tolerance'}
+          readings_map:
+            type: object
+            additionalProperties: false
+            required: [gamma_grid, flux, deadband, inertia, T_c, sigma, points, chunks]
+            properties:
+              gamma_grid: {$ref: '#/$defs/gamma_grid'}
+              flux: {type: array, minItems: 1, uniqueItems: true, items: {enum: [printed, closed_form]}}
+              deadband: {type: array, minItems: 1, uniqueItems: true, items: {enum: [respected, neglected]}}
+              inertia: {type: array, minItems: 1, uniqueItems: true, items: {enum: [J, J_omega_0, base_power]}}
+              T_c: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              sigma: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              points:
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items: {enum: [refined, printed_mg, printed_currents, printed_both]}
+              chunks: {type: integer, minimum: 1, maximum: 1000}
+          calibration:
+            type: object
+            additionalProperties: false
+            required: [T_c_grid]
+            properties:
+              T_c_grid: {type: array, minItems: 2, items: {$ref: '#/$defs/positive_number'}}

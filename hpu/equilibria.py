@@ -1,0 +1,181 @@
+"""All equilibria of system (model) for one voltage, Sec. "Local analysis".
+
+With mu_0 fixed by the balance equation (:func:`hpu.balance.solve_balance`), an
+equilibrium has s = 0, mu_D = 0, Q = C mu_0 sqrt(p_u - p_l), E_q = E_r,
+E_rd = E_rq = 0, and theta = theta_0 + theta_D a root of
+
+    M_G(U, theta) = M_T(mu_0, omega_0)          (eq. balance)
+
+on [0, 2 pi). M_G is a trigonometric polynomial of degree 2 in theta (the product
+of two currents linear in sin and cos), so there are 0 to 4 roots, as the paper
+says. Each root gives a putative equilibrium (:func:`hpu.model.steady_state`),
+which is refined on the full nine-state right-hand side by a Newton iteration in
+scaled coordinates with the complex-step Jacobian (the paper used MATLAB's
+lsqnonlin) to a relative residual <= ``tol`` (:func:`relative_residual`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hpu.balance import MG_FORMS, solve_balance, turbine_torque_st
+from hpu.linear import critical_pair, sorted_eigenvalues
+from hpu.model import jacobian, pack, rhs, steady_state
+from hpu.params import Parameters
+
+TWO_PI = 2.0 * np.pi
+
+
+def relative_residual(x: np.ndarray, U: float, mu_0: float, P: np.ndarray) -> float:
+    """max_i |f_i(x)| / s_i, with s_i = sum_k |J_ik x_k| + |f_i(0-state terms)|.
+
+    s_i is the size of the terms that cancel in equation i (the Jacobian row times the
+    state, plus the forcing the row carries at x = 0, e.g. omega_0 U sin(theta)). An
+    equation that is exactly 0 (s_i = 0) contributes 0.
+    """
+    f = rhs(x, U, mu_0, P)
+    Jm = jacobian(x, U, mu_0, P)
+    scale = np.abs(Jm) @ np.abs(x) + np.abs(rhs(np.zeros_like(x) + _zero_state_offset(x), U, mu_0, P))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.where(scale > 0, np.abs(f) / scale, np.where(f == 0, 0.0, np.inf))
+    return float(r.max())
+
+
+def _zero_state_offset(x):
+    # the zero state keeps Q and theta_D (Q = 0 would divide nothing but keeps the turbine terms finite)
+    z = np.zeros_like(x)
+    z[0] = x[0]
+    z[2] = x[2]
+    return z
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """One equilibrium of system (model)."""
+
+    gamma: float
+    U: float
+    mu_0: float
+    index: int  # 0 for theta = theta_0 (the operating point), 1.. for the others, by theta
+    theta: float  # theta_0 + theta_D^st, in [0, 2 pi)
+    x: np.ndarray = field(repr=False)  # the refined state
+    residual: float  # relative residual after refinement
+    residual_putative: float  # relative residual of the closed-form state
+    iterations: int
+    eigenvalues: np.ndarray = field(repr=False)
+    status: str  # "ok" or "not_converged"
+    reason: str = ""
+
+    @property
+    def max_real(self) -> float:
+        return float(self.eigenvalues.real.max())
+
+    @property
+    def stable(self) -> bool:
+        return self.max_real < 0.0
+
+
+def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str = "currents", n_grid: int = 4096) -> list[float]:
+    """All theta in [0, 2 pi) with M_G(U, theta) = M_T(mu_0) (eq. balance), by bracketing."""
+    mg = MG_FORMS[mg_form]
+    target = turbine_torque_st(mu_0, p)
+    grid = np.linspace(0.0, TWO_PI, n_grid + 1)
+    g = mg(U, grid, p) - target
+    roots = []
+    for i in range(n_grid):
+        if g[i] == 0.0:
+            roots.append(float(grid[i]))
+        elif g[i] * g[i + 1] < 0.0:
+            roots.append(float(brentq(lambda t: mg(U, t, p) - target, grid[i], grid[i + 1], xtol=1e-15, rtol=1e-15)))
+    return roots
+
+
+def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float = 1e-10, max_iter: int = 20):
+    """Newton iteration on rhs(x) = 0 in scaled coordinates z = x / max(|x0|, 1).
+
+    Returns (x, relative residual, iterations). theta_D keeps its branch (mod 2 pi).
+    """
+    sc = np.maximum(np.abs(x0), 1.0)
+    x = x0.copy()
+    res = relative_residual(x, U, mu_0, P)
+    it = 0
+    while res > tol and it < max_iter:
+        f = rhs(x, U, mu_0, P)
+        Jz = jacobian(x, U, mu_0, P) * sc[None, :]
+        dz = np.linalg.lstsq(Jz, -f, rcond=None)[0]
+        x_new = x + sc * dz
+        res_new = relative_residual(x_new, U, mu_0, P)
+        it += 1
+        if not res_new < res:
+            break
+        x, res = x_new, res_new
+    return x, res, it
+
+
+def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> list[Equilibrium]:
+    """Every equilibrium with theta in [0, 2 pi) at U = gamma U_nom, refined and classified.
+
+    mu_0 comes from :func:`hpu.balance.solve_balance` (clamped and balanced by theta where it
+    saturates). Index 0 is the root nearest the balance angle (theta_0 unless mu_0 saturates).
+    """
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p, mg_form)
+    if bal.status != "ok":
+        return []
+    P = pack(p)
+    roots = theta_roots(U, bal.mu_0, p, mg_form)
+    if not roots:
+        return []
+    theta_op = bal.theta % TWO_PI
+    dist = [abs(np.angle(np.exp(1j * (t - theta_op)))) for t in roots]
+    order = [int(np.argmin(dist))] + [i for i in np.argsort(roots) if i != int(np.argmin(dist))]
+    out = []
+    for idx, i in enumerate(order):
+        theta = roots[i] if idx else theta_op
+        x0 = steady_state(U, theta - p.theta_0, bal.mu_0, p)
+        res0 = relative_residual(x0, U, bal.mu_0, P)
+        x, res, it = refine(x0, U, bal.mu_0, P, tol=tol)
+        ev = sorted_eigenvalues(jacobian(x, U, bal.mu_0, P))
+        ok = res <= tol and np.all(np.isfinite(x))
+        out.append(
+            Equilibrium(gamma=gamma, U=U, mu_0=bal.mu_0, index=idx, theta=(p.theta_0 + x[0]) % TWO_PI, x=x,
+                        residual=res, residual_putative=res0, iterations=it, eigenvalues=ev,
+                        status="ok" if ok else "not_converged",
+                        reason="" if ok else f"relative residual {res:.3g} > {tol:g} after {it} Newton steps")
+        )  # fmt: skip
+    return out
+
+
+def operating_point(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> Equilibrium | None:
+    """The equilibrium theta = theta_0 (index 0) at U = gamma U_nom, or None."""
+    eqs = find_equilibria(gamma, p, mg_form, tol)
+    return eqs[0] if eqs else None
+
+
+def equilibrium_row(eq: Equilibrium, labels: dict) -> dict:
+    """A results row: labels, gamma, index, theta, state, residuals, eigenvalue summary, stability."""
+    from hpu.model import STATE_NAMES
+
+    lam = critical_pair(eq.eigenvalues)
+    real_ev = eq.eigenvalues[np.abs(eq.eigenvalues.imag) <= 1e-8 * np.abs(eq.eigenvalues).max()]
+    row = dict(labels)
+    row.update(gamma=eq.gamma, U=eq.U, mu_0=eq.mu_0, index=eq.index, theta=eq.theta)
+    row.update({name: float(v) for name, v in zip(STATE_NAMES, eq.x, strict=True)})
+    row.update(
+        residual=eq.residual, residual_putative=eq.residual_putative, newton_steps=eq.iterations,
+        max_real=eq.max_real, n_unstable=int((eq.eigenvalues.real > 0).sum()),
+        crit_re=lam.real, crit_im=lam.imag,
+        max_real_real_ev=float(real_ev.real.max()) if real_ev.size else float("nan"),
+        stability="stable" if eq.stable else "unstable", status=eq.status, reason=eq.reason,
+    )  # fmt: skip
+    return row
+
+
+def no_equilibrium_row(gamma: float, p: Parameters, labels: dict, reason: str) -> dict:
+    """A row recording that no equilibrium exists (or the balance failed) at this gamma."""
+    row = dict(labels)
+    row.update(gamma=gamma, U=gamma * p.U_nom, index=-1, status="no_equilibrium", reason=reason)
+    return row

@@ -1,0 +1,200 @@
+"""Hopf points of the operating equilibrium theta = theta_0 along gamma = U / U_nom.
+
+The rightmost complex pair lambda(gamma) = alpha(gamma) +- i omega(gamma) of the
+Jacobian at the (refined) operating equilibrium is tracked over a gamma grid; each
+sign change of alpha is bracketed and solved with Brent's method to ``xtol`` in
+gamma. At each root we report the frequency omega, the period 2 pi / omega, the
+transversality d alpha / d gamma (central difference) and the first Lyapunov
+coefficient l1, computed with the invariant formula of Kuznetsov, *Elements of
+Applied Bifurcation Theory* (3rd ed., Springer 2004), eq. (3.20) / Sec. 5.4:
+
+    l1 = 1/(2 omega) Re[ <p, C(q, q, qbar)> - 2 <p, B(q, A^-1 B(q, qbar))>
+                         + <p, B(qbar, (2 i omega I - A)^-1 B(q, q))> ],
+
+with A q = i omega q, A^T p = -i omega p, <q, q> = 1, <p, q> = 1 (<u, v> = conj(u)^T v).
+The multilinear forms B and C are derivatives of the exact (complex-step) Jacobian:
+B(u, v) = d/dh [J(x0 + h v) u] and C(u, v, w) = d/dh [B(u, v) at x0 + h w], by central
+differences of step ``h`` in the scaled coordinates z = x / max(|x0|, 1) where l1 is
+computed (l1 depends on the coordinates through the normalisation <q, q> = 1; its
+sign, the criticality, does not). l1 < 0: supercritical (a stable cycle is born on the
+unstable side), l1 > 0: subcritical.
+
+Near a Hopf point the cycle in the coordinates z has x - x0 ~ 2 Re(w q) with
+|w|^2 = -alpha(gamma) / l1; :func:`predicted_amplitude` turns this into the
+amplitude (half peak-to-peak) of each state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from scipy.linalg import eig, solve
+from scipy.optimize import brentq
+
+from hpu.equilibria import operating_point
+from hpu.linear import critical_pair
+from hpu.model import STATE_NAMES, jacobian, pack
+from hpu.params import Parameters
+
+
+@dataclass(frozen=True)
+class HopfPoint:
+    """A Hopf point of the operating equilibrium."""
+
+    gamma: float
+    omega: float  # Im lambda at the crossing [rad/s]
+    period: float  # 2 pi / omega [s]
+    dRe_dgamma: float  # transversality
+    l1: float  # first Lyapunov coefficient (scaled coordinates, <q, q> = 1)
+    criticality: str  # "supercritical" | "subcritical" | "degenerate"
+    direction: str  # "gain" (alpha becomes positive with increasing gamma) or "loss"
+    x0: np.ndarray = field(repr=False)  # equilibrium state at the crossing
+    q: np.ndarray = field(repr=False)  # critical eigenvector in physical coordinates (x = x0 + 2 Re(w q))
+    mu_0: float = float("nan")
+    status: str = "ok"
+    reason: str = ""
+
+    def row(self) -> dict:
+        d = asdict(self)
+        d.pop("x0")
+        d.pop("q")
+        return d
+
+
+def critical_real_part(gamma: float, p: Parameters, mg_form: str = "currents") -> tuple[float, float]:
+    """(alpha, omega) of the rightmost complex pair at the operating equilibrium; nan if none."""
+    eq = operating_point(gamma, p, mg_form)
+    if eq is None or eq.status != "ok":
+        return float("nan"), float("nan")
+    lam = critical_pair(eq.eigenvalues)
+    return lam.real, lam.imag
+
+
+def scan_critical(gammas, p: Parameters, mg_form: str = "currents") -> np.ndarray:
+    """alpha(gamma) of the rightmost complex pair over a grid (array of shape (n, 2): alpha, omega)."""
+    return np.array([critical_real_part(float(g), p, mg_form) for g in gammas])
+
+
+def find_hopf_points(p: Parameters, gamma_grid, xtol: float = 1e-6, mg_form: str = "currents",
+                     h_transversal: float = 1e-5, h_forms: float = 1e-4) -> list[HopfPoint]:  # fmt: skip
+    """All Hopf points of the operating equilibrium on ``gamma_grid``.
+
+    Parameters
+    ----------
+    p : Parameters
+        Model parameters.
+    gamma_grid : array
+        Increasing gamma values; a sign change of alpha between neighbours brackets a root.
+    xtol : float
+        Absolute tolerance in gamma of Brent's method.
+    h_transversal, h_forms : float
+        Steps of the central differences for d alpha / d gamma and for B, C.
+    """
+    g = np.asarray(gamma_grid, dtype=float)
+    crit = scan_critical(g, p, mg_form)
+    out = []
+    for i in range(len(g) - 1):
+        a0, a1 = crit[i, 0], crit[i + 1, 0]
+        if not (np.isfinite(a0) and np.isfinite(a1)) or a0 * a1 > 0 or a0 == a1:
+            continue
+        gc = brentq(lambda x: critical_real_part(x, p, mg_form)[0], g[i], g[i + 1], xtol=xtol)
+        out.append(hopf_point_at(gc, p, mg_form, h_transversal, h_forms))
+    return out
+
+
+def hopf_point_at(gamma: float, p: Parameters, mg_form: str = "currents", h_transversal: float = 1e-5,
+                  h_forms: float = 1e-4) -> HopfPoint:  # fmt: skip
+    """Frequency, transversality and l1 at a crossing gamma (see the module docstring)."""
+    eq = operating_point(gamma, p, mg_form)
+    _, omega = critical_real_part(gamma, p, mg_form)
+    ap = critical_real_part(gamma + h_transversal, p, mg_form)[0]
+    am = critical_real_part(gamma - h_transversal, p, mg_form)[0]
+    dalpha = (ap - am) / (2 * h_transversal)
+    P = pack(p)
+    l1, q = first_lyapunov(eq.x, eq.U, eq.mu_0, P, h=h_forms)
+    if not np.isfinite(l1):
+        crit, status = "degenerate", "failed"
+    else:
+        crit, status = ("supercritical" if l1 < 0 else "subcritical"), "ok"
+    return HopfPoint(gamma=gamma, omega=omega, period=2 * np.pi / omega, dRe_dgamma=dalpha, l1=l1,
+                     criticality=crit, direction="gain" if dalpha > 0 else "loss", x0=eq.x, q=q,
+                     mu_0=eq.mu_0, status=status)  # fmt: skip
+
+
+def multilinear_forms(f_jac, x0: np.ndarray, h: float):
+    """B(u, v) and C(u, v, w) of a vector field from its Jacobian function ``f_jac(x)``.
+
+    B(u, v) = [J(x0 + h v) - J(x0 - h v)] u / (2h);
+    C(u, v, w) = [J(x0 + h v + h w) - J(x0 + h v - h w) - J(x0 - h v + h w) + J(x0 - h v - h w)] u / (4h^2).
+    u may be complex (J is real and linear in u); complex v, w are split into real and
+    imaginary parts (the forms are multilinear).
+    """
+
+    def B_real(u, v):
+        return (f_jac(x0 + h * v) - f_jac(x0 - h * v)) @ u / (2 * h)
+
+    def C_real(u, v, w):
+        return (f_jac(x0 + h * v + h * w) - f_jac(x0 + h * v - h * w) - f_jac(x0 - h * v + h * w)
+                + f_jac(x0 - h * v - h * w)) @ u / (4 * h * h)  # fmt: skip
+
+    def B(u, v):
+        v = np.asarray(v, dtype=complex)
+        return B_real(u, v.real) + 1j * B_real(u, v.imag)
+
+    def C(u, v, w):
+        v = np.asarray(v, dtype=complex)
+        w = np.asarray(w, dtype=complex)
+        return (C_real(u, v.real, w.real) + 1j * C_real(u, v.imag, w.real) + 1j * C_real(u, v.real, w.imag)
+                - C_real(u, v.imag, w.imag))  # fmt: skip
+
+    return B, C
+
+
+def lyapunov_coefficient(A: np.ndarray, B, C) -> tuple[float, np.ndarray, float]:
+    """Kuznetsov's l1 (eq. (3.20)) for the Jacobian ``A`` and forms ``B``, ``C``.
+
+    Returns (l1, q, omega) with A q = i omega q, <q, q> = 1.
+    """
+    w, vl, vr = eig(A, left=True, right=True)
+    i = int(np.argmax(np.where(w.imag > 0, w.real, -np.inf)))
+    omega = float(w[i].imag)
+    q = vr[:, i] / np.linalg.norm(vr[:, i])
+    # left eigenvector: A^T p = -i omega p  <=>  p^H A = i omega p^H; scipy's vl satisfies vl^H A = w vl^H
+    pv = vl[:, i]
+    pv = pv / np.conj(np.vdot(pv, q))  # <p, q> = conj(p)^T q = 1
+    n = A.shape[0]
+    qb = np.conj(q)
+    a = solve(A, B(q, qb))  # A^-1 B(q, qbar)
+    b = solve(2j * omega * np.eye(n) - A, B(q, q))
+    val = np.vdot(pv, C(q, q, qb)) - 2 * np.vdot(pv, B(q, a)) + np.vdot(pv, B(qb, b))
+    return float(val.real / (2 * omega)), q, omega
+
+
+def first_lyapunov(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, h: float = 1e-4) -> tuple[float, np.ndarray]:
+    """l1 of system (model) at an equilibrium ``x0`` in scaled coordinates z = x / max(|x0|, 1).
+
+    Returns (l1, q_x) with q_x the critical eigenvector mapped to physical coordinates,
+    so that x ~ x0 + 2 Re(w q_x) with |w|^2 = -alpha / l1.
+    """
+    sc = np.maximum(np.abs(x0), 1.0)
+    z0 = x0 / sc
+
+    def jac_z(z):
+        return jacobian(sc * z, U, mu_0, P) * sc[None, :] / sc[:, None]
+
+    B, C = multilinear_forms(jac_z, z0, h)
+    l1, q, _ = lyapunov_coefficient(jac_z(z0), B, C)
+    return l1, sc * q
+
+
+def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
+    """Amplitude (half peak-to-peak) of each state of the cycle near ``hp`` when Re lambda = alpha.
+
+    From the normal form: |w| = sqrt(-alpha / l1) (only where -alpha / l1 > 0), and
+    x - x0 = 2 Re(w q) has amplitude 2 |w| |q_k| in state k. nan where no cycle exists.
+    """
+    r2 = -alpha / hp.l1
+    if not r2 > 0:
+        return {n: float("nan") for n in STATE_NAMES}
+    return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}

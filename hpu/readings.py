@@ -1,0 +1,273 @@
+"""The readings map: the instability interval [gamma_1, gamma_2] of the operating
+equilibrium over the choices the paper leaves open (issue 3, item 6).
+
+A *case* is one combination of
+
+* the flux-equation reading (``model.reading.flux``: printed | closed_form),
+* the deadband treatment (``model.reading.deadband``: respected | neglected),
+* the inertia reading (``model.reading.inertia``: J | J_omega_0 | base_power),
+* the governor time constant T_c and gain sigma (not printed),
+* the evaluation point of the Jacobian (:data:`POINTS`): the refined equilibrium, or an
+  unrefined putative equilibrium built from the paper's printed closed forms,
+* the stability test (:data:`METHODS`): eigenvalues, or Routh--Hurwitz on the
+  characteristic polynomial computed from the matrix in floating point.
+
+For each case the operating equilibrium (theta = theta_0, mu_0 from the balance
+equation) is linearized on a gamma grid, and the set where it is unstable is
+reported as intervals. Endpoints are interpolated linearly in the real part of the
+rightmost eigenvalue (method ``eig``) or are grid midpoints (``routh_hurwitz``,
+whose verdict is boolean). Precise Hopf points are in :mod:`hpu.hopf`.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from hpu.balance import solve_balance
+from hpu.linear import routh_hurwitz
+from hpu.model import jacobian, pack, steady_currents, steady_currents_printed
+from hpu.params import Parameters
+
+#: where the Jacobian is evaluated
+POINTS = {
+    "refined": "the equilibrium (closed form, Newton-refined to relative residual <= 1e-10)",
+    "printed_mg": "unrefined: mu_0 from the printed closed-form M_G, currents from the stator equations",
+    "printed_currents": "unrefined: mu_0 from M_G of the currents, i_d, i_q from the printed closed forms",
+    "printed_both": "unrefined: mu_0 from the printed M_G and i_d, i_q from the printed closed forms",
+}
+METHODS = ("eig", "routh_hurwitz")
+
+
+def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarray, float, float, str]:
+    """(x, U, mu_0, status) of the operating point of reading ``point`` at U = gamma U_nom."""
+    if point not in POINTS:
+        raise ValueError(f"analysis.stability.readings_map.points: {point!r} is not one of {sorted(POINTS)}")
+    U = gamma * p.U_nom
+    mg_form = "printed" if point in ("printed_mg", "printed_both") else "currents"
+    bal = solve_balance(U, p, mg_form)
+    if bal.status != "ok":
+        return np.full(9, np.nan), U, bal.mu_0, bal.status
+    currents = steady_currents_printed if point in ("printed_currents", "printed_both") else steady_currents
+    i_d, i_q = currents(U, bal.theta, p)
+    psi_dr = np.linalg.solve(p.D_inv, np.array([i_d, p.E_r, 0.0]))
+    psi_qr = np.linalg.solve(p.Q_inv, np.array([i_q, 0.0]))
+    Q = p.C * bal.mu_0 * np.sqrt(p.p_u - p.p_l)
+    x = np.array([bal.theta - p.theta_0, 0.0, Q, psi_dr[0], psi_qr[0], psi_dr[1], psi_dr[2], psi_qr[1], 0.0])
+    if point == "refined":
+        from hpu.equilibria import refine
+
+        x, res, _ = refine(x, U, bal.mu_0, pack(p))
+        if not res <= 1e-10:
+            return x, U, bal.mu_0, f"not_converged (relative residual {res:.3g})"
+    return x, U, bal.mu_0, "ok"
+
+
+def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, np.ndarray]:
+    """Over ``gammas``: max Re lambda (eig) and the Routh--Hurwitz verdict (float char. poly).
+
+    Returns arrays ``alpha`` (max real part of the eigenvalues), ``rh_unstable`` (bool),
+    ``omega`` (Im of the rightmost eigenvalue) and ``status`` (per point).
+    """
+    P = pack(p)
+    n = len(gammas)
+    alpha, omega = np.full(n, np.nan), np.full(n, np.nan)
+    rh_unstable = np.zeros(n, dtype=bool)
+    status = []
+    for i, g in enumerate(gammas):
+        x, U, mu_0, st = evaluation_point(float(g), p, point)
+        status.append(st)
+        if st != "ok":
+            continue
+        A = jacobian(x, U, mu_0, P)
+        ev = np.linalg.eigvals(A)
+        j = int(np.argmax(ev.real))
+        alpha[i], omega[i] = ev.real[j], abs(ev.imag[j])
+        rh_unstable[i] = not routh_hurwitz(list(np.poly(A))).stable
+    return {"alpha": alpha, "omega": omega, "rh_unstable": rh_unstable, "status": np.array(status)}
+
+
+def intervals_from_alpha(gammas: np.ndarray, alpha: np.ndarray) -> list[tuple[float, float]]:
+    """Maximal gamma intervals with alpha > 0, endpoints by linear interpolation (grid ends kept)."""
+    g = np.asarray(gammas, dtype=float)
+    pos = np.isfinite(alpha) & (alpha > 0)
+    out = []
+    i = 0
+    while i < len(g):
+        if not pos[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < len(g) and pos[j + 1]:
+            j += 1
+        lo = g[i] if i == 0 or not np.isfinite(alpha[i - 1]) else _cross(g[i - 1], g[i], alpha[i - 1], alpha[i])
+        hi = g[j] if j == len(g) - 1 or not np.isfinite(alpha[j + 1]) else _cross(g[j], g[j + 1], alpha[j], alpha[j + 1])
+        out.append((float(lo), float(hi)))
+        i = j + 1
+    return out
+
+
+def intervals_from_flags(gammas: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
+    """Maximal gamma intervals where ``flags`` is True, endpoints at grid midpoints (grid ends kept)."""
+    g = np.asarray(gammas, dtype=float)
+    out = []
+    i = 0
+    while i < len(g):
+        if not flags[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < len(g) and flags[j + 1]:
+            j += 1
+        lo = g[i] if i == 0 else 0.5 * (g[i - 1] + g[i])
+        hi = g[j] if j == len(g) - 1 else 0.5 * (g[j] + g[j + 1])
+        out.append((float(lo), float(hi)))
+        i = j + 1
+    return out
+
+
+def _cross(g0, g1, a0, a1):
+    return g0 + (g1 - g0) * (-a0) / (a1 - a0)
+
+
+def summarize(intervals: list[tuple[float, float]], gammas: np.ndarray) -> dict:
+    """gamma_1, gamma_2 (hull of all unstable gamma), the count and a text form of the intervals."""
+    g = np.asarray(gammas)
+    if not intervals:
+        return {"gamma_1": np.nan, "gamma_2": np.nan, "n_intervals": 0, "intervals": "", "verdict": "all_stable"}
+    text = "; ".join(f"[{a:.4f}, {b:.4f}]" for a, b in intervals)
+    all_unstable = len(intervals) == 1 and intervals[0][0] <= g[0] and intervals[0][1] >= g[-1]
+    return {"gamma_1": intervals[0][0], "gamma_2": intervals[-1][1], "n_intervals": len(intervals), "intervals": text,
+            "verdict": "all_unstable" if all_unstable else "interval"}  # fmt: skip
+
+
+def map_cases(spec: dict) -> list[dict]:
+    """All cases of the map (the Cartesian product of the lists in ``spec``), in a fixed order.
+
+    ``spec`` keys: flux, deadband, inertia, T_c, sigma, points (lists).
+    """
+    keys = ("flux", "deadband", "inertia", "T_c", "sigma", "points")
+    for k in keys:
+        if k not in spec or len(spec[k]) == 0:
+            raise ValueError(f"analysis.stability.readings_map.{k}: must be a non-empty list, got {spec.get(k)!r}")
+    cases = []
+    for flux, db, inertia, T_c, sigma, point in itertools.product(*(spec[k] for k in keys)):
+        cases.append({"flux": flux, "deadband": db, "inertia": inertia, "T_c": float(T_c), "sigma": float(sigma),
+                      "point": point})  # fmt: skip
+    for i, c in enumerate(cases):
+        c["case"] = i
+    return cases
+
+
+def chunk_cases(cases: list[dict], n_chunks: int, chunk: int) -> list[dict]:
+    """The cases of chunk ``chunk`` of ``n_chunks`` (round-robin, so chunks have similar cost)."""
+    if not 0 <= chunk < n_chunks:
+        raise ValueError(f"readings map chunk {chunk} is outside 0..{n_chunks - 1}")
+    return [c for c in cases if c["case"] % n_chunks == chunk]
+
+
+def case_parameters(config: dict, case: dict) -> Parameters:
+    """The :class:`Parameters` of one case: the config with the case's readings and T_c, sigma."""
+    from hpu.config import apply_overrides
+    from hpu.params import build_parameters
+
+    cfg = apply_overrides(
+        config,
+        {"model.reading.flux": case["flux"], "model.reading.deadband": case["deadband"],
+         "model.reading.inertia": case["inertia"], "parameters.governor.T_c": case["T_c"],
+         "parameters.governor.sigma": case["sigma"]},
+    )  # fmt: skip
+    return build_parameters(cfg)
+
+
+def run_case(config: dict, case: dict, gammas: np.ndarray) -> list[dict]:
+    """Rows (one per stability method) of one case of the map."""
+    try:
+        p = case_parameters(config, case)
+        scan = stability_scan(gammas, p, case["point"])
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        return [dict(case, method=m, status="failed", reason=f"{type(exc).__name__}: {exc}") for m in METHODS]
+    n_bad = int((scan["status"] != "ok").sum())
+    reason = f"{n_bad} gamma point(s) without an operating point" if n_bad else ""
+    rows = []
+    for method in METHODS:
+        if method == "eig":
+            iv = intervals_from_alpha(gammas, scan["alpha"])
+        else:
+            iv = intervals_from_flags(gammas, scan["rh_unstable"])
+        row = dict(case, method=method, **summarize(iv, gammas))
+        finite = np.isfinite(scan["alpha"])
+        k = int(np.nanargmax(np.where(finite, scan["alpha"], -np.inf))) if finite.any() else 0
+        row.update(max_alpha=float(scan["alpha"][k]), gamma_at_max_alpha=float(gammas[k]),
+                   omega_at_max_alpha=float(scan["omega"][k]), n_gamma=len(gammas), n_failed=n_bad,
+                   status="ok" if n_bad == 0 else "partial", reason=reason)  # fmt: skip
+        rows.append(row)
+    return rows
+
+
+def interval_error(g1: float, g2: float, target: tuple[float, float]) -> float:
+    """Distance max(|gamma_1 - t_1|, |gamma_2 - t_2|) to a published interval (inf if none)."""
+    if not (np.isfinite(g1) and np.isfinite(g2)):
+        return float("inf")
+    return float(max(abs(g1 - target[0]), abs(g2 - target[1])))
+
+
+def calibrate_T_c(p: Parameters, target: tuple[float, float], T_c_grid, gammas) -> dict:
+    """The T_c (sigma fixed) whose eig instability interval is nearest ``target``.
+
+    Scans ``T_c_grid`` and refines the best value by golden-section search on
+    :func:`interval_error`. Returns the best T_c, its interval and error, and the scan.
+    """
+    from scipy.optimize import minimize_scalar
+
+    def err(T_c):
+        iv = intervals_from_alpha(gammas, stability_scan(gammas, p.replace(T_c=float(T_c)))["alpha"])
+        s = summarize(iv, gammas)
+        return interval_error(s["gamma_1"], s["gamma_2"], target), s
+
+    scan = []
+    for T in T_c_grid:
+        e, s = err(T)
+        scan.append({"T_c": float(T), "gamma_1": s["gamma_1"], "gamma_2": s["gamma_2"], "error": e})
+    errs = [r["error"] for r in scan]
+    i = int(np.argmin(errs))
+    lo = T_c_grid[max(i - 1, 0)]
+    hi = T_c_grid[min(i + 1, len(T_c_grid) - 1)]
+    res = minimize_scalar(lambda T: err(T)[0], bounds=(lo, hi), method="bounded", options={"xatol": 1e-3})
+    best = float(res.x) if res.fun <= errs[i] else float(T_c_grid[i])
+    e, s = err(best)
+    return {"T_c": best, "gamma_1": s["gamma_1"], "gamma_2": s["gamma_2"], "error": e, "scan": scan}
+
+
+def sign_flip_candidates(p: Parameters, gammas) -> list[dict]:
+    """Which single sign error in the printed Jacobian would give the footnote's results?
+
+    The printed Jacobian (:func:`hpu.linear.printed_jacobian`) at the refined operating
+    equilibrium, as printed (``entry = "none"``) and with one printed entry negated at a
+    time. Each row gives the eig and Routh--Hurwitz instability intervals over ``gammas``.
+    """
+    from hpu.linear import PRINTED_ENTRIES, printed_jacobian
+
+    gammas = np.asarray(gammas, dtype=float)
+    mats = []
+    for g in gammas:
+        x, U, mu_0, st = evaluation_point(float(g), p, "refined")
+        mats.append(printed_jacobian(x, U, mu_0, p) if st == "ok" else None)
+    rows = []
+    for entry in (None, *PRINTED_ENTRIES):
+        alpha = np.full(len(gammas), np.nan)
+        rh = np.zeros(len(gammas), dtype=bool)
+        for i, J in enumerate(mats):
+            if J is None:
+                continue
+            Jf = J.copy()
+            if entry is not None:
+                Jf[entry[0] - 1, entry[1] - 1] *= -1.0
+            alpha[i] = np.linalg.eigvals(Jf).real.max()
+            rh[i] = not routh_hurwitz(list(np.poly(Jf))).stable
+        name = "none" if entry is None else f"j_{entry[0]},{entry[1]}"
+        for method, iv in (("eig", intervals_from_alpha(gammas, alpha)), ("routh_hurwitz", intervals_from_flags(gammas, rh))):
+            rows.append({"flipped_entry": name, "method": method, **summarize(iv, gammas),
+                         "max_alpha": float(np.nanmax(alpha))})  # fmt: skip
+    return rows

@@ -1,0 +1,44 @@
+# Stage: the balance equation (Sec. "Operating modes"): mu_0(U), theta(U), P(U, theta_0),
+# the M_G cross-check and Figs. pic_statics, mu_0U, pic_static, PU.
+
+BALANCE = f"{RESULTS}/balance"
+BALANCE_FIGURES = ["pic_statics", "mu_0U", "pic_static", "PU"]
+
+
+rule balance:
+    output:
+        balance=f"{BALANCE}/balance.csv",
+        curves=f"{BALANCE}/statics_curves.csv",
+        levels=f"{BALANCE}/statics_levels.csv",
+        macros=f"{TEX}/macros_balance.tex",
+        table=f"{TEX}/balance_table.tex",
+    log:
+        f"{RESULTS}/logs/balance.log",
+    params:
+        config=stage_config("balance"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/balance_tables.py"
+
+
+rule fig_balance:
+    input:
+        balance=f"{BALANCE}/balance.csv",
+        curves=f"{BALANCE}/statics_curves.csv",
+        levels=f"{BALANCE}/statics_levels.csv",
+    output:
+        pic_statics=figure("pic_statics"),
+        mu_0U=figure("mu_0U"),
+        pic_static=figure("pic_static"),
+        PU=figure("PU"),
+    log:
+        f"{RESULTS}/logs/fig_balance.log",
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/fig_balance.py"
+
+
+REPORT_INPUTS.extend([f"{TEX}/macros_balance.tex", f"{TEX}/balance_table.tex"])
+REPORT_INPUTS.extend(f"{FIG}/{name}.pdf" for name in BALANCE_FIGURES)

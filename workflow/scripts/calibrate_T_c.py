@@ -1,0 +1,25 @@
+"""Calibrate T_c (sigma fixed) to the published interval [0.86, 0.90]. Thin: calls hpu.readings."""
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from hpu.io import write_csv
+from hpu.params import build_parameters
+from hpu.readings import calibrate_T_c
+from hpu.workflow import script_config
+
+cfg = script_config(snakemake)  # noqa: F821
+st = cfg["analysis"]["stability"]
+with open(snakemake.input.published) as fh:  # noqa: F821
+    target = tuple(yaml.safe_load(fh)["instability_interval_lsqnonlin"]["value"])
+p = build_parameters(cfg)
+rm = st["readings_map"]["gamma_grid"]
+gammas = np.linspace(rm["start"], rm["stop"], rm["num"])
+res = calibrate_T_c(p, target, st["calibration"]["T_c_grid"], gammas)
+rows = [dict(r, kind="scan") for r in res["scan"]]
+rows.append({"T_c": res["T_c"], "gamma_1": res["gamma_1"], "gamma_2": res["gamma_2"], "error": res["error"], "kind": "best"})
+df = pd.DataFrame(rows)
+df["sigma"] = p.sigma
+df["target_1"], df["target_2"] = target
+write_csv(df, snakemake.output[0])  # noqa: F821

@@ -1,0 +1,31 @@
+"""Hopf points of the operating equilibrium and the critical real part over gamma. Thin: calls hpu.hopf."""
+
+import numpy as np
+import pandas as pd
+
+from hpu.hopf import find_hopf_points, predicted_amplitude, scan_critical
+from hpu.io import write_csv
+from hpu.params import build_parameters
+from hpu.workflow import script_config
+
+cfg = script_config(snakemake)  # noqa: F821
+hc = cfg["analysis"]["stability"]["hopf"]
+mg_form = cfg["analysis"]["balance"]["mg_form"]
+p = build_parameters(cfg)
+labels = {"variant": cfg["model"].get("variant", "faithful"), **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()},
+          "T_c": p.T_c, "sigma": p.sigma}  # fmt: skip
+gammas = np.linspace(hc["gamma_grid"]["start"], hc["gamma_grid"]["stop"], hc["gamma_grid"]["num"])
+hps = find_hopf_points(p, gammas, xtol=hc["xtol"], mg_form=mg_form, h_transversal=hc["h_transversal"],
+                       h_forms=hc["h_forms"])  # fmt: skip
+rows = []
+for hp in hps:
+    row = {**labels, **hp.row()}
+    # normal-form amplitude of theta_D and s at Re(lambda) = 1e-4 on the unstable side (for the cycles stage)
+    amp = predicted_amplitude(hp, 1e-4)
+    row.update({"amp_theta_D_at_alpha_1e-4": amp["theta_D"], "amp_s_at_alpha_1e-4": amp["s"]})
+    rows.append(row)
+cols = list(labels) + ["gamma", "omega", "period", "dRe_dgamma", "l1", "criticality", "direction", "mu_0", "status",
+                       "reason", "amp_theta_D_at_alpha_1e-4", "amp_s_at_alpha_1e-4"]  # fmt: skip
+write_csv(pd.DataFrame(rows, columns=cols), snakemake.output.hopf)  # noqa: F821
+crit = scan_critical(gammas, p, mg_form)
+write_csv(pd.DataFrame({"gamma": gammas, "crit_re": crit[:, 0], "crit_im": crit[:, 1]}), snakemake.output.scan)  # noqa: F821

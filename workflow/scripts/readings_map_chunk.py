@@ -1,0 +1,16 @@
+"""One chunk of the readings map (results/stability/readings_map/chunk_{i}.csv). Thin: calls hpu.readings."""
+
+import numpy as np
+import pandas as pd
+
+from hpu.io import write_csv
+from hpu.readings import chunk_cases, map_cases, run_case
+from hpu.workflow import script_config
+
+cfg = script_config(snakemake)  # noqa: F821
+rm = cfg["analysis"]["stability"]["readings_map"]
+chunk = int(snakemake.wildcards.chunk)  # noqa: F821
+gammas = np.linspace(rm["gamma_grid"]["start"], rm["gamma_grid"]["stop"], rm["gamma_grid"]["num"])
+cases = chunk_cases(map_cases(rm), rm["chunks"], chunk)
+rows = [row for case in cases for row in run_case(cfg, case, gammas)]
+write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821

@@ -1,0 +1,130 @@
+"""Macros and tables of the stability section (results/tex/macros_stability.tex, *.tex). Thin: reads CSV."""
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from hpu.io import read_table, write_text
+from hpu.readings import interval_error
+from hpu.tex import macros, tabular
+
+inp = snakemake.input  # noqa: F821
+out = snakemake.output  # noqa: F821
+with open(inp.published) as fh:
+    pub = yaml.safe_load(fh)
+lsq = tuple(pub["instability_interval_lsqnonlin"]["value"])
+raw = tuple(pub["instability_interval_routh_raw"]["value"])
+tol = float(pub["instability_interval_lsqnonlin"]["tolerance"])
+
+eq = read_table(inp.equilibria, ("gamma", "index", "theta", "stability", "status", "residual"))
+hopf = read_table(inp.hopf, ("gamma", "omega", "period", "dRe_dgamma", "l1", "criticality"))
+lin = read_table(inp.linearization, ("gamma", "method", "lambda_re_error", "max_rel_entry_error"))
+pj = read_table(inp.printed_jacobian, ("entry", "status", "rel_diff", "reason"))
+rh = read_table(inp.routh, ("gamma", "eig_unstable", "rh_float_unstable", "rh_exact_unstable", "coeff_decades"))
+cand = read_table(inp.candidates, ("flipped_entry", "method", "verdict", "gamma_1", "gamma_2"))
+rm = read_table(inp.readings_map, ("case", "flux", "deadband", "inertia", "T_c", "sigma", "point", "method", "gamma_1",
+                                   "gamma_2", "verdict", "status"))  # fmt: skip
+cal = read_table(inp.calibration, ("T_c", "gamma_1", "gamma_2", "error", "kind"))
+
+v = {}
+v["pub_lsq_one"], v["pub_lsq_two"] = lsq
+v["pub_raw_one"], v["pub_raw_two"] = raw
+v["pub_tol"] = tol
+# equilibria
+ok = eq[eq["status"] == "ok"]
+counts = ok.groupby("gamma").size().reindex(sorted(eq["gamma"].unique()), fill_value=0)
+v["eq_n_gamma"] = int(len(counts))
+v["eq_count_min"], v["eq_count_max"] = int(counts.min()), int(counts.max())
+four = counts[counts == 4]
+v["eq_four_from"] = float(four.index.min()) if len(four) else float("nan")
+v["eq_max_residual"] = float(ok["residual"].max())
+v["eq_n_not_converged"] = int((eq["status"] == "not_converged").sum())
+v["eq_op_unstable_n"] = int(((ok["index"] == 0) & (ok["stability"] == "unstable")).sum())
+others = ok[ok["index"] > 0]
+v["eq_others_n"] = int(len(others))
+v["eq_others_stable_n"] = int((others["stability"] == "stable").sum())
+stab_others = others[others["stability"] == "stable"]
+v["eq_others_stable_theta_min"] = float(stab_others["theta"].min()) if len(stab_others) else float("nan")
+v["eq_others_stable_theta_max"] = float(stab_others["theta"].max()) if len(stab_others) else float("nan")
+# Hopf
+v["hopf_n"] = int(len(hopf))
+for i, (_, h) in enumerate(hopf.iterrows(), start=1):
+    v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
+    v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
+if len(hopf) >= 2:
+    v["hopf_err"] = interval_error(hopf["gamma"].iloc[0], hopf["gamma"].iloc[-1], lsq)
+    v["hopf_reproduced"] = "reproduced" if v["hopf_err"] <= tol else "not reproduced"
+# linearization
+for name, key in (("control.linearize", "ctrl"), ("control.linearize scaled", "ctrlscaled"), ("printed j_ik (S J S)", "printed")):
+    d = lin[lin["method"] == name]
+    v[f"lin_{key}_re_err_max"] = float(d["lambda_re_error"].max())
+    v[f"lin_{key}_entry_err_max"] = float(d["max_rel_entry_error"].max())
+ref = lin[lin["method"] == "control.linearize"]
+v["lin_crit_re_abs_min"] = float(ref["lambda_ref_re"].abs().min())
+v["pj_n_entries"] = int(len(pj))
+v["pj_n_sign"] = int((pj["status"] == "sign").sum())
+v["pj_n_differs"] = int(pj["status"].isin(["differs", "missing_in_paper", "extra_in_paper"]).sum())
+v["pj_equal_max_rel"] = float(pj.loc[pj["status"] == "equal", "rel_diff"].max())
+v["pj_gamma"] = float(pj["gamma"].iloc[0])
+# Routh-Hurwitz
+v["rh_n"] = int(len(rh))
+v["rh_decades_max"] = float(rh["coeff_decades"].max())
+v["rh_float_disagree"] = int((rh["eig_unstable"] != rh["rh_float_unstable"]).sum())
+v["rh_exact_disagree"] = int((rh["eig_unstable"] != rh["rh_exact_unstable"]).sum())
+v["rh_coeff_rel_diff_max"] = float(rh["coeff_max_rel_diff"].max())
+# sign-flip candidates
+ce = cand[cand["method"] == "eig"]
+v["cand_n"] = int((ce["flipped_entry"] != "none").sum())
+v["cand_all_unstable_n"] = int(((ce["verdict"] == "all_unstable") & (ce["flipped_entry"] != "none")).sum())
+cand["err_raw"] = [interval_error(a, b, raw) for a, b in zip(cand["gamma_1"], cand["gamma_2"], strict=True)]
+best = cand[cand["flipped_entry"] != "none"].sort_values("err_raw").iloc[0]
+v["cand_best_raw_entry"] = "$" + best["flipped_entry"].replace("j_", "j_{") + "}$"
+v["cand_best_raw_one"], v["cand_best_raw_two"], v["cand_best_raw_err"] = best["gamma_1"], best["gamma_2"], best["err_raw"]
+v["cand_raw_reproduced_n"] = int((cand["err_raw"] <= tol).sum())
+# readings map
+rm = rm.copy()
+rm["err_lsq"] = [interval_error(a, b, lsq) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
+rm["err_raw"] = [interval_error(a, b, raw) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
+v["rm_n_cases"] = int(rm["case"].nunique())
+v["rm_n_rows"] = int(len(rm))
+v["rm_n_unstable"] = int(np.isfinite(rm["gamma_1"]).sum())
+v["rm_n_all_unstable"] = int((rm["verdict"] == "all_unstable").sum())
+v["rm_n_lsq"] = int((rm["err_lsq"] <= tol).sum())
+v["rm_n_raw"] = int((rm["err_raw"] <= tol).sum())
+v["rm_n_failed"] = int((rm["status"] != "ok").sum())
+unstable_readings = rm[np.isfinite(rm["gamma_1"])].groupby(["flux", "deadband", "inertia"]).size()
+v["rm_unstable_readings"] = "; ".join(f"{a}/{b}/{c}" for a, b, c in unstable_readings.index) or "none"
+pc = rm[(rm["point"] == "printed_currents") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+if len(pc):
+    bestpc = pc.sort_values("err_raw").iloc[0]
+    v["rm_pc_best_one"], v["rm_pc_best_two"] = bestpc["gamma_1"], bestpc["gamma_2"]
+    v["rm_pc_best_Tc"], v["rm_pc_best_sigma"], v["rm_pc_best_err"] = bestpc["T_c"], bestpc["sigma"], bestpc["err_raw"]
+dflt = rm[(rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J")
+          & (rm["point"] == "refined") & (rm["method"] == "eig") & (rm["sigma"] == 1.0)].sort_values("T_c")  # fmt: skip
+for _, r in dflt.iterrows():
+    tag = f"{r['T_c']:g}".replace(".", "p")
+    v[f"rm_tc_{tag}_one"], v[f"rm_tc_{tag}_two"] = r["gamma_1"], r["gamma_2"]
+# calibration
+b = cal[cal["kind"] == "best"].iloc[0]
+v["cal_Tc"], v["cal_one"], v["cal_two"], v["cal_err"] = b["T_c"], b["gamma_1"], b["gamma_2"], b["error"]
+sc = cal[cal["kind"] == "scan"]
+v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
+write_text(macros(v), out.macros)
+
+# tables
+hp = hopf.copy()
+write_text(tabular(hp, {"gamma": r"$\gamma_*$", "omega": r"$\omega$ [rad/s]", "period": "period [s]",
+                        "dRe_dgamma": r"$d\,\mathrm{Re}\lambda/d\gamma$", "l1": "$l_1$", "criticality": "type"},
+                   align="rrrrrl", digits=6), out.hopf_table)  # fmt: skip
+d = pj[pj["status"] != "equal"]
+write_text(tabular(d, {"entry": "entry", "ours": "ours", "printed": "printed", "status": "status", "reason": "reason"},
+                   align="lrrlp{0.45\\linewidth}"), out.jacobian_table)  # fmt: skip
+lt = lin.groupby("method", sort=False).agg(entry=("max_rel_entry_error", "max"), re=("lambda_re_error", "max")).reset_index()
+write_text(tabular(lt, {"method": "A-matrix", "entry": "max rel.\\ entry error", "re": r"max $|\Delta\,\mathrm{Re}\lambda_c|$"},
+                   align="lrr", digits=3), out.linearization_table)  # fmt: skip
+hits = rm[(rm["err_lsq"] <= tol) | (rm["err_raw"] <= tol)].copy()
+hits["matches"] = np.where(hits["err_lsq"] <= tol, "[0.86, 0.90]", "[0.84, 1.17]")
+hits = hits.sort_values(["matches", "err_lsq"]).head(25)
+write_text(tabular(hits, {"flux": "flux", "deadband": "deadband", "inertia": "$T_J$", "T_c": "$T_c$", "sigma": r"$\sigma$",
+                          "point": "point", "method": "test", "gamma_1": r"$\gamma_1$", "gamma_2": r"$\gamma_2$",
+                          "matches": "matches"}, align="llllrrllrrl", digits=3), out.readings_table)  # fmt: skip
