@@ -49,7 +49,7 @@ parameters:
   governor:             # Sec. "Mathematical model of speed governor"
     z:       {value: 0.002, unit: p.u., source: "Sec. governor: z = 0.002", note: "The text says this is 30 mHz; 0.002 of 50 Hz is 100 mHz, 30 mHz would be z = 0.0006."}
     sigma:   {value: 1.0, unit: "1", source: "assumption: the paper's Jacobian has j_92 = 1/T_c, i.e. |sigma| = 1", note: "Not printed; calibrated together with T_c (see the readings map)."}
-    T_c:     {value: 8.0, unit: s, source: "assumption: calibrated to the published instability interval [0.86, 0.90]", note: "Not printed. See results/stability/readings_map.csv."}
+    T_c:     {value: 5.94, unit: s, source: "assumption: calibration of an unpublished value (sigma = 1 fixed, as j_92 = 1/T_c suggests) to the published instability interval [0.86, 0.90]", note: "Not printed. The T_c minimising max(|gamma_1 - 0.86|, |gamma_2 - 0.90|) of the eig interval on the readings-map gamma grid (results/stability/calibration.csv, rule calibrate_T_c). The interval depends on T_c/sigma only; it narrows as T_c/sigma grows and vanishes near T_c/sigma = 11.4 s (calibration.csv, kind = vanish)."}
     rho_o:   {value: -0.1, unit: "1", source: "assumption: lower limit of chi_rho, wide enough not to act near the operating point", note: "The paper says the parameters are chosen so that the governor does not saturate."}
     rho_c:   {value: 0.1, unit: "1", source: "assumption: upper limit of chi_rho, symmetric to rho_o"}
     mu_min:  {value: 0.0, unit: p.u., source: "assumption: fully closed guide vanes"}

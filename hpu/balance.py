@@ -53,6 +53,33 @@ def generator_torque_printed(U, theta, p: Parameters):
     )
 
 
+def generator_torque_closed_form(U, theta, p: Parameters):
+    """Our closed form of M_G(U, theta) = (x_d - x_q) i_d^st i_q^st + E_r i_q^st, expanded.
+
+    Compared with the printed formula (:func:`generator_torque_printed`), four terms differ:
+    the bracket's first two terms have the opposite sign (+U^2 x_d sin^2, -U^2 x_q cos^2), the
+    constant r x_q E_r (x_d - x_q)/det^2 is -r x_q E_r^2 (x_d - x_q)/det^2 (sign and a missing
+    square), and the last term is +r E_r^2/det. All four vanish with r -> 0, so the printed
+    formula is exact for r = 0; at r = 0.0034 the first two give the ~0.5 % difference.
+    """
+    r, xd, xq, E = p.r, p.x_d, p.x_q, p.E_r
+    det = r**2 + xd * xq
+    sin, cos = np.sin(theta), np.cos(theta)
+    bracket = (
+        U**2 * xd * sin**2
+        - U**2 * xq * cos**2
+        - (r**2 - xd * xq) / r * U**2 * sin * cos
+        - E * (xd * xq - r**2) / r * U * sin
+        + 2 * xq * E * U * cos
+    )
+    return (
+        r * (xd - xq) / det**2 * bracket
+        - E / det * (-xd * U * sin + r * U * cos)
+        - r * xq * E**2 * (xd - xq) / det**2
+        + r * E**2 / det
+    )
+
+
 def power(U, theta, p: Parameters, form: str = "printed"):
     """Instantaneous power P(U, theta) at the steady state (Sec. "Operating modes").
 
@@ -204,5 +231,8 @@ def saturation_gammas(p: Parameters, mg_form: str = "currents") -> dict:
     for name, lim in (("mu_max", p.mu_max), ("mu_min", p.mu_min)):
         d = vals - lim
         idx = np.where(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
-        out[name] = float(brentq(lambda g: mu(g) - lim, grid[idx[0]], grid[idx[0] + 1])) if idx.size else float("nan")
+        if idx.size:
+            out[name] = float(brentq(lambda g, lim=lim: mu(g) - lim, grid[idx[0]], grid[idx[0] + 1]))
+        else:
+            out[name] = float("nan")
     return out

@@ -30,15 +30,17 @@ TWO_PI = 2.0 * np.pi
 
 
 def relative_residual(x: np.ndarray, U: float, mu_0: float, P: np.ndarray) -> float:
-    """max_i |f_i(x)| / s_i, with s_i = sum_k |J_ik x_k| + |f_i(0-state terms)|.
+    """max_i |f_i(x)| / s_i, with s_i = sum_k |J_ik| max(|x_k|, 1) + |f_i(x_fixed)|.
 
-    s_i is the size of the terms that cancel in equation i (the Jacobian row times the
-    state, plus the forcing the row carries at x = 0, e.g. omega_0 U sin(theta)). An
-    equation that is exactly 0 (s_i = 0) contributes 0.
+    s_i is the size of the terms that cancel in equation i: the Jacobian row times the state
+    magnitudes (states that vanish at equilibrium, s and mu_D, counted in units of 1, so that
+    a one-term equation such as theta_D' = omega_0 s is not always at relative residual 1),
+    plus the forcing the row carries with the fluxes, s and mu_D set to zero (e.g.
+    omega_0 U sin(theta)).
     """
     f = rhs(x, U, mu_0, P)
     Jm = jacobian(x, U, mu_0, P)
-    scale = np.abs(Jm) @ np.abs(x) + np.abs(rhs(np.zeros_like(x) + _zero_state_offset(x), U, mu_0, P))
+    scale = np.abs(Jm) @ np.maximum(np.abs(x), 1.0) + np.abs(rhs(np.zeros_like(x) + _zero_state_offset(x), U, mu_0, P))
     with np.errstate(invalid="ignore", divide="ignore"):
         r = np.where(scale > 0, np.abs(f) / scale, np.where(f == 0, 0.0, np.inf))
     return float(r.max())
@@ -141,11 +143,21 @@ def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol:
         ev = sorted_eigenvalues(jacobian(x, U, bal.mu_0, P))
         ok = res <= tol and np.all(np.isfinite(x))
         out.append(
-            Equilibrium(gamma=gamma, U=U, mu_0=bal.mu_0, index=idx, theta=(p.theta_0 + x[0]) % TWO_PI, x=x,
-                        residual=res, residual_putative=res0, iterations=it, eigenvalues=ev,
-                        status="ok" if ok else "not_converged",
-                        reason="" if ok else f"relative residual {res:.3g} > {tol:g} after {it} Newton steps")
-        )  # fmt: skip
+            Equilibrium(
+                gamma=gamma,
+                U=U,
+                mu_0=bal.mu_0,
+                index=idx,
+                theta=(p.theta_0 + x[0]) % TWO_PI,
+                x=x,
+                residual=res,
+                residual_putative=res0,
+                iterations=it,
+                eigenvalues=ev,
+                status="ok" if ok else "not_converged",
+                reason="" if ok else f"relative residual {res:.3g} > {tol:g} after {it} Newton steps",
+            )
+        )
     return out
 
 
@@ -165,12 +177,18 @@ def equilibrium_row(eq: Equilibrium, labels: dict) -> dict:
     row.update(gamma=eq.gamma, U=eq.U, mu_0=eq.mu_0, index=eq.index, theta=eq.theta)
     row.update({name: float(v) for name, v in zip(STATE_NAMES, eq.x, strict=True)})
     row.update(
-        residual=eq.residual, residual_putative=eq.residual_putative, newton_steps=eq.iterations,
-        max_real=eq.max_real, n_unstable=int((eq.eigenvalues.real > 0).sum()),
-        crit_re=lam.real, crit_im=lam.imag,
+        residual=eq.residual,
+        residual_putative=eq.residual_putative,
+        newton_steps=eq.iterations,
+        max_real=eq.max_real,
+        n_unstable=int((eq.eigenvalues.real > 0).sum()),
+        crit_re=lam.real,
+        crit_im=lam.imag,
         max_real_real_ev=float(real_ev.real.max()) if real_ev.size else float("nan"),
-        stability="stable" if eq.stable else "unstable", status=eq.status, reason=eq.reason,
-    )  # fmt: skip
+        stability="stable" if eq.stable else "unstable",
+        status=eq.status,
+        reason=eq.reason,
+    )
     return row
 
 

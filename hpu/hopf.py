@@ -76,8 +76,14 @@ def scan_critical(gammas, p: Parameters, mg_form: str = "currents") -> np.ndarra
     return np.array([critical_real_part(float(g), p, mg_form) for g in gammas])
 
 
-def find_hopf_points(p: Parameters, gamma_grid, xtol: float = 1e-6, mg_form: str = "currents",
-                     h_transversal: float = 1e-5, h_forms: float = 1e-4) -> list[HopfPoint]:  # fmt: skip
+def find_hopf_points(
+    p: Parameters,
+    gamma_grid,
+    xtol: float = 1e-6,
+    mg_form: str = "currents",
+    h_transversal: float = 1e-5,
+    h_forms: float = 1e-4,
+) -> list[HopfPoint]:
     """All Hopf points of the operating equilibrium on ``gamma_grid``.
 
     Parameters
@@ -103,8 +109,9 @@ def find_hopf_points(p: Parameters, gamma_grid, xtol: float = 1e-6, mg_form: str
     return out
 
 
-def hopf_point_at(gamma: float, p: Parameters, mg_form: str = "currents", h_transversal: float = 1e-5,
-                  h_forms: float = 1e-4) -> HopfPoint:  # fmt: skip
+def hopf_point_at(
+    gamma: float, p: Parameters, mg_form: str = "currents", h_transversal: float = 1e-5, h_forms: float = 1e-4
+) -> HopfPoint:
     """Frequency, transversality and l1 at a crossing gamma (see the module docstring)."""
     eq = operating_point(gamma, p, mg_form)
     _, omega = critical_real_part(gamma, p, mg_form)
@@ -117,9 +124,19 @@ def hopf_point_at(gamma: float, p: Parameters, mg_form: str = "currents", h_tran
         crit, status = "degenerate", "failed"
     else:
         crit, status = ("supercritical" if l1 < 0 else "subcritical"), "ok"
-    return HopfPoint(gamma=gamma, omega=omega, period=2 * np.pi / omega, dRe_dgamma=dalpha, l1=l1,
-                     criticality=crit, direction="gain" if dalpha > 0 else "loss", x0=eq.x, q=q,
-                     mu_0=eq.mu_0, status=status)  # fmt: skip
+    return HopfPoint(
+        gamma=gamma,
+        omega=omega,
+        period=2 * np.pi / omega,
+        dRe_dgamma=dalpha,
+        l1=l1,
+        criticality=crit,
+        direction="gain" if dalpha > 0 else "loss",
+        x0=eq.x,
+        q=q,
+        mu_0=eq.mu_0,
+        status=status,
+    )
 
 
 def multilinear_forms(f_jac, x0: np.ndarray, h: float):
@@ -135,8 +152,16 @@ def multilinear_forms(f_jac, x0: np.ndarray, h: float):
         return (f_jac(x0 + h * v) - f_jac(x0 - h * v)) @ u / (2 * h)
 
     def C_real(u, v, w):
-        return (f_jac(x0 + h * v + h * w) - f_jac(x0 + h * v - h * w) - f_jac(x0 - h * v + h * w)
-                + f_jac(x0 - h * v - h * w)) @ u / (4 * h * h)  # fmt: skip
+        return (
+            (
+                f_jac(x0 + h * v + h * w)
+                - f_jac(x0 + h * v - h * w)
+                - f_jac(x0 - h * v + h * w)
+                + f_jac(x0 - h * v - h * w)
+            )
+            @ u
+            / (4 * h * h)
+        )
 
     def B(u, v):
         v = np.asarray(v, dtype=complex)
@@ -145,8 +170,12 @@ def multilinear_forms(f_jac, x0: np.ndarray, h: float):
     def C(u, v, w):
         v = np.asarray(v, dtype=complex)
         w = np.asarray(w, dtype=complex)
-        return (C_real(u, v.real, w.real) + 1j * C_real(u, v.imag, w.real) + 1j * C_real(u, v.real, w.imag)
-                - C_real(u, v.imag, w.imag))  # fmt: skip
+        return (
+            C_real(u, v.real, w.real)
+            + 1j * C_real(u, v.imag, w.real)
+            + 1j * C_real(u, v.real, w.imag)
+            - C_real(u, v.imag, w.imag)
+        )
 
     return B, C
 

@@ -77,9 +77,14 @@ def make_nlsys(p: Parameters, mu_0: float, scale: np.ndarray | None = None) -> c
     params = model_params(p, mu_0)
     if scale is None:
         return control.nlsys(
-            updfcn, None, inputs=["U"], states=list(STATE_NAMES), outputs=list(STATE_NAMES),
-            params=params, name="hpu",
-        )  # fmt: skip
+            updfcn,
+            None,
+            inputs=["U"],
+            states=list(STATE_NAMES),
+            outputs=list(STATE_NAMES),
+            params=params,
+            name="hpu",
+        )
     sc = np.asarray(scale, dtype=float)
 
     def upd_scaled(t, z, u, params):
@@ -89,9 +94,14 @@ def make_nlsys(p: Parameters, mu_0: float, scale: np.ndarray | None = None) -> c
         return sc * np.asarray(z)
 
     return control.nlsys(
-        upd_scaled, out_scaled, inputs=["U"], states=[f"{n}_scaled" for n in STATE_NAMES],
-        outputs=list(STATE_NAMES), params=params, name="hpu_scaled",
-    )  # fmt: skip
+        upd_scaled,
+        out_scaled,
+        inputs=["U"],
+        states=[f"{n}_scaled" for n in STATE_NAMES],
+        outputs=list(STATE_NAMES),
+        params=params,
+        name="hpu_scaled",
+    )
 
 
 def state_scale(x_eq: np.ndarray, floor: float = 1.0) -> np.ndarray:
@@ -189,7 +199,10 @@ def hurwitz_minors(coeffs) -> list:
     """
     a = list(coeffs)
     n = len(a) - 1
-    H = [[(a[2 * (j + 1) - (i + 1)] if 0 <= 2 * (j + 1) - (i + 1) <= n else 0 * a[0]) for j in range(n)] for i in range(n)]
+    H = [
+        [(a[2 * (j + 1) - (i + 1)] if 0 <= 2 * (j + 1) - (i + 1) <= n else 0 * a[0]) for j in range(n)]
+        for i in range(n)
+    ]
     if isinstance(a[0], Fraction):
         return [_det_fraction([row[:m] for row in H[:m]]) for m in range(1, n + 1)]
     Hf = np.array(H, dtype=float)
@@ -260,10 +273,39 @@ def routh_hurwitz(coeffs) -> RouthHurwitz:
 
 #: entries j_ik that the paper prints (1-based), for the comparison table
 PRINTED_ENTRIES = (
-    (1, 2), (2, 2), (2, 3), (2, 4), (2, 5), (2, 6), (2, 7), (2, 8), (2, 9), (3, 3), (3, 9),
-    (4, 1), (4, 2), (4, 4), (4, 5), (4, 6), (4, 7), (5, 1), (5, 2), (5, 4), (5, 5), (5, 8),
-    (6, 4), (6, 6), (6, 7), (7, 4), (7, 6), (7, 7), (8, 5), (8, 8), (9, 2), (9, 9),
-)  # fmt: skip
+    (1, 2),
+    (2, 2),
+    (2, 3),
+    (2, 4),
+    (2, 5),
+    (2, 6),
+    (2, 7),
+    (2, 8),
+    (2, 9),
+    (3, 3),
+    (3, 9),
+    (4, 1),
+    (4, 2),
+    (4, 4),
+    (4, 5),
+    (4, 6),
+    (4, 7),
+    (5, 1),
+    (5, 2),
+    (5, 4),
+    (5, 5),
+    (5, 8),
+    (6, 4),
+    (6, 6),
+    (6, 7),
+    (7, 4),
+    (7, 6),
+    (7, 7),
+    (8, 5),
+    (8, 8),
+    (9, 2),
+    (9, 9),
+)
 
 
 def printed_jacobian(x_eq: np.ndarray, U: float, mu_0: float, p: Parameters) -> np.ndarray:
@@ -351,10 +393,22 @@ def compare_printed_jacobian(A: np.ndarray, J_printed: np.ndarray, p: Parameters
             else:
                 status, reason = "differs", ""
             if ik == (9, 2):
-                extra = f"j_92 = 1/T_c requires sigma = 1 (here {p.sigma:g}) and the deadband neglected (here {p.deadband})"
+                extra = (
+                    f"j_92 = 1/T_c requires sigma = 1 (here {p.sigma:g}) and the deadband neglected (here {p.deadband})"
+                )
                 reason = (reason + "; " if reason else "") + extra
-            rows.append({"i": i + 1, "k": k + 1, "entry": f"j_{i + 1},{k + 1}", "ours": a, "printed": b,
-                         "rel_diff": rel, "status": status, "reason": reason})  # fmt: skip
+            rows.append(
+                {
+                    "i": i + 1,
+                    "k": k + 1,
+                    "entry": f"j_{i + 1},{k + 1}",
+                    "ours": a,
+                    "printed": b,
+                    "rel_diff": rel,
+                    "status": status,
+                    "reason": reason,
+                }
+            )
     return rows
 
 

@@ -102,7 +102,9 @@ def intervals_from_alpha(gammas: np.ndarray, alpha: np.ndarray) -> list[tuple[fl
         while j + 1 < len(g) and pos[j + 1]:
             j += 1
         lo = g[i] if i == 0 or not np.isfinite(alpha[i - 1]) else _cross(g[i - 1], g[i], alpha[i - 1], alpha[i])
-        hi = g[j] if j == len(g) - 1 or not np.isfinite(alpha[j + 1]) else _cross(g[j], g[j + 1], alpha[j], alpha[j + 1])
+        hi = (
+            g[j] if j == len(g) - 1 or not np.isfinite(alpha[j + 1]) else _cross(g[j], g[j + 1], alpha[j], alpha[j + 1])
+        )
         out.append((float(lo), float(hi)))
         i = j + 1
     return out
@@ -138,8 +140,13 @@ def summarize(intervals: list[tuple[float, float]], gammas: np.ndarray) -> dict:
         return {"gamma_1": np.nan, "gamma_2": np.nan, "n_intervals": 0, "intervals": "", "verdict": "all_stable"}
     text = "; ".join(f"[{a:.4f}, {b:.4f}]" for a, b in intervals)
     all_unstable = len(intervals) == 1 and intervals[0][0] <= g[0] and intervals[0][1] >= g[-1]
-    return {"gamma_1": intervals[0][0], "gamma_2": intervals[-1][1], "n_intervals": len(intervals), "intervals": text,
-            "verdict": "all_unstable" if all_unstable else "interval"}  # fmt: skip
+    return {
+        "gamma_1": intervals[0][0],
+        "gamma_2": intervals[-1][1],
+        "n_intervals": len(intervals),
+        "intervals": text,
+        "verdict": "all_unstable" if all_unstable else "interval",
+    }
 
 
 def map_cases(spec: dict) -> list[dict]:
@@ -153,8 +160,9 @@ def map_cases(spec: dict) -> list[dict]:
             raise ValueError(f"analysis.stability.readings_map.{k}: must be a non-empty list, got {spec.get(k)!r}")
     cases = []
     for flux, db, inertia, T_c, sigma, point in itertools.product(*(spec[k] for k in keys)):
-        cases.append({"flux": flux, "deadband": db, "inertia": inertia, "T_c": float(T_c), "sigma": float(sigma),
-                      "point": point})  # fmt: skip
+        cases.append(
+            {"flux": flux, "deadband": db, "inertia": inertia, "T_c": float(T_c), "sigma": float(sigma), "point": point}
+        )
     for i, c in enumerate(cases):
         c["case"] = i
     return cases
@@ -174,10 +182,14 @@ def case_parameters(config: dict, case: dict) -> Parameters:
 
     cfg = apply_overrides(
         config,
-        {"model.reading.flux": case["flux"], "model.reading.deadband": case["deadband"],
-         "model.reading.inertia": case["inertia"], "parameters.governor.T_c": case["T_c"],
-         "parameters.governor.sigma": case["sigma"]},
-    )  # fmt: skip
+        {
+            "model.reading.flux": case["flux"],
+            "model.reading.deadband": case["deadband"],
+            "model.reading.inertia": case["inertia"],
+            "parameters.governor.T_c": case["T_c"],
+            "parameters.governor.sigma": case["sigma"],
+        },
+    )
     return build_parameters(cfg)
 
 
@@ -199,9 +211,15 @@ def run_case(config: dict, case: dict, gammas: np.ndarray) -> list[dict]:
         row = dict(case, method=method, **summarize(iv, gammas))
         finite = np.isfinite(scan["alpha"])
         k = int(np.nanargmax(np.where(finite, scan["alpha"], -np.inf))) if finite.any() else 0
-        row.update(max_alpha=float(scan["alpha"][k]), gamma_at_max_alpha=float(gammas[k]),
-                   omega_at_max_alpha=float(scan["omega"][k]), n_gamma=len(gammas), n_failed=n_bad,
-                   status="ok" if n_bad == 0 else "partial", reason=reason)  # fmt: skip
+        row.update(
+            max_alpha=float(scan["alpha"][k]),
+            gamma_at_max_alpha=float(gammas[k]),
+            omega_at_max_alpha=float(scan["omega"][k]),
+            n_gamma=len(gammas),
+            n_failed=n_bad,
+            status="ok" if n_bad == 0 else "partial",
+            reason=reason,
+        )
         rows.append(row)
     return rows
 
@@ -267,7 +285,30 @@ def sign_flip_candidates(p: Parameters, gammas) -> list[dict]:
             alpha[i] = np.linalg.eigvals(Jf).real.max()
             rh[i] = not routh_hurwitz(list(np.poly(Jf))).stable
         name = "none" if entry is None else f"j_{entry[0]},{entry[1]}"
-        for method, iv in (("eig", intervals_from_alpha(gammas, alpha)), ("routh_hurwitz", intervals_from_flags(gammas, rh))):
-            rows.append({"flipped_entry": name, "method": method, **summarize(iv, gammas),
-                         "max_alpha": float(np.nanmax(alpha))})  # fmt: skip
+        for method, iv in (
+            ("eig", intervals_from_alpha(gammas, alpha)),
+            ("routh_hurwitz", intervals_from_flags(gammas, rh)),
+        ):
+            rows.append(
+                {"flipped_entry": name, "method": method, **summarize(iv, gammas), "max_alpha": float(np.nanmax(alpha))}
+            )
     return rows
+
+
+def vanishing_T_c(p: Parameters, gammas, T_lo: float, T_hi: float, xtol: float = 1e-3) -> float:
+    """The T_c (sigma fixed) above which the operating equilibrium is stable on all of ``gammas``.
+
+    Bisection on max over gamma of the largest real part, between ``T_lo`` (unstable somewhere)
+    and ``T_hi`` (stable everywhere); nan if the bracket does not hold.
+    """
+
+    def peak(T):
+        return float(np.nanmax(stability_scan(gammas, p.replace(T_c=float(T)))["alpha"]))
+
+    lo, hi = float(T_lo), float(T_hi)
+    if not (peak(lo) > 0 > peak(hi)):
+        return float("nan")
+    while hi - lo > xtol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if peak(mid) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)

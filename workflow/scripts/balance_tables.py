@@ -42,6 +42,13 @@ values = {
 }
 write_text(macros(values), snakemake.output.macros)  # noqa: F821
 pick = table.iloc[np.unique(np.linspace(0, len(table) - 1, 7).round().astype(int))]
-cols = {"gamma": r"$\gamma$", "mu_0": r"$\mu_0$", "M_G_currents": r"$M_G$ (currents)", "M_G_printed": r"$M_G$ (printed)",
-        "M_G_rel_diff": "rel.\\ diff.", "P_park": "$P$ (Park)", "P_printed": "$P$ (printed)"}  # fmt: skip
+cols = {
+    "gamma": r"$\gamma$",
+    "mu_0": r"$\mu_0$",
+    "M_G_currents": r"$M_G$ (currents)",
+    "M_G_printed": r"$M_G$ (printed)",
+    "M_G_rel_diff": "rel.\\ diff.",
+    "P_park": "$P$ (Park)",
+    "P_printed": "$P$ (printed)",
+}
 write_text(tabular(pick, cols, align="rrrrrrr"), snakemake.output.table)  # noqa: F821

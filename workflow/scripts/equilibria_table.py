@@ -12,7 +12,10 @@ cfg = script_config(snakemake)  # noqa: F821
 st = cfg["analysis"]["stability"]
 mg_form = cfg["analysis"]["balance"]["mg_form"]
 p = build_parameters(cfg)
-labels = {"variant": cfg["model"].get("variant", "faithful"), **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()}}
+labels = {
+    "variant": cfg["model"].get("variant", "faithful"),
+    **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()},
+}
 grid = st["gamma_grid"]
 rows = []
 for g in np.linspace(grid["start"], grid["stop"], grid["num"]):

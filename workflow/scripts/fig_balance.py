@@ -15,7 +15,12 @@ fig, ax = figure()
 for i, lv in levels.iterrows():
     c = curves[curves["line"] == lv["line"]]
     color = f"C{i}"
-    ax.plot(c["theta"], c["M_G"], color=color, label=rf"{int(lv['line'])}: $M_G(\gamma U_{{nom}},\theta)$, $\gamma={lv['gamma']:g}$")
+    ax.plot(
+        c["theta"],
+        c["M_G"],
+        color=color,
+        label=rf"{int(lv['line'])}: $M_G(\gamma U_{{nom}},\theta)$, $\gamma={lv['gamma']:g}$",
+    )
     ax.axhline(lv["M_T"], color=color, ls="--", lw=0.9, label=rf"{int(lv['line'])}': $M_T(\mu_0)$")
     ax.plot([lv["theta_balance"]], [lv["M_T"]], "o", color=color, ms=3)
 ax.set_xlabel(r"$\theta$ [rad]")
@@ -40,7 +45,9 @@ save_figure(fig, out.pic_static[0], out.pic_static[1])
 
 fig, ax = figure()
 ax.plot(bal["U"] / 1e3, bal["P_park"], label=r"Park form $\frac{3}{2}(u_d i_d + u_q i_q)$ (generator output)")
-ax.plot(bal["U"] / 1e3, bal["P_printed"], ls="--", label=r"printed form $-\frac{3}{2}(i_d U\sin\theta + i_q U\cos\theta)$")
+ax.plot(
+    bal["U"] / 1e3, bal["P_printed"], ls="--", label=r"printed form $-\frac{3}{2}(i_d U\sin\theta + i_q U\cos\theta)$"
+)
 ax.set_xlabel(r"$U$ [kV]")
 ax.set_ylabel(r"$P(U, \theta_0)$ [model units]")
 ax.legend()

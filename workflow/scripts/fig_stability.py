@@ -40,24 +40,35 @@ ax.legend(loc="lower left")
 save_figure(fig, out.hopf_alpha[0], out.hopf_alpha[1])
 
 # --- readings_map: intervals against T_c for each sigma (refined point, eig), and the evaluation points
-rm = read_table(inp.readings_map, ("flux", "deadband", "inertia", "T_c", "sigma", "point", "method", "gamma_1", "gamma_2"))
+rm = read_table(
+    inp.readings_map, ("flux", "deadband", "inertia", "T_c", "sigma", "point", "method", "gamma_1", "gamma_2")
+)
 fig, (a1, a2) = figure(ncols=2, figsize=(7.0, 3.4))
 sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
 n_any = 0
-for j, ((flux, db, inertia, sigma), d) in enumerate(sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True)):
+for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
     d = d[np.isfinite(d["gamma_1"])]
     if d.empty:
         continue
     n_any += 1
     x = d["T_c"] / d["sigma"]
-    a1.vlines(x + 0.05 * (n_any - 1), d["gamma_1"], d["gamma_2"], color=f"C{n_any - 1}", lw=2,
-              label=rf"{flux}, {db}, {inertia}, $\sigma$={sigma:g}")  # fmt: skip
+    a1.vlines(
+        x + 0.05 * (n_any - 1),
+        d["gamma_1"],
+        d["gamma_2"],
+        color=f"C{n_any - 1}",
+        lw=2,
+        label=rf"{flux}, {db}, {inertia}, $\sigma$={sigma:g}",
+    )
 a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
 a1.set_xlabel(r"$T_c/\sigma$ [s]")
 a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
 a1.legend(fontsize=5.5, loc="upper right")
-a1.set_title(f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
-             f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable", fontsize=7)  # fmt: skip
+a1.set_title(
+    f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
+    f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable",
+    fontsize=7,
+)
 ref = rm[(rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J")]
 T0 = ref["T_c"].iloc[(ref["T_c"] - ref["T_c"].median()).abs().argmin()] if len(ref) else np.nan
 ref = ref[(ref["sigma"] == 1.0) & (ref["T_c"] == T0)] if (ref["sigma"] == 1.0).any() else ref.iloc[0:0]
@@ -66,7 +77,7 @@ for k, (_, r) in enumerate(ref.iterrows()):
     if np.isfinite(r["gamma_1"]):
         a2.hlines(k, r["gamma_1"], r["gamma_2"], color="C1" if r["method"] == "eig" else "C2", lw=3)
     labels.append(f"{r['point']}, {r['method']}")
-for (key, color) in (("instability_interval_lsqnonlin", "0.8"), ("instability_interval_routh_raw", "0.92")):
+for key, color in (("instability_interval_lsqnonlin", "0.8"), ("instability_interval_routh_raw", "0.92")):
     a, b = pub[key]["value"]
     a2.axvspan(a, b, color=color, zorder=0, label=f"published [{a}, {b}]")
 a2.set_yticks(range(len(labels)))

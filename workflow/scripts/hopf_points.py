@@ -12,11 +12,16 @@ cfg = script_config(snakemake)  # noqa: F821
 hc = cfg["analysis"]["stability"]["hopf"]
 mg_form = cfg["analysis"]["balance"]["mg_form"]
 p = build_parameters(cfg)
-labels = {"variant": cfg["model"].get("variant", "faithful"), **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()},
-          "T_c": p.T_c, "sigma": p.sigma}  # fmt: skip
+labels = {
+    "variant": cfg["model"].get("variant", "faithful"),
+    **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()},
+    "T_c": p.T_c,
+    "sigma": p.sigma,
+}
 gammas = np.linspace(hc["gamma_grid"]["start"], hc["gamma_grid"]["stop"], hc["gamma_grid"]["num"])
-hps = find_hopf_points(p, gammas, xtol=hc["xtol"], mg_form=mg_form, h_transversal=hc["h_transversal"],
-                       h_forms=hc["h_forms"])  # fmt: skip
+hps = find_hopf_points(
+    p, gammas, xtol=hc["xtol"], mg_form=mg_form, h_transversal=hc["h_transversal"], h_forms=hc["h_forms"]
+)
 rows = []
 for hp in hps:
     row = {**labels, **hp.row()}
@@ -24,8 +29,20 @@ for hp in hps:
     amp = predicted_amplitude(hp, 1e-4)
     row.update({"amp_theta_D_at_alpha_1e-4": amp["theta_D"], "amp_s_at_alpha_1e-4": amp["s"]})
     rows.append(row)
-cols = list(labels) + ["gamma", "omega", "period", "dRe_dgamma", "l1", "criticality", "direction", "mu_0", "status",
-                       "reason", "amp_theta_D_at_alpha_1e-4", "amp_s_at_alpha_1e-4"]  # fmt: skip
+cols = list(labels) + [
+    "gamma",
+    "omega",
+    "period",
+    "dRe_dgamma",
+    "l1",
+    "criticality",
+    "direction",
+    "mu_0",
+    "status",
+    "reason",
+    "amp_theta_D_at_alpha_1e-4",
+    "amp_s_at_alpha_1e-4",
+]
 write_csv(pd.DataFrame(rows, columns=cols), snakemake.output.hopf)  # noqa: F821
 crit = scan_critical(gammas, p, mg_form)
 write_csv(pd.DataFrame({"gamma": gammas, "crit_re": crit[:, 0], "crit_im": crit[:, 1]}), snakemake.output.scan)  # noqa: F821

@@ -66,13 +66,23 @@ for g in grid(lin["routh_grid"]):
     rx = routh_hurwitz(c_exact)
     coeffs = np.abs(np.array([float(c) for c in c_exact]))
     lam = critical_pair(ev)
-    rh_rows.append({"gamma": g, "max_real": float(ev.real.max()), "crit_re": lam.real, "crit_im": lam.imag,
-                    "eig_unstable": bool(ev.real.max() > 0), "rh_float_unstable": not rf.stable,
-                    "rh_float_sign_changes": rf.sign_changes, "rh_exact_unstable": not rx.stable,
-                    "rh_exact_sign_changes": rx.sign_changes,
-                    "coeff_decades": float(np.log10(coeffs.max() / coeffs.min())),
-                    "coeff_max_rel_diff": float(np.max(np.abs(np.array(c_float) - np.array([float(c) for c in c_exact]))
-                                                       / coeffs))})  # fmt: skip
+    rh_rows.append(
+        {
+            "gamma": g,
+            "max_real": float(ev.real.max()),
+            "crit_re": lam.real,
+            "crit_im": lam.imag,
+            "eig_unstable": bool(ev.real.max() > 0),
+            "rh_float_unstable": not rf.stable,
+            "rh_float_sign_changes": rf.sign_changes,
+            "rh_exact_unstable": not rx.stable,
+            "rh_exact_sign_changes": rx.sign_changes,
+            "coeff_decades": float(np.log10(coeffs.max() / coeffs.min())),
+            "coeff_max_rel_diff": float(
+                np.max(np.abs(np.array(c_float) - np.array([float(c) for c in c_exact])) / coeffs)
+            ),
+        }
+    )
 write_csv(pd.DataFrame(rh_rows), snakemake.output.routh)  # noqa: F821
 
 write_csv(pd.DataFrame(sign_flip_candidates(p, grid(lin["candidates_grid"]))), snakemake.output.candidates)  # noqa: F821

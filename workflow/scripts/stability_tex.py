@@ -1,7 +1,6 @@
 """Macros and tables of the stability section (results/tex/macros_stability.tex, *.tex). Thin: reads CSV."""
 
 import numpy as np
-import pandas as pd
 import yaml
 
 from hpu.io import read_table, write_text
@@ -22,8 +21,23 @@ lin = read_table(inp.linearization, ("gamma", "method", "lambda_re_error", "max_
 pj = read_table(inp.printed_jacobian, ("entry", "status", "rel_diff", "reason"))
 rh = read_table(inp.routh, ("gamma", "eig_unstable", "rh_float_unstable", "rh_exact_unstable", "coeff_decades"))
 cand = read_table(inp.candidates, ("flipped_entry", "method", "verdict", "gamma_1", "gamma_2"))
-rm = read_table(inp.readings_map, ("case", "flux", "deadband", "inertia", "T_c", "sigma", "point", "method", "gamma_1",
-                                   "gamma_2", "verdict", "status"))  # fmt: skip
+rm = read_table(
+    inp.readings_map,
+    (
+        "case",
+        "flux",
+        "deadband",
+        "inertia",
+        "T_c",
+        "sigma",
+        "point",
+        "method",
+        "gamma_1",
+        "gamma_2",
+        "verdict",
+        "status",
+    ),
+)
 cal = read_table(inp.calibration, ("T_c", "gamma_1", "gamma_2", "error", "kind"))
 
 v = {}
@@ -55,7 +69,11 @@ if len(hopf) >= 2:
     v["hopf_err"] = interval_error(hopf["gamma"].iloc[0], hopf["gamma"].iloc[-1], lsq)
     v["hopf_reproduced"] = "reproduced" if v["hopf_err"] <= tol else "not reproduced"
 # linearization
-for name, key in (("control.linearize", "ctrl"), ("control.linearize scaled", "ctrlscaled"), ("printed j_ik (S J S)", "printed")):
+for name, key in (
+    ("control.linearize", "ctrl"),
+    ("control.linearize scaled", "ctrlscaled"),
+    ("printed j_ik (S J S)", "printed"),
+):
     d = lin[lin["method"] == name]
     v[f"lin_{key}_re_err_max"] = float(d["lambda_re_error"].max())
     v[f"lin_{key}_entry_err_max"] = float(d["max_rel_entry_error"].max())
@@ -79,7 +97,11 @@ v["cand_all_unstable_n"] = int(((ce["verdict"] == "all_unstable") & (ce["flipped
 cand["err_raw"] = [interval_error(a, b, raw) for a, b in zip(cand["gamma_1"], cand["gamma_2"], strict=True)]
 best = cand[cand["flipped_entry"] != "none"].sort_values("err_raw").iloc[0]
 v["cand_best_raw_entry"] = "$" + best["flipped_entry"].replace("j_", "j_{") + "}$"
-v["cand_best_raw_one"], v["cand_best_raw_two"], v["cand_best_raw_err"] = best["gamma_1"], best["gamma_2"], best["err_raw"]
+v["cand_best_raw_one"], v["cand_best_raw_two"], v["cand_best_raw_err"] = (
+    best["gamma_1"],
+    best["gamma_2"],
+    best["err_raw"],
+)
 v["cand_raw_reproduced_n"] = int((cand["err_raw"] <= tol).sum())
 # readings map
 rm = rm.copy()
@@ -99,8 +121,14 @@ if len(pc):
     bestpc = pc.sort_values("err_raw").iloc[0]
     v["rm_pc_best_one"], v["rm_pc_best_two"] = bestpc["gamma_1"], bestpc["gamma_2"]
     v["rm_pc_best_Tc"], v["rm_pc_best_sigma"], v["rm_pc_best_err"] = bestpc["T_c"], bestpc["sigma"], bestpc["err_raw"]
-dflt = rm[(rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J")
-          & (rm["point"] == "refined") & (rm["method"] == "eig") & (rm["sigma"] == 1.0)].sort_values("T_c")  # fmt: skip
+dflt = rm[
+    (rm["flux"] == "closed_form")
+    & (rm["deadband"] == "neglected")
+    & (rm["inertia"] == "J")
+    & (rm["point"] == "refined")
+    & (rm["method"] == "eig")
+    & (rm["sigma"] == 1.0)
+].sort_values("T_c")
 for _, r in dflt.iterrows():
     tag = f"{r['T_c']:g}".replace(".", "p")
     v[f"rm_tc_{tag}_one"], v[f"rm_tc_{tag}_two"] = r["gamma_1"], r["gamma_2"]
@@ -108,23 +136,72 @@ for _, r in dflt.iterrows():
 b = cal[cal["kind"] == "best"].iloc[0]
 v["cal_Tc"], v["cal_one"], v["cal_two"], v["cal_err"] = b["T_c"], b["gamma_1"], b["gamma_2"], b["error"]
 sc = cal[cal["kind"] == "scan"]
+van = cal[cal["kind"] == "vanish"]
+v["cal_Tc_vanish"] = float(van["T_c"].iloc[0]) if len(van) else float("nan")
 v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
 write_text(macros(v), out.macros)
 
 # tables
 hp = hopf.copy()
-write_text(tabular(hp, {"gamma": r"$\gamma_*$", "omega": r"$\omega$ [rad/s]", "period": "period [s]",
-                        "dRe_dgamma": r"$d\,\mathrm{Re}\lambda/d\gamma$", "l1": "$l_1$", "criticality": "type"},
-                   align="rrrrrl", digits=6), out.hopf_table)  # fmt: skip
+write_text(
+    tabular(
+        hp,
+        {
+            "gamma": r"$\gamma_*$",
+            "omega": r"$\omega$ [rad/s]",
+            "period": "period [s]",
+            "dRe_dgamma": r"$d\,\mathrm{Re}\lambda/d\gamma$",
+            "l1": "$l_1$",
+            "criticality": "type",
+        },
+        align="rrrrrl",
+        digits=6,
+    ),
+    out.hopf_table,
+)
 d = pj[pj["status"] != "equal"]
-write_text(tabular(d, {"entry": "entry", "ours": "ours", "printed": "printed", "status": "status", "reason": "reason"},
-                   align="lrrlp{0.45\\linewidth}"), out.jacobian_table)  # fmt: skip
-lt = lin.groupby("method", sort=False).agg(entry=("max_rel_entry_error", "max"), re=("lambda_re_error", "max")).reset_index()
-write_text(tabular(lt, {"method": "A-matrix", "entry": "max rel.\\ entry error", "re": r"max $|\Delta\,\mathrm{Re}\lambda_c|$"},
-                   align="lrr", digits=3), out.linearization_table)  # fmt: skip
+write_text(
+    tabular(
+        d,
+        {"entry": "entry", "ours": "ours", "printed": "printed", "status": "status", "reason": "reason"},
+        align="lrrlp{0.45\\linewidth}",
+    ),
+    out.jacobian_table,
+)
+lt = (
+    lin.groupby("method", sort=False)
+    .agg(entry=("max_rel_entry_error", "max"), re=("lambda_re_error", "max"))
+    .reset_index()
+)
+write_text(
+    tabular(
+        lt,
+        {"method": "A-matrix", "entry": "max rel.\\ entry error", "re": r"max $|\Delta\,\mathrm{Re}\lambda_c|$"},
+        align="lrr",
+        digits=3,
+    ),
+    out.linearization_table,
+)
 hits = rm[(rm["err_lsq"] <= tol) | (rm["err_raw"] <= tol)].copy()
 hits["matches"] = np.where(hits["err_lsq"] <= tol, "[0.86, 0.90]", "[0.84, 1.17]")
 hits = hits.sort_values(["matches", "err_lsq"]).head(25)
-write_text(tabular(hits, {"flux": "flux", "deadband": "deadband", "inertia": "$T_J$", "T_c": "$T_c$", "sigma": r"$\sigma$",
-                          "point": "point", "method": "test", "gamma_1": r"$\gamma_1$", "gamma_2": r"$\gamma_2$",
-                          "matches": "matches"}, align="llllrrllrrl", digits=3), out.readings_table)  # fmt: skip
+write_text(
+    tabular(
+        hits,
+        {
+            "flux": "flux",
+            "deadband": "deadband",
+            "inertia": "$T_J$",
+            "T_c": "$T_c$",
+            "sigma": r"$\sigma$",
+            "point": "point",
+            "method": "test",
+            "gamma_1": r"$\gamma_1$",
+            "gamma_2": r"$\gamma_2$",
+            "matches": "matches",
+        },
+        align="llllrrllrrl",
+        digits=3,
+    ),
+    out.readings_table,
+)

@@ -1,0 +1,122 @@
+"""Linearization: python-control vs the complex-step Jacobian, the printed Jacobian, Routh-Hurwitz."""
+
+from fractions import Fraction
+
+import control
+import numpy as np
+import pytest
+
+from hpu.config import load_config
+from hpu.equilibria import operating_point
+from hpu.linear import (
+    charpoly_exact,
+    compare_printed_jacobian,
+    linearize_control,
+    make_nlsys,
+    model_params,
+    printed_jacobian,
+    routh_hurwitz,
+    sign_similarity,
+    updfcn,
+)
+from hpu.model import jacobian, pack, rhs
+from hpu.params import build_parameters
+
+
+@pytest.fixture(scope="module")
+def p():
+    return build_parameters(load_config())
+
+
+@pytest.fixture(scope="module")
+def eq88(p):
+    return operating_point(0.88, p)
+
+
+def _central_jacobian(x, U, mu_0, P, rel=1e-6):
+    n = len(x)
+    J = np.empty((n, n))
+    for k in range(n):
+        h = rel * max(abs(x[k]), 1.0)
+        e = np.zeros(n)
+        e[k] = h
+        J[:, k] = (rhs(x + e, U, mu_0, P) - rhs(x - e, U, mu_0, P)) / (2 * h)
+    return J
+
+
+def test_complex_step_against_central_differences(p, eq88):
+    P = pack(p)
+    A = jacobian(eq88.x, eq88.U, eq88.mu_0, P)
+    Ac = _central_jacobian(eq88.x, eq88.U, eq88.mu_0, P)
+    assert np.allclose(Ac, A, rtol=1e-5, atol=1e-7 * np.abs(A).max())
+
+
+def test_nlsys_convention(p, eq88):
+    sys = make_nlsys(p, eq88.mu_0)
+    assert isinstance(sys, control.NonlinearIOSystem)
+    assert sys.ninputs == 1 and sys.nstates == 9
+    f = updfcn(0.0, eq88.x, [eq88.U], model_params(p, eq88.mu_0))
+    assert np.array_equal(f, rhs(eq88.x, eq88.U, eq88.mu_0, pack(p)))
+
+
+@pytest.mark.parametrize("scaled", [False, True])
+def test_control_linearize_against_complex_step(p, eq88, scaled):
+    P = pack(p)
+    A = jacobian(eq88.x, eq88.U, eq88.mu_0, P)
+    Al, _ = linearize_control(p, eq88.x, eq88.U, eq88.mu_0, scaled=scaled)
+    # forward differences with eps = 1e-6: the truncation error is O(eps |f''|)
+    assert np.allclose(Al, A, rtol=2e-4, atol=1e-6 * np.abs(A).max())
+    ev, evl = np.linalg.eigvals(A), np.linalg.eigvals(Al)
+    lam, laml = ev[np.argmax(ev.real)], evl[np.argmax(evl.real)]
+    assert abs(laml - lam) < 1e-4
+    assert abs(laml.real - lam.real) < 0.05 * abs(lam.real)
+
+
+def test_printed_jacobian_is_similar_to_ours(p, eq88):
+    A = jacobian(eq88.x, eq88.U, eq88.mu_0, pack(p))
+    J = printed_jacobian(eq88.x, eq88.U, eq88.mu_0, p)
+    S = sign_similarity()
+    assert np.allclose(S @ J @ S, A, rtol=1e-9, atol=1e-12 * np.abs(A).max())
+    rows = compare_printed_jacobian(A, J, p)
+    assert {r["entry"] for r in rows if r["status"] != "equal"} == {"j_2,9", "j_3,9", "j_9,2"}
+
+
+def test_printed_j92_needs_sigma_one(p):
+    q = p.replace(sigma=2.0)
+    eq = operating_point(0.88, q)
+    A = jacobian(eq.x, eq.U, eq.mu_0, pack(q))
+    rows = compare_printed_jacobian(A, printed_jacobian(eq.x, eq.U, eq.mu_0, q), q)
+    j92 = next(r for r in rows if r["entry"] == "j_9,2")
+    assert j92["status"] == "differs"
+
+
+def test_exact_charpoly():
+    rng = np.random.default_rng(1)
+    A = rng.normal(size=(6, 6))
+    c = charpoly_exact(A)
+    assert isinstance(c[0], Fraction)
+    assert np.allclose([float(v) for v in c], np.poly(A), rtol=1e-9, atol=1e-9)
+    # the companion matrix of a known polynomial
+    coeffs = [1, 3, -2, 5]
+    comp = np.array([[-3.0, 2.0, -5.0], [1, 0, 0], [0, 1, 0]])
+    assert charpoly_exact(comp) == [Fraction(v) for v in coeffs]
+
+
+def test_routh_hurwitz_matches_roots():
+    rng = np.random.default_rng(2)
+    for _ in range(50):
+        roots = rng.normal(size=3) + 1j * rng.normal(size=3)
+        roots = np.concatenate([roots, roots.conj()])
+        c = np.real(np.poly(roots))
+        assert routh_hurwitz(list(c)).stable == bool(np.all(roots.real < 0))
+        rh = routh_hurwitz([Fraction(float(v)) for v in c])
+        assert rh.stable == bool(np.all(roots.real < 0))
+        assert rh.sign_changes == int(np.sum(roots.real > 0))
+
+
+def test_routh_hurwitz_on_model(p, eq88):
+    A = jacobian(eq88.x, eq88.U, eq88.mu_0, pack(p))
+    rh = routh_hurwitz(charpoly_exact(A))
+    assert not rh.stable and rh.sign_changes == 2  # the critical pair at gamma = 0.88
+    eq = operating_point(1.0, p)
+    assert routh_hurwitz(charpoly_exact(jacobian(eq.x, eq.U, eq.mu_0, pack(p)))).stable

@@ -1,0 +1,76 @@
+"""The readings map: intervals, chunking, cases."""
+
+import numpy as np
+import pytest
+
+from hpu.config import load_config
+from hpu.readings import (
+    POINTS,
+    chunk_cases,
+    intervals_from_alpha,
+    intervals_from_flags,
+    map_cases,
+    run_case,
+    summarize,
+)
+
+SPEC = {
+    "flux": ["printed", "closed_form"],
+    "deadband": ["respected", "neglected"],
+    "inertia": ["J", "base_power"],
+    "T_c": [6.0, 8.0],
+    "sigma": [1.0],
+    "points": list(POINTS),
+}
+
+
+def test_intervals_from_alpha():
+    g = np.linspace(0.0, 1.0, 11)
+    alpha = -(g - 0.25) * (g - 0.55)  # positive on (0.25, 0.55)
+    ((lo, hi),) = intervals_from_alpha(g, alpha)
+    assert lo == pytest.approx(0.25, abs=0.01) and hi == pytest.approx(0.55, abs=0.01)
+    assert intervals_from_alpha(g, -np.ones(11)) == []
+    assert summarize(intervals_from_alpha(g, np.ones(11)), g)["verdict"] == "all_unstable"
+
+
+def test_intervals_from_flags():
+    g = np.linspace(0.0, 1.0, 11)
+    f = (g > 0.25) & (g < 0.55)
+    assert intervals_from_flags(g, f) == [(pytest.approx(0.25), pytest.approx(0.55))]
+
+
+@pytest.mark.parametrize("n", [1, 3, 7])
+def test_chunks_partition_the_cases(n):
+    cases = map_cases(SPEC)
+    assert len(cases) == 2 * 2 * 2 * 2 * 1 * len(POINTS)
+    got = sorted(c["case"] for k in range(n) for c in chunk_cases(cases, n, k))
+    assert got == list(range(len(cases)))
+
+
+def test_bad_chunk_and_empty_list():
+    with pytest.raises(ValueError, match="chunk 3"):
+        chunk_cases(map_cases(SPEC), 3, 3)
+    with pytest.raises(ValueError, match="readings_map.T_c"):
+        map_cases({**SPEC, "T_c": []})
+
+
+def test_default_case_matches_hopf_points():
+    from hpu.hopf import find_hopf_points
+    from hpu.params import build_parameters
+
+    cfg = load_config()
+    g = np.linspace(0.84, 0.92, 17)
+    case = {
+        "flux": "closed_form",
+        "deadband": "neglected",
+        "inertia": "J",
+        "case": 0,
+        "point": "refined",
+        "T_c": cfg["parameters"]["governor"]["T_c"]["value"],
+        "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
+    }
+    row = next(r for r in run_case(cfg, case, g) if r["method"] == "eig")
+    hps = find_hopf_points(build_parameters(cfg), g)
+    # linear interpolation on a grid of step 0.005 against Brent to 1e-6
+    assert row["gamma_1"] == pytest.approx(hps[0].gamma, abs=5e-4)
+    assert row["gamma_2"] == pytest.approx(hps[1].gamma, abs=5e-4)
