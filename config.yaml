@@ -93,7 +93,7 @@ analysis:
       flux: [printed, closed_form]
       deadband: [respected, neglected]
       inertia: [J, J_omega_0, base_power]
-      T_c: [4.0, 6.0, 8.0, 10.0, 12.0]
+      T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
       sigma: [0.5, 1.0, 2.0]
       points: [refined, printed_mg, printed_currents, printed_both]
       chunks: 4                # number of Snakemake chunk jobs of the map

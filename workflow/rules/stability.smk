@@ -133,6 +133,8 @@ rule stability_tex:
         readings_table=f"{TEX}/readings_table.tex",
     log:
         f"{RESULTS}/logs/stability_tex.log",
+    params:
+        config=stage_config("stability"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -43,7 +43,7 @@ save_figure(fig, out.hopf_alpha[0], out.hopf_alpha[1])
 rm = read_table(
     inp.readings_map, ("flux", "deadband", "inertia", "T_c", "sigma", "point", "method", "gamma_1", "gamma_2")
 )
-fig, (a1, a2) = figure(ncols=2, figsize=(7.0, 3.4))
+fig, (a1, a2) = figure(ncols=2, figsize=(7.6, 3.6), gridspec_kw={"wspace": 0.55})
 sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
 n_any = 0
 for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
@@ -63,7 +63,8 @@ for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia",
 a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
 a1.set_xlabel(r"$T_c/\sigma$ [s]")
 a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
-a1.legend(fontsize=5.5, loc="upper right")
+a1.legend(fontsize=5.5, loc="upper right", ncol=1, framealpha=0.8)
+a1.set_ylim(0.55, 1.45)
 a1.set_title(
     f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
     f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable",
@@ -75,14 +76,15 @@ ref = ref[(ref["sigma"] == 1.0) & (ref["T_c"] == T0)] if (ref["sigma"] == 1.0).a
 labels = []
 for k, (_, r) in enumerate(ref.iterrows()):
     if np.isfinite(r["gamma_1"]):
-        a2.hlines(k, r["gamma_1"], r["gamma_2"], color="C1" if r["method"] == "eig" else "C2", lw=3)
+        a2.hlines(k, r["gamma_1"], r["gamma_2"], color="C1" if r["method"] == "eig" else "C2", lw=3, zorder=3)
     labels.append(f"{r['point']}, {r['method']}")
-for key, color in (("instability_interval_lsqnonlin", "0.8"), ("instability_interval_routh_raw", "0.92")):
+for key, color, z in (("instability_interval_routh_raw", "0.92", 0), ("instability_interval_lsqnonlin", "0.7", 1)):
     a, b = pub[key]["value"]
-    a2.axvspan(a, b, color=color, zorder=0, label=f"published [{a}, {b}]")
+    a2.axvspan(a, b, color=color, zorder=z, label=f"published [{a}, {b}]")
 a2.set_yticks(range(len(labels)))
 a2.set_yticklabels(labels, fontsize=6)
 a2.set_xlabel(r"unstable $\gamma$")
 a2.set_title(rf"closed_form, neglected, J, $T_c$={T0:g} s, $\sigma$=1", fontsize=7)
-a2.legend(fontsize=6, loc="lower right")
+a2.legend(fontsize=6, loc="upper right")
+a2.set_ylim(-0.5, len(labels) + 1.5)
 save_figure(fig, out.readings_map[0], out.readings_map[1])

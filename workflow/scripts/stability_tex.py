@@ -40,7 +40,21 @@ rm = read_table(
 )
 cal = read_table(inp.calibration, ("T_c", "gamma_1", "gamma_2", "error", "kind"))
 
+cfg = snakemake.params.config  # noqa: F821
+st = cfg["analysis"]["stability"]
 v = {}
+v["set_residual_tol"] = st["residual_tol"]
+v["set_xtol"] = st["hopf"]["xtol"]
+v["set_control_eps"] = st["linearization"]["control_eps"]
+v["set_h_forms"] = st["hopf"]["h_forms"]
+v["set_rm_gamma_start"] = st["readings_map"]["gamma_grid"]["start"]
+v["set_rm_gamma_stop"] = st["readings_map"]["gamma_grid"]["stop"]
+v["set_rm_gamma_step"] = (st["readings_map"]["gamma_grid"]["stop"] - st["readings_map"]["gamma_grid"]["start"]) / max(
+    st["readings_map"]["gamma_grid"]["num"] - 1, 1
+)
+v["set_Tc"] = cfg["parameters"]["governor"]["T_c"]["value"]
+v["set_sigma"] = cfg["parameters"]["governor"]["sigma"]["value"]
+v["set_chunks"] = st["readings_map"]["chunks"]
 v["pub_lsq_one"], v["pub_lsq_two"] = lsq
 v["pub_raw_one"], v["pub_raw_two"] = raw
 v["pub_tol"] = tol
@@ -116,6 +130,23 @@ v["rm_n_raw"] = int((rm["err_raw"] <= tol).sum())
 v["rm_n_failed"] = int((rm["status"] != "ok").sum())
 unstable_readings = rm[np.isfinite(rm["gamma_1"])].groupby(["flux", "deadband", "inertia"]).size()
 v["rm_unstable_readings"] = "; ".join(f"{a}/{b}/{c}" for a, b, c in unstable_readings.index) or "none"
+lsq_hits = rm[rm["err_lsq"] <= tol]
+ratio = lsq_hits["T_c"] / lsq_hits["sigma"]
+v["rm_lsq_ratio_min"] = float(ratio.min()) if len(ratio) else float("nan")
+v["rm_lsq_ratio_max"] = float(ratio.max()) if len(ratio) else float("nan")
+ref_unst = rm[(rm["point"] == "refined") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+is_default = (ref_unst["flux"] == "closed_form") & (ref_unst["deadband"] == "neglected") & (ref_unst["inertia"] == "J")
+v["rm_default_ratio_max"] = float((ref_unst[is_default]["T_c"] / ref_unst[is_default]["sigma"]).max())
+other = ref_unst[~is_default]
+parts = []
+for (fl, db, inn), d in other.groupby(["flux", "deadband", "inertia"]):
+    r = d["T_c"] / d["sigma"]
+    parts.append(
+        f"{fl}/{db}/{inn} only at T_c/sigma <= {r.max():g} s (unstable gamma {d['intervals'].iloc[0]}, "
+        f"omega = {d['omega_at_max_alpha'].iloc[0]:.1f} rad/s)"
+    )
+v["rm_other_unstable"] = "; ".join(parts) if parts else "none"
+v["rm_other_unstable_n"] = int(other.groupby(["flux", "deadband", "inertia"]).ngroups)
 pc = rm[(rm["point"] == "printed_currents") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
 if len(pc):
     bestpc = pc.sort_values("err_raw").iloc[0]
