@@ -227,3 +227,39 @@ def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
     if not r2 > 0:
         return {n: float("nan") for n in STATE_NAMES}
     return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}
+
+
+def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
+    """Stability tests of the operating equilibrium as functions gamma -> bool (True = unstable).
+
+    ``eig``: the largest real part of the eigenvalues is positive; ``rh_float``: Routh--Hurwitz on
+    ``numpy.poly`` (floating point, via the eigenvalues, like MATLAB's ``poly``); ``rh_exact``:
+    Routh--Hurwitz on the exact characteristic polynomial (:func:`hpu.linear.charpoly_exact`).
+    """
+    from hpu.linear import charpoly_exact, routh_hurwitz
+
+    P = pack(p)
+
+    def A_of(g):
+        eq = operating_point(float(g), p, mg_form)
+        return jacobian(eq.x, eq.U, eq.mu_0, P)
+
+    return {
+        "eig": lambda g: bool(np.linalg.eigvals(A_of(g)).real.max() > 0),
+        "rh_float": lambda g: not routh_hurwitz(list(np.poly(A_of(g)))).stable,
+        "rh_exact": lambda g: not routh_hurwitz(charpoly_exact(A_of(g))).stable,
+    }
+
+
+def boundary_by_bisection(unstable, lo: float, hi: float, xtol: float = 1e-10) -> float:
+    """The gamma in [lo, hi] where the boolean ``unstable(gamma)`` switches (nan if it does not)."""
+    a, b = unstable(lo), unstable(hi)
+    if a == b:
+        return float("nan")
+    while hi - lo > xtol:
+        mid = 0.5 * (lo + hi)
+        if unstable(mid) == a:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)

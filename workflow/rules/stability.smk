@@ -27,6 +27,7 @@ rule linearization:
         linearization=f"{STAB}/linearization.csv",
         printed_jacobian=f"{STAB}/printed_jacobian.csv",
         routh=f"{STAB}/routh_hurwitz.csv",
+        boundaries=f"{STAB}/routh_boundaries.csv",
         candidates=f"{STAB}/sign_flip_candidates.csv",
     log:
         f"{RESULTS}/logs/linearization.log",
@@ -122,6 +123,7 @@ rule stability_tex:
         linearization=f"{STAB}/linearization.csv",
         printed_jacobian=f"{STAB}/printed_jacobian.csv",
         routh=f"{STAB}/routh_hurwitz.csv",
+        boundaries=f"{STAB}/routh_boundaries.csv",
         candidates=f"{STAB}/sign_flip_candidates.csv",
         readings_map=f"{STAB}/readings_map.csv",
         calibration=f"{STAB}/calibration.csv",

@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.equilibria import operating_point
+from hpu.hopf import boundary_by_bisection, find_hopf_points, unstable_verdicts
 from hpu.io import write_csv
 from hpu.linear import (
     charpoly_exact,
@@ -84,5 +85,27 @@ for g in grid(lin["routh_grid"]):
         }
     )
 write_csv(pd.DataFrame(rh_rows), snakemake.output.routh)  # noqa: F821
+
+# where each test puts the stability boundary near each Hopf point (bisection to 1e-11 in gamma)
+verdicts = unstable_verdicts(p)
+b_rows = []
+for hp in find_hopf_points(p, grid(lin["routh_grid"]), xtol=1e-12):
+    row = {"gamma_hopf_brent": hp.gamma}
+    for name, f in verdicts.items():
+        row[f"gamma_{name}"] = boundary_by_bisection(f, hp.gamma - 1e-3, hp.gamma + 1e-3, xtol=1e-11)
+    for name in ("rh_float", "rh_exact"):
+        row[f"diff_{name}_vs_eig"] = abs(row[f"gamma_{name}"] - row["gamma_eig"])
+    row["diff_eig_vs_brent"] = abs(row["gamma_eig"] - hp.gamma)
+    b_rows.append(row)
+cols = [
+    "gamma_hopf_brent",
+    "gamma_eig",
+    "gamma_rh_float",
+    "gamma_rh_exact",
+    "diff_rh_float_vs_eig",
+    "diff_rh_exact_vs_eig",
+    "diff_eig_vs_brent",
+]
+write_csv(pd.DataFrame(b_rows, columns=cols), snakemake.output.boundaries)  # noqa: F821
 
 write_csv(pd.DataFrame(sign_flip_candidates(p, grid(lin["candidates_grid"]))), snakemake.output.candidates)  # noqa: F821

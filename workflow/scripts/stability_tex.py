@@ -76,6 +76,11 @@ v["eq_others_stable_theta_min"] = float(stab_others["theta"].min()) if len(stab_
 v["eq_others_stable_theta_max"] = float(stab_others["theta"].max()) if len(stab_others) else float("nan")
 # Hopf
 v["hopf_n"] = int(len(hopf))
+for i in (1, 2):  # defaults where fewer Hopf points exist
+    for k in ("gamma", "omega", "period", "dre", "lone"):
+        v[f"hopf_{i}_{k}"] = float("nan")
+    v[f"hopf_{i}_crit"] = "--"
+v["hopf_err"], v["hopf_reproduced"] = float("nan"), "not reproduced (fewer than two Hopf points)"
 for i, (_, h) in enumerate(hopf.iterrows(), start=1):
     v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
     v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
@@ -104,6 +109,11 @@ v["rh_decades_max"] = float(rh["coeff_decades"].max())
 v["rh_float_disagree"] = int((rh["eig_unstable"] != rh["rh_float_unstable"]).sum())
 v["rh_exact_disagree"] = int((rh["eig_unstable"] != rh["rh_exact_unstable"]).sum())
 v["rh_coeff_rel_diff_max"] = float(rh["coeff_max_rel_diff"].max())
+bd = read_table(inp.boundaries, ("gamma_eig", "diff_rh_float_vs_eig", "diff_rh_exact_vs_eig"))
+v["rh_boundary_diff_max"] = (
+    float(bd[["diff_rh_float_vs_eig", "diff_rh_exact_vs_eig"]].to_numpy().max()) if len(bd) else float("nan")
+)
+v["rh_boundary_eig_vs_brent_max"] = float(bd["diff_eig_vs_brent"].max()) if len(bd) else float("nan")
 # sign-flip candidates
 ce = cand[cand["method"] == "eig"]
 v["cand_n"] = int((ce["flipped_entry"] != "none").sum())
@@ -147,6 +157,8 @@ for (fl, db, inn), d in other.groupby(["flux", "deadband", "inertia"]):
     )
 v["rm_other_unstable"] = "; ".join(parts) if parts else "none"
 v["rm_other_unstable_n"] = int(other.groupby(["flux", "deadband", "inertia"]).ngroups)
+for k in ("one", "two", "Tc", "sigma", "err"):
+    v[f"rm_pc_best_{k}"] = float("nan")
 pc = rm[(rm["point"] == "printed_currents") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
 if len(pc):
     bestpc = pc.sort_values("err_raw").iloc[0]
@@ -160,9 +172,11 @@ dflt = rm[
     & (rm["method"] == "eig")
     & (rm["sigma"] == 1.0)
 ].sort_values("T_c")
-for _, r in dflt.iterrows():
-    tag = f"{r['T_c']:g}".replace(".", "p")
-    v[f"rm_tc_{tag}_one"], v[f"rm_tc_{tag}_two"] = r["gamma_1"], r["gamma_2"]
+for T in (4.0, 6.0, 8.0, 10.0):  # the values the text quotes; "--" where the map lacks them
+    r = dflt[dflt["T_c"] == T]
+    tag = f"{T:g}"
+    v[f"rm_tc_{tag}_one"] = float(r["gamma_1"].iloc[0]) if len(r) else float("nan")
+    v[f"rm_tc_{tag}_two"] = float(r["gamma_2"].iloc[0]) if len(r) else float("nan")
 # calibration
 b = cal[cal["kind"] == "best"].iloc[0]
 v["cal_Tc"], v["cal_one"], v["cal_two"], v["cal_err"] = b["T_c"], b["gamma_1"], b["gamma_2"], b["error"]
