@@ -95,7 +95,7 @@ analysis:
       inertia: [J, J_omega_0, base_power]
       T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
       sigma: [0.5, 1.0, 2.0]
-      points: [refined, printed_mg, printed_currents, printed_both]
+      points: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]
       chunks: 4                # number of Snakemake chunk jobs of the map
     calibration:
       T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed

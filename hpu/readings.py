@@ -36,6 +36,9 @@ POINTS = {
     "printed_mg": "unrefined: mu_0 from the printed closed-form M_G, currents from the stator equations",
     "printed_currents": "unrefined: mu_0 from M_G of the currents, i_d, i_q from the printed closed forms",
     "printed_both": "unrefined: mu_0 from the printed M_G and i_d, i_q from the printed closed forms",
+    "printed_psi_rq": "unrefined: as refined, but Psi_rq^st = x_aq^2/x_rd i_q as printed (a typo for x_rq)",
+    "printed_all": "unrefined: every printed closed form of Sec. Operating modes (M_G, i_d^st, i_q^st, Psi^st "
+    "including Psi_rq^st = x_aq^2/x_rd i_q)",
 }
 METHODS = ("eig", "routh_hurwitz")
 
@@ -45,16 +48,22 @@ def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarra
     if point not in POINTS:
         raise ValueError(f"analysis.stability.readings_map.points: {point!r} is not one of {sorted(POINTS)}")
     U = gamma * p.U_nom
-    mg_form = "printed" if point in ("printed_mg", "printed_both") else "currents"
+    mg_form = "printed" if point in ("printed_mg", "printed_both", "printed_all") else "currents"
     bal = solve_balance(U, p, mg_form)
     if bal.status != "ok":
         return np.full(9, np.nan), U, bal.mu_0, bal.status
-    currents = steady_currents_printed if point in ("printed_currents", "printed_both") else steady_currents
+    printed_i = point in ("printed_currents", "printed_both", "printed_all")
+    currents = steady_currents_printed if printed_i else steady_currents
     i_d, i_q = currents(U, bal.theta, p)
     psi_dr = np.linalg.solve(p.D_inv, np.array([i_d, p.E_r, 0.0]))
     psi_qr = np.linalg.solve(p.Q_inv, np.array([i_q, 0.0]))
     Q = p.C * bal.mu_0 * np.sqrt(p.p_u - p.p_l)
     x = np.array([bal.theta - p.theta_0, 0.0, Q, psi_dr[0], psi_qr[0], psi_dr[1], psi_dr[2], psi_qr[1], 0.0])
+    if point in ("printed_psi_rq", "printed_all"):
+        # the printed steady state: Psi_d = x_d i_d + E_r, Psi_q = x_q i_q, Psi_r = x_ad^2/x_r i_d + E_r,
+        # Psi_rd = x_ad^2/x_rd i_d + x_ad/x_rd E_r (as the flux equations give at E_q = E_r, E_rd = E_rq = 0)
+        # and Psi_rq = x_aq^2/x_rd i_q, where the flux equations give x_aq^2/x_rq i_q
+        x[7] = p.x_aq**2 / p.x_rd * i_q
     if point == "refined":
         from hpu.equilibria import refine
 

@@ -25,7 +25,7 @@ analysis:
       inertia: [J]
       T_c: [8.0]
       sigma: [1.0]
-      points: [refined, printed_currents]
+      points: [refined, printed_all]
       chunks: 2
     calibration:
       T_c_grid: [7.0, 8.0, 9.0]

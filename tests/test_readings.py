@@ -74,3 +74,23 @@ def test_default_case_matches_hopf_points():
     # linear interpolation on a grid of step 0.005 against Brent to 1e-6
     assert row["gamma_1"] == pytest.approx(hps[0].gamma, abs=5e-4)
     assert row["gamma_2"] == pytest.approx(hps[1].gamma, abs=5e-4)
+
+
+def test_printed_closed_forms_reproduce_raw_interval():
+    # the footnote's "Routh-Hurwitz on the raw Jacobian" interval, against the published value
+    from pathlib import Path
+
+    import yaml
+
+    pub = yaml.safe_load((Path(__file__).resolve().parents[1] / "paper" / "published_stability.yaml").read_text())
+    raw = pub["instability_interval_routh_raw"]
+    cfg = load_config()
+    g = np.linspace(0.80, 1.20, 81)
+    case = {
+        "flux": "closed_form", "deadband": "neglected", "inertia": "J", "case": 0, "point": "printed_all",
+        "T_c": cfg["parameters"]["governor"]["T_c"]["value"], "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
+    }  # fmt: skip
+    for row in run_case(cfg, case, g):
+        assert row["n_intervals"] == 1
+        assert row["gamma_1"] == pytest.approx(raw["value"][0], abs=raw["tolerance"])
+        assert row["gamma_2"] == pytest.approx(raw["value"][1], abs=raw["tolerance"])

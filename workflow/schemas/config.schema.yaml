@@ -213,7 +213,7 @@ properties:
                 type: array
                 minItems: 1
                 uniqueItems: true
-                items: {enum: [refined, printed_mg, printed_currents, printed_both]}
+                items: {enum: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]}
               chunks: {type: integer, minimum: 1, maximum: 1000}
           calibration:
             type: object

@@ -40,6 +40,8 @@ values = {
     "balance_gamma_sat_mu_max": sat["mu_max"],
     "balance_E_r_over_U_nom": p.E_r / p.U_nom * 100,
 }
+for key in ("balance_gamma_min", "balance_gamma_max", "balance_mu_max"):  # settings, as given
+    values[key] = f"{values[key]:g}"
 write_text(macros(values), snakemake.output.macros)  # noqa: F821
 pick = table.iloc[np.unique(np.linspace(0, len(table) - 1, 7).round().astype(int))]
 cols = {

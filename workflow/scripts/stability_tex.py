@@ -1,6 +1,7 @@
 """Macros and tables of the stability section (results/tex/macros_stability.tex, *.tex). Thin: reads CSV."""
 
 import numpy as np
+import pandas as pd
 import yaml
 
 from hpu.io import read_table, write_text
@@ -177,6 +178,29 @@ for T in (4.0, 6.0, 8.0, 10.0):  # the values the text quotes; "--" where the ma
     tag = f"{T:g}"
     v[f"rm_tc_{tag}_one"] = float(r["gamma_1"].iloc[0]) if len(r) else float("nan")
     v[f"rm_tc_{tag}_two"] = float(r["gamma_2"].iloc[0]) if len(r) else float("nan")
+# the default reading at each evaluation point, at the map T_c nearest the configured T_c (sigma = 1)
+base = rm[
+    (rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J") & (rm["sigma"] == 1.0)
+]
+if len(base):
+    T_near = float(base["T_c"].iloc[(base["T_c"] - v["set_Tc"]).abs().argmin()])
+    v["pt_Tc"] = T_near
+    for point in ("refined", "printed_mg", "printed_currents", "printed_both", "printed_psi_rq", "printed_all"):
+        for method, mtag in (("eig", "eig"), ("routh_hurwitz", "rh")):
+            r = base[(base["T_c"] == T_near) & (base["point"] == point) & (base["method"] == method)]
+            tag = f"pt_{point.replace('printed_', 'p_')}_{mtag}"
+            v[f"{tag}_one"] = float(r["gamma_1"].iloc[0]) if len(r) else float("nan")
+            v[f"{tag}_two"] = float(r["gamma_2"].iloc[0]) if len(r) else float("nan")
+            v[f"{tag}_err"] = float(r["err_raw"].iloc[0]) if len(r) else float("nan")
+pa = rm[(rm["point"] == "printed_all") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+pa_def = pa[(pa["flux"] == "closed_form") & (pa["inertia"] == "J")]
+v["pa_one_min"] = float(pa_def["gamma_1"].min()) if len(pa_def) else float("nan")
+v["pa_one_max"] = float(pa_def["gamma_1"].max()) if len(pa_def) else float("nan")
+v["pa_two_min"] = float(pa_def["gamma_2"].min()) if len(pa_def) else float("nan")
+v["pa_two_max"] = float(pa_def["gamma_2"].max()) if len(pa_def) else float("nan")
+pa_hit = rm[(rm["point"] == "printed_all") & (rm["err_raw"] <= tol)]
+v["pa_n_raw"] = int(len(pa_hit))
+v["pa_raw_deadbands"] = ", ".join(sorted(pa_hit["deadband"].unique())) or "none"
 # calibration
 b = cal[cal["kind"] == "best"].iloc[0]
 v["cal_Tc"], v["cal_one"], v["cal_two"], v["cal_err"] = b["T_c"], b["gamma_1"], b["gamma_2"], b["error"]
@@ -184,6 +208,13 @@ sc = cal[cal["kind"] == "scan"]
 van = cal[cal["kind"] == "vanish"]
 v["cal_Tc_vanish"] = float(van["T_c"].iloc[0]) if len(van) else float("nan")
 v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
+# quantities that are settings or printed values read better as given (0.86, not 0.8600)
+AS_GIVEN = ("pub_lsq_one", "pub_lsq_two", "pub_raw_one", "pub_raw_two", "pub_tol", "set_Tc", "set_sigma", "pt_Tc",
+            "set_rm_gamma_start", "set_rm_gamma_stop", "rm_lsq_ratio_min", "rm_lsq_ratio_max",
+            "rm_default_ratio_max", "rm_pc_best_Tc", "rm_pc_best_sigma", "pj_gamma")  # fmt: skip
+for key in AS_GIVEN:
+    if key in v and isinstance(v[key], float) and np.isfinite(v[key]):
+        v[key] = f"{v[key]:g}"
 write_text(macros(v), out.macros)
 
 # tables
@@ -227,9 +258,9 @@ write_text(
     ),
     out.linearization_table,
 )
-hits = rm[(rm["err_lsq"] <= tol) | (rm["err_raw"] <= tol)].copy()
-hits["matches"] = np.where(hits["err_lsq"] <= tol, "[0.86, 0.90]", "[0.84, 1.17]")
-hits = hits.sort_values(["matches", "err_lsq"]).head(25)
+lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches="[0.86, 0.90]")
+raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches="[0.84, 1.17]")
+hits = pd.concat([lsq_rows, raw_rows], ignore_index=True)
 write_text(
     tabular(
         hits,
