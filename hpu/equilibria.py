@@ -23,7 +23,7 @@ from scipy.optimize import brentq
 
 from hpu.balance import MG_FORMS, solve_balance, turbine_torque_st
 from hpu.linear import critical_pair, sorted_eigenvalues
-from hpu.model import jacobian, pack, rhs, steady_state
+from hpu.model import jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
 from hpu.params import Parameters
 
 TWO_PI = 2.0 * np.pi
@@ -52,6 +52,53 @@ def _zero_state_offset(x):
     z[0] = x[0]
     z[2] = x[2]
     return z
+
+
+def putative_state(U: float, theta: float, mu_0: float, p: Parameters, printed_currents: bool = False,
+                   printed_psi_rq: bool = False) -> np.ndarray:  # fmt: skip
+    """A putative equilibrium built from the steady-state closed forms of Sec. "Operating modes".
+
+    With both flags False this is :func:`hpu.model.steady_state` (an equilibrium when mu_0
+    balances at theta). ``printed_currents``: i_d^st, i_q^st from the printed closed forms
+    (:func:`hpu.model.steady_currents_printed`, +r U cos(theta) in i_q where the stator equations
+    give -r U cos(theta)). ``printed_psi_rq``: Psi_rq^st = x_aq^2/x_rd i_q as printed (the flux
+    equations give x_aq^2/x_rq i_q). The other printed Psi^st agree with the flux equations.
+    """
+    currents = steady_currents_printed if printed_currents else steady_currents
+    i_d, i_q = currents(U, theta, p)
+    psi_dr = np.linalg.solve(p.D_inv, np.array([i_d, p.E_r, 0.0]))
+    psi_qr = np.linalg.solve(p.Q_inv, np.array([i_q, 0.0]))
+    Q = p.C * mu_0 * np.sqrt(p.p_u - p.p_l)
+    x = np.array([theta - p.theta_0, 0.0, Q, psi_dr[0], psi_qr[0], psi_dr[1], psi_dr[2], psi_qr[1], 0.0])
+    if printed_psi_rq:
+        x[7] = p.x_aq**2 / p.x_rd * i_q
+    return x
+
+
+def printed_putative_equilibria(gamma: float, p: Parameters) -> list[dict]:
+    """Every putative equilibrium built from the printed closed forms alone (no refinement).
+
+    mu_0 from the printed M_G, theta the roots of the printed M_G(U, theta) = M_T(mu_0), the
+    state from :func:`putative_state` with the printed currents and Psi_rq^st. Returns dicts
+    theta, x, mu_0, residual (relative residual on the model) and eigenvalues.
+    """
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p, "printed")
+    if bal.status != "ok":
+        return []
+    P = pack(p)
+    out = []
+    roots = theta_roots(U, bal.mu_0, p, "printed")
+    theta_op = bal.theta % TWO_PI
+    if roots:
+        k = int(np.argmin([abs(np.angle(np.exp(1j * (t - theta_op)))) for t in roots]))
+        roots = [theta_op] + sorted(t for i, t in enumerate(roots) if i != k)
+    for idx, theta in enumerate(roots):
+        x = putative_state(U, theta, bal.mu_0, p, printed_currents=True, printed_psi_rq=True)
+        out.append({"index": idx, "theta": theta % TWO_PI, "x": x, "mu_0": bal.mu_0, "U": U,
+                    "residual": relative_residual(x, U, bal.mu_0, P),
+                    "eigenvalues": sorted_eigenvalues(jacobian(x, U, bal.mu_0, P))})  # fmt: skip
+    return out
 
 
 @dataclass(frozen=True)
@@ -165,6 +212,24 @@ def operating_point(gamma: float, p: Parameters, mg_form: str = "currents", tol:
     """The equilibrium theta = theta_0 (index 0) at U = gamma U_nom, or None."""
     eqs = find_equilibria(gamma, p, mg_form, tol)
     return eqs[0] if eqs else None
+
+
+def putative_row(eq: dict, gamma: float, labels: dict) -> dict:
+    """A results row for a putative (unrefined) equilibrium of :func:`printed_putative_equilibria`."""
+    from hpu.model import STATE_NAMES
+
+    ev = eq["eigenvalues"]
+    lam = critical_pair(ev)
+    row = dict(labels)
+    row.update(gamma=gamma, U=eq["U"], mu_0=eq["mu_0"], index=eq["index"], theta=eq["theta"])
+    row.update({name: float(v) for name, v in zip(STATE_NAMES, eq["x"], strict=True)})
+    row.update(
+        residual=eq["residual"], residual_putative=eq["residual"], newton_steps=0, max_real=float(ev.real.max()),
+        n_unstable=int((ev.real > 0).sum()), crit_re=lam.real, crit_im=lam.imag,
+        stability="stable" if ev.real.max() < 0 else "unstable", status="unrefined",
+        reason="printed closed forms, not an equilibrium of the model",
+    )  # fmt: skip
+    return row
 
 
 def equilibrium_row(eq: Equilibrium, labels: dict) -> dict:

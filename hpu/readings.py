@@ -26,8 +26,9 @@ import itertools
 import numpy as np
 
 from hpu.balance import solve_balance
+from hpu.equilibria import putative_state
 from hpu.linear import routh_hurwitz
-from hpu.model import jacobian, pack, steady_currents, steady_currents_printed
+from hpu.model import jacobian, pack
 from hpu.params import Parameters
 
 #: where the Jacobian is evaluated
@@ -52,18 +53,11 @@ def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarra
     bal = solve_balance(U, p, mg_form)
     if bal.status != "ok":
         return np.full(9, np.nan), U, bal.mu_0, bal.status
-    printed_i = point in ("printed_currents", "printed_both", "printed_all")
-    currents = steady_currents_printed if printed_i else steady_currents
-    i_d, i_q = currents(U, bal.theta, p)
-    psi_dr = np.linalg.solve(p.D_inv, np.array([i_d, p.E_r, 0.0]))
-    psi_qr = np.linalg.solve(p.Q_inv, np.array([i_q, 0.0]))
-    Q = p.C * bal.mu_0 * np.sqrt(p.p_u - p.p_l)
-    x = np.array([bal.theta - p.theta_0, 0.0, Q, psi_dr[0], psi_qr[0], psi_dr[1], psi_dr[2], psi_qr[1], 0.0])
-    if point in ("printed_psi_rq", "printed_all"):
-        # the printed steady state: Psi_d = x_d i_d + E_r, Psi_q = x_q i_q, Psi_r = x_ad^2/x_r i_d + E_r,
-        # Psi_rd = x_ad^2/x_rd i_d + x_ad/x_rd E_r (as the flux equations give at E_q = E_r, E_rd = E_rq = 0)
-        # and Psi_rq = x_aq^2/x_rd i_q, where the flux equations give x_aq^2/x_rq i_q
-        x[7] = p.x_aq**2 / p.x_rd * i_q
+    x = putative_state(
+        U, bal.theta, bal.mu_0, p,
+        printed_currents=point in ("printed_currents", "printed_both", "printed_all"),
+        printed_psi_rq=point in ("printed_psi_rq", "printed_all"),
+    )  # fmt: skip
     if point == "refined":
         from hpu.equilibria import refine
 

@@ -62,3 +62,19 @@ def test_refinement_repairs_a_perturbed_state(p):
     # a residual of 1e-10 leaves theta_D within ~cond * 1e-10; iterate to round-off to compare states
     x, res, it = refine(x0, U, mu_0, pack(p), tol=1e-15)
     assert np.allclose(x, x_true, rtol=1e-9, atol=1e-10)
+
+
+@pytest.mark.parametrize("gamma", [0.6, 0.88, 1.0, 1.3])
+def test_printed_putative_points(p, gamma):
+    # published: "the rest three equilibria states are always unstable" holds at the putative points
+    # built from the printed closed forms alone, which are not equilibria of the model
+    from hpu.equilibria import printed_putative_equilibria
+
+    pts = printed_putative_equilibria(gamma, p)
+    assert len(pts) == 4
+    assert all(e["residual"] > 1e-3 for e in pts)
+    assert all(e["eigenvalues"].real.max() > 0 for e in pts if e["index"] > 0)
+    # while at the refined equilibria the one near theta_0 + pi is stable
+    eqs = find_equilibria(gamma, p)
+    near_pi = min(eqs[1:], key=lambda e: abs(e.theta - (p.theta_0 + np.pi)))
+    assert near_pi.stable

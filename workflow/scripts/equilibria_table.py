@@ -3,7 +3,13 @@
 import numpy as np
 import pandas as pd
 
-from hpu.equilibria import equilibrium_row, find_equilibria, no_equilibrium_row
+from hpu.equilibria import (
+    equilibrium_row,
+    find_equilibria,
+    no_equilibrium_row,
+    printed_putative_equilibria,
+    putative_row,
+)
 from hpu.io import write_csv
 from hpu.params import build_parameters
 from hpu.workflow import script_config
@@ -24,7 +30,12 @@ for g in np.linspace(grid["start"], grid["stop"], grid["num"]):
     except (ValueError, np.linalg.LinAlgError) as exc:  # a per-point failure is a row, not a crash
         rows.append(no_equilibrium_row(float(g), p, labels, f"{type(exc).__name__}: {exc}"))
         continue
+    refined = {**labels, "point": "refined"}
     if not eqs:
-        rows.append(no_equilibrium_row(float(g), p, labels, "no theta in [0, 2 pi) balances M_T(mu_0)"))
-    rows.extend(equilibrium_row(e, labels) for e in eqs)
+        rows.append(no_equilibrium_row(float(g), p, refined, "no theta in [0, 2 pi) balances M_T(mu_0)"))
+    rows.extend(equilibrium_row(e, refined) for e in eqs)
+    # the same equilibria as the printed closed forms alone give them (unrefined; the footnote's "putative" points)
+    rows.extend(
+        putative_row(e, float(g), {**labels, "point": "printed_all"}) for e in printed_putative_equilibria(float(g), p)
+    )
 write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821

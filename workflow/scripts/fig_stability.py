@@ -12,8 +12,8 @@ with open(inp.published) as fh:
     pub = yaml.safe_load(fh)
 
 # --- eq_lsqnonlin: gamma against theta for every equilibrium
-eq = read_table(inp.equilibria, ("gamma", "theta", "stability", "status"))
-eq = eq[eq["status"] == "ok"]
+eq = read_table(inp.equilibria, ("gamma", "theta", "stability", "status", "point"))
+eq = eq[(eq["status"] == "ok") & (eq["point"] == "refined")]
 fig, ax = figure()
 for kind, style in (("stable", STABLE_STYLE), ("unstable", UNSTABLE_STYLE)):
     d = eq[eq["stability"] == kind]

@@ -16,7 +16,9 @@ lsq = tuple(pub["instability_interval_lsqnonlin"]["value"])
 raw = tuple(pub["instability_interval_routh_raw"]["value"])
 tol = float(pub["instability_interval_lsqnonlin"]["tolerance"])
 
-eq = read_table(inp.equilibria, ("gamma", "index", "theta", "stability", "status", "residual"))
+eq_all = read_table(inp.equilibria, ("gamma", "index", "theta", "stability", "status", "residual", "point"))
+eq = eq_all[eq_all["point"] == "refined"]
+put = eq_all[eq_all["point"] == "printed_all"]
 hopf = read_table(inp.hopf, ("gamma", "omega", "period", "dRe_dgamma", "l1", "criticality"))
 lin = read_table(inp.linearization, ("gamma", "method", "lambda_re_error", "max_rel_entry_error"))
 pj = read_table(inp.printed_jacobian, ("entry", "status", "rel_diff", "reason"))
@@ -75,6 +77,14 @@ v["eq_others_stable_n"] = int((others["stability"] == "stable").sum())
 stab_others = others[others["stability"] == "stable"]
 v["eq_others_stable_theta_min"] = float(stab_others["theta"].min()) if len(stab_others) else float("nan")
 v["eq_others_stable_theta_max"] = float(stab_others["theta"].max()) if len(stab_others) else float("nan")
+# the putative (printed closed-form) equilibria
+put_others = put[put["index"] > 0]
+v["put_n"] = int(len(put))
+v["put_others_n"] = int(len(put_others))
+v["put_others_stable_n"] = int((put_others["stability"] == "stable").sum())
+v["put_residual_min"] = float(put["residual"].min()) if len(put) else float("nan")
+put_op = put[put["index"] == 0]
+v["put_op_unstable_n"] = int((put_op["stability"] == "unstable").sum())
 # Hopf
 v["hopf_n"] = int(len(hopf))
 for i in (1, 2):  # defaults where fewer Hopf points exist
