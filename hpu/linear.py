@@ -254,17 +254,26 @@ class RouthHurwitz:
     min_minor: float  # the smallest Hurwitz minor Delta_k / (its scale), as a float
 
 
-def routh_hurwitz(coeffs) -> RouthHurwitz:
-    """Routh--Hurwitz test of a_0 s^n + ... + a_n (a_0 > 0), floats or Fractions."""
+def routh_hurwitz(coeffs, with_minors: bool = True) -> RouthHurwitz:
+    """Routh--Hurwitz test of a_0 s^n + ... + a_n (a_0 > 0), floats or Fractions.
+
+    Stable iff all coefficients and the Routh first column are positive; with ``with_minors``
+    the Hurwitz minors Delta_1..Delta_n are also computed and must be positive too (the two
+    criteria are equivalent in exact arithmetic; in floating point both must hold).
+    """
     col = routh_first_column(coeffs)
     signs = [np.sign(float(c)) for c in col]
     if any(np.isnan(s) for s in signs):
         changes = -1
     else:
         changes = int(sum(1 for i in range(len(signs) - 1) if signs[i] != signs[i + 1]))
-    minors = hurwitz_minors(coeffs)
-    stable = all(float(c) > 0 for c in coeffs) and all(float(m) > 0 for m in minors)
-    return RouthHurwitz(stable=stable, sign_changes=changes, min_minor=float(min(float(m) for m in minors)))
+    stable = all(float(c) > 0 for c in coeffs) and changes == 0 and all(s > 0 for s in signs)
+    min_minor = float("nan")
+    if with_minors:
+        minors = hurwitz_minors(coeffs)
+        min_minor = float(min(float(m) for m in minors))
+        stable = stable and all(float(m) > 0 for m in minors)
+    return RouthHurwitz(stable=stable, sign_changes=changes, min_minor=min_minor)
 
 
 # --------------------------------------------------------------------------------------

@@ -87,7 +87,8 @@ def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, n
         ev = np.linalg.eigvals(A)
         j = int(np.argmax(ev.real))
         alpha[i], omega[i] = ev.real[j], abs(ev.imag[j])
-        rh_unstable[i] = not routh_hurwitz(list(np.poly(A))).stable
+        # np.poly(A) is poly(eigvals(A)); reuse the eigenvalues (the same coefficients, MATLAB-like)
+        rh_unstable[i] = not routh_hurwitz(list(np.real(np.poly(ev))), with_minors=False).stable
     return {"alpha": alpha, "omega": omega, "rh_unstable": rh_unstable, "status": np.array(status)}
 
 
