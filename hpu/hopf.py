@@ -263,3 +263,12 @@ def boundary_by_bisection(unstable, lo: float, hi: float, xtol: float = 1e-10) -
         else:
             hi = mid
     return 0.5 * (lo + hi)
+
+
+def participation_factors(A: np.ndarray) -> dict[str, float]:
+    """Participation factors |p_k q_k| / sum of the rightmost complex eigenvalue of ``A``, per state."""
+    w, vl, vr = eig(A, left=True, right=True)
+    i = int(np.argmax(np.where(w.imag > 0, w.real, -np.inf)))
+    pf = np.abs(np.conj(vl[:, i]) * vr[:, i])
+    pf = pf / pf.sum()
+    return {n: float(v) for n, v in zip(STATE_NAMES, pf, strict=True)}

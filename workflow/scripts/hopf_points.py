@@ -3,8 +3,9 @@
 import numpy as np
 import pandas as pd
 
-from hpu.hopf import find_hopf_points, predicted_amplitude, scan_critical
+from hpu.hopf import find_hopf_points, participation_factors, predicted_amplitude, scan_critical
 from hpu.io import write_csv
+from hpu.model import STATE_NAMES, jacobian, pack
 from hpu.params import build_parameters
 from hpu.workflow import script_config
 
@@ -28,21 +29,27 @@ for hp in hps:
     # normal-form amplitude of theta_D and s at Re(lambda) = 1e-4 on the unstable side (for the cycles stage)
     amp = predicted_amplitude(hp, 1e-4)
     row.update({"amp_theta_D_at_alpha_1e-4": amp["theta_D"], "amp_s_at_alpha_1e-4": amp["s"]})
+    pf = participation_factors(jacobian(hp.x0, hp.gamma * p.U_nom, hp.mu_0, pack(p)))
+    row.update({f"pf_{n}": pf[n] for n in STATE_NAMES})
     rows.append(row)
-cols = list(labels) + [
-    "gamma",
-    "omega",
-    "period",
-    "dRe_dgamma",
-    "l1",
-    "criticality",
-    "direction",
-    "mu_0",
-    "status",
-    "reason",
-    "amp_theta_D_at_alpha_1e-4",
-    "amp_s_at_alpha_1e-4",
-]
+cols = (
+    list(labels)
+    + [
+        "gamma",
+        "omega",
+        "period",
+        "dRe_dgamma",
+        "l1",
+        "criticality",
+        "direction",
+        "mu_0",
+        "status",
+        "reason",
+        "amp_theta_D_at_alpha_1e-4",
+        "amp_s_at_alpha_1e-4",
+    ]
+    + [f"pf_{n}" for n in STATE_NAMES]
+)
 write_csv(pd.DataFrame(rows, columns=cols), snakemake.output.hopf)  # noqa: F821
 crit = scan_critical(gammas, p, mg_form)
 write_csv(pd.DataFrame({"gamma": gammas, "crit_re": crit[:, 0], "crit_im": crit[:, 1]}), snakemake.output.scan)  # noqa: F821

@@ -95,6 +95,16 @@ v["hopf_err"], v["hopf_reproduced"] = float("nan"), "not reproduced (fewer than 
 for i, (_, h) in enumerate(hopf.iterrows(), start=1):
     v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
     v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
+if len(hopf) and "pf_theta_D" in hopf.columns:
+    h0 = hopf.iloc[0]
+    for n in ("theta_D", "s", "psi_d", "psi_q", "mu_D"):
+        v[f"hopf_pf_{n}"] = float(h0[f"pf_{n}"])
+v["omega_0"] = (
+    float(cfg["parameters"]["generator"]["f"]["value"])
+    * 2
+    * np.pi
+    / float(cfg["parameters"]["generator"]["p"]["value"])
+)
 if len(hopf) >= 2:
     v["hopf_err"] = interval_error(hopf["gamma"].iloc[0], hopf["gamma"].iloc[-1], lsq)
     v["hopf_reproduced"] = "reproduced" if v["hopf_err"] <= tol else "not reproduced"
