@@ -40,6 +40,8 @@ values = {
     "balance_gamma_sat_mu_max": sat["mu_max"],
     "balance_E_r_over_U_nom": p.E_r / p.U_nom * 100,
 }
+values["balance_r"] = f"{p.r:g}"
+values["balance_statics_gammas"] = ", ".join(f"{g:g}" for g in bal["statics_gammas"])
 for key in ("balance_gamma_min", "balance_gamma_max", "balance_mu_max"):  # settings, as given
     values[key] = f"{values[key]:g}"
 write_text(macros(values), snakemake.output.macros)  # noqa: F821
