@@ -9,8 +9,11 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
+include: "workflow/rules/balance.smk"
+include: "workflow/rules/stability.smk"
 include: "workflow/rules/consistent.smk"
 include: "workflow/rules/schematics.smk"
+# the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/report.smk"
 

@@ -49,7 +49,7 @@ parameters:
   governor:             # Sec. "Mathematical model of speed governor"
     z:       {value: 0.002, unit: p.u., source: "Sec. governor: z = 0.002", note: "The text says this is 30 mHz; 0.002 of 50 Hz is 100 mHz, 30 mHz would be z = 0.0006."}
     sigma:   {value: 1.0, unit: "1", source: "assumption: the paper's Jacobian has j_92 = 1/T_c, i.e. |sigma| = 1", note: "Not printed; calibrated together with T_c (see the readings map)."}
-    T_c:     {value: 8.0, unit: s, source: "assumption: calibrated to the published instability interval [0.86, 0.90]", note: "Not printed. See results/stability/readings_map.csv."}
+    T_c:     {value: 5.94, unit: s, source: "assumption: calibration of an unpublished value (sigma = 1 fixed, as j_92 = 1/T_c suggests) to the published instability interval [0.86, 0.90]", note: "Not printed. The T_c minimising max(|gamma_1 - 0.86|, |gamma_2 - 0.90|) of the eig interval on the readings-map gamma grid (results/stability/calibration.csv, rule calibrate_T_c). The interval depends on T_c/sigma only; it narrows as T_c/sigma grows and vanishes near T_c/sigma = 11.4 s (calibration.csv, kind = vanish)."}
     rho_o:   {value: -0.1, unit: "1", source: "assumption: lower limit of chi_rho, wide enough not to act near the operating point", note: "The paper says the parameters are chosen so that the governor does not saturate."}
     rho_c:   {value: 0.1, unit: "1", source: "assumption: upper limit of chi_rho, symmetric to rho_o"}
     mu_min:  {value: 0.0, unit: p.u., source: "assumption: fully closed guide vanes"}
@@ -95,3 +95,28 @@ analysis:
   audit:                       # the reproduction audit (paper/published.yaml against the results), issue 5
     manifest: paper/published.yaml
     require_all: false         # true: the audit rule fails if any claim is 'not computed' (set in the merged DAG)
+  stability:                   # Sec. "Local analysis": equilibria, linearization, Hopf points, readings map
+    gamma_grid: {start: 0.02, stop: 1.6, num: 159}   # equilibria.csv and Fig. eq_lsqnonlin
+    residual_tol: 1.0e-10      # relative residual of a refined equilibrium (hpu.equilibria.relative_residual)
+    linearization:
+      gammas: [0.5, 0.8, 0.86, 0.87, 0.88, 0.89, 0.9, 1.0, 1.2]   # python-control vs complex step, printed Jacobian
+      control_eps: 1.0e-6      # control.linearize step (its default)
+      jacobian_gamma: 0.88     # where the printed Jacobian is compared entry by entry
+      routh_grid: {start: 0.8, stop: 0.95, num: 61}   # eig vs Routh-Hurwitz (float and exact)
+      candidates_grid: {start: 0.5, stop: 1.3, num: 81}  # single sign flips of the printed Jacobian
+    hopf:
+      gamma_grid: {start: 0.5, stop: 1.3, num: 161}
+      xtol: 1.0e-6             # Brent tolerance in gamma
+      h_transversal: 1.0e-5    # central-difference step in gamma for d Re(lambda)/d gamma
+      h_forms: 1.0e-4          # central-difference step (scaled coordinates) for the forms B, C
+    readings_map:
+      gamma_grid: {start: 0.5, stop: 1.3, num: 161}
+      flux: [printed, closed_form]
+      deadband: [respected, neglected]
+      inertia: [J, J_omega_0, base_power]
+      T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
+      sigma: [0.5, 1.0, 2.0]
+      points: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]
+      chunks: 4                # number of Snakemake chunk jobs of the map
+    calibration:
+      T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed

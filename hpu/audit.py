@@ -117,6 +117,11 @@ def load_manifest(path: str | Path) -> dict:
     return manifest
 
 
+def published_claims(path: str | Path = "paper/published.yaml") -> dict[str, dict]:
+    """The manifest's claims by id (value, tolerance, location, ...), for stages that plot or quote them."""
+    return {c["id"]: c for c in load_manifest(path)["claims"]}
+
+
 def manifest_inputs(manifest: dict) -> list[str]:
     """Every results file named by a check (sorted, unique)."""
     return sorted({p for c in manifest["claims"] for p in c["check"].get("inputs", {}).values()})

@@ -305,7 +305,7 @@ claims:
     unit: gamma
     tolerance: [0.005, 0.005]
     check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv},
-             args: {where: {point: [printed_mg, printed_currents, printed_both], method: routh_hurwitz}}}
+             args: {where: {point: [printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all], method: routh_hurwitz}}}
   - id: eig_all_unstable
     group: stability
     claim: "plain eig: all equilibria unstable for all gamma"

@@ -289,9 +289,12 @@ def readings(default_interval, other_interval, method="routh_hurwitz", point="pr
 
 @pytest.mark.parametrize("default_col", [True, False])
 def test_readings_interval(manifest, config, tmp_path, default_col):
+    cfg = copy.deepcopy(config)
+    cfg["parameters"]["governor"]["T_c"]["value"] = 8.0  # the default row of the synthetic map
+
     def run(d, o, **kw):
         c = at(claim(manifest, "interval_rh_raw"), tmp_path, readings=readings(d, o, default_col=default_col, **kw))
-        return evaluate(c, config)
+        return evaluate(c, cfg)
 
     assert run((0.841, 1.169), (0.5, 0.6)).status == "reproduced"
     out = run((0.86, 0.89), (0.842, 1.168))
