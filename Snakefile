@@ -9,6 +9,8 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
+include: "workflow/rules/transients.smk"
+include: "workflow/rules/cycles.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -74,3 +74,55 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
+  solver:                      # shared integration and Newton settings (hpu.fast, hpu.cycles, hpu.transient)
+    rtol: 1.0e-10              # DOPRI5 relative tolerance of the periodic-orbit work; atol_i = rtol * state_scale_i
+    state_scale: [1.0, 1.0e-2, 1.0e+2, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e-2]   # per state, the paper's order
+    newton_tol: 1.0e-9         # scaled max-norm of the Newton step or residual
+    newton_max_iter: 30
+    fd_gamma: 1.0e-6           # central-difference step of the gamma column
+    samples_per_period: 2048   # dense output per period for the amplitudes
+  transients:                  # Sec. "Analysis of transient processes": scenario A -> B -> C, Figs. U2 ... 0.8U3
+    initial_state: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # (theta_D, s, Q, psi_d, psi_q, psi_r, psi_rd, psi_rq, mu_D), as printed
+    phases:
+      - {label: A, gamma: 1.0, duration: 600.0}
+      - {label: B, gamma: 0.89, duration: 1500.0}
+      - {label: C, gamma: 0.7, duration: 600.0}
+    operating_start:           # the same phases from the operating equilibrium (variant; B needs ~1e4 s, the cycle attracts slowly)
+      durations: [100.0, 20000.0, 600.0]
+      method: dopri5
+      dt_out: 0.1
+    method: lsoda              # lsoda | radau | bdf | dopri5 (the start transient is stiff when the vanes close)
+    rtol: 1.0e-8
+    dt_out: 0.05
+    classify: {window: 400, osc_tol: 1.0e-5, eq_tol: 1.0e-3}
+    stability_test:            # the paper's transient test of stability (1000 s from near the equilibrium)
+      gamma_grid: {start: 0.80, stop: 0.96, num: 17}
+      deadbands: [neglected, respected]
+      delta: 1.0e-4            # initial offset of s from the equilibrium
+      radius_factors: [0.1, 0.5, 1.0]   # neighbourhood radius as a multiple of the initial scaled distance
+      t_end: 1000.0
+      rtol: 1.0e-8
+      n_chunks: 4
+  cycles:                      # periodic orbits by shooting and pseudo-arclength continuation
+    hopf_search: {start: 0.80, stop: 0.96, num: 33}
+    start_amplitudes: [2.0e-3, 4.0e-3]   # scaled amplitude along the critical eigenvector of the first two orbits
+    ds: 0.12                   # arclength step (scaled unknowns)
+    max_points: 300
+    weight_gamma: 0.01
+    gamma_bounds: [0.5, 1.3]
+    amplitude_stop: 1.0e-4
+    brute_force:               # long transients at a few gammas, the cross-check of the amplitude curve
+      gammas: [0.868, 0.8775, 0.886]
+      t_max: 30000.0
+      chunk: 500.0
+      rel_change: 3.0e-5        # change between successive chunks; the remaining error is ~1-2x this
+      rtol: 1.0e-9
+    convergence_gammas: [0.868, 0.8775, 0.886]
+    hidden:                    # search for coexisting attractors where the equilibrium is locally stable
+      gammas: [0.85, 0.8775, 0.895, 0.92]
+      deadbands: [neglected, respected]
+      s_offsets: [1.0e-3, 1.0e-2, 5.0e-2, 1.0e-1]   # offsets of s from the operating equilibrium
+      manifold_offset: 1.0e-3  # scaled offset along the unstable eigenvector of each unstable equilibrium
+      t_end: 6000.0
+      rtol: 1.0e-8
+      n_chunks: 4

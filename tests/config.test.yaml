@@ -4,3 +4,47 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]
     gamma_grid: {start: 0.1, stop: 1.5, num: 15}
     mg_form: currents
+  solver:
+    rtol: 1.0e-10
+    state_scale: [1.0, 1.0e-2, 1.0e+2, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e-2]
+    newton_tol: 1.0e-9
+    newton_max_iter: 30
+    fd_gamma: 1.0e-6
+    samples_per_period: 1024
+  transients:
+    initial_state: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    phases:
+      - {label: A, gamma: 1.0, duration: 300.0}
+      - {label: B, gamma: 0.89, duration: 300.0}
+      - {label: C, gamma: 0.7, duration: 200.0}
+    operating_start: {durations: [50.0, 1000.0, 200.0], method: dopri5, dt_out: 0.1}
+    method: lsoda
+    rtol: 1.0e-7
+    dt_out: 0.1
+    classify: {window: 200, osc_tol: 1.0e-5, eq_tol: 1.0e-3}
+    stability_test:
+      gamma_grid: {start: 0.84, stop: 0.92, num: 5}
+      deadbands: [neglected, respected]
+      delta: 1.0e-4
+      radius_factors: [0.1, 1.0]
+      t_end: 500.0
+      rtol: 1.0e-7
+      n_chunks: 2
+  cycles:
+    hopf_search: {start: 0.80, stop: 0.96, num: 17}
+    start_amplitudes: [2.0e-3, 4.0e-3]
+    ds: 0.4
+    max_points: 60
+    weight_gamma: 0.01
+    gamma_bounds: [0.5, 1.3]
+    amplitude_stop: 1.0e-4
+    brute_force: {gammas: [0.8775], t_max: 4000.0, chunk: 500.0, rel_change: 1.0e-3, rtol: 1.0e-8}
+    convergence_gammas: [0.8775]
+    hidden:
+      gammas: [0.8775, 0.92]
+      deadbands: [neglected, respected]
+      s_offsets: [1.0e-3, 5.0e-2]
+      manifold_offset: 1.0e-3
+      t_end: 1000.0
+      rtol: 1.0e-8
+      n_chunks: 2

@@ -172,3 +172,97 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
+      solver:
+        type: object
+        additionalProperties: false
+        required: [rtol, state_scale, newton_tol, newton_max_iter, fd_gamma, samples_per_period]
+        properties:
+          rtol: {$ref: '#/$defs/tolerance'}
+          state_scale: {type: array, minItems: 9, maxItems: 9, items: {$ref: '#/$defs/positive_number'}}
+          newton_tol: {$ref: '#/$defs/tolerance'}
+          newton_max_iter: {type: integer, minimum: 1, maximum: 100}
+          fd_gamma: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          samples_per_period: {type: integer, minimum: 64}
+      transients:
+        type: object
+        additionalProperties: false
+        required: [initial_state, phases, operating_start, method, rtol, dt_out, classify, stability_test]
+        properties:
+          operating_start:
+            type: object
+            additionalProperties: false
+            required: [durations, method, dt_out]
+            properties:
+              durations: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              method: {enum: [lsoda, radau, bdf, dopri5]}
+              dt_out: {$ref: '#/$defs/positive_number'}
+          initial_state: {type: array, minItems: 9, maxItems: 9, items: {type: number}}
+          phases:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [label, gamma, duration]
+              properties:
+                label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+                gamma: {$ref: '#/$defs/gamma'}
+                duration: {$ref: '#/$defs/positive_number'}
+          method: {enum: [lsoda, radau, bdf, dopri5]}
+          rtol: {$ref: '#/$defs/tolerance'}
+          dt_out: {$ref: '#/$defs/positive_number'}
+          classify:
+            type: object
+            additionalProperties: false
+            required: [window, osc_tol, eq_tol]
+            properties:
+              window: {type: integer, minimum: 2}
+              osc_tol: {$ref: '#/$defs/positive_number'}
+              eq_tol: {$ref: '#/$defs/positive_number'}
+          stability_test:
+            type: object
+            additionalProperties: false
+            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, n_chunks]
+            properties:
+              gamma_grid: {$ref: '#/$defs/gamma_grid'}
+              deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
+              delta: {$ref: '#/$defs/positive_number'}
+              radius_factors: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              t_end: {$ref: '#/$defs/positive_number'}
+              rtol: {$ref: '#/$defs/tolerance'}
+              n_chunks: {type: integer, minimum: 1, maximum: 1000}
+      cycles:
+        type: object
+        additionalProperties: false
+        required: [hopf_search, start_amplitudes, ds, max_points, weight_gamma, gamma_bounds, amplitude_stop, brute_force, convergence_gammas, hidden]
+        properties:
+          hopf_search: {$ref: '#/$defs/gamma_grid'}
+          start_amplitudes: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/$defs/positive_number'}}
+          ds: {$ref: '#/$defs/positive_number'}
+          max_points: {type: integer, minimum: 3}
+          weight_gamma: {$ref: '#/$defs/positive_number'}
+          gamma_bounds: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/$defs/gamma'}}
+          amplitude_stop: {$ref: '#/$defs/positive_number'}
+          brute_force:
+            type: object
+            additionalProperties: false
+            required: [gammas, t_max, chunk, rel_change, rtol]
+            properties:
+              gammas: {$ref: '#/$defs/gamma_list'}
+              t_max: {$ref: '#/$defs/positive_number'}
+              chunk: {$ref: '#/$defs/positive_number'}
+              rel_change: {$ref: '#/$defs/tolerance'}
+              rtol: {$ref: '#/$defs/tolerance'}
+          convergence_gammas: {$ref: '#/$defs/gamma_list'}
+          hidden:
+            type: object
+            additionalProperties: false
+            required: [gammas, deadbands, s_offsets, manifold_offset, t_end, rtol, n_chunks]
+            properties:
+              gammas: {$ref: '#/$defs/gamma_list'}
+              deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
+              s_offsets: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              manifold_offset: {$ref: '#/$defs/positive_number'}
+              t_end: {$ref: '#/$defs/positive_number'}
+              rtol: {$ref: '#/$defs/tolerance'}
+              n_chunks: {type: integer, minimum: 1, maximum: 1000}

@@ -1,0 +1,637 @@
+"""Periodic orbits of system (model) computed directly: shooting, continuation, Floquet.
+
+The paper (Sec. "Analysis of transient processes") finds the oscillations by long
+transients. Here the limit cycles are computed as solutions of a boundary-value
+problem, so that they need not be waited for:
+
+* **Shooting** with the period unknown: find ``(x0, T)`` with ``phi(T, x0) = x0``
+  and the phase condition ``<f(x_ref), x0 - x_ref> = 0`` (scaled), by Newton's
+  method on the monodromy matrix from the variational equations
+  (:func:`hpu.fast.flow_and_monodromy`).
+* **Start at a Hopf point** (the analogue of the Andronov-Hopf bifurcation the paper
+  names): the first orbit is found with gamma free and its amplitude along the
+  critical eigenvector fixed, so Newton cannot fall onto the equilibrium.
+* **Pseudo-arclength continuation** in gamma (Keller), so that folds are passed,
+  until the amplitude returns to zero (the other Hopf point) or a limit is met.
+* **Floquet multipliers**: the eigenvalues of the monodromy matrix; one is the trivial
+  multiplier 1; the cycle is orbitally stable when all others lie inside the unit circle.
+
+All unknowns are scaled by ``scale`` (one number per state, ``analysis.solver.state_scale``):
+``z = x / scale``. Residuals are reported in that scaled max-norm.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hpu.balance import solve_balance
+from hpu.fast import flow_and_monodromy, integrate
+from hpu.model import jacobian, pack, rhs, steady_state
+from hpu.params import Parameters
+
+
+@dataclass(frozen=True)
+class Solver:
+    """Integration and Newton settings (config ``analysis.solver``)."""
+
+    rtol: float = 1e-10
+    state_scale: tuple = (1.0, 1e-2, 1e2, 1e4, 1e4, 1e4, 1e4, 1e4, 1e-2)
+    newton_tol: float = 1e-10
+    newton_max_iter: int = 30
+    fd_gamma: float = 1e-6
+    samples_per_period: int = 2048
+
+    @property
+    def scale(self) -> np.ndarray:
+        return np.asarray(self.state_scale, float)
+
+    @property
+    def atol(self) -> np.ndarray:
+        return self.rtol * self.scale
+
+    @classmethod
+    def from_config(cls, solver_cfg: dict) -> "Solver":
+        return cls(
+            rtol=float(solver_cfg["rtol"]),
+            state_scale=tuple(float(v) for v in solver_cfg["state_scale"]),
+            newton_tol=float(solver_cfg["newton_tol"]),
+            newton_max_iter=int(solver_cfg["newton_max_iter"]),
+            fd_gamma=float(solver_cfg["fd_gamma"]),
+            samples_per_period=int(solver_cfg["samples_per_period"]),
+        )
+
+    def halved(self) -> "Solver":
+        """The same settings with the integration tolerance halved (convergence checks)."""
+        return Solver(self.rtol / 2, self.state_scale, self.newton_tol, self.newton_max_iter, self.fd_gamma,
+                      self.samples_per_period)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """The operating equilibrium theta = theta_0 at U = gamma U_nom (Sec. "Operating modes")."""
+
+    gamma: float
+    U: float
+    mu_0: float
+    x_eq: np.ndarray
+    status: str
+
+
+def operating_point(gamma: float, p: Parameters) -> OperatingPoint:
+    """U, mu_0 from the balance equation (eq. balance), and the equilibrium theta_D = 0."""
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p)
+    theta_D = bal.theta - p.theta_0 if np.isfinite(bal.theta) else 0.0
+    return OperatingPoint(gamma, U, bal.mu_0, steady_state(U, theta_D, bal.mu_0, p), bal.status)
+
+
+@dataclass
+class Orbit:
+    """One periodic orbit: x0 on the orbit, its period, and its Floquet data."""
+
+    gamma: float
+    x0: np.ndarray
+    T: float
+    U: float
+    mu_0: float
+    residual: float = np.nan  # scaled max-norm of phi(T, x0) - x0
+    multipliers: np.ndarray = field(default_factory=lambda: np.full(9, np.nan + 0j))
+    amplitude_s: float = np.nan
+    amplitude_theta: float = np.nan
+    status: str = "ok"
+    reason: str = ""
+    n_newton: int = 0
+
+    @property
+    def trivial_index(self) -> int:
+        return int(np.argmin(np.abs(self.multipliers - 1.0)))
+
+    @property
+    def trivial_multiplier(self) -> complex:
+        return complex(self.multipliers[self.trivial_index])
+
+    @property
+    def max_abs_floquet(self) -> float:
+        """max |multiplier| over all multipliers but the trivial one."""
+        others = np.delete(self.multipliers, self.trivial_index)
+        return float(np.max(np.abs(others)))
+
+    @property
+    def stable(self) -> bool:
+        return bool(self.status == "ok" and self.max_abs_floquet < 1.0)
+
+
+def _flow(x0, T, op_U, mu_0, P, solver: Solver):
+    x, _, info = integrate(x0, T, op_U, mu_0, P, solver.rtol, solver.atol)
+    return x, info
+
+
+def shooting_residual(z, T, U, mu_0, P, solver: Solver):
+    """(phi(T, x0) - x0) / scale with x0 = z * scale, and the monodromy matrix."""
+    S = solver.scale
+    x0 = z * S
+    xT, M, _, info = flow_and_monodromy(x0, T, U, mu_0, P, solver.rtol, solver.atol)
+    return (xT - x0) / S, xT, M, info
+
+
+def _gamma_column(z, T, gamma, p, P, solver):
+    """d/d gamma of the scaled shooting residual, by central differences (U and mu_0 move)."""
+    h = solver.fd_gamma
+    S = solver.scale
+    out = []
+    for g in (gamma + h, gamma - h):
+        op = operating_point(g, p)
+        xT, info = _flow(z * S, T, op.U, op.mu_0, P, solver)
+        out.append((xT - z * S) / S)
+    return (out[0] - out[1]) / (2 * h)
+
+
+def _finalize(orbit: Orbit, P, solver: Solver) -> Orbit:
+    """Residual, Floquet multipliers and amplitudes at a converged orbit."""
+    S = solver.scale
+    n = solver.samples_per_period
+    t = np.linspace(0.0, orbit.T, n + 1)
+    xT, M, X, info = flow_and_monodromy(orbit.x0, orbit.T, orbit.U, orbit.mu_0, P, solver.rtol, solver.atol, t_out=t)
+    if info["status"] != 0:
+        orbit.status, orbit.reason = "failed", f"integration: {info['reason']}"
+        return orbit
+    orbit.residual = float(np.max(np.abs((xT - orbit.x0) / S)))
+    orbit.multipliers = np.linalg.eigvals(M)
+    orbit.amplitude_s = peak_to_peak(X[:, 1])
+    orbit.amplitude_theta = peak_to_peak(X[:, 0])
+    return orbit
+
+
+def peak_to_peak(v: np.ndarray) -> float:
+    """max - min of a periodic sample, each extremum refined by a parabola through 3 samples."""
+    v = np.asarray(v[:-1], float)  # last sample repeats the first
+
+    def refined(i, sign):
+        a, b, c = v[i - 1], v[i], v[(i + 1) % v.size]
+        den = a - 2 * b + c
+        return b if den == 0 else b - 0.125 * (a - c) ** 2 / den
+
+    i_max, i_min = int(np.argmax(v)), int(np.argmin(v))
+    return float(refined(i_max, 1) - refined(i_min, -1))
+
+
+def newton_orbit(x0, T, gamma, p: Parameters, solver: Solver, P=None, x_ref=None) -> Orbit:
+    """Shooting at fixed gamma: Newton on (x0, T) with the phase condition at ``x_ref``.
+
+    Parameters
+    ----------
+    x0, T : initial guess of a point on the orbit and of the period [s].
+    gamma : float
+        U / U_nom; mu_0 is re-set from the balance equation.
+    x_ref : array, optional
+        Reference point of the phase condition <f(x_ref), x0 - x_ref> = 0; ``x0`` by default.
+    """
+    P = pack(p) if P is None else P
+    op = operating_point(gamma, p)
+    S = solver.scale
+    z = np.asarray(x0, float) / S
+    z_ref = z.copy() if x_ref is None else np.asarray(x_ref, float) / S
+    f_ref = rhs(z_ref * S, op.U, op.mu_0, P) / S
+    f_ref /= np.linalg.norm(f_ref)
+    orbit = Orbit(gamma, z * S, float(T), op.U, op.mu_0)
+    for it in range(1, solver.newton_max_iter + 1):
+        F, xT, M, info = shooting_residual(z, T, op.U, op.mu_0, P, solver)
+        if info["status"] != 0 or not np.all(np.isfinite(F)):
+            orbit.status, orbit.reason, orbit.n_newton = "failed", f"integration: {info['reason']}", it
+            return orbit
+        if np.max(np.abs(F)) < solver.newton_tol and abs(f_ref @ (z - z_ref)) < solver.newton_tol:
+            orbit.x0, orbit.T, orbit.n_newton = z * S, float(T), it
+            return _finalize(orbit, P, solver)
+        Ms = M * S[None, :] / S[:, None]
+        A = np.zeros((10, 10))
+        A[:9, :9] = Ms - np.eye(9)
+        A[:9, 9] = rhs(xT, op.U, op.mu_0, P) / S
+        A[9, :9] = f_ref
+        rhs_vec = np.concatenate([F, [f_ref @ (z - z_ref)]])
+        try:
+            d = np.linalg.solve(A, -rhs_vec)
+        except np.linalg.LinAlgError:
+            orbit.status, orbit.reason, orbit.n_newton = "failed", "Newton: singular Jacobian", it
+            return orbit
+        # damped Newton: halve the step until the residual decreases (the weakly attracting
+        # direction of a cycle near a Hopf point makes full steps overshoot)
+        f_norm = np.max(np.abs(rhs_vec))
+        lam = 1.0
+        for _ in range(8):
+            zt, Tt = z + lam * d[:9], T + lam * d[9]
+            if Tt > 0:
+                xt, info_t = _flow(zt * S, Tt, op.U, op.mu_0, P, solver)
+                res_t = max(np.max(np.abs((xt - zt * S) / S)), abs(f_ref @ (zt - z_ref)))
+                if info_t["status"] == 0 and np.isfinite(res_t) and res_t < f_norm:
+                    break
+            lam *= 0.5
+        d = lam * d
+        z = z + d[:9]
+        T = T + d[9]
+        if np.max(np.abs(d)) < solver.newton_tol:
+            orbit.x0, orbit.T, orbit.n_newton = z * S, float(T), it
+            return _finalize(orbit, P, solver)
+        if T <= 0:
+            orbit.status, orbit.reason, orbit.n_newton = "failed", "Newton: period became non-positive", it
+            return orbit
+    orbit.x0, orbit.T, orbit.n_newton = z * S, float(T), solver.newton_max_iter
+    orbit.status, orbit.reason = "failed", f"Newton: no convergence in {solver.newton_max_iter} iterations"
+    return _finalize(orbit, P, solver) if orbit.status == "ok" else orbit
+
+
+def critical_pair(gamma: float, p: Parameters, P=None):
+    """The eigenvalue of largest real part (Im > 0) at the operating equilibrium, and its eigenvector."""
+    P = pack(p) if P is None else P
+    op = operating_point(gamma, p)
+    ev, V = np.linalg.eig(jacobian(op.x_eq, op.U, op.mu_0, P))
+    mask = ev.imag > 1e-6
+    i = np.flatnonzero(mask)[np.argmax(ev.real[mask])]
+    return ev[i], V[:, i], op
+
+
+def find_hopf_points(p: Parameters, gamma_lo: float, gamma_hi: float, num: int, tol: float = 1e-10):
+    """Hopf points of the operating equilibrium on [gamma_lo, gamma_hi]: sign changes of Re lambda, by bisection.
+
+    Returns a list of (gamma_H, omega_H, direction) with direction +1 where the equilibrium
+    loses stability as gamma increases. This is only the start of the cycle branches; the
+    stability stage (hpu.hopf) owns the Hopf analysis, and :func:`cycle_near_hopf` takes
+    any (gamma, omega) from it.
+    """
+    P = pack(p)
+    grid = np.linspace(gamma_lo, gamma_hi, num)
+    re = np.array([critical_pair(g, p, P)[0].real for g in grid])
+    out = []
+    for i in range(num - 1):
+        if re[i] == 0.0 or re[i] * re[i + 1] < 0.0:
+            a, b = grid[i], grid[i + 1]
+            fa = re[i]
+            while b - a > tol:
+                m = 0.5 * (a + b)
+                fm = critical_pair(m, p, P)[0].real
+                if fa * fm <= 0.0:
+                    b = m
+                else:
+                    a, fa = m, fm
+            g = 0.5 * (a + b)
+            lam = critical_pair(g, p, P)[0]
+            out.append((g, abs(lam.imag), 1 if re[i + 1] > re[i] else -1))
+    return out
+
+
+def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: float, P=None) -> Orbit:
+    """The first orbit off a Hopf point: gamma free, amplitude ``epsilon`` along the critical eigenvector.
+
+    Unknowns (z, T, gamma); equations: periodicity (9), phase <Im v, z - z_eq(gamma)> = 0,
+    amplitude <Re v, z - z_eq(gamma)> = epsilon, with v the scaled critical eigenvector at
+    gamma_H normalised so that Re v and Im v are orthogonal unit vectors.
+    """
+    P = pack(p) if P is None else P
+    S = solver.scale
+    lam, v, op = critical_pair(gamma_H, p, P)
+    v = v / S
+    # rotate v so that Re v is orthogonal to Im v
+    a, b = v.real, v.imag
+    phi = 0.5 * np.arctan2(2 * a @ b, a @ a - b @ b)
+    v = v * np.exp(-1j * phi)
+    er, ei = v.real / np.linalg.norm(v.real), v.imag / np.linalg.norm(v.imag)
+
+    def z_eq(g):
+        return operating_point(g, p).x_eq / S
+
+    gamma = gamma_H
+    z = z_eq(gamma) + epsilon * er
+    T = 2 * np.pi / abs(lam.imag)
+    orbit = Orbit(gamma, z * S, T, op.U, op.mu_0)
+    h = solver.fd_gamma
+    for it in range(1, 3 * solver.newton_max_iter + 1):
+        op = operating_point(gamma, p)
+        F, xT, M, info = shooting_residual(z, T, op.U, op.mu_0, P, solver)
+        if info["status"] != 0:
+            orbit.status, orbit.reason = "failed", f"integration: {info['reason']}"
+            return orbit
+        ze = z_eq(gamma)
+        dze = (z_eq(gamma + h) - z_eq(gamma - h)) / (2 * h)
+        A = np.zeros((11, 11))
+        A[:9, :9] = M * S[None, :] / S[:, None] - np.eye(9)
+        A[:9, 9] = rhs(xT, op.U, op.mu_0, P) / S
+        A[:9, 10] = _gamma_column(z, T, gamma, p, P, solver)
+        A[9, :9], A[9, 10] = ei, -ei @ dze
+        A[10, :9], A[10, 10] = er, -er @ dze
+        G = np.concatenate([F, [ei @ (z - ze), er @ (z - ze) - epsilon]])
+        try:
+            d = np.linalg.solve(A, -G)
+        except np.linalg.LinAlgError:
+            return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
+                         reason="Newton (Hopf start): singular Jacobian", n_newton=it)
+        # damp large gamma steps (Newton from the linear guess)
+        lim = 0.02
+        if abs(d[10]) > lim:
+            d *= lim / abs(d[10])
+        z, T, gamma = z + d[:9], T + d[9], gamma + d[10]
+        if np.max(np.abs(d)) < solver.newton_tol or np.max(np.abs(G)) < solver.newton_tol:
+            op = operating_point(gamma, p)
+            orbit = Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, n_newton=it)
+            return _finalize(orbit, P, solver)
+    orbit = Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
+                  reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
+    return orbit
+
+
+def _unknowns(orbit: Orbit, solver: Solver) -> np.ndarray:
+    return np.concatenate([orbit.x0 / solver.scale, [orbit.T, orbit.gamma]])
+
+
+def continue_branch(
+    start: Orbit,
+    second: Orbit,
+    p: Parameters,
+    solver: Solver,
+    ds: float,
+    max_points: int,
+    gamma_bounds: tuple[float, float],
+    amplitude_stop: float,
+    weight_gamma: float = 1.0,
+    ds_min: float | None = None,
+    callback=None,
+) -> list[Orbit]:
+    """Pseudo-arclength continuation of a branch of periodic orbits in gamma.
+
+    Parameters
+    ----------
+    start, second : Orbit
+        Two converged orbits on the branch; the secant gives the first direction.
+    ds : float
+        Arclength step in the scaled unknowns (z, T, gamma / weight_gamma).
+    max_points : int
+        Stop after this many points.
+    gamma_bounds : (float, float)
+        Stop when gamma leaves this interval.
+    amplitude_stop : float
+        Stop when the peak-to-peak of s falls below this (the branch has returned to a
+        Hopf point).
+
+    Returns
+    -------
+    list of Orbit
+        ``start``, ``second`` and every further point; a point whose corrector fails after
+        step halving ends the branch and is returned with status "failed" and its reason.
+    """
+    P = pack(p)
+    W = np.ones(11)
+    W[10] = 1.0 / weight_gamma
+    u_prev, u = _unknowns(start, solver) * W, _unknowns(second, solver) * W
+    branch = [start, second]
+    ds_min = ds / 64 if ds_min is None else ds_min
+    h = solver.fd_gamma
+    S = solver.scale
+    tangent = (u - u_prev) / np.linalg.norm(u - u_prev)
+    step = ds
+    f_ref_orbit = second
+    while len(branch) < max_points:
+        u_pred = u + step * tangent
+        f_ref = rhs(f_ref_orbit.x0, f_ref_orbit.U, f_ref_orbit.mu_0, P) / S
+        f_ref /= np.linalg.norm(f_ref)
+        z_ref = f_ref_orbit.x0 / S
+        uu = u_pred.copy()
+        converged = False
+        reason = ""
+        for _ in range(solver.newton_max_iter):
+            z, T, gamma = uu[:9], uu[9], uu[10] / W[10]
+            op = operating_point(gamma, p)
+            F, xT, M, info = shooting_residual(z, T, op.U, op.mu_0, P, solver)
+            if info["status"] != 0:
+                reason = f"integration: {info['reason']}"
+                break
+            A = np.zeros((11, 11))
+            A[:9, :9] = M * S[None, :] / S[:, None] - np.eye(9)
+            A[:9, 9] = rhs(xT, op.U, op.mu_0, P) / S
+            A[:9, 10] = _gamma_column(z, T, gamma, p, P, solver) * weight_gamma
+            A[9, :9] = f_ref
+            A[10] = tangent
+            G = np.concatenate([F, [f_ref @ (z - z_ref), tangent @ (uu - u_pred)]])
+            try:
+                d = np.linalg.solve(A, -G)
+            except np.linalg.LinAlgError:
+                reason = "Newton: singular Jacobian"
+                break
+            if not np.all(np.isfinite(d)):
+                reason = "Newton: non-finite step"
+                break
+            uu = uu + d
+            if np.max(np.abs(d)) < solver.newton_tol or np.max(np.abs(G)) < solver.newton_tol:
+                converged = True
+                break
+        else:
+            reason = f"Newton: no convergence in {solver.newton_max_iter} iterations"
+        if not converged:
+            if step / 2 >= ds_min:
+                step /= 2
+                continue
+            z, T, gamma = uu[:9], uu[9], uu[10] / W[10]
+            op = operating_point(gamma, p)
+            branch.append(Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed", reason=reason))
+            break
+        # new tangent: null vector of the 10 x 11 Jacobian, oriented along the old one
+        Ab = A[:10]
+        n_iter = _ + 1
+        Vt = np.linalg.svd(Ab)[2]
+        t_new = Vt[-1]
+        if t_new @ tangent < 0:
+            t_new = -t_new
+        z, T, gamma = uu[:9], uu[9], uu[10] / W[10]
+        op = operating_point(gamma, p)
+        orbit = _finalize(Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, n_newton=n_iter), P, solver)
+        branch.append(orbit)
+        if callback is not None:
+            callback(orbit)
+        u, tangent = uu, t_new
+        f_ref_orbit = orbit
+        # near a Hopf point the branch turns vertically in (gamma, amplitude): shrink the
+        # step with the distance from the equilibrium so the amplitude reaches zero
+        a_dist = np.linalg.norm(z - operating_point(gamma, p).x_eq / S)
+        step = max(min(ds, step * 1.5, 0.25 * a_dist), ds_min)
+        prev = branch[-2]
+        a_max = max(o.amplitude_s for o in branch if o.status == "ok")
+        if len(branch) >= 3:
+            g_dir_old = prev.gamma - branch[-3].gamma
+            g_dir_new = orbit.gamma - prev.gamma
+            if (g_dir_old * g_dir_new < 0 and orbit.amplitude_s > prev.amplitude_s
+                    and prev.amplitude_s < 0.2 * a_max):  # fmt: skip
+                # passed through zero amplitude onto the phase-shifted copy of the branch: Hopf end
+                branch.pop()
+                break
+        if not (gamma_bounds[0] <= gamma <= gamma_bounds[1]):
+            break
+        if orbit.amplitude_s < amplitude_stop:
+            break
+    return branch
+
+
+# --------------------------------------------------------------------------------------
+# Pipeline entry points (called by workflow/scripts; config in, tables out)
+# --------------------------------------------------------------------------------------
+
+AMPLITUDE_COLUMNS = ["gamma", "period", "amplitude_s", "amplitude_theta", "max_abs_floquet", "stable", "method",
+                     "status", "reason", "deadband", "residual", "trivial_multiplier_error"]  # fmt: skip
+
+
+def _params(config: dict, deadband: str | None = None) -> Parameters:
+    from hpu.config import apply_overrides
+    from hpu.params import build_parameters
+
+    if deadband is not None:
+        config = apply_overrides(config, {"model.reading.deadband": deadband})
+    return build_parameters(config)
+
+
+def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
+    """One row of results/cycles/amplitude.csv."""
+    ok = o.status == "ok"
+    return {"gamma": o.gamma, "period": o.T if ok else np.nan, "amplitude_s": o.amplitude_s,
+            "amplitude_theta": o.amplitude_theta, "max_abs_floquet": o.max_abs_floquet if ok else np.nan,
+            "stable": o.stable if ok else None, "method": method, "status": o.status, "reason": o.reason,
+            "deadband": deadband, "residual": o.residual,
+            "trivial_multiplier_error": abs(o.trivial_multiplier - 1.0) if ok else np.nan}  # fmt: skip
+
+
+def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]]:
+    """The cycle branch of the operating equilibrium, from its first Hopf point, by continuation.
+
+    Returns (rows, hopf_points, orbits). With the deadband respected as well, the cycle of
+    largest amplitude is re-solved with the deadband respected and continued both ways
+    (cycles that coexist with a locally stable equilibrium).
+    """
+    cc = config["analysis"]["cycles"]
+    solver = Solver.from_config(config["analysis"]["solver"])
+    deadband = config["model"]["reading"]["deadband"]
+    p = _params(config)
+    hs = cc["hopf_search"]
+    hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
+    rows: list[dict] = []
+    orbits: list[Orbit] = []
+    for g, om, direction in hopf:
+        rows.append({"gamma": g, "period": 2 * np.pi / om, "amplitude_s": 0.0, "amplitude_theta": 0.0,
+                     "max_abs_floquet": 1.0, "stable": None, "method": "hopf_point", "status": "ok",
+                     "reason": "eigenvalues of the equilibrium", "deadband": deadband, "residual": np.nan,
+                     "trivial_multiplier_error": np.nan})  # fmt: skip
+    if not hopf:
+        rows.append({c: np.nan for c in AMPLITUDE_COLUMNS} | {"method": "continuation", "status": "no branch",
+                     "reason": f"no Hopf point of the operating equilibrium on gamma in [{hs['start']}, {hs['stop']}]",
+                     "deadband": deadband, "stable": None})  # fmt: skip
+        return rows, hopf, orbits
+    g_start = hopf[0][0]
+    e1, e2 = cc["start_amplitudes"]
+    o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
+    if o1.status != "ok" or o2.status != "ok":
+        bad = o1 if o1.status != "ok" else o2
+        rows.append(orbit_row(bad, "continuation", deadband))
+        return rows, hopf, orbits
+    orbits = continue_branch(o1, o2, p, solver, cc["ds"], cc["max_points"], tuple(cc["gamma_bounds"]),
+                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+    rows += [orbit_row(o, "continuation", deadband) for o in orbits]
+    return rows, hopf, orbits
+
+
+def respected_branch(config: dict, start: Orbit) -> list[dict]:
+    """Cycles with the deadband respected, from ``start`` (a cycle of the neglected-deadband model).
+
+    Newton at the gamma of ``start`` with the deadband model; then continuation both ways.
+    """
+    cc = config["analysis"]["cycles"]
+    solver = Solver.from_config(config["analysis"]["solver"])
+    p = _params(config, "respected")
+    o = newton_orbit(start.x0, start.T, start.gamma, p, solver)
+    if o.status != "ok":
+        return [orbit_row(o, "continuation", "respected")]
+    rows = [orbit_row(o, "continuation", "respected")]
+    for sign in (+1, -1):
+        g2 = o.gamma + sign * 2e-4
+        o2 = newton_orbit(o.x0, o.T, g2, p, solver)
+        if o2.status != "ok":
+            rows.append(orbit_row(o2, "continuation", "respected"))
+            continue
+        br = continue_branch(o, o2, p, solver, cc["ds"], cc["max_points"] // 2, tuple(cc["gamma_bounds"]),
+                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+        rows += [orbit_row(b, "continuation", "respected") for b in br[1:]]
+    return rows
+
+
+def convergence_rows(config: dict, orbits: list[Orbit]) -> list[dict]:
+    """Amplitudes at ``convergence_gammas`` with the tolerance as set and halved (relative change)."""
+    solver = Solver.from_config(config["analysis"]["solver"])
+    p = _params(config)
+    good = [o for o in orbits if o.status == "ok"]
+    rows = []
+    for g in config["analysis"]["cycles"]["convergence_gammas"]:
+        if not good:
+            break
+        near = min(good, key=lambda o: abs(o.gamma - g))
+        a = newton_orbit(near.x0, near.T, g, p, solver)
+        b = newton_orbit(a.x0, a.T, g, p, solver.halved()) if a.status == "ok" else a
+        rows.append({"gamma": g, "rtol": solver.rtol, "amplitude_s": a.amplitude_s, "amplitude_s_halved": b.amplitude_s,
+                     "amplitude_theta": a.amplitude_theta, "amplitude_theta_halved": b.amplitude_theta,
+                     "rel_change_s": abs(b.amplitude_s - a.amplitude_s) / a.amplitude_s,
+                     "rel_change_theta": abs(b.amplitude_theta - a.amplitude_theta) / a.amplitude_theta,
+                     "period": a.T, "period_halved": b.T, "status": a.status if a.status != "ok" else b.status})  # fmt: skip
+    return rows
+
+
+def cycle_macros(amp, conv, hidden, runs) -> dict:
+    """Numbers of the cycles section from amplitude.csv, convergence.csv and the hidden search."""
+    out: dict[str, object] = {}
+    hp = amp[amp["method"] == "hopf_point"].sort_values("gamma")
+    for k, (_, r) in enumerate(hp.iterrows(), start=1):
+        out[f"hopf {k} gamma"] = float(r["gamma"])
+        out[f"hopf {k} period"] = float(r["period"])
+    out["n hopf"] = int(len(hp))
+    c = amp[(amp["method"] == "continuation") & (amp["deadband"] == "neglected")]
+    ok = c[c["status"] == "ok"]
+    out["n cont"] = int(len(c))
+    out["n cont ok"] = int(len(ok))
+    out["n cont failed"] = int(len(c) - len(ok))
+    if len(ok):
+        pk = ok.loc[ok["amplitude_s"].idxmax()]
+        out["peak gamma"] = float(pk["gamma"])
+        out["peak amp s"] = float(pk["amplitude_s"])
+        out["peak amp theta"] = float(pk["amplitude_theta"])
+        out["peak period"] = float(pk["period"])
+        out["peak floquet"] = float(pk["max_abs_floquet"])
+        out["cont gamma lo"] = float(ok["gamma"].min())
+        out["cont gamma hi"] = float(ok["gamma"].max())
+        out["max residual"] = float(ok["residual"].max())
+        out["max trivial err"] = float(ok["trivial_multiplier_error"].max())
+        out["n stable"] = int((ok["stable"].astype(str) == "True").sum())
+        out["max floquet"] = float(ok["max_abs_floquet"].max())
+        out["min floquet"] = float(ok["max_abs_floquet"].min())
+    r = amp[(amp["method"] == "continuation") & (amp["deadband"] == "respected") & (amp["status"] == "ok")]
+    out["n respected"] = int(len(r))
+    if len(r):
+        out["resp gamma lo"] = float(r["gamma"].min())
+        out["resp gamma hi"] = float(r["gamma"].max())
+        out["resp peak amp s"] = float(r["amplitude_s"].max())
+        out["resp n stable"] = int((r["stable"].astype(str) == "True").sum())
+        out["resp n unstable"] = int((r["stable"].astype(str) != "True").sum())
+    b = amp[amp["method"] == "brute_force"]
+    out["n brute"] = int(len(b))
+    out["n brute ok"] = int((b["status"] == "ok").sum())
+    if len(b) and len(conv):
+        # shooting at exactly the brute-force gammas (convergence.csv) against the long transients
+        errs = []
+        for _, rb in b[b["status"] == "ok"].iterrows():
+            same = conv[(conv["gamma"] - rb["gamma"]).abs() < 1e-12]
+            if len(same):
+                errs.append(abs(rb["amplitude_s"] - same["amplitude_s"].iloc[0]) / same["amplitude_s"].iloc[0])
+        out["brute max rel diff"] = float(max(errs)) if errs else float("nan")
+        out["brute max t"] = float(b["t_used"].max()) if "t_used" in b else float("nan")
+        out["brute min t"] = float(b["t_used"].min()) if "t_used" in b else float("nan")
+    if len(conv):
+        out["conv max rel"] = float(max(conv["rel_change_s"].max(), conv["rel_change_theta"].max()))
+        out["conv rtol"] = float(conv["rtol"].iloc[0])
+    out["hidden n runs"] = int(len(runs))
+    out["hidden n hidden"] = int((hidden["class"] == "hidden").sum())
+    out["hidden n self"] = int((hidden["class"] == "self-excited").sum())
+    stable_osc = hidden[(hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")]
+    out["hidden n coexist"] = int(len(stable_osc))
+    return out

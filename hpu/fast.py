@@ -1,0 +1,200 @@
+"""Compiled integrators: Dormand-Prince 5(4) with dense output, and the variational system.
+
+The periodic-orbit computations (:mod:`hpu.cycles`) and the long transients
+(:mod:`hpu.transient`) integrate system (model) of the paper millions of times, so
+the stepping loop is compiled with numba around the compiled right-hand side
+:func:`hpu.model.rhs`. The method is the explicit Dormand-Prince pair
+(Hairer, Norsett, Wanner, *Solving ODEs I*, Sec. II.5) with its fourth-order
+continuous extension for output at prescribed times, and step-size control on
+the mixed error ``|err_i| / (atol_i + rtol max(|y_i|, |y_new_i|))`` (RMS norm).
+
+Stiffness. Along the orbits and near the equilibria of the paper the Jacobian's
+spectral radius is about 25 1/s (see :func:`spectral_radius`), while accuracy at
+the 15 rad/s oscillation already limits the step to ~1e-3 s; DOPRI5 is stable for
+h |lambda| < 3.3, so the problem is not stiff there and an explicit pair is the
+fast choice. Where it is stiff (the paper's start transient, when the guide vanes
+close, mu -> 0 makes the Q equation fast), :mod:`hpu.transient` uses the stiff
+LSODA/Radau of SciPy with the compiled RHS and Jacobian. Every result records
+its status: 0 ok, 1 step budget exhausted, 2 step size underflow, 3 non-finite state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from hpu.model import N_STATES, jacobian, rhs
+
+STATUS_TEXT = {0: "ok", 1: "step budget exhausted", 2: "step size underflow", 3: "non-finite state"}
+
+# Dormand-Prince 5(4) tableau
+_C2, _C3, _C4, _C5 = 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0
+_A21 = 1.0 / 5.0
+_A31, _A32 = 3.0 / 40.0, 9.0 / 40.0
+_A41, _A42, _A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0
+_A51, _A52, _A53, _A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0
+_A61, _A62, _A63, _A64, _A65 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0
+_A71, _A73, _A74, _A75, _A76 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0
+_E1, _E3, _E4, _E5, _E6, _E7 = (
+    71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0,
+)  # fmt: skip
+_D1, _D3, _D4, _D5, _D6, _D7 = (
+    -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
+)  # fmt: skip
+
+
+@njit(cache=True)
+def rhs_aug(y, U, mu_0, P):
+    """System (model) with its variational equations: y = (x, vec(Phi)), Phi' = J(x) Phi."""
+    n = N_STATES
+    x = y[:n]
+    out = np.empty_like(y)
+    out[:n] = rhs(x, U, mu_0, P)
+    Jm = jacobian(x, U, mu_0, P)
+    Phi = y[n:].reshape((n, n))
+    out[n:] = (Jm @ Phi).ravel()
+    return out
+
+
+@njit(cache=True)
+def _f(y, U, mu_0, P, aug):
+    """The right-hand side the kernel integrates: system (model), or with its variational equations."""
+    if aug:
+        return rhs_aug(y, U, mu_0, P)
+    return rhs(y, U, mu_0, P)
+
+
+@njit(cache=True)
+def _dopri(aug, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
+    """Integrate y' = f(y) on [0, t_end]; output at the sorted times ``t_out`` (dense)."""
+    n = y0.shape[0]
+    y = y0.copy()
+    n_out = t_out.shape[0]
+    Y = np.full((n_out, n), np.nan)
+    j_out = 0
+    while j_out < n_out and t_out[j_out] <= 0.0:
+        Y[j_out] = y
+        j_out += 1
+    t = 0.0
+    h = min(h0, t_end) if h0 > 0.0 else min(1e-3, t_end)
+    k1 = _f(y, U, mu_0, P, aug)
+    n_steps = 0
+    n_rejected = 0
+    status = 0
+    if t_end <= 0.0:
+        return y, Y, n_steps, n_rejected, status
+    while t < t_end:
+        if n_steps + n_rejected >= max_steps:
+            status = 1
+            break
+        if h < 1e-14 * max(1.0, abs(t)):
+            status = 2
+            break
+        last = False
+        if t + h >= t_end:
+            h = t_end - t
+            last = True
+        k2 = _f(y + h * (_A21 * k1), U, mu_0, P, aug)
+        k3 = _f(y + h * (_A31 * k1 + _A32 * k2), U, mu_0, P, aug)
+        k4 = _f(y + h * (_A41 * k1 + _A42 * k2 + _A43 * k3), U, mu_0, P, aug)
+        k5 = _f(y + h * (_A51 * k1 + _A52 * k2 + _A53 * k3 + _A54 * k4), U, mu_0, P, aug)
+        k6 = _f(y + h * (_A61 * k1 + _A62 * k2 + _A63 * k3 + _A64 * k4 + _A65 * k5), U, mu_0, P, aug)
+        y_new = y + h * (_A71 * k1 + _A73 * k3 + _A74 * k4 + _A75 * k5 + _A76 * k6)
+        k7 = _f(y_new, U, mu_0, P, aug)
+        err_vec = h * (_E1 * k1 + _E3 * k3 + _E4 * k4 + _E5 * k5 + _E6 * k6 + _E7 * k7)
+        acc = 0.0
+        finite = True
+        for i in range(n):
+            if not np.isfinite(y_new[i]):
+                finite = False
+            sc = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
+            acc += (err_vec[i] / sc) ** 2
+        err = np.sqrt(acc / n) if finite else np.inf
+        if err <= 1.0:
+            t_new = t_end if last else t + h
+            # dense output on (t, t_new]
+            if j_out < n_out and t_out[j_out] <= t_new:
+                ydiff = y_new - y
+                bspl = h * k1 - ydiff
+                r4 = ydiff - h * k7 - bspl
+                r5 = h * (_D1 * k1 + _D3 * k3 + _D4 * k4 + _D5 * k5 + _D6 * k6 + _D7 * k7)
+                while j_out < n_out and t_out[j_out] <= t_new:
+                    th = (t_out[j_out] - t) / h
+                    th1 = 1.0 - th
+                    Y[j_out] = y + th * (ydiff + th1 * (bspl + th * (r4 + th1 * r5)))
+                    j_out += 1
+            t = t_new
+            y = y_new
+            k1 = k7
+            n_steps += 1
+            fac = 10.0 if err == 0.0 else min(10.0, max(0.2, 0.9 * err**-0.2))
+            h = min(h * fac, hmax)
+        else:
+            if not finite:
+                if h < 1e-12:
+                    status = 3
+                    break
+                h *= 0.1
+            else:
+                h *= max(0.2, 0.9 * err**-0.2)
+            n_rejected += 1
+    return y, Y, n_steps, n_rejected, status
+
+
+def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf, max_steps=50_000_000):
+    """Integrate system (model) from ``x0`` over ``[0, t_end]`` with DOPRI5 (compiled).
+
+    Parameters
+    ----------
+    x0 : array (9,)
+        Initial state (theta_D, s, Q, psi_d, psi_q, psi_r, psi_rd, psi_rq, mu_D).
+    t_end : float
+        Integration time [s].
+    U, mu_0 : float
+        Voltage [V] and guide-vane setting.
+    P : array
+        Packed parameters, :func:`hpu.model.pack`.
+    rtol : float
+        Relative tolerance.
+    atol : array (9,)
+        Absolute tolerances per state.
+    t_out : array, optional
+        Sorted output times in [0, t_end] (dense output, fourth order).
+
+    Returns
+    -------
+    x_end : array (9,)
+    X : array (len(t_out), 9)
+        States at ``t_out`` (NaN where not reached).
+    info : dict
+        n_steps, n_rejected, status (code), reason.
+    """
+    t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
+    y, Y, ns, nr, st = _dopri(False, np.asarray(x0, float), float(t_end), float(U), float(mu_0), P, float(rtol),
+                              np.asarray(atol, float), float(h0), float(hmax), t_out, int(max_steps))  # fmt: skip
+    return y, Y, {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
+
+
+def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_000_000):
+    """The flow phi(T, x0) and its derivative d phi / d x0 (variational equations).
+
+    At a periodic orbit of period T this derivative is the monodromy matrix, whose
+    eigenvalues are the Floquet multipliers. The deadband and limiters make the
+    vector field piecewise smooth but continuous, so no saltation terms arise.
+    The absolute tolerance of Phi_ij is atol_i / atol_j (Phi maps perturbations).
+    """
+    n = N_STATES
+    atol = np.asarray(atol, float)
+    y0 = np.concatenate([np.asarray(x0, float), np.eye(n).ravel()])
+    atol_aug = np.concatenate([atol, (atol[:, None] / atol[None, :]).ravel() * 1.0])
+    t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
+    y, Y, ns, nr, st = _dopri(True, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf,
+                              t_out, int(max_steps))  # fmt: skip
+    info = {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
+    return y[:n], y[n:].reshape(n, n), Y[:, :n], info
+
+
+def spectral_radius(x, U, mu_0, P) -> float:
+    """max |lambda| of the Jacobian at ``x`` (to judge stiffness against the step size)."""
+    return float(np.max(np.abs(np.linalg.eigvals(jacobian(np.asarray(x, float), U, mu_0, P)))))

@@ -1,0 +1,123 @@
+"""Periodic orbits: shooting, Floquet multipliers, continuation (hpu.cycles)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from scipy.integrate import solve_ivp
+
+from hpu.config import load_config
+from hpu.cycles import (
+    Solver,
+    continue_branch,
+    critical_pair,
+    cycle_near_hopf,
+    find_hopf_points,
+    newton_orbit,
+    operating_point,
+)
+from hpu.fast import flow_and_monodromy, integrate
+from hpu.model import pack, rhs
+from hpu.params import build_parameters
+
+PUBLISHED = yaml.safe_load((Path(__file__).parents[1] / "paper" / "published_transients.yaml").read_text())
+
+
+@pytest.fixture(scope="module")
+def setup():
+    config = load_config()
+    p = build_parameters(config)
+    return config, p, pack(p), Solver.from_config(config["analysis"]["solver"])
+
+
+@pytest.fixture(scope="module")
+def orbit_B(setup):
+    """The cycle at point B (gamma = 0.89): a 2000 s transient from the operating equilibrium, then shooting."""
+    config, p, P, solver = setup
+    op = operating_point(0.89, p)
+    x0 = op.x_eq.copy()
+    x0[1] += 0.05
+    x, _, info = integrate(x0, 2000.0, op.U, op.mu_0, P, 1e-9, 1e-9 * solver.scale)
+    assert info["status"] == 0
+    return newton_orbit(x, 0.4234, 0.89, p, solver, P=P)
+
+
+def test_cycle_at_B_is_periodic_with_trivial_multiplier(orbit_B, setup):
+    _, p, P, solver = setup
+    o = orbit_B
+    assert o.status == "ok", o.reason
+    assert o.residual <= 1e-8
+    near_one = np.abs(o.multipliers - 1.0)
+    assert np.sum(near_one <= 1e-6) == 1, o.multipliers
+    assert o.amplitude_s > 1e-3  # a genuine oscillation, not the equilibrium
+
+
+def test_cycle_at_B_periodic_by_independent_integrator(orbit_B, setup):
+    """SciPy's DOP853 over one period returns to x0 (independent of the compiled DOPRI5)."""
+    _, p, P, solver = setup
+    o = orbit_B
+    sol = solve_ivp(lambda t, x: rhs(x, o.U, o.mu_0, P), (0, o.T), o.x0, method="DOP853", rtol=1e-12,
+                    atol=1e-12 * solver.scale)  # fmt: skip
+    assert np.max(np.abs((sol.y[:, -1] - o.x0) / solver.scale)) <= 1e-8
+
+
+def test_monodromy_against_finite_differences(orbit_B, setup):
+    _, p, P, solver = setup
+    o = orbit_B
+    _, M, _, _ = flow_and_monodromy(o.x0, o.T, o.U, o.mu_0, P, 1e-11, 1e-11 * solver.scale)
+    S = solver.scale
+    for j in (1, 3, 8):
+        h = 1e-5 * S[j]
+        xp, xm = o.x0.copy(), o.x0.copy()
+        xp[j] += h
+        xm[j] -= h
+        yp, _, _ = integrate(xp, o.T, o.U, o.mu_0, P, 1e-12, 1e-12 * S)
+        ym, _, _ = integrate(xm, o.T, o.U, o.mu_0, P, 1e-12, 1e-12 * S)
+        fd = (yp - ym) / (2 * h)
+        assert np.allclose(fd * S[j] / S, M[:, j] * S[j] / S, rtol=1e-4, atol=1e-5)
+
+
+def test_hopf_points_are_sign_changes_of_the_critical_real_part(setup):
+    _, p, P, _ = setup
+    hopf = find_hopf_points(p, 0.8, 0.95, 31)
+    assert len(hopf) == 2
+    for g, omega, _ in hopf:
+        lo, hi = critical_pair(g - 1e-6, p, P)[0].real, critical_pair(g + 1e-6, p, P)[0].real
+        assert lo * hi < 0
+        assert omega == pytest.approx(abs(critical_pair(g, p, P)[0].imag), rel=1e-6)
+
+
+def test_branch_joins_the_two_hopf_points(setup):
+    """Continuation from the first Hopf point ends at the second with amplitude -> 0 (coarse steps)."""
+    _, p, P, solver = setup
+    (g1, _, _), (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
+    o1, o2 = cycle_near_hopf(g1, p, solver, 2e-3), cycle_near_hopf(g1, p, solver, 4e-3)
+    br = continue_branch(o1, o2, p, solver, 0.4, 80, (0.5, 1.3), 1e-4, 0.01)
+    ok = [o for o in br if o.status == "ok"]
+    assert len(ok) == len(br)
+    last = ok[-1]
+    peak = max(o.amplitude_s for o in ok)
+    assert abs(last.gamma - g2) < 1e-3
+    assert last.amplitude_s < 0.25 * peak
+    assert all(g1 - 1e-4 <= o.gamma <= g2 + 1e-4 for o in ok)
+
+
+def test_amplitude_converged_when_tolerance_halved(orbit_B, setup):
+    _, p, P, solver = setup
+    o = orbit_B
+    h = newton_orbit(o.x0, o.T, o.gamma, p, solver.halved(), P=P)
+    assert abs(h.amplitude_s - o.amplitude_s) / o.amplitude_s < 1e-4
+    assert abs(h.amplitude_theta - o.amplitude_theta) / o.amplitude_theta < 1e-4
+
+
+@pytest.mark.xfail(strict=True, reason="not reproduced: with the default readings the amplitude peaks at gamma ~ 0.877, "
+                   "mid-way between the Hopf points 0.863 and 0.891 (see the report)")  # fmt: skip
+def test_amplitude_peak_gamma_against_published(setup):
+    config, p, P, solver = setup
+    (g1, _, _), _ = find_hopf_points(p, 0.8, 0.95, 31)
+    o1, o2 = cycle_near_hopf(g1, p, solver, 2e-3), cycle_near_hopf(g1, p, solver, 4e-3)
+    br = continue_branch(o1, o2, p, solver, 0.3, 120, (0.5, 1.3), 1e-4, 0.01)
+    peak = max((o for o in br if o.status == "ok"), key=lambda o: o.amplitude_s)
+    pub = PUBLISHED["amplitude_peak_gamma"]
+    assert abs(peak.gamma - pub["value"]) <= pub["tolerance"]

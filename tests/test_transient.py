@@ -1,0 +1,83 @@
+"""Transients: the scenario A -> B -> C, the transient test of stability, classification (hpu.transient)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from hpu.config import load_config
+from hpu.cycles import Solver, cycle_near_hopf, find_hopf_points, newton_orbit, operating_point
+from hpu.params import build_parameters
+from hpu.transient import classify_end, equilibria, scenario, task_chunks, transient_stability
+
+PUBLISHED = yaml.safe_load((Path(__file__).parents[1] / "paper" / "published_transients.yaml").read_text())
+SCALE = load_config()["analysis"]["solver"]["state_scale"]
+CLASSIFY = {"window": 400, "osc_tol": 1e-5, "eq_tol": 1e-3}
+
+
+@pytest.fixture(scope="module")
+def p():
+    return build_parameters(load_config())
+
+
+def _outcome(row) -> str:
+    if row["settled"] == "equilibrium" and str(row["operating"]) == "True":
+        return "stable"
+    if row["settled"] == "oscillation" and row.get("cycle_status") == "stable":
+        return "cycle"
+    return f"{row['settled']} (theta {row['equilibrium_theta']:.3f})"
+
+
+def test_task_chunks_partition_the_tasks():
+    chunks = [task_chunks(17, 4, c) for c in range(4)]
+    assert sorted(i for c in chunks for i in c) == list(range(17))
+    with pytest.raises(ValueError, match="chunk 4"):
+        task_chunks(17, 4, 4)
+
+
+def test_classify_end_equilibrium_and_oscillation(p):
+    op = operating_point(1.0, p)
+    X = np.tile(op.x_eq, (800, 1))
+    assert classify_end(X, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "equilibrium"
+    Y = X.copy()
+    Y[:, 1] += 1e-3 * np.sin(np.arange(800) * 0.3)
+    assert classify_end(Y, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "oscillation"
+    Z = X.copy()
+    Z[:, 1] += 1e-3 * np.exp(-np.arange(800) / 50.0) * np.sin(np.arange(800) * 0.3)
+    assert classify_end(Z, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "decaying oscillation"
+
+
+def test_equilibria_include_the_operating_one(p):
+    eqs = equilibria(1.0, p)
+    op = [e for e in eqs if e["operating"]]
+    assert len(op) == 1 and op[0]["max_re"] < 0
+    assert abs(op[0]["theta"] - p.theta_0) < 1e-9
+
+
+def test_transient_test_grows_only_where_the_equilibrium_is_unstable(p):
+    rows = {g: transient_stability(g, p, 1e-4, [0.1], 1000.0, 1e-8, SCALE) for g in (0.80, 0.88, 0.95)}
+    assert rows[0.88]["grows_after_100s"] and not rows[0.80]["grows_after_100s"] and not rows[0.95]["grows_after_100s"]
+
+
+def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
+    """The paper's A/B/C narrative, with phase A started at the operating equilibrium."""
+    solver = Solver(state_scale=tuple(SCALE))
+    _, (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
+    near = cycle_near_hopf(g2, p, solver, 4e-3)  # a small cycle off the upper Hopf point, to start the shooting check
+    start = newton_orbit(near.x0, near.T, 0.89, p, solver)
+    x0 = operating_point(1.0, p).x_eq
+    _, summary = scenario(p, x0, [("A", 1.0, 50.0), ("B", 0.89, 2000.0), ("C", 0.7, 300.0)], "dopri5", 1e-8, SCALE,
+                          0.05, CLASSIFY, solver, cycle_points=lambda g: [start.x0])  # fmt: skip
+    got = {r["phase"]: _outcome(r) for r in summary}
+    assert got == PUBLISHED["scenario_outcome"]["value"]
+
+
+@pytest.mark.xfail(strict=True, reason="not reproduced: from the paper's initial data phase A settles on the other stable "
+                   "equilibrium theta ~ 3.69, which stays stable at 0.89 U_nom (see the report)")  # fmt: skip
+def test_scenario_from_paper_initial_data_against_published(p):
+    cfg = load_config()["analysis"]["transients"]
+    _, summary = scenario(p, cfg["initial_state"], [("A", 1.0, 600.0), ("B", 0.89, 1500.0), ("C", 0.7, 300.0)], "lsoda",
+                          1e-8, SCALE, 0.05, CLASSIFY, Solver(state_scale=tuple(SCALE)))  # fmt: skip
+    got = {r["phase"]: _outcome(r) for r in summary}
+    assert got == PUBLISHED["scenario_outcome"]["value"]

@@ -1,0 +1,120 @@
+# Stage: cycles. Periodic orbits by shooting and pseudo-arclength continuation,
+# Floquet multipliers, brute-force cross-checks (one job per gamma), the search for
+# hidden oscillations (in chunks), Fig. amplituda.
+
+BRUTE_POINTS = range(len(config["analysis"]["cycles"]["brute_force"]["gammas"]))
+HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["n_chunks"])
+
+
+rule cycle_branch:
+    output:
+        branch=f"{RESULTS}/cycles/branch.csv",
+        orbits=f"{RESULTS}/cycles/orbits.parquet",
+        convergence=f"{RESULTS}/cycles/convergence.csv",
+    log:
+        f"{RESULTS}/logs/cycle_branch.log",
+    params:
+        config=stage_config("solver", "cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/cycle_branch.py"
+
+
+rule brute_force_point:
+    input:
+        orbits=f"{RESULTS}/cycles/orbits.parquet",
+    output:
+        f"{RESULTS}/cycles/brute_force/point_{{i}}.csv",
+    log:
+        f"{RESULTS}/logs/brute_force_{{i}}.log",
+    params:
+        config=stage_config("solver", "cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/brute_force_point.py"
+
+
+rule amplitude:
+    input:
+        branch=f"{RESULTS}/cycles/branch.csv",
+        brute=expand(f"{RESULTS}/cycles/brute_force/point_{{i}}.csv", i=BRUTE_POINTS),
+    output:
+        f"{RESULTS}/cycles/amplitude.csv",
+    log:
+        f"{RESULTS}/logs/amplitude.log",
+    params:
+        config=stage_config("cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/amplitude.py"
+
+
+rule hidden_chunk:
+    input:
+        orbits=f"{RESULTS}/cycles/orbits.parquet",
+    output:
+        f"{RESULTS}/cycles/hidden/chunk_{{chunk}}.csv",
+    log:
+        f"{RESULTS}/logs/hidden_{{chunk}}.log",
+    params:
+        config=stage_config("solver", "transients", "cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/hidden_chunk.py"
+
+
+rule hidden_search:
+    input:
+        expand(f"{RESULTS}/cycles/hidden/chunk_{{chunk}}.csv", chunk=HIDDEN_CHUNKS),
+    output:
+        runs=f"{RESULTS}/cycles/hidden_search_runs.csv",
+        classes=f"{RESULTS}/cycles/hidden_search.csv",
+    log:
+        f"{RESULTS}/logs/hidden_search.log",
+    params:
+        config=stage_config("cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/hidden_search.py"
+
+
+rule fig_amplituda:
+    input:
+        f"{RESULTS}/cycles/amplitude.csv",
+    output:
+        figure("amplituda"),
+    log:
+        f"{RESULTS}/logs/fig_amplituda.log",
+    params:
+        config=stage_config(),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/fig_amplituda.py"
+
+
+rule macros_cycles:
+    input:
+        amplitude=f"{RESULTS}/cycles/amplitude.csv",
+        convergence=f"{RESULTS}/cycles/convergence.csv",
+        hidden=f"{RESULTS}/cycles/hidden_search.csv",
+        runs=f"{RESULTS}/cycles/hidden_search_runs.csv",
+    output:
+        macros=f"{TEX}/macros_cycles.tex",
+        hidden_table=f"{TEX}/hidden_search.tex",
+    log:
+        f"{RESULTS}/logs/macros_cycles.log",
+    params:
+        config=stage_config("cycles"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/macros_cycles.py"
+
+
+REPORT_INPUTS.extend([f"{FIG}/amplituda.pdf", f"{TEX}/macros_cycles.tex", f"{TEX}/hidden_search.tex"])

@@ -1,0 +1,21 @@
+"""One brute-force long transient of the amplitude cross-check. Thin: calls hpu.transient."""
+
+import pandas as pd
+
+from hpu.cycles import operating_point
+from hpu.io import read_table, write_csv
+from hpu.params import build_parameters
+from hpu.transient import brute_force_amplitude
+from hpu.workflow import script_config
+
+config = script_config(snakemake)  # noqa: F821
+bf = config["analysis"]["cycles"]["brute_force"]
+gamma = bf["gammas"][int(snakemake.wildcards.i)]  # noqa: F821
+p = build_parameters(config)
+orbits = read_table(snakemake.input.orbits, required=("gamma", "period"))  # noqa: F821
+period = float(orbits["period"].median()) if len(orbits) else 0.424
+x0 = operating_point(gamma, p).x_eq.copy()
+x0[1] += 0.01  # documented start: the operating equilibrium with s offset by 0.01
+row = brute_force_amplitude(gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], config["analysis"]["solver"]["state_scale"],
+                            bf["rel_change"], period=period)  # fmt: skip
+write_csv(pd.DataFrame([row | {"method": "brute_force", "period": period}]), snakemake.output[0])  # noqa: F821

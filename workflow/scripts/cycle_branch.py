@@ -1,0 +1,21 @@
+"""The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.cycles."""
+
+import numpy as np
+import pandas as pd
+
+from hpu.cycles import amplitude_branch, convergence_rows, respected_branch
+from hpu.io import write_csv, write_parquet
+from hpu.model import STATE_NAMES
+from hpu.workflow import script_config
+
+config = script_config(snakemake)  # noqa: F821
+rows, hopf, orbits = amplitude_branch(config)
+good = [o for o in orbits if o.status == "ok"]
+if good and "respected" != config["model"]["reading"]["deadband"]:
+    rows += respected_branch(config, max(good, key=lambda o: o.amplitude_s))
+write_csv(pd.DataFrame(rows), snakemake.output.branch)  # noqa: F821
+orb = pd.DataFrame([o.x0 for o in good], columns=list(STATE_NAMES)) if good else pd.DataFrame(columns=list(STATE_NAMES))
+orb.insert(0, "gamma", [o.gamma for o in good])
+orb.insert(1, "period", np.array([o.T for o in good], float))
+write_parquet(orb, snakemake.output.orbits)  # noqa: F821
+write_csv(pd.DataFrame(convergence_rows(config, good)), snakemake.output.convergence)  # noqa: F821

@@ -1,0 +1,12 @@
+"""Macros of the transients section (results/tex/macros_transients.tex). Thin: calls hpu.transient."""
+
+from hpu.io import read_table, write_text
+from hpu.tex import macros
+from hpu.transient import transient_macros
+from hpu.workflow import script_config
+
+config = script_config(snakemake)  # noqa: F821
+summary = read_table(snakemake.input.summary, required=("phase", "settled", "theta_end"))  # noqa: F821
+summary_op = read_table(snakemake.input.summary_operating, required=("phase", "settled", "theta_end"))  # noqa: F821
+stab = read_table(snakemake.input.stability, required=("deadband", "gamma", "grows_after_100s"))  # noqa: F821
+write_text(macros(transient_macros(summary, summary_op, stab, config)), snakemake.output[0])  # noqa: F821
