@@ -105,8 +105,8 @@ analysis:
       n_chunks: 4
   cycles:                      # periodic orbits by shooting and pseudo-arclength continuation
     hopf_search: {start: 0.80, stop: 0.96, num: 33}
-    start_amplitudes: [2.0e-3, 4.0e-3]   # scaled amplitude along the critical eigenvector of the first two orbits
-    ds: 0.12                   # arclength step (scaled unknowns)
+    start_amplitudes: [0.05, 0.1]   # scaled amplitude along the critical eigenvector of the first two orbits (too small is ill-conditioned in gamma)
+    ds: 0.025                  # arclength step (scaled unknowns); about 75 cycles on the branch
     max_points: 300
     weight_gamma: 0.01
     gamma_bounds: [0.5, 1.3]

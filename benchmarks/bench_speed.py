@@ -78,12 +78,19 @@ def bench_amplitude(n_brute: int) -> dict:
         x0 = operating_point(o.gamma, p).x_eq.copy()
         x0[1] += 0.01
         t0 = time.perf_counter()
-        r = brute_force_amplitude(o.gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], solver.scale, bf["rel_change"],
-                                  period=o.T)  # fmt: skip
+        r = brute_force_amplitude(
+            o.gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], solver.scale, bf["rel_change"], period=o.T
+        )
         t_brute += time.perf_counter() - t0
         errs.append(abs(r["amplitude_s"] - o.amplitude_s) / o.amplitude_s)
-    return {"t_cont": t_cont, "n_points": len(good), "t_brute_sample": t_brute, "n_brute": n_brute,
-            "brute_rel_err_max": max(errs), "t_per_brute": t_brute / n_brute}  # fmt: skip
+    return {
+        "t_cont": t_cont,
+        "n_points": len(good),
+        "t_brute_sample": t_brute,
+        "n_brute": n_brute,
+        "brute_rel_err_max": max(errs),
+        "t_per_brute": t_brute / n_brute,
+    }
 
 
 def bench_rebuild() -> float:
@@ -96,8 +103,14 @@ def bench_rebuild() -> float:
         env = dict(os.environ, PYTHONPATH=tmp)
         snakemake = str(Path(sys.executable).with_name("snakemake"))
         t0 = time.perf_counter()
-        subprocess.run([snakemake, "--cores", "2", "--quiet"], cwd=tmp, env=env, check=True,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
+        subprocess.run(
+            [snakemake, "--cores", "2", "--quiet"],
+            cwd=tmp,
+            env=env,
+            check=True,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         return time.perf_counter() - t0
 
 
@@ -107,20 +120,30 @@ def main() -> None:
     ap.add_argument("--brute-gammas", type=int, default=3, help="gammas at which brute force is timed in (b)")
     args = ap.parse_args()
     fast, ref = bench_rhs()
-    print(f"(a) RHS evaluations/s: compiled {fast:,.0f}, plain numpy {ref:,.0f}, ratio {fast / ref:.1f}x (target >= 20x)")
+    print(
+        f"(a) RHS evaluations/s: compiled {fast:,.0f}, plain numpy {ref:,.0f}, ratio {fast / ref:.1f}x (target >= 20x)"
+    )
     a = bench_amplitude(args.brute_gammas)
     per_point_cont = a["t_cont"] / a["n_points"]
-    print(f"(b) amplitude curve by continuation: {a['t_cont']:.2f} s for {a['n_points']} cycles "
-          f"({per_point_cont * 1e3:.1f} ms per cycle, incl. the Hopf search)")  # fmt: skip
-    print(f"    brute force: {a['t_brute_sample']:.2f} s for {a['n_brute']} gammas ({a['t_per_brute']:.2f} s each; "
-          f"max rel. difference of the amplitude to the shooting result {a['brute_rel_err_max']:.1e})")  # fmt: skip
-    print(f"    ratio at the same gammas (per cycle): {a['t_per_brute'] / per_point_cont:.0f}x; "
-          f"whole curve, brute force extrapolated to {a['n_points']} gammas: "
-          f"{a['t_per_brute'] * a['n_points'] / a['t_cont']:.0f}x (target >= 50x)")  # fmt: skip
+    print(
+        f"(b) amplitude curve by continuation: {a['t_cont']:.2f} s for {a['n_points']} cycles "
+        f"({per_point_cont * 1e3:.1f} ms per cycle, incl. the Hopf search)"
+    )
+    print(
+        f"    brute force: {a['t_brute_sample']:.2f} s for {a['n_brute']} gammas ({a['t_per_brute']:.2f} s each; "
+        f"max rel. difference of the amplitude to the shooting result {a['brute_rel_err_max']:.1e})"
+    )
+    print(
+        f"    ratio at the same gammas (per cycle): {a['t_per_brute'] / per_point_cont:.0f}x; "
+        f"whole curve, brute force extrapolated to {a['n_points']} gammas: "
+        f"{a['t_per_brute'] * a['n_points'] / a['t_cont']:.0f}x (target >= 50x)"
+    )
     if not args.no_rebuild:
         t = bench_rebuild()
-        print(f"(c) clean `snakemake --cores 2` rebuild: {t:.0f} s ({t / 60:.2f} min; target <= 3 min, "
-              f"{a['n_points']} gamma points on the amplitude curve)")  # fmt: skip
+        print(
+            f"(c) clean `snakemake --cores 2` rebuild: {t:.0f} s ({t / 60:.2f} min; target <= 3 min, "
+            f"{a['n_points']} gamma points on the amplitude curve)"
+        )
 
 
 if __name__ == "__main__":

@@ -64,8 +64,14 @@ class Solver:
 
     def halved(self) -> "Solver":
         """The same settings with the integration tolerance halved (convergence checks)."""
-        return Solver(self.rtol / 2, self.state_scale, self.newton_tol, self.newton_max_iter, self.fd_gamma,
-                      self.samples_per_period)  # fmt: skip
+        return Solver(
+            self.rtol / 2,
+            self.state_scale,
+            self.newton_tol,
+            self.newton_max_iter,
+            self.fd_gamma,
+            self.samples_per_period,
+        )
 
 
 @dataclass(frozen=True)
@@ -323,8 +329,16 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
         try:
             d = np.linalg.solve(A, -G)
         except np.linalg.LinAlgError:
-            return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
-                         reason="Newton (Hopf start): singular Jacobian", n_newton=it)
+            return Orbit(
+                float(gamma),
+                z * S,
+                float(T),
+                op.U,
+                op.mu_0,
+                status="failed",
+                reason="Newton (Hopf start): singular Jacobian",
+                n_newton=it,
+            )
         # damp large gamma steps (Newton from the linear guess)
         lim = 0.02
         if abs(d[10]) > lim:
@@ -334,8 +348,16 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
             op = operating_point(gamma, p)
             orbit = Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, n_newton=it)
             return _finalize(orbit, P, solver)
-    orbit = Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
-                  reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
+    orbit = Orbit(
+        float(gamma),
+        z * S,
+        float(T),
+        op.U,
+        op.mu_0,
+        status="failed",
+        reason="Newton (Hopf start): no convergence",
+        n_newton=it,
+    )
     return orbit
 
 
@@ -384,7 +406,6 @@ def continue_branch(
     u_prev, u = _unknowns(start, solver) * W, _unknowns(second, solver) * W
     branch = [start, second]
     ds_min = ds / 64 if ds_min is None else ds_min
-    h = solver.fd_gamma
     S = solver.scale
     tangent = (u - u_prev) / np.linalg.norm(u - u_prev)
     step = ds
@@ -457,8 +478,8 @@ def continue_branch(
         if len(branch) >= 3:
             g_dir_old = prev.gamma - branch[-3].gamma
             g_dir_new = orbit.gamma - prev.gamma
-            if (g_dir_old * g_dir_new < 0 and orbit.amplitude_s > prev.amplitude_s
-                    and prev.amplitude_s < 0.2 * a_max):  # fmt: skip
+            turned = g_dir_old * g_dir_new < 0 and orbit.amplitude_s > prev.amplitude_s
+            if turned and prev.amplitude_s < 0.2 * a_max and a_max > 10 * branch[1].amplitude_s:
                 # passed through zero amplitude onto the phase-shifted copy of the branch: Hopf end
                 branch.pop()
                 break
@@ -473,8 +494,20 @@ def continue_branch(
 # Pipeline entry points (called by workflow/scripts; config in, tables out)
 # --------------------------------------------------------------------------------------
 
-AMPLITUDE_COLUMNS = ["gamma", "period", "amplitude_s", "amplitude_theta", "max_abs_floquet", "stable", "method",
-                     "status", "reason", "deadband", "residual", "trivial_multiplier_error"]  # fmt: skip
+AMPLITUDE_COLUMNS = [
+    "gamma",
+    "period",
+    "amplitude_s",
+    "amplitude_theta",
+    "max_abs_floquet",
+    "stable",
+    "method",
+    "status",
+    "reason",
+    "deadband",
+    "residual",
+    "trivial_multiplier_error",
+]
 
 
 def _params(config: dict, deadband: str | None = None) -> Parameters:
@@ -489,11 +522,20 @@ def _params(config: dict, deadband: str | None = None) -> Parameters:
 def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
     """One row of results/cycles/amplitude.csv."""
     ok = o.status == "ok"
-    return {"gamma": o.gamma, "period": o.T if ok else np.nan, "amplitude_s": o.amplitude_s,
-            "amplitude_theta": o.amplitude_theta, "max_abs_floquet": o.max_abs_floquet if ok else np.nan,
-            "stable": o.stable if ok else None, "method": method, "status": o.status, "reason": o.reason,
-            "deadband": deadband, "residual": o.residual,
-            "trivial_multiplier_error": abs(o.trivial_multiplier - 1.0) if ok else np.nan}  # fmt: skip
+    return {
+        "gamma": o.gamma,
+        "period": o.T if ok else np.nan,
+        "amplitude_s": o.amplitude_s,
+        "amplitude_theta": o.amplitude_theta,
+        "max_abs_floquet": o.max_abs_floquet if ok else np.nan,
+        "stable": o.stable if ok else None,
+        "method": method,
+        "status": o.status,
+        "reason": o.reason,
+        "deadband": deadband,
+        "residual": o.residual,
+        "trivial_multiplier_error": abs(o.trivial_multiplier - 1.0) if ok else np.nan,
+    }
 
 
 def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]]:
@@ -511,15 +553,34 @@ def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]
     hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
     rows: list[dict] = []
     orbits: list[Orbit] = []
-    for g, om, direction in hopf:
-        rows.append({"gamma": g, "period": 2 * np.pi / om, "amplitude_s": 0.0, "amplitude_theta": 0.0,
-                     "max_abs_floquet": 1.0, "stable": None, "method": "hopf_point", "status": "ok",
-                     "reason": "eigenvalues of the equilibrium", "deadband": deadband, "residual": np.nan,
-                     "trivial_multiplier_error": np.nan})  # fmt: skip
+    for g, om, _direction in hopf:
+        rows.append(
+            {
+                "gamma": g,
+                "period": 2 * np.pi / om,
+                "amplitude_s": 0.0,
+                "amplitude_theta": 0.0,
+                "max_abs_floquet": 1.0,
+                "stable": None,
+                "method": "hopf_point",
+                "status": "ok",
+                "reason": "eigenvalues of the equilibrium",
+                "deadband": deadband,
+                "residual": np.nan,
+                "trivial_multiplier_error": np.nan,
+            }
+        )
     if not hopf:
-        rows.append({c: np.nan for c in AMPLITUDE_COLUMNS} | {"method": "continuation", "status": "no branch",
-                     "reason": f"no Hopf point of the operating equilibrium on gamma in [{hs['start']}, {hs['stop']}]",
-                     "deadband": deadband, "stable": None})  # fmt: skip
+        rows.append(
+            {c: np.nan for c in AMPLITUDE_COLUMNS}
+            | {
+                "method": "continuation",
+                "status": "no branch",
+                "reason": f"no Hopf point of the operating equilibrium on gamma in [{hs['start']}, {hs['stop']}]",
+                "deadband": deadband,
+                "stable": None,
+            }
+        )
         return rows, hopf, orbits
     g_start = hopf[0][0]
     e1, e2 = cc["start_amplitudes"]
@@ -528,8 +589,17 @@ def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]
         bad = o1 if o1.status != "ok" else o2
         rows.append(orbit_row(bad, "continuation", deadband))
         return rows, hopf, orbits
-    orbits = continue_branch(o1, o2, p, solver, cc["ds"], cc["max_points"], tuple(cc["gamma_bounds"]),
-                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+    orbits = continue_branch(
+        o1,
+        o2,
+        p,
+        solver,
+        cc["ds"],
+        cc["max_points"],
+        tuple(cc["gamma_bounds"]),
+        cc["amplitude_stop"],
+        cc["weight_gamma"],
+    )
     rows += [orbit_row(o, "continuation", deadband) for o in orbits]
     return rows, hopf, orbits
 
@@ -552,8 +622,17 @@ def respected_branch(config: dict, start: Orbit) -> list[dict]:
         if o2.status != "ok":
             rows.append(orbit_row(o2, "continuation", "respected"))
             continue
-        br = continue_branch(o, o2, p, solver, cc["ds"], cc["max_points"] // 2, tuple(cc["gamma_bounds"]),
-                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+        br = continue_branch(
+            o,
+            o2,
+            p,
+            solver,
+            cc["ds"],
+            cc["max_points"] // 2,
+            tuple(cc["gamma_bounds"]),
+            cc["amplitude_stop"],
+            cc["weight_gamma"],
+        )
         rows += [orbit_row(b, "continuation", "respected") for b in br[1:]]
     return rows
 
@@ -570,17 +649,56 @@ def convergence_rows(config: dict, orbits: list[Orbit]) -> list[dict]:
         near = min(good, key=lambda o: abs(o.gamma - g))
         a = newton_orbit(near.x0, near.T, g, p, solver)
         b = newton_orbit(a.x0, a.T, g, p, solver.halved()) if a.status == "ok" else a
-        rows.append({"gamma": g, "rtol": solver.rtol, "amplitude_s": a.amplitude_s, "amplitude_s_halved": b.amplitude_s,
-                     "amplitude_theta": a.amplitude_theta, "amplitude_theta_halved": b.amplitude_theta,
-                     "rel_change_s": abs(b.amplitude_s - a.amplitude_s) / a.amplitude_s,
-                     "rel_change_theta": abs(b.amplitude_theta - a.amplitude_theta) / a.amplitude_theta,
-                     "period": a.T, "period_halved": b.T, "status": a.status if a.status != "ok" else b.status})  # fmt: skip
+        rows.append(
+            {
+                "gamma": g,
+                "rtol": solver.rtol,
+                "amplitude_s": a.amplitude_s,
+                "amplitude_s_halved": b.amplitude_s,
+                "amplitude_theta": a.amplitude_theta,
+                "amplitude_theta_halved": b.amplitude_theta,
+                "rel_change_s": abs(b.amplitude_s - a.amplitude_s) / a.amplitude_s,
+                "rel_change_theta": abs(b.amplitude_theta - a.amplitude_theta) / a.amplitude_theta,
+                "period": a.T,
+                "period_halved": b.T,
+                "status": a.status if a.status != "ok" else b.status,
+            }
+        )
     return rows
 
 
 def cycle_macros(amp, conv, hidden, runs) -> dict:
     """Numbers of the cycles section from amplitude.csv, convergence.csv and the hidden search."""
-    out: dict[str, object] = {}
+    nan = float("nan")
+    out: dict[str, object] = {
+        k: nan
+        for k in (
+            "hopf 1 gamma",
+            "hopf 1 period",
+            "hopf 2 gamma",
+            "hopf 2 period",
+            "peak gamma",
+            "peak amp s",
+            "peak amp theta",
+            "peak period",
+            "peak floquet",
+            "cont gamma lo",
+            "cont gamma hi",
+            "max residual",
+            "max trivial err",
+            "max floquet",
+            "min floquet",
+            "resp gamma lo",
+            "resp gamma hi",
+            "resp peak amp s",
+            "brute max rel diff",
+            "brute max t",
+            "brute min t",
+            "conv max rel",
+            "conv rtol",
+        )
+    }
+    out.update({"n stable": 0, "resp n stable": 0, "resp n unstable": 0})
     hp = amp[amp["method"] == "hopf_point"].sort_values("gamma")
     for k, (_, r) in enumerate(hp.iterrows(), start=1):
         out[f"hopf {k} gamma"] = float(r["gamma"])
@@ -632,6 +750,34 @@ def cycle_macros(amp, conv, hidden, runs) -> dict:
     out["hidden n runs"] = int(len(runs))
     out["hidden n hidden"] = int((hidden["class"] == "hidden").sum())
     out["hidden n self"] = int((hidden["class"] == "self-excited").sum())
-    stable_osc = hidden[(hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")]
+    stable_osc = hidden[
+        (hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")
+    ]
     out["hidden n coexist"] = int(len(stable_osc))
     return out
+
+
+def orbit_at_gamma(x0, T, gamma_from: float, gamma_to: float, p: Parameters, solver: Solver, n_sub: int = 8, P=None):
+    """Natural-parameter continuation of an orbit from ``gamma_from`` to ``gamma_to`` in ``n_sub`` steps.
+
+    Each step is a shooting solve (:func:`newton_orbit`) started from the previous orbit; the
+    step is halved (down to 1/64 of the first) when Newton fails, e.g. on the steep part of
+    the branch near a Hopf point. Returns the orbit at ``gamma_to`` (or the failing one).
+    """
+    P = pack(p) if P is None else P
+    x, T, g = np.asarray(x0, float), float(T), float(gamma_from)
+    dg = (gamma_to - gamma_from) / n_sub
+    min_dg = abs(dg) / 64
+    o = None
+    while abs(gamma_to - g) > 1e-14:
+        step = dg if abs(dg) <= abs(gamma_to - g) else gamma_to - g
+        o = newton_orbit(x, T, g + step, p, solver, P=P)
+        if o.status == "ok" and o.amplitude_s > 1e-9:
+            x, T, g = o.x0, o.T, o.gamma
+            continue
+        if abs(dg) / 2 < min_dg:
+            return o
+        dg /= 2
+    if o is None:
+        o = newton_orbit(x, T, gamma_to, p, solver, P=P)
+    return o

@@ -36,12 +36,21 @@ _A51, _A52, _A53, _A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, 
 _A61, _A62, _A63, _A64, _A65 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0
 _A71, _A73, _A74, _A75, _A76 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0
 _E1, _E3, _E4, _E5, _E6, _E7 = (
-    71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0,
-)  # fmt: skip
+    71.0 / 57600.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+)
 _D1, _D3, _D4, _D5, _D6, _D7 = (
-    -12715105075.0 / 11282082432.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
-    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
-)  # fmt: skip
+    -12715105075.0 / 11282082432.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+)
 
 
 @njit(cache=True)
@@ -171,8 +180,20 @@ def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf
         n_steps, n_rejected, status (code), reason.
     """
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
-    y, Y, ns, nr, st = _dopri(False, np.asarray(x0, float), float(t_end), float(U), float(mu_0), P, float(rtol),
-                              np.asarray(atol, float), float(h0), float(hmax), t_out, int(max_steps))  # fmt: skip
+    y, Y, ns, nr, st = _dopri(
+        False,
+        np.asarray(x0, float),
+        float(t_end),
+        float(U),
+        float(mu_0),
+        P,
+        float(rtol),
+        np.asarray(atol, float),
+        float(h0),
+        float(hmax),
+        t_out,
+        int(max_steps),
+    )
     return y, Y, {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
 
 
@@ -189,8 +210,9 @@ def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_00
     y0 = np.concatenate([np.asarray(x0, float), np.eye(n).ravel()])
     atol_aug = np.concatenate([atol, (atol[:, None] / atol[None, :]).ravel() * 1.0])
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
-    y, Y, ns, nr, st = _dopri(True, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf,
-                              t_out, int(max_steps))  # fmt: skip
+    y, Y, ns, nr, st = _dopri(
+        True, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
+    )
     info = {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
     return y[:n], y[n:].reshape(n, n), Y[:, :n], info
 

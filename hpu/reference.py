@@ -62,14 +62,16 @@ def rhs_reference(x: np.ndarray, U: float, mu_0: float, p: Parameters) -> np.nda
     theta = p.theta_0 + theta_D
     M_T = p.k * Q**3 / (p.C**2 * mu**2 * w0**2 * (1.0 + s))
     M_G = psi_d * i_q - psi_q * i_d
-    return np.array([
-        w0 * s,
-        (M_T - M_G) / p.T_J,
-        p.S / (p.l * p.rho) * (p.p_u - p.p_l - Q**2 / (p.C**2 * mu**2)),
-        -w0 * (1.0 + s) * psi_q - w0 * p.r * i_d + w0 * U * math.sin(theta),
-        w0 * (1.0 + s) * psi_d - w0 * p.r * i_q - w0 * U * math.cos(theta),
-        (p.E_r - E_q) / p.T_r,
-        -E_rq / p.T_rd,
-        E_rd / p.T_rq,
-        governor_rate(s, mu_D, mu_0, p),
-    ])  # fmt: skip
+    return np.array(
+        [
+            w0 * s,
+            (M_T - M_G) / p.T_J,
+            p.S / (p.l * p.rho) * (p.p_u - p.p_l - Q**2 / (p.C**2 * mu**2)),
+            -w0 * (1.0 + s) * psi_q - w0 * p.r * i_d + w0 * U * math.sin(theta),
+            w0 * (1.0 + s) * psi_d - w0 * p.r * i_q - w0 * U * math.cos(theta),
+            (p.E_r - E_q) / p.T_r,
+            -E_rq / p.T_rd,
+            E_rd / p.T_rq,
+            governor_rate(s, mu_D, mu_0, p),
+        ]
+    )

@@ -44,16 +44,29 @@ def simulate(x0, t_end, U, mu_0, P, method: str, rtol: float, atol, dt_out: floa
     if method == "dopri5":
         _, X, info = integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=t)
         ok = info["status"] == 0 and np.all(np.isfinite(X))
-        return t, X, {"status": "ok" if ok else "failed", "reason": "" if ok else info["reason"],
-                      "n_steps": info["n_steps"]}  # fmt: skip
+        return (
+            t,
+            X,
+            {"status": "ok" if ok else "failed", "reason": "" if ok else info["reason"], "n_steps": info["n_steps"]},
+        )
     sol = solve_ivp(
-        lambda _t, x: rhs(x, U, mu_0, P), (0.0, t_end), np.asarray(x0, float), method=method.upper() if method != "lsoda" else "LSODA",
-        jac=lambda _t, x: jacobian(x, U, mu_0, P), rtol=rtol, atol=atol, t_eval=t,
-    )  # fmt: skip
+        lambda _t, x: rhs(x, U, mu_0, P),
+        (0.0, t_end),
+        np.asarray(x0, float),
+        method={"lsoda": "LSODA", "radau": "Radau", "bdf": "BDF"}[method],
+        jac=lambda _t, x: jacobian(x, U, mu_0, P),
+        rtol=rtol,
+        atol=atol,
+        t_eval=t,
+    )
     X = np.full((t.size, 9), np.nan)
     X[: sol.y.shape[1]] = sol.y.T
     ok = sol.status == 0 and np.all(np.isfinite(X))
-    return t, X, {"status": "ok" if ok else "failed", "reason": "" if ok else str(sol.message), "n_steps": int(sol.nfev)}
+    return (
+        t,
+        X,
+        {"status": "ok" if ok else "failed", "reason": "" if ok else str(sol.message), "n_steps": int(sol.nfev)},
+    )
 
 
 def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
@@ -74,8 +87,15 @@ def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
             th = brentq(lambda t: generator_torque_st(U, t, p) - target, grid[i], grid[i + 1], xtol=1e-14)
             x = steady_state(U, th - p.theta_0, mu_0, p)
             re = float(np.max(np.linalg.eigvals(jacobian(x, U, mu_0, P)).real))
-            out.append({"theta": th, "theta_D": th - p.theta_0, "x": x, "max_re": re,
-                        "operating": bool(abs(th - p.theta_0) < 1e-6)})  # fmt: skip
+            out.append(
+                {
+                    "theta": th,
+                    "theta_D": th - p.theta_0,
+                    "x": x,
+                    "max_re": re,
+                    "operating": bool(abs(th - p.theta_0) < 1e-6),
+                }
+            )
     return out
 
 
@@ -95,8 +115,16 @@ def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int,
     ptp_th = float(np.ptp(tail[:, 0]))
     x_end = X[-1]
     theta = float(np.mod(p.theta_0 + x_end[0], 2 * np.pi))
-    row = {"theta_end": theta, "ptp_s": ptp_s, "ptp_theta": ptp_th, "ptp_trend": trend, "settled": "undecided",
-           "equilibrium_theta": np.nan, "operating": False, "distance": np.nan}  # fmt: skip
+    row = {
+        "theta_end": theta,
+        "ptp_s": ptp_s,
+        "ptp_theta": ptp_th,
+        "ptp_trend": trend,
+        "settled": "undecided",
+        "equilibrium_theta": np.nan,
+        "operating": False,
+        "distance": np.nan,
+    }
     if not np.all(np.isfinite(tail)):
         row["settled"] = "failed"
         return row
@@ -121,40 +149,68 @@ def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int,
     return row
 
 
-_NO_CYCLE = {"cycle_status": "", "cycle_amplitude_s": np.nan, "cycle_amplitude_theta": np.nan,
-             "cycle_max_abs_floquet": np.nan, "cycle_period": np.nan, "cycle_start": "", "cycle_ptp_rel_diff": np.nan}  # fmt: skip
+_NO_CYCLE = {
+    "cycle_status": "",
+    "cycle_amplitude_s": np.nan,
+    "cycle_amplitude_theta": np.nan,
+    "cycle_max_abs_floquet": np.nan,
+    "cycle_period": np.nan,
+    "cycle_start": "",
+    "cycle_ptp_rel_diff": np.nan,
+}
 
 
 def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, candidates=(), ptp_end=None) -> dict:
     """Shooting (:func:`hpu.cycles.newton_orbit`) from the end state of an oscillating run.
 
     Near a Hopf point the cycle attracts so weakly that Newton from a transient's end state
-    may not converge; then each of ``candidates`` (states on computed cycles, e.g. of the
-    continuation at a nearby gamma) is tried, and the result says which start converged.
+    may not converge; then each of ``candidates``, computed cycles ``(gamma_c, T_c, x_c)`` (e.g.
+    of the continuation at a nearby gamma), is continued to ``gamma``
+    (:func:`hpu.cycles.orbit_at_gamma`); the result says which start converged.
     ``cycle_ptp_rel_diff`` compares the run's final peak-to-peak of s with the cycle's.
     """
-    from hpu.cycles import newton_orbit
+    from hpu.cycles import newton_orbit, orbit_at_gamma
 
-    tried = [("end state", x_end)] + [(f"computed cycle {k}", c) for k, c in enumerate(candidates)]
+    tried = [("end state", None)] + [(f"computed cycle {k}", c) for k, c in enumerate(candidates)]
     reasons = []
-    for name, x in tried:
-        o = newton_orbit(x, period_guess, gamma, p, solver, P=P)
+    for name, cand in tried:
+        if cand is None:
+            o = newton_orbit(x_end, period_guess, gamma, p, solver, P=P)
+        else:  # (gamma_c, T_c, x_c): continue the computed cycle to this gamma
+            o = orbit_at_gamma(cand[2], cand[1], cand[0], gamma, p, solver, P=P)
         if o.status == "ok" and o.amplitude_s > 1e-6:
             rel = abs(ptp_end - o.amplitude_s) / o.amplitude_s if ptp_end is not None else np.nan
-            return {"cycle_status": "stable" if o.stable else "unstable", "cycle_amplitude_s": o.amplitude_s,
-                    "cycle_amplitude_theta": o.amplitude_theta, "cycle_max_abs_floquet": o.max_abs_floquet,
-                    "cycle_period": o.T, "cycle_start": name, "cycle_ptp_rel_diff": rel}  # fmt: skip
+            return {
+                "cycle_status": "stable" if o.stable else "unstable",
+                "cycle_amplitude_s": o.amplitude_s,
+                "cycle_amplitude_theta": o.amplitude_theta,
+                "cycle_max_abs_floquet": o.max_abs_floquet,
+                "cycle_period": o.T,
+                "cycle_start": name,
+                "cycle_ptp_rel_diff": rel,
+            }
         reasons.append(f"{name}: {o.reason or 'converged to the equilibrium'}")
     return _NO_CYCLE | {"cycle_status": "no cycle converged (" + "; ".join(reasons) + ")"}
 
 
-def scenario(p: Parameters, x0, phases: list[tuple[str, float, float]], method: str, rtol: float, scale, dt_out: float,
-             classify: dict, solver=None, cycle_points=None):  # fmt: skip
+def scenario(
+    p: Parameters,
+    x0,
+    phases: list[tuple[str, float, float]],
+    method: str,
+    rtol: float,
+    scale,
+    dt_out: float,
+    classify: dict,
+    solver=None,
+    cycle_points=None,
+):
     """The paper's scenario: phases (label, gamma, duration) run one after the other.
 
     mu_0 is re-set from the balance equation at the start of each phase; the state
     carries over. A phase that ends oscillating is checked by shooting
-    (:func:`confirm_cycle`); ``cycle_points(gamma)`` may supply states on computed cycles. Returns (DataFrame of the time series, list of per-phase summaries).
+    (:func:`confirm_cycle`); ``cycle_points(gamma)`` may supply states on computed cycles.
+    Returns (DataFrame of the time series, list of per-phase summaries).
     """
     import pandas as pd
 
@@ -182,8 +238,19 @@ def scenario(p: Parameters, x0, phases: list[tuple[str, float, float]], method: 
             end |= confirm_cycle(X[-1], gamma, p, P, solver, candidates=cands, ptp_end=end["ptp_s"])
         else:
             end |= _NO_CYCLE
-        summary.append({"phase": label, "gamma": gamma, "U": U, "mu_0": bal.mu_0, "t_start": t_start,
-                        "t_end": t_start + duration, "status": info["status"], "reason": info["reason"], **end})  # fmt: skip
+        summary.append(
+            {
+                "phase": label,
+                "gamma": gamma,
+                "U": U,
+                "mu_0": bal.mu_0,
+                "t_start": t_start,
+                "t_end": t_start + duration,
+                "status": info["status"],
+                "reason": info["reason"],
+                **end,
+            }
+        )
         if info["status"] != "ok":
             break
         x = X[-1]
@@ -191,8 +258,9 @@ def scenario(p: Parameters, x0, phases: list[tuple[str, float, float]], method: 
     return pd.concat(frames, ignore_index=True), summary
 
 
-def transient_stability(gamma: float, p: Parameters, delta: float, radius_factors, t_end: float, rtol: float, scale,
-                        dt_out: float = 0.05) -> dict:  # fmt: skip
+def transient_stability(
+    gamma: float, p: Parameters, delta: float, radius_factors, t_end: float, rtol: float, scale, dt_out: float = 0.05
+) -> dict:
     """The paper's transient test: from x_eq + delta (in s), integrate ``t_end`` s; does x leave the neighbourhood?
 
     The distance is the scaled max-norm |(x - x_eq) / scale| (``analysis.solver.state_scale``);
@@ -212,16 +280,36 @@ def transient_stability(gamma: float, p: Parameters, delta: float, radius_factor
     d0 = float(d[0])
     d_end = float(np.max(d[t >= t_end - 10.0]))
     d_100 = float(np.max(d[(t >= 90.0) & (t <= 100.0)])) if t_end > 100.0 else np.nan
-    row = {"gamma": gamma, "mu_0": bal.mu_0, "delta": delta, "d_0": d0, "d_end": d_end, "d_max": float(np.max(d)),
-           "growth": d_end / d0, "d_100": d_100,
-           "grows_after_100s": bool(d_end > d_100), "status": info["status"], "reason": info["reason"]}  # fmt: skip
+    row = {
+        "gamma": gamma,
+        "mu_0": bal.mu_0,
+        "delta": delta,
+        "d_0": d0,
+        "d_end": d_end,
+        "d_max": float(np.max(d)),
+        "growth": d_end / d0,
+        "d_100": d_100,
+        "grows_after_100s": bool(d_end > d_100),
+        "status": info["status"],
+        "reason": info["reason"],
+    }
     for f in radius_factors:
         row[f"left_{f:g}"] = bool(d_end > f * d0) if info["status"] == "ok" else None
     return row
 
 
-def brute_force_amplitude(gamma: float, p: Parameters, x0, t_max: float, chunk: float, rtol: float, scale,
-                          rel_change: float, window_periods: float = 3.0, period: float = 0.424) -> dict:  # fmt: skip
+def brute_force_amplitude(
+    gamma: float,
+    p: Parameters,
+    x0,
+    t_max: float,
+    chunk: float,
+    rtol: float,
+    scale,
+    rel_change: float,
+    window_periods: float = 3.0,
+    period: float = 0.424,
+) -> dict:
     """Peak-to-peak of s and theta_D after a long transient, integrated until it stops changing.
 
     The transient runs in pieces of ``chunk`` seconds; after each piece the peak-to-peak
@@ -244,15 +332,36 @@ def brute_force_amplitude(gamma: float, p: Parameters, x0, t_max: float, chunk: 
         n_steps += info["n_steps"]
         t += chunk
         if info["status"] != 0 or not np.all(np.isfinite(X)):
-            return {"gamma": gamma, "amplitude_s": np.nan, "amplitude_theta": np.nan, "t_used": t, "n_steps": n_steps,
-                    "status": "failed", "reason": info["reason"]}  # fmt: skip
+            return {
+                "gamma": gamma,
+                "amplitude_s": np.nan,
+                "amplitude_theta": np.nan,
+                "t_used": t,
+                "n_steps": n_steps,
+                "status": "failed",
+                "reason": info["reason"],
+            }
         a_s, a_th = float(np.ptp(X[:, 1])), float(np.ptp(X[:, 0]))
         if prev is not None and abs(a_s - prev) <= rel_change * max(a_s, 1e-300):
-            return {"gamma": gamma, "amplitude_s": a_s, "amplitude_theta": a_th, "t_used": t, "n_steps": n_steps,
-                    "status": "ok", "reason": ""}  # fmt: skip
+            return {
+                "gamma": gamma,
+                "amplitude_s": a_s,
+                "amplitude_theta": a_th,
+                "t_used": t,
+                "n_steps": n_steps,
+                "status": "ok",
+                "reason": "",
+            }
         prev = a_s
-    return {"gamma": gamma, "amplitude_s": a_s, "amplitude_theta": a_th, "t_used": t, "n_steps": n_steps,
-            "status": "not converged", "reason": f"amplitude still changing by > {rel_change:g} at t_max = {t_max:g} s"}
+    return {
+        "gamma": gamma,
+        "amplitude_s": a_s,
+        "amplitude_theta": a_th,
+        "t_used": t,
+        "n_steps": n_steps,
+        "status": "not converged",
+        "reason": f"amplitude still changing by > {rel_change:g} at t_max = {t_max:g} s",
+    }
 
 
 # --------------------------------------------------------------------------------------
@@ -285,13 +394,25 @@ def run_scenario(config: dict, start: str = "paper", cycle_points=None):
     scale = config["analysis"]["solver"]["state_scale"]
     phases = [(ph["label"], ph["gamma"], ph["duration"]) for ph in tc["phases"]]
     if start == "paper":
-        return scenario(p, tc["initial_state"], phases, tc["method"], tc["rtol"], scale, tc["dt_out"], tc["classify"], solver,
-                        cycle_points)
+        return scenario(
+            p,
+            tc["initial_state"],
+            phases,
+            tc["method"],
+            tc["rtol"],
+            scale,
+            tc["dt_out"],
+            tc["classify"],
+            solver,
+            cycle_points,
+        )
     if start == "operating":
         os_ = tc["operating_start"]
         phases = [(lab, g, d) for (lab, g, _), d in zip(phases, os_["durations"], strict=True)]
         x0 = operating_point(phases[0][1], p).x_eq
-        return scenario(p, x0, phases, os_["method"], tc["rtol"], scale, os_["dt_out"], tc["classify"], solver, cycle_points)
+        return scenario(
+            p, x0, phases, os_["method"], tc["rtol"], scale, os_["dt_out"], tc["classify"], solver, cycle_points
+        )
     raise ValueError(f"run_scenario: start {start!r} is not one of 'paper', 'operating'")
 
 
@@ -340,7 +461,7 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     neighbourhood); both directions of the unstable eigenvectors of every unstable
     equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
     procedure for self-excited oscillations); and points on computed cycles of the
-    neglected-deadband model (``cycle_points``, from the amplitude branch).
+    neglected-deadband model (``cycle_points``: (gamma_c, T_c, x_c), from the amplitude branch).
     """
     P = pack(p)
     eqs = equilibria(gamma, p, P)
@@ -359,11 +480,16 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
             v = V[:, j].real if abs(ev[j].imag) < 1e-12 else V[:, j].real
             v = v / np.max(np.abs(v / hc["state_scale"]))
             for sign in (+1, -1):
-                ics.append((f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}", True,
-                            e["x"] + sign * hc["manifold_offset"] * v * hc["state_scale"]))  # fmt: skip
+                ics.append(
+                    (
+                        f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}",
+                        True,
+                        e["x"] + sign * hc["manifold_offset"] * v * hc["state_scale"],
+                    )
+                )
             if abs(ev[j].imag) > 1e-12:
                 break  # one of a complex pair is enough
-    for k, xc in enumerate(cycle_points):
+    for k, (_, _, xc) in enumerate(cycle_points):
         ics.append((f"on_cycle_{k}", False, np.asarray(xc, float)))
     return ics
 
@@ -371,7 +497,7 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
 def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
     """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
 
-    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of states on computed cycles.
+    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, T_c, x_c).
     Each run is classified by :func:`classify_end`.
     """
     hc = dict(config["analysis"]["cycles"]["hidden"])
@@ -392,17 +518,28 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
         op = next((e for e in eqs if e["operating"]), None)
         pts = cycle_points.get(round(g, 6), [])
         for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
-            t_out = np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)
+            # two 4 s windows, 500 s apart: the second against the first tells decay from a sustained oscillation
+            t1 = hc["t_end"] - 500.0
+            t_out = np.concatenate([np.linspace(t1 - 4.0, t1, 401), np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)])
             _, X, info = integrate(x0, hc["t_end"], U, mu_0, P, hc["rtol"], hc["rtol"] * hc["state_scale"], t_out=t_out)
-            end = classify_end(X, g, p, hc["state_scale"], 400, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
+            end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
             cyc = _NO_CYCLE
             if end["settled"] == "oscillation":
                 cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=pts, ptp_end=end["ptp_s"])
-            rows.append({"deadband": db, "gamma": g, "start": name, "start_near_equilibrium": near_eq,
-                         "operating_max_re": op["max_re"] if op else np.nan,
-                         "operating_locally_stable": bool(op and op["max_re"] < 0),
-                         "status": "ok" if info["status"] == 0 else "failed", "reason": info["reason"] if info["status"] else "",
-                         **end, **cyc})  # fmt: skip
+            rows.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "start": name,
+                    "start_near_equilibrium": near_eq,
+                    "operating_max_re": op["max_re"] if op else np.nan,
+                    "operating_locally_stable": bool(op and op["max_re"] < 0),
+                    "status": "ok" if info["status"] == 0 else "failed",
+                    "reason": info["reason"] if info["status"] else "",
+                    **end,
+                    **cyc,
+                }
+            )
     return rows
 
 
@@ -414,22 +551,31 @@ def classify_hidden(df):
     s offset from the operating equilibrium, or the unstable manifolds of the unstable
     equilibria) reaches it, and *hidden* when only starts away from every equilibrium do.
     Only oscillations confirmed by shooting (a converged, stable cycle whose peak-to-peak the
-    run's final peak-to-peak matches to 5 %) count as attractors; they are told apart by the cycle's peak-to-peak of s (to 1 %).
+    run's final peak-to-peak matches to 5 %) count as attractors; they are told apart by the
+    cycle's peak-to-peak of s (to 1 %).
     """
     import pandas as pd
 
     out = []
     for (db, g), grp in df.groupby(["deadband", "gamma"], sort=True):
-        osc = grp[(grp["settled"] == "oscillation") & (grp["cycle_status"] == "stable")
-                  & (grp["cycle_ptp_rel_diff"] < 0.05)].copy()  # fmt: skip
+        osc = grp[
+            (grp["settled"] == "oscillation") & (grp["cycle_status"] == "stable") & (grp["cycle_ptp_rel_diff"] < 0.05)
+        ].copy()
         osc["ptp_s"] = osc["cycle_amplitude_s"]
         unsettled = grp[(grp["settled"] == "oscillation") & ~grp.index.isin(osc.index)]
         classes = []
         if len(unsettled):
-            classes.append({"deadband": db, "gamma": g, "ptp_s": np.nan, "n_starts": int(len(unsettled)),
-                            "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                            "class": "still oscillating at t_end, not (yet) within 5 % of a computed stable cycle",
-                            "starts": ";".join(unsettled["start"].tolist())})  # fmt: skip
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": np.nan,
+                    "n_starts": int(len(unsettled)),
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "still oscillating at t_end, not (yet) within 5 % of a computed stable cycle",
+                    "starts": ";".join(unsettled["start"].tolist()),
+                }
+            )
         amps = sorted(osc["ptp_s"].tolist())
         groups: list[list[float]] = []
         for a in amps:
@@ -440,16 +586,30 @@ def classify_hidden(df):
         for gr in groups:
             members = osc[(osc["ptp_s"] >= min(gr) * (1 - 1e-12)) & (osc["ptp_s"] <= max(gr) * (1 + 1e-12))]
             self_exc = bool(members["start_near_equilibrium"].any())
-            classes.append({"deadband": db, "gamma": g, "ptp_s": float(np.mean(gr)), "n_starts": int(len(members)),
-                            "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                            "class": "self-excited" if self_exc else "hidden",
-                            "starts": ";".join(members["start"].tolist())})  # fmt: skip
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": float(np.mean(gr)),
+                    "n_starts": int(len(members)),
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "self-excited" if self_exc else "hidden",
+                    "starts": ";".join(members["start"].tolist()),
+                }
+            )
         if not groups and not len(unsettled):
             eq_found = sorted({round(t, 4) for t in grp.loc[grp["settled"] == "equilibrium", "equilibrium_theta"]})
-            classes.append({"deadband": db, "gamma": g, "ptp_s": 0.0, "n_starts": 0,
-                            "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                            "class": "none (equilibria only: theta = " + ", ".join(f"{t:.4f}" for t in eq_found) + ")",
-                            "starts": ""})  # fmt: skip
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": 0.0,
+                    "n_starts": 0,
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "none (equilibria only: theta = " + ", ".join(f"{t:.4f}" for t in eq_found) + ")",
+                    "starts": "",
+                }
+            )
         out.extend(classes)
     return pd.DataFrame(out)
 
@@ -472,10 +632,14 @@ def _phase_macros(summary, prefix: str) -> dict:
     out: dict[str, object] = {}
     for _, r in summary.iterrows():
         ph = f"{prefix} {r['phase']}"
+        out[f"{ph} cycle amp s"] = float("nan")
+        out[f"{ph} cycle floquet"] = float("nan")
+        out[f"{ph} cycle rel diff"] = float("nan")
         if str(r.get("cycle_status", "")) in ("stable", "unstable"):
-            out[f"{ph} cycle"] = f"a {r['cycle_status']} cycle (shooting from the end state)"
+            out[f"{ph} cycle"] = f"a {r['cycle_status']} cycle"
             out[f"{ph} cycle amp s"] = float(r["cycle_amplitude_s"])
             out[f"{ph} cycle floquet"] = float(r["cycle_max_abs_floquet"])
+            out[f"{ph} cycle rel diff"] = float(r["cycle_ptp_rel_diff"])
         else:
             out[f"{ph} cycle"] = "no cycle"
         out[f"{ph} gamma"] = float(r["gamma"])
@@ -483,8 +647,11 @@ def _phase_macros(summary, prefix: str) -> dict:
         out[f"{ph} theta"] = float(r["theta_end"])
         out[f"{ph} eq theta"] = float(r["equilibrium_theta"])
         out[f"{ph} ptp s"] = float(r["ptp_s"])
-        out[f"{ph} operating"] = "the operating equilibrium" if str(r["operating"]) == "True" else (
-            "not the operating equilibrium" if r["settled"] != "oscillation" else "no equilibrium")
+        out[f"{ph} operating"] = (
+            "the operating equilibrium"
+            if str(r["operating"]) == "True"
+            else ("not the operating equilibrium" if r["settled"] != "oscillation" else "no equilibrium")
+        )
         out[f"{ph} duration"] = float(r["t_end"] - r["t_start"])
     return out
 

@@ -32,7 +32,7 @@ analysis:
       n_chunks: 2
   cycles:
     hopf_search: {start: 0.80, stop: 0.96, num: 17}
-    start_amplitudes: [2.0e-3, 4.0e-3]
+    start_amplitudes: [0.05, 0.1]   # scaled amplitude along the critical eigenvector of the first two orbits (too small is ill-conditioned in gamma)
     ds: 0.4
     max_points: 60
     weight_gamma: 0.01

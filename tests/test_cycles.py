@@ -15,7 +15,7 @@ from hpu.cycles import (
     cycle_near_hopf,
     find_hopf_points,
     newton_orbit,
-    operating_point,
+    orbit_at_gamma,
 )
 from hpu.fast import flow_and_monodromy, integrate
 from hpu.model import pack, rhs
@@ -33,14 +33,12 @@ def setup():
 
 @pytest.fixture(scope="module")
 def orbit_B(setup):
-    """The cycle at point B (gamma = 0.89): a 2000 s transient from the operating equilibrium, then shooting."""
+    """The cycle at point B (gamma = 0.89): off the upper Hopf point, continued to gamma = 0.89 by shooting."""
     config, p, P, solver = setup
-    op = operating_point(0.89, p)
-    x0 = op.x_eq.copy()
-    x0[1] += 0.05
-    x, _, info = integrate(x0, 2000.0, op.U, op.mu_0, P, 1e-9, 1e-9 * solver.scale)
-    assert info["status"] == 0
-    return newton_orbit(x, 0.4234, 0.89, p, solver, P=P)
+    _, (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
+    near = cycle_near_hopf(g2, p, solver, 0.1)
+    assert near.status == "ok", near.reason
+    return orbit_at_gamma(near.x0, near.T, near.gamma, 0.89, p, solver, P=P)
 
 
 def test_cycle_at_B_is_periodic_with_trivial_multiplier(orbit_B, setup):
@@ -57,8 +55,9 @@ def test_cycle_at_B_periodic_by_independent_integrator(orbit_B, setup):
     """SciPy's DOP853 over one period returns to x0 (independent of the compiled DOPRI5)."""
     _, p, P, solver = setup
     o = orbit_B
-    sol = solve_ivp(lambda t, x: rhs(x, o.U, o.mu_0, P), (0, o.T), o.x0, method="DOP853", rtol=1e-12,
-                    atol=1e-12 * solver.scale)  # fmt: skip
+    sol = solve_ivp(
+        lambda t, x: rhs(x, o.U, o.mu_0, P), (0, o.T), o.x0, method="DOP853", rtol=1e-12, atol=1e-12 * solver.scale
+    )
     assert np.max(np.abs((sol.y[:, -1] - o.x0) / solver.scale)) <= 1e-8
 
 
@@ -92,7 +91,7 @@ def test_branch_joins_the_two_hopf_points(setup):
     """Continuation from the first Hopf point ends at the second with amplitude -> 0 (coarse steps)."""
     _, p, P, solver = setup
     (g1, _, _), (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
-    o1, o2 = cycle_near_hopf(g1, p, solver, 2e-3), cycle_near_hopf(g1, p, solver, 4e-3)
+    o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
     br = continue_branch(o1, o2, p, solver, 0.4, 80, (0.5, 1.3), 1e-4, 0.01)
     ok = [o for o in br if o.status == "ok"]
     assert len(ok) == len(br)
@@ -111,13 +110,18 @@ def test_amplitude_converged_when_tolerance_halved(orbit_B, setup):
     assert abs(h.amplitude_theta - o.amplitude_theta) / o.amplitude_theta < 1e-4
 
 
-@pytest.mark.xfail(strict=True, reason="not reproduced: with the default readings the amplitude peaks at gamma ~ 0.877, "
-                   "mid-way between the Hopf points 0.863 and 0.891 (see the report)")  # fmt: skip
+NOT_PEAK = (
+    "not reproduced: with the default readings the amplitude peaks at gamma ~ 0.877, "
+    "mid-way between the Hopf points 0.863 and 0.891 (see the report)"
+)
+
+
+@pytest.mark.xfail(strict=True, reason=NOT_PEAK)
 def test_amplitude_peak_gamma_against_published(setup):
     config, p, P, solver = setup
     (g1, _, _), _ = find_hopf_points(p, 0.8, 0.95, 31)
-    o1, o2 = cycle_near_hopf(g1, p, solver, 2e-3), cycle_near_hopf(g1, p, solver, 4e-3)
-    br = continue_branch(o1, o2, p, solver, 0.3, 120, (0.5, 1.3), 1e-4, 0.01)
+    o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
+    br = continue_branch(o1, o2, p, solver, 0.025, 300, (0.5, 1.3), 1e-4, 0.01)
     peak = max((o for o in br if o.status == "ok"), key=lambda o: o.amplitude_s)
     pub = PUBLISHED["amplitude_peak_gamma"]
     assert abs(peak.gamma - pub["value"]) <= pub["tolerance"]

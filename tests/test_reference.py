@@ -45,17 +45,19 @@ def _term_scale(x, U, mu_0, p):
     mu = mu_0 + mu_D
     w0 = p.omega_0
     M_T = p.k * Q**3 / (p.C**2 * mu**2 * w0**2 * abs(1 + s))
-    return cond * np.array([
-        w0 * abs(s) + 1e-300,
-        (abs(M_T) + abs(pd * i_q) + abs(pq * i_d)) / p.T_J + 1e-300,
-        p.S / (p.l * p.rho) * (p.p_u + p.p_l + Q**2 / (p.C**2 * mu**2)),
-        w0 * (abs(1 + s) * abs(pq) + p.r * abs(i_d) + U),
-        w0 * (abs(1 + s) * abs(pd) + p.r * abs(i_q) + U),
-        (p.E_r + abs(E_q) + abs(pd) + abs(pr) + abs(prd)) / p.T_r,
-        (abs(E_rq) + abs(pd) + abs(pr) + abs(prd)) / p.T_rd,
-        (abs(E_rd) + abs(pq) + abs(prq)) / p.T_rq,
-        (p.sigma * abs(s) + abs(mu_D) + p.rho_c + mu_0) / p.T_c,
-    ])  # fmt: skip
+    return cond * np.array(
+        [
+            w0 * abs(s) + 1e-300,
+            (abs(M_T) + abs(pd * i_q) + abs(pq * i_d)) / p.T_J + 1e-300,
+            p.S / (p.l * p.rho) * (p.p_u + p.p_l + Q**2 / (p.C**2 * mu**2)),
+            w0 * (abs(1 + s) * abs(pq) + p.r * abs(i_d) + U),
+            w0 * (abs(1 + s) * abs(pd) + p.r * abs(i_q) + U),
+            (p.E_r + abs(E_q) + abs(pd) + abs(pr) + abs(prd)) / p.T_r,
+            (abs(E_rq) + abs(pd) + abs(pr) + abs(prd)) / p.T_rd,
+            (abs(E_rd) + abs(pq) + abs(prq)) / p.T_rq,
+            (p.sigma * abs(s) + abs(mu_D) + p.rho_c + mu_0) / p.T_c,
+        ]
+    )
 
 
 @pytest.mark.parametrize("overrides", READINGS, ids=[",".join(o) or "default" for o in READINGS])

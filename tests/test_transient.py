@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from hpu.config import load_config
-from hpu.cycles import Solver, cycle_near_hopf, find_hopf_points, newton_orbit, operating_point
+from hpu.cycles import Solver, cycle_near_hopf, find_hopf_points, operating_point
 from hpu.params import build_parameters
 from hpu.transient import classify_end, equilibria, scenario, task_chunks, transient_stability
 
@@ -44,7 +44,7 @@ def test_classify_end_equilibrium_and_oscillation(p):
     Y[:, 1] += 1e-3 * np.sin(np.arange(800) * 0.3)
     assert classify_end(Y, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "oscillation"
     Z = X.copy()
-    Z[:, 1] += 1e-3 * np.exp(-np.arange(800) / 50.0) * np.sin(np.arange(800) * 0.3)
+    Z[:, 1] += 1e-3 * np.exp(-np.arange(800) / 500.0) * np.sin(np.arange(800) * 0.3)
     assert classify_end(Z, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "decaying oscillation"
 
 
@@ -64,20 +64,43 @@ def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
     """The paper's A/B/C narrative, with phase A started at the operating equilibrium."""
     solver = Solver(state_scale=tuple(SCALE))
     _, (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
-    near = cycle_near_hopf(g2, p, solver, 4e-3)  # a small cycle off the upper Hopf point, to start the shooting check
-    start = newton_orbit(near.x0, near.T, 0.89, p, solver)
+    near = cycle_near_hopf(g2, p, solver, 0.1)  # a small cycle off the upper Hopf point, to start the shooting check
     x0 = operating_point(1.0, p).x_eq
-    _, summary = scenario(p, x0, [("A", 1.0, 50.0), ("B", 0.89, 2000.0), ("C", 0.7, 300.0)], "dopri5", 1e-8, SCALE,
-                          0.05, CLASSIFY, solver, cycle_points=lambda g: [start.x0])  # fmt: skip
+    _, summary = scenario(
+        p,
+        x0,
+        [("A", 1.0, 50.0), ("B", 0.89, 2000.0), ("C", 0.7, 300.0)],
+        "dopri5",
+        1e-8,
+        SCALE,
+        0.05,
+        CLASSIFY,
+        solver,
+        cycle_points=lambda g: [(near.gamma, near.T, near.x0)],
+    )
     got = {r["phase"]: _outcome(r) for r in summary}
     assert got == PUBLISHED["scenario_outcome"]["value"]
 
 
-@pytest.mark.xfail(strict=True, reason="not reproduced: from the paper's initial data phase A settles on the other stable "
-                   "equilibrium theta ~ 3.69, which stays stable at 0.89 U_nom (see the report)")  # fmt: skip
+NOT_ABC = (
+    "not reproduced: from the paper's initial data phase A settles on the other stable "
+    "equilibrium theta ~ 3.69, which stays stable at 0.89 U_nom (see the report)"
+)
+
+
+@pytest.mark.xfail(strict=True, reason=NOT_ABC)
 def test_scenario_from_paper_initial_data_against_published(p):
     cfg = load_config()["analysis"]["transients"]
-    _, summary = scenario(p, cfg["initial_state"], [("A", 1.0, 600.0), ("B", 0.89, 1500.0), ("C", 0.7, 300.0)], "lsoda",
-                          1e-8, SCALE, 0.05, CLASSIFY, Solver(state_scale=tuple(SCALE)))  # fmt: skip
+    _, summary = scenario(
+        p,
+        cfg["initial_state"],
+        [("A", 1.0, 600.0), ("B", 0.89, 1500.0), ("C", 0.7, 300.0)],
+        "lsoda",
+        1e-8,
+        SCALE,
+        0.05,
+        CLASSIFY,
+        Solver(state_scale=tuple(SCALE)),
+    )
     got = {r["phase"]: _outcome(r) for r in summary}
     assert got == PUBLISHED["scenario_outcome"]["value"]

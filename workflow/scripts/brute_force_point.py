@@ -16,6 +16,6 @@ orbits = read_table(snakemake.input.orbits, required=("gamma", "period"))  # noq
 period = float(orbits["period"].median()) if len(orbits) else 0.424
 x0 = operating_point(gamma, p).x_eq.copy()
 x0[1] += 0.01  # documented start: the operating equilibrium with s offset by 0.01
-row = brute_force_amplitude(gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], config["analysis"]["solver"]["state_scale"],
-                            bf["rel_change"], period=period)  # fmt: skip
+scale = config["analysis"]["solver"]["state_scale"]
+row = brute_force_amplitude(gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], scale, bf["rel_change"], period=period)
 write_csv(pd.DataFrame([row | {"method": "brute_force", "period": period}]), snakemake.output[0])  # noqa: F821

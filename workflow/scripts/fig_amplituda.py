@@ -5,10 +5,11 @@ from hpu.plots import figure, save_figure
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821
-df = read_table(snakemake.input[0], required=("gamma", "amplitude_s", "amplitude_theta", "stable", "method", "status", "deadband"))  # noqa: F821
+REQUIRED = ("gamma", "amplitude_s", "amplitude_theta", "stable", "method", "status", "deadband")
+df = read_table(snakemake.input[0], required=REQUIRED)  # noqa: F821
 fig, axes = figure(ncols=2, figsize=(7.0, 3.0))
-for ax, col, lab in zip(axes, ("amplitude_s", "amplitude_theta"), ("peak-to-peak $s$ [p.u.]", r"peak-to-peak $\theta_\Delta$ [rad]"),
-                        strict=True):  # fmt: skip
+LABELS = {"amplitude_s": "peak-to-peak $s$ [p.u.]", "amplitude_theta": r"peak-to-peak $\theta_\Delta$ [rad]"}
+for ax, (col, lab) in zip(axes, LABELS.items(), strict=True):
     for db, style in (("neglected", "-"), ("respected", "--")):
         c = df[(df["method"] == "continuation") & (df["status"] == "ok") & (df["deadband"] == db)].sort_values("gamma")
         if len(c) == 0:
@@ -16,8 +17,15 @@ for ax, col, lab in zip(axes, ("amplitude_s", "amplitude_theta"), ("peak-to-peak
         # keep continuation order within each branch piece: plot stable and unstable points separately
         st = c[c["stable"].astype(str) == "True"]
         un = c[c["stable"].astype(str) != "True"]
-        ax.plot(st["gamma"], st[col], style, marker=".", ms=2, color="tab:blue" if db == "neglected" else "tab:green",
-                label=f"cycles, deadband {db} (stable)")  # fmt: skip
+        ax.plot(
+            st["gamma"],
+            st[col],
+            style,
+            marker=".",
+            ms=2,
+            color="tab:blue" if db == "neglected" else "tab:green",
+            label=f"cycles, deadband {db} (stable)",
+        )
         if len(un):
             ax.plot(un["gamma"], un[col], "x", ms=3, color="tab:red", label=f"cycles, deadband {db} (unstable)")
     h = df[df["method"] == "hopf_point"]

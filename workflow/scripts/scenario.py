@@ -10,7 +10,7 @@ from hpu.transient import run_scenario
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
-orbits = read_table(snakemake.input.orbits, required=("gamma", *STATE_NAMES))  # noqa: F821
+orbits = read_table(snakemake.input.orbits, required=("gamma", "period", *STATE_NAMES))  # noqa: F821
 
 
 def cycle_points(gamma):
@@ -18,7 +18,13 @@ def cycle_points(gamma):
     if not len(orbits):
         return []
     k = int(np.argmin(np.abs(orbits["gamma"].to_numpy() - gamma)))
-    return [orbits.loc[k, list(STATE_NAMES)].to_numpy(float)]
+    return [
+        (
+            float(orbits.loc[k, "gamma"]),
+            float(orbits.loc[k, "period"]),
+            orbits.loc[k, list(STATE_NAMES)].to_numpy(float),
+        )
+    ]
 
 
 for start, series_out, summary_out in (
