@@ -541,9 +541,9 @@ def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
 def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]]:
     """The cycle branch of the operating equilibrium, from its first Hopf point, by continuation.
 
-    Returns (rows, hopf_points, orbits). With the deadband respected as well, the cycle of
-    largest amplitude is re-solved with the deadband respected and continued both ways
-    (cycles that coexist with a locally stable equilibrium).
+    One branch is continued from each Hopf point (column ``branch``); both should join the
+    two Hopf points, and each resolves the steep end near its own start best.
+    Returns (rows, hopf_points, orbits).
     """
     cc = config["analysis"]["cycles"]
     solver = Solver.from_config(config["analysis"]["solver"])
@@ -582,25 +582,26 @@ def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]
             }
         )
         return rows, hopf, orbits
-    g_start = hopf[0][0]
+    # one branch from each Hopf point (each covers the steep end near its own start best)
     e1, e2 = cc["start_amplitudes"]
-    o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
-    if o1.status != "ok" or o2.status != "ok":
-        bad = o1 if o1.status != "ok" else o2
-        rows.append(orbit_row(bad, "continuation", deadband))
-        return rows, hopf, orbits
-    orbits = continue_branch(
-        o1,
-        o2,
-        p,
-        solver,
-        cc["ds"],
-        cc["max_points"],
-        tuple(cc["gamma_bounds"]),
-        cc["amplitude_stop"],
-        cc["weight_gamma"],
-    )
-    rows += [orbit_row(o, "continuation", deadband) for o in orbits]
+    for k, (g_start, _, _) in enumerate(hopf):
+        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
+        if o1.status != "ok" or o2.status != "ok":
+            rows.append(orbit_row(o1 if o1.status != "ok" else o2, "continuation", deadband) | {"branch": k + 1})
+            continue
+        br = continue_branch(
+            o1,
+            o2,
+            p,
+            solver,
+            cc["ds"],
+            cc["max_points"],
+            tuple(cc["gamma_bounds"]),
+            cc["amplitude_stop"],
+            cc["weight_gamma"],
+        )
+        orbits += br
+        rows += [orbit_row(o, "continuation", deadband) | {"branch": k + 1} for o in br]
     return rows, hopf, orbits
 
 

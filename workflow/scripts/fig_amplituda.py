@@ -20,9 +20,8 @@ for ax, (col, lab) in zip(axes, LABELS.items(), strict=True):
         ax.plot(
             st["gamma"],
             st[col],
-            style,
-            marker=".",
-            ms=2,
+            ".",
+            ms=2.5,
             color="tab:blue" if db == "neglected" else "tab:green",
             label=f"cycles, deadband {db} (stable)",
         )
