@@ -71,7 +71,7 @@ def bench_amplitude(n_brute: int) -> dict:
     solver = Solver.from_config(config["analysis"]["solver"])
     # brute force at gammas of the curve, spread over it (interior points: near the Hopf points
     # the brute force converges ever more slowly, so this choice favours brute force)
-    inner = [o for o in good if o.amplitude_s > 0.5 * max(g.amplitude_s for g in good)]
+    inner = sorted((o for o in good if o.amplitude_s > 0.75 * max(g.amplitude_s for g in good)), key=lambda o: o.gamma)
     picks = [inner[int(k)] for k in np.linspace(0, len(inner) - 1, n_brute)]
     t_brute, errs = 0.0, []
     for o in picks:
@@ -83,6 +83,10 @@ def bench_amplitude(n_brute: int) -> dict:
         )
         t_brute += time.perf_counter() - t0
         errs.append(abs(r["amplitude_s"] - o.amplitude_s) / o.amplitude_s)
+        print(
+            f"    brute force at gamma = {o.gamma:.5f}: {r['status']}, {r['t_used']:.0f} s simulated, "
+            f"rel. difference {errs[-1]:.1e}"
+        )
     return {
         "t_cont": t_cont,
         "n_points": len(good),

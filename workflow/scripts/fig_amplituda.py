@@ -10,7 +10,7 @@ df = read_table(snakemake.input[0], required=REQUIRED)  # noqa: F821
 fig, axes = figure(ncols=2, figsize=(7.0, 3.0))
 LABELS = {"amplitude_s": "peak-to-peak $s$ [p.u.]", "amplitude_theta": r"peak-to-peak $\theta_\Delta$ [rad]"}
 for ax, (col, lab) in zip(axes, LABELS.items(), strict=True):
-    for db, style in (("neglected", "-"), ("respected", "--")):
+    for db in ("neglected", "respected"):
         c = df[(df["method"] == "continuation") & (df["status"] == "ok") & (df["deadband"] == db)].sort_values("gamma")
         if len(c) == 0:
             continue
