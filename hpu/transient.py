@@ -457,7 +457,8 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     """The documented set of starts of the search for coexisting attractors.
 
     (name, near_equilibrium, x0): the paper's initial data; the operating equilibrium with
-    s offset by each of ``s_offsets`` (the smallest counts as a start in the equilibrium's
+    s offset by each of ``s_offsets``, and displaced along its least stable eigenvector by the
+    same amounts in s (the smallest of each counts as a start in the equilibrium's
     neighbourhood); both directions of the unstable eigenvectors of every unstable
     equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
     procedure for self-excited oscillations); and points on computed cycles of the
@@ -474,6 +475,12 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
             x = op["x"].copy()
             x[1] += ds
             ics.append((f"operating_s+{ds:g}", k == 0, x))
+        # along the least stable eigenvector of the operating equilibrium, same sizes in s
+        ev, V = np.linalg.eig(jacobian(op["x"], U, mu_0, P))
+        v = V[:, int(np.argmax(ev.real))].real
+        if abs(v[1]) > 0:
+            for k, ds in enumerate(sorted(hc["s_offsets"])):
+                ics.append((f"operating_eigvec_s+{ds:g}", k == 0, op["x"] + ds * v / v[1]))
     for e in eqs:
         ev, V = np.linalg.eig(jacobian(e["x"], U, mu_0, P))
         for j in np.flatnonzero(ev.real > 0):
