@@ -11,6 +11,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
 include: "workflow/rules/balance.smk"
 include: "workflow/rules/stability.smk"
+include: "workflow/rules/transients.smk"
+include: "workflow/rules/cycles.smk"
 include: "workflow/rules/consistent.smk"
 include: "workflow/rules/schematics.smk"
 # the audit reads the results of every stage above: keep it after them

@@ -464,6 +464,13 @@ def check_readings_interval(claim, inputs, config) -> Outcome:
         g1, g2 = float(d["gamma_1"]), float(d["gamma_2"])
         text = f"[{num(g1, 4)}, {num(g2, 4)}]" if np.isfinite(g1) else "no interval"
         if hit(d):
+            if claim.get("calibrated"):
+                return Outcome(
+                    text,
+                    "depends on reading",
+                    "default reading; within tolerance because T_c, sigma were calibrated to it",
+                    g2 - g1,
+                )
             return Outcome(text, "reproduced", "default reading", g2 - g1)
     else:
         text, g1, g2 = "default not in map", float("nan"), float("nan")
@@ -473,6 +480,17 @@ def check_readings_interval(claim, inputs, config) -> Outcome:
             f"[{num(h['gamma_1'], 4)}, {num(h['gamma_2'], 4)}]" if not len(default) else text,
             "depends on reading",
             f"{len(hits)} of {len(df)} readings, e.g. {_describe(h, cols)}",
+            g2 - g1,
+        )
+    dist = np.maximum(
+        np.abs(df["gamma_1"].astype(float) - float(pub[0])), np.abs(df["gamma_2"].astype(float) - float(pub[1]))
+    )
+    if dist.notna().any():
+        n = df.loc[dist.idxmin()]
+        return Outcome(
+            f"[{num(n['gamma_1'], 4)}, {num(n['gamma_2'], 4)}]",
+            "deviates",
+            f"none of {len(df)} readings within tolerance; nearest: {_describe(n, cols)}",
             g2 - g1,
         )
     return Outcome(text, "deviates", f"none of {len(df)} readings gives it", g2 - g1)

@@ -228,7 +228,8 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     )
 
     # 13 xi_rho inside chi_rho
-    s_test, mu_D = -1.0, p.mu_max - mu_0 + 0.01  # past the upper stop, governor pushing to open
+    # past the upper stop, governor pushing to open at a rate beyond the limiter (|eta| > rho_c)
+    s_test, mu_D = -(2.0 * p.rho_c + 1.0), p.mu_max - mu_0 + 0.01
     kw = (mu_D, mu_0, 1.0, p.T_c, 0.0, p.rho_o, p.rho_c, p.mu_min, p.mu_max, 1)
     n["xirho.derivation"] = float(servo_rate(s_test, *kw, FORM_DERIVATION))
     n["xirho.printed"] = float(servo_rate(s_test, *kw, FORM_PRINTED))

@@ -296,6 +296,7 @@ claims:
     value: [0.86, 0.9]
     unit: gamma
     tolerance: [0.005, 0.05]
+    calibrated: true
     check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {where: {point: refined, method: routh_hurwitz}}}
   - id: interval_rh_raw
     group: stability

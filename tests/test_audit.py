@@ -312,7 +312,7 @@ def test_readings_default_by_config_not_in_map(manifest, config, tmp_path):
     assert out.status == "depends on reading" and "T_c=8," in out.reason
     df = readings((0.7, 0.8), (0.5, 0.6), default_col=False)
     out = evaluate(at(claim(manifest, "interval_rh_raw"), tmp_path, readings=df), cfg)
-    assert out.status == "deviates" and out.ours == "default not in map"
+    assert out.status == "deviates" and out.ours == "[0.7, 0.8]" and "nearest: " in out.reason
 
 
 def test_readings_all_unstable(manifest, config, tmp_path):

@@ -91,3 +91,15 @@ def test_slurm_profile_dry_run(build):
     """The SLURM profile plans the whole DAG (no cluster needed for a dry run)."""
     out = snakemake(build, "-n", "-F", "--profile", "profiles/slurm").stdout
     assert "rule report:" in out and "rule derived_parameters:" in out
+
+
+def test_macro_names_unique_across_stages(build):
+    """Each stage writes its own macro file; a name defined twice would stop LaTeX."""
+    import re
+
+    seen = {}
+    for f in sorted((build / "results" / "tex").glob("macros_*.tex")):
+        for name in re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", f.read_text()):
+            assert name not in seen, f"\\{name} defined in {seen.get(name)} and {f.name}"
+            seen[name] = f.name
+    assert len(seen) > 50
