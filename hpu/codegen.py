@@ -1,0 +1,326 @@
+"""Fortran code generated from the model's own Python source.
+
+AUTO-07p (and any other compiled tool) needs the right-hand side of system
+(model) in Fortran or C. To keep one source of the model, this module does not
+hold a second copy of the equations: it *traces* the Python source of
+:func:`hpu.model.rhs` (its ``py_func``, the function numba compiles) with SymPy
+symbols in place of the state, the voltage ``U``, the setting ``mu_0`` and the
+packed parameters ``P`` (:func:`hpu.model.pack`), and prints the resulting
+expressions, and their exact derivatives, as Fortran 95 with
+:func:`sympy.fcode`. The flux inverses D_inv/Q_inv stay packed parameters, so the
+generated code takes the same ``P`` array as the Python code.
+
+The one piece that cannot be traced is the governor (:mod:`hpu.governor`): its
+saturations branch on the numerical value of their argument. :func:`servo_rate`
+below restates :func:`hpu.governor.servo_rate` as a SymPy ``Piecewise`` (deadband
+chi_s, rate limiter chi_rho, stroke saturation chi_mu, stroke stop xi_rho, both
+governor forms). It is the only hand-kept part, and ``tests/test_auto07p.py``
+proves that the compiled Fortran equals :func:`hpu.model.rhs` to round-off at
+random states, including states where every saturation is active, for every
+reading.
+
+The guide-vane setting as a function of the voltage, mu_0(U) = M_G(U, theta_0) /
+M_T(1) (eq. balance, :func:`hpu.balance.solve_balance` on its unsaturated
+branch), is traced the same way from :func:`hpu.balance.generator_torque_st` and
+:func:`hpu.balance.turbine_torque_st`.
+"""
+
+from __future__ import annotations
+
+import types
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from hpu import balance, governor, model
+from hpu.params import Parameters
+
+#: symbols of the state, in the order of :data:`hpu.model.STATE_NAMES`
+X_SYMBOLS = sp.symbols("x1:10", real=True)
+U_SYMBOL, MU0_SYMBOL, GAMMA_SYMBOL = sp.symbols("U mu_0 gamma", real=True)
+#: symbols of the packed parameter array (Fortran ``P(1:N_PACKED)`` -> ``p0 ... p36``)
+P_SYMBOLS = sp.symbols(f"p0:{model.N_PACKED}", real=True)
+
+
+# ---------------------------------------------------------------------------
+# governor, Sec. "Mathematical model of speed governor" (restated from hpu.governor)
+# ---------------------------------------------------------------------------
+class Program:
+    """Straight-line code: named intermediate quantities, each defined once, in order.
+
+    The governor's saturations are written as one statement each (a ``Piecewise`` of
+    earlier symbols), as in :mod:`hpu.governor`, so that neither the expressions nor
+    their derivatives nest Piecewise inside Piecewise.
+    """
+
+    def __init__(self) -> None:
+        self.statements: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def let(self, name: str, expr) -> sp.Symbol:
+        """Define the intermediate ``name`` = ``expr`` and return its symbol."""
+        sym = sp.Symbol(f"{name}_{len(self.statements)}", real=True)
+        self.statements.append((sym, sp.sympify(expr)))
+        return sym
+
+
+def governor_functions(prog: Program):
+    """chi_s, chi_rho, chi_mu, xi_rho and servo_rate of :mod:`hpu.governor`, writing into ``prog``."""
+
+    def chi_s(s, z, deadband: int):
+        """Deadband chi_s(s), as :func:`hpu.governor.chi_s`."""
+        if deadband == governor.DEADBAND_NEGLECTED:
+            return s
+        return prog.let("chi_s", sp.Piecewise((s - 0.5 * z, s >= 0.5 * z), (s + 0.5 * z, s <= -0.5 * z), (0, True)))
+
+    def chi_rho(eta, rho_o, rho_c):
+        """Rate limiter chi_rho(eta), as :func:`hpu.governor.chi_rho`."""
+        return prog.let("chi_rho", sp.Piecewise((rho_o, eta < rho_o), (rho_c, eta > rho_c), (eta, True)))
+
+    def chi_mu(mu_D, mu_0, mu_min, mu_max):
+        """Stroke saturation chi_mu(mu_Delta, mu_0), as :func:`hpu.governor.chi_mu`."""
+        return prog.let(
+            "chi_mu",
+            sp.Piecewise((mu_min - mu_0, mu_0 + mu_D < mu_min), (mu_max - mu_0, mu_0 + mu_D > mu_max), (mu_D, True)),
+        )
+
+    def xi_rho(mu_D, mu_0, rho, mu_min, mu_max):
+        """Stroke stop xi_rho(mu_Delta, mu_0), as :func:`hpu.governor.xi_rho`."""
+        return prog.let(
+            "xi_rho",
+            sp.Piecewise(
+                (rho, sp.And(mu_D + mu_0 < mu_min, rho < 0)),
+                (rho, sp.And(mu_D + mu_0 > mu_max, rho > 0)),
+                (0, True),
+            ),
+        )
+
+    def servo_rate(s, mu_D, mu_0, sigma, T_c, z, rho_o, rho_c, mu_min, mu_max, deadband: int, form: int):
+        """d(mu_Delta)/dt of the governor, as :func:`hpu.governor.servo_rate` (same signature)."""
+        eta = prog.let("eta", -sigma * chi_s(s, z, deadband) - chi_mu(mu_D, mu_0, mu_min, mu_max))
+        rho = chi_rho(eta, rho_o, rho_c)
+        stop = xi_rho(mu_D, mu_0, rho, mu_min, mu_max)
+        if form == governor.FORM_DERIVATION:
+            return (rho - stop) / T_c
+        return chi_rho(eta - stop, rho_o, rho_c) / T_c
+
+    return chi_s, chi_rho, chi_mu, xi_rho, servo_rate
+
+
+# ---------------------------------------------------------------------------
+# tracing
+# ---------------------------------------------------------------------------
+def _symbolic_numpy() -> types.SimpleNamespace:
+    """The few numpy names :func:`hpu.model.rhs` uses, acting on SymPy expressions."""
+    return types.SimpleNamespace(
+        sin=sp.sin, cos=sp.cos, sqrt=sp.sqrt, empty_like=lambda a: [sp.S.Zero] * len(a)
+    )
+
+
+def _retarget(func, **names):
+    """``func`` (a numba dispatcher or plain function) re-bound to globals with ``names`` replaced."""
+    py = getattr(func, "py_func", func)
+    glb = dict(py.__globals__)
+    glb.update(names)
+    return types.FunctionType(py.__code__, glb, py.__name__, py.__defaults__, py.__closure__)
+
+
+def symbolic_parameters(p: Parameters) -> list:
+    """The packed parameter list with symbols, except the reading codes, which stay integers.
+
+    The deadband and governor-form codes select code paths (they are ``int(P[...])`` in
+    :func:`hpu.model.rhs`), so the generated code is specific to those two readings; every
+    other reading enters only through the numbers in ``P``.
+    """
+    P = list(P_SYMBOLS)
+    packed = model.pack(p)
+    P[model.DEADBAND] = int(packed[model.DEADBAND])
+    P[model.FORM] = int(packed[model.FORM])
+    return P
+
+
+def symbolic_rhs(p: Parameters) -> tuple[Program, list]:
+    """System (model) traced from :func:`hpu.model.rhs` with SymPy symbols.
+
+    Returns
+    -------
+    prog : Program
+        The governor's intermediate quantities (statements in x1..x9, mu_0, p0..p36).
+    f : list of sympy.Expr
+        The nine right-hand sides in x1..x9, U, mu_0, p0..p36 and the intermediates.
+    """
+    prog = Program()
+    *_, servo = governor_functions(prog)
+    names = {
+        "np": _symbolic_numpy(),
+        "currents": _retarget(model.currents),
+        "turbine_torque": _retarget(model.turbine_torque),
+        "servo_rate": servo,
+    }
+    rhs = _retarget(model.rhs, **names)
+    return prog, list(rhs(list(X_SYMBOLS), U_SYMBOL, MU0_SYMBOL, symbolic_parameters(p)))
+
+
+def symbolic_mu_0(p: Parameters):
+    """mu_0 as a function of gamma (U = gamma U_nom) on the unsaturated branch of (balance).
+
+    mu_0 = M_G(gamma U_nom, theta_0) / M_T(1), traced from :mod:`hpu.balance`; valid where
+    mu_min <= mu_0 <= mu_max (checked by the caller).
+    """
+    U = GAMMA_SYMBOL * p.U_nom
+    return balance.generator_torque_st(U, p.theta_0, p) / balance.turbine_torque_st(1.0, p)
+
+
+def symbolic_steady_state(p: Parameters) -> list:
+    """The operating equilibrium x_eq(gamma) (theta_D = 0), traced from :func:`hpu.model.steady_state`.
+
+    mu_0 is :func:`symbolic_mu_0`; the two linear solves of ``steady_state`` become products
+    with the numerically inverted matrices (equal to round-off).
+    """
+    inv_solve = types.SimpleNamespace(solve=lambda A, b: np.linalg.inv(A) @ np.asarray(b, dtype=object))
+    sym_np = types.SimpleNamespace(linalg=inv_solve, array=lambda a: np.array(a, dtype=object), sqrt=np.sqrt)
+    steady = _retarget(model.steady_state, np=sym_np)
+    x = steady(GAMMA_SYMBOL * p.U_nom, 0.0, symbolic_mu_0(p), p)
+    return [sp.sympify(e) for e in x]
+
+
+# ---------------------------------------------------------------------------
+# Fortran
+# ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class GeneratedModel:
+    """Fortran source of the model and the reading it was generated for."""
+
+    source: str  # a Fortran 95 module ``hpu_model``
+    deadband: str
+    governor_form: str
+    n_packed: int
+
+
+def _fcode(expr, target: str, indent: str) -> str:
+    code = sp.fcode(sp.sympify(expr), assign_to=target, source_format="free", standard=95, precision=17)
+    return "\n".join(indent + line for line in code.splitlines())
+
+
+def _forward_derivatives(prog: Program, variables) -> tuple[list[tuple[sp.Symbol, sp.Expr]], dict]:
+    """Forward-mode derivatives of the intermediates of ``prog`` with respect to ``variables``.
+
+    Returns the derivative statements (symbol d_<t>_<v> = expression) in order and the map
+    (intermediate, variable) -> derivative symbol (absent where the derivative is zero).
+    """
+    stmts, dmap = [], {}
+    for t, e in prog.statements:
+        for v in variables:
+            d = sp.diff(e, v)
+            for u, _ in prog.statements:
+                if u == t:
+                    break
+                if (u, v) in dmap:
+                    d += sp.diff(e, u) * dmap[(u, v)]
+            if d != 0:
+                sym = sp.Symbol(f"d_{t}_{v}", real=True)
+                stmts.append((sym, d))
+                dmap[(t, v)] = sym
+    return stmts, dmap
+
+
+def _total_derivative(expr, v, prog: Program, dmap: dict):
+    d = sp.diff(expr, v)
+    for u, _ in prog.statements:
+        if (u, v) in dmap:
+            d += sp.diff(expr, u) * dmap[(u, v)]
+    return d
+
+
+def generate_fortran(p: Parameters) -> GeneratedModel:
+    """The Fortran module ``hpu_model`` for the readings of ``p``.
+
+    It contains (all ``bind(C)``, so that a test can call them through ctypes):
+
+    ``hpu_rhs(x, U, mu_0, P, f)``
+        f = rhs(x, U, mu_0, P) of :func:`hpu.model.rhs`.
+    ``hpu_jac(x, U, mu_0, P, dfdx, dfdU, dfdmu0)``
+        the exact derivatives of f (``dfdx(i, k) = d f_i / d x_k``, column-major), the
+        derivatives of the governor's saturations taken piecewise (zero where saturated).
+    ``hpu_mu0(gamma, mu_0, dmu0)``
+        mu_0(gamma) of (balance) on its unsaturated branch, and d mu_0 / d gamma.
+    ``hpu_xeq(gamma, x, dx)``
+        the operating equilibrium x_eq(gamma) of :func:`hpu.model.steady_state` and its
+        derivative in gamma.
+    """
+    prog, f = symbolic_rhs(p)
+    x = X_SYMBOLS
+    variables = [*x, U_SYMBOL, MU0_SYMBOL]
+    dstmts, dmap = _forward_derivatives(prog, variables)
+    ind = "    "
+    xs = ", ".join(str(s) for s in x)
+    common_decl = [
+        "    real(c_double), intent(in) :: x(9), P(N_PACKED)",
+        "    real(c_double), value, intent(in) :: U, mu_0",
+        f"    real(8) :: {xs}",
+        *[f"    real(8) :: {s}" for s in P_SYMBOLS],
+        *[f"    real(8) :: {t}" for t, _ in prog.statements],
+    ]
+    common_in = [f"{ind}{X_SYMBOLS[i]} = x({i + 1})" for i in range(9)]
+    common_in += [f"{ind}{P_SYMBOLS[i]} = P({i + 1})" for i in range(model.N_PACKED)]
+    common_in += [_fcode(e, str(t), ind) for t, e in prog.statements]
+
+    rhs_lines = [_fcode(f[i], f"f({i + 1})", ind) for i in range(9)]
+    jac_lines = ["    dfdx = 0.0d0"]
+    for i in range(9):
+        for k in range(9):
+            d = _total_derivative(f[i], x[k], prog, dmap)
+            if d != 0:
+                jac_lines.append(_fcode(d, f"dfdx({i + 1}, {k + 1})", ind))
+    for i in range(9):
+        jac_lines.append(_fcode(_total_derivative(f[i], U_SYMBOL, prog, dmap), f"dfdU({i + 1})", ind))
+        jac_lines.append(_fcode(_total_derivative(f[i], MU0_SYMBOL, prog, dmap), f"dfdmu0({i + 1})", ind))
+    mu0 = symbolic_mu_0(p)
+    xeq = symbolic_steady_state(p)
+
+    src = [
+        "! generated by hpu.codegen from hpu.model.rhs (and hpu.balance for mu_0); do not edit",
+        f"! code paths for deadband={p.deadband}, governor_form={p.governor_form};"
+        " all other readings enter through the packed parameters P",
+        "module hpu_model",
+        "  use iso_c_binding, only: c_double",
+        "  implicit none",
+        f"  integer, parameter :: N_PACKED = {model.N_PACKED}",
+        "contains",
+        "  subroutine hpu_rhs(x, U, mu_0, P, f) bind(C, name='hpu_rhs')",
+        *common_decl,
+        "    real(c_double), intent(out) :: f(9)",
+        *common_in,
+        *rhs_lines,
+        "  end subroutine hpu_rhs",
+        "  subroutine hpu_jac(x, U, mu_0, P, dfdx, dfdU, dfdmu0) bind(C, name='hpu_jac')",
+        *common_decl,
+        *[f"    real(8) :: {t}" for t, _ in dstmts],
+        "    real(c_double), intent(out) :: dfdx(9, 9), dfdU(9), dfdmu0(9)",
+        *common_in,
+        *[_fcode(e, str(t), ind) for t, e in dstmts],
+        *jac_lines,
+        "  end subroutine hpu_jac",
+        "  subroutine hpu_mu0(gamma, mu_0, dmu0) bind(C, name='hpu_mu0')",
+        "    real(c_double), value, intent(in) :: gamma",
+        "    real(c_double), intent(out) :: mu_0, dmu0",
+        _fcode(mu0, "mu_0", ind),
+        _fcode(sp.diff(mu0, GAMMA_SYMBOL), "dmu0", ind),
+        "  end subroutine hpu_mu0",
+        "  subroutine hpu_xeq(gamma, x, dx) bind(C, name='hpu_xeq')",
+        "    real(c_double), value, intent(in) :: gamma",
+        "    real(c_double), intent(out) :: x(9), dx(9)",
+        *[_fcode(xeq[i], f"x({i + 1})", ind) for i in range(9)],
+        *[_fcode(sp.diff(xeq[i], GAMMA_SYMBOL), f"dx({i + 1})", ind) for i in range(9)],
+        "  end subroutine hpu_xeq",
+        "end module hpu_model",
+        "",
+    ]
+    return GeneratedModel("\n".join(src), p.deadband, p.governor_form, model.N_PACKED)
+
+
+def fortran_real(x: float) -> str:
+    """A double-precision Fortran literal that reads back as exactly ``x``."""
+    if not np.isfinite(x):
+        raise ValueError(f"fortran_real: value {x!r} is not finite")
+    return repr(float(x)).replace("e", "d") if "e" in repr(float(x)) else repr(float(x)) + "d0"

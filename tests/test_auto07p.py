@@ -1,0 +1,210 @@
+"""Cross-validation against AUTO-07p (issue 8).
+
+The tests that need AUTO-07p and gfortran are skipped, with the reason from
+:func:`hpu.auto07p.missing_reason`, when either is missing. CI installs them
+(apt packages in :data:`hpu.auto07p.APT_PACKAGES`).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pandas as pd
+import pytest
+import sympy as sp
+
+from hpu import auto07p, codegen, model
+from hpu.balance import solve_balance
+from hpu.config import load_config
+from hpu.params import build_parameters
+
+pytestmark = pytest.mark.auto07p
+
+READINGS = list(
+    itertools.product(["printed", "closed_form"], ["respected", "neglected"], ["J", "J_omega_0", "base_power"],
+                      ["derivation", "printed"])
+)  # fmt: skip
+#: the default reading and a second one that also has an unstable interval (see the readings map)
+CROSS_CHECK_READINGS = {"default": {}, "derived_recomputed": {"model.reading.derived": "recomputed"}}
+
+
+def _params(flux, deadband, inertia, form="derivation"):
+    return build_parameters(
+        load_config(
+            overrides={
+                "model.reading.flux": flux,
+                "model.reading.deadband": deadband,
+                "model.reading.inertia": inertia,
+                "model.reading.governor_form": form,
+            }
+        )
+    )
+
+
+def _random_states(p, gamma, n, rng):
+    """States around the equilibrium, wide enough to activate every governor saturation."""
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p)
+    xs = model.steady_state(U, 0.0, bal.mu_0, p)
+    out = []
+    for _ in range(n):
+        x = xs * (1 + 0.2 * rng.standard_normal(9))
+        x[0] = 0.5 * rng.standard_normal()
+        x[1] = rng.choice([0.3 * p.z, 3 * p.z, 0.2]) * rng.standard_normal()  # inside/outside deadband, rate limits
+        x[8] = rng.uniform(-0.4, 0.9)  # mu below mu_min, inside, above mu_max
+        out.append(x)
+    return U, bal.mu_0, out
+
+
+def _need_auto():
+    reason = auto07p.missing_reason()
+    if reason is not None:
+        pytest.skip(f"AUTO-07p cross-check skipped: {reason}")
+
+
+def _need_gfortran():
+    import shutil
+
+    if shutil.which("gfortran") is None:
+        pytest.skip("generated-Fortran check skipped: gfortran is not on PATH (apt-get install gfortran)")
+
+
+# ---------------------------------------------------------------------------
+# one source: the traced model equals hpu.model.rhs
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("flux,deadband,inertia,form", READINGS)
+def test_traced_rhs_equals_python_rhs(flux, deadband, inertia, form):
+    """The SymPy trace of hpu.model.rhs, evaluated by lambdify, equals the numba rhs (no compiler needed)."""
+    p = _params(flux, deadband, inertia, form)
+    prog, f = codegen.symbolic_rhs(p)
+    P = model.pack(p)
+    U, mu_0, states = _random_states(p, 0.9, 20, np.random.default_rng(0))
+    subs_p = dict(zip(codegen.P_SYMBOLS, P, strict=True))
+    for x in states:
+        vals = {**subs_p, **dict(zip(codegen.X_SYMBOLS, x, strict=True)), codegen.U_SYMBOL: U, codegen.MU0_SYMBOL: mu_0}
+        for t, e in prog.statements:
+            vals[t] = float(e.subs(vals))
+        got = np.array([float(sp.sympify(e).subs(vals)) for e in f])
+        ref = model.rhs(x, U, mu_0, P)
+        scale = np.abs(model.jacobian(x, U, mu_0, P)) @ np.abs(x) + np.abs(ref)
+        assert np.all(np.abs(got - ref) <= 1e-13 * scale), (got - ref) / scale
+
+
+@pytest.mark.parametrize("flux,deadband,inertia,form", READINGS)
+def test_generated_fortran_equals_python_rhs(tmp_path, flux, deadband, inertia, form):
+    """The compiled Fortran rhs and Jacobian equal hpu.model.rhs / hpu.model.jacobian to round-off."""
+    _need_gfortran()
+    p = _params(flux, deadband, inertia, form)
+    lib = auto07p.compile_model_library(p, tmp_path)
+    P = model.pack(p)
+    U, mu_0, states = _random_states(p, 0.9, 200, np.random.default_rng(1))
+    for x in states:
+        ref = model.rhs(x, U, mu_0, P)
+        J = model.jacobian(x, U, mu_0, P)
+        scale = np.abs(J) @ np.abs(x) + np.abs(ref)
+        assert np.all(np.abs(lib.rhs(x, U, mu_0) - ref) <= 1e-14 * scale)
+        Jf, dU, dmu = lib.jac(x, U, mu_0)
+        row = np.abs(J).max(axis=1, keepdims=True) + 1e-300
+        assert np.all(np.abs(Jf - J) <= 1e-12 * row)
+        assert np.allclose(dU, model.d_rhs_d_U(x, U, mu_0, P), rtol=1e-12, atol=1e-12 * np.abs(dU).max())
+    for gamma in (0.7, 0.9, 1.1):
+        bal = solve_balance(gamma * p.U_nom, p)
+        m, dm = lib.mu_0(gamma)
+        assert m == pytest.approx(bal.mu_0, rel=1e-14)
+        h = 1e-6
+        fd = (solve_balance((gamma + h) * p.U_nom, p).mu_0 - solve_balance((gamma - h) * p.U_nom, p).mu_0) / (2 * h)
+        assert dm == pytest.approx(fd, rel=1e-7)
+        xe, _ = lib.x_eq(gamma)
+        xs = model.steady_state(gamma * p.U_nom, 0.0, bal.mu_0, p)
+        assert np.allclose(xe, xs, rtol=1e-13, atol=1e-13 * np.abs(xs).max())
+
+
+# ---------------------------------------------------------------------------
+# AUTO-07p against hpu
+# ---------------------------------------------------------------------------
+@pytest.fixture(scope="module", params=list(CROSS_CHECK_READINGS))
+def auto_result(request, tmp_path_factory):
+    _need_auto()
+    p = build_parameters(load_config(overrides=CROSS_CHECK_READINGS[request.param]))
+    s = auto07p.AutoSettings()
+    am = auto07p.build(p, tmp_path_factory.mktemp(f"auto_{request.param}"))
+    eq, hopf = auto07p.continue_equilibria(am, s)
+    return request.param, p, am, s, eq, hopf
+
+
+def test_hopf_gammas_agree(auto_result):
+    """AUTO's Hopf points on the equilibrium branch equal hpu's eigenvalue bracketing to 1e-6 in gamma."""
+    name, p, am, s, eq, hopf = auto_result
+    ref = np.sort(auto07p.reference_hopf_points(p, s.gamma_min, s.gamma_max))
+    assert len(ref) == 2, f"{name}: expected two Hopf points in [{s.gamma_min}, {s.gamma_max}], hpu found {ref}"
+    got = np.sort(hopf["gamma"].to_numpy())
+    assert got.shape == ref.shape, f"{name}: AUTO found {got}, hpu {ref}"
+    assert np.all(np.abs(got - ref) < 1e-6), (name, got, ref)
+    # the equilibrium branch is unstable exactly between the Hopf points
+    br = eq.branch
+    inside = (br["c0"] > got[0] + 1e-6) & (br["c0"] < got[1] - 1e-6)
+    outside = (br["c0"] < got[0] - 1e-6) | (br["c0"] > got[1] + 1e-6)
+    assert not br.loc[inside, "stable"].any() and br.loc[outside, "stable"].all()
+
+
+def test_cycles_agree(auto_result):
+    """Period, amplitudes and stability of AUTO's cycles equal hpu's shooting (1e-6, 1e-4 relative)."""
+    name, p, am, s, eq, hopf = auto_result
+    hopf = hopf.sort_values("gamma", ascending=False)
+    g_hi, g_lo = hopf["gamma"].iloc[0], hopf["gamma"].iloc[1]
+    gammas = g_lo + (g_hi - g_lo) * np.array([0.1, 0.5, 0.9])
+    run, table = auto07p.continue_cycles(am, eq, int(hopf["label"].iloc[0]), s, gammas=gammas, gamma_stop=g_lo)
+    # the family connects the two Hopf points
+    assert run.branch["c0"].min() == pytest.approx(g_lo, abs=1.01 * auto07p.STOP_MARGIN * (g_hi - g_lo))
+    assert run.branch["type"].iloc[-1] == "EP"
+    assert len(table) == len(gammas) and (table["status"] == "ok").all()
+    # the governor's nonsmooth pieces stay inactive on every orbit
+    assert (table["eta_over_limit"] < 1).all() and (table["mu_minus_mu_min"] > 0).all()
+    assert (table["mu_max_minus_mu"] > 0).all()
+    rows = []
+    for _, row in table.iterrows():
+        sol = next(x for x in run.solutions if x.label == row["label"])
+        X = np.array([am.x_of(y, sol.par[0]) for y in sol.y])
+        orb = auto07p.reference_orbit(p, row["gamma"], X[int(np.argmin(np.abs(X[:, 1])))], row["period"])
+        assert orb.residual < 1e-10
+        rows.append({c: getattr(orb, c) for c in ("gamma", "period", "amplitude_s", "amplitude_theta")}
+                    | {"max_abs_floquet": orb.max_abs_floquet, "stable": orb.stable})  # fmt: skip
+    diff = auto07p.compare_amplitude(pd.DataFrame(rows), table)
+    assert (diff["status"] == "ok").all()
+    assert (diff["period_rel_diff"] < 1e-6).all(), diff
+    assert (diff["amplitude_s_rel_diff"] < 1e-4).all(), diff
+    assert (diff["amplitude_theta_rel_diff"] < 1e-4).all(), diff
+    assert diff["stability_agrees"].all(), diff
+
+
+# ---------------------------------------------------------------------------
+# no AUTO needed
+# ---------------------------------------------------------------------------
+def test_compare_amplitude_matches_by_gamma_and_keeps_unmatched_rows():
+    auto = pd.DataFrame({"gamma": [0.87, 0.88], "period": [0.4, 0.5], "amplitude_s": [1.0, 2.0],
+                         "amplitude_theta": [1.0, 2.0], "max_abs_floquet": [0.9, 0.9], "stable": [True, True]})  # fmt: skip
+    hpu = auto.copy()
+    hpu.loc[0, "amplitude_s"] = 1.001
+    hpu.loc[1, "gamma"] = 0.885
+    d = auto07p.compare_amplitude(hpu, auto)
+    assert d.loc[0, "amplitude_s_rel_diff"] == pytest.approx(1e-3)
+    assert d.loc[1, "status"] == "no AUTO point at this gamma"
+    with pytest.raises(ValueError, match="period"):
+        auto07p.compare_amplitude(hpu.drop(columns="period"), auto)
+
+
+def test_missing_tools_give_a_reason(monkeypatch, tmp_path):
+    """Without gfortran on PATH or AUTO's library, missing_reason names what is missing."""
+    monkeypatch.setenv("PATH", str(tmp_path))
+    assert "gfortran" in auto07p.missing_reason()
+    monkeypatch.setenv("AUTO_DIR", str(tmp_path))
+    monkeypatch.setenv("PATH", "/usr/bin:/bin")
+    if auto07p.missing_reason() is not None:  # gfortran present: now AUTO's objects are missing
+        assert "AUTO-07p" in auto07p.missing_reason()
+
+
+def test_fortran_literals_round_trip():
+    for v in (0.1, 1e-300, 25.5e6, -3.0, 1.0 / 3.0, 14.954):
+        lit = codegen.fortran_real(v)
+        assert float(lit.replace("d", "e")) == v
