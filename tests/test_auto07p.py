@@ -25,8 +25,16 @@ READINGS = list(
     itertools.product(["printed", "closed_form"], ["respected", "neglected"], ["J", "J_omega_0", "base_power"],
                       ["derivation", "printed"])
 )  # fmt: skip
-#: the default reading and a second one that also has an unstable interval (see the readings map)
-CROSS_CHECK_READINGS = {"default": {}, "derived_recomputed": {"model.reading.derived": "recomputed"}}
+#: the default reading and the two other readings that also have an unstable interval (readings map):
+#: the Table-2 penstock length (cycles stay in the governor's linear range, like the default) and the
+#: recomputed derived parameters (larger cycles, on which the rate limiter chi_rho saturates)
+CROSS_CHECK_READINGS = {
+    "default": {},
+    "penstock_table": {"model.reading.penstock_length": "table"},
+    "derived_recomputed": {"model.reading.derived": "recomputed"},
+}
+#: readings whose cycles stay off every governor saturation (the report states this; checked here)
+SMOOTH_CYCLES = {"default", "penstock_table"}
 
 
 def _params(flux, deadband, inertia, form="derivation"):
@@ -159,9 +167,12 @@ def test_cycles_agree(auto_result):
     assert run.branch["c0"].min() == pytest.approx(g_lo, abs=1.01 * auto07p.STOP_MARGIN * (g_hi - g_lo))
     assert run.branch["type"].iloc[-1] == "EP"
     assert len(table) == len(gammas) and (table["status"] == "ok").all()
-    # the governor's nonsmooth pieces stay inactive on every orbit
-    assert (table["eta_over_limit"] < 1).all() and (table["mu_minus_mu_min"] > 0).all()
-    assert (table["mu_max_minus_mu"] > 0).all()
+    # the stroke stops stay inactive on every orbit; the rate limiter too, for the smooth readings
+    assert (table["mu_minus_mu_min"] > 0).all() and (table["mu_max_minus_mu"] > 0).all()
+    if name in SMOOTH_CYCLES:
+        assert (table["eta_over_limit"] < 1).all(), table["eta_over_limit"]
+    else:
+        assert (table["eta_over_limit"] > 1).any(), "the rate limiter was expected to act on this reading's cycles"
     rows = []
     for _, row in table.iterrows():
         sol = next(x for x in run.solutions if x.label == row["label"])
