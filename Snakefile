@@ -9,6 +9,7 @@ configfile: "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
+include: "workflow/rules/auto07p.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -74,3 +74,21 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
+  auto07p:                     # issue 8: cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
+    in_report: false           # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run
+    readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)
+      default: {}
+      penstock_table: {model.reading.penstock_length: table}
+      derived_recomputed: {model.reading.derived: recomputed}
+    gamma_min: 0.8             # window of the continuation in gamma (from gamma = 1 downwards)
+    gamma_max: 1.0
+    n_gammas: 41               # AUTO user points (UZR) evenly spaced strictly between the two Hopf points
+    n_shooting: 7              # hpu's reference shooting at this many of them
+    ntst: 80                   # AUTO mesh intervals (NTST) and collocation points (NCOL)
+    ncol: 4
+    eps: 1.0e-10               # AUTO EPSL = EPSU (Newton tolerances, relative)
+    epss: 1.0e-8               # AUTO EPSS (location of special points)
+    ds_equilibria: 0.01        # |DS| = DSMAX of the equilibrium run (gamma steps, y = 0 on that branch)
+    ds_cycles: 0.05            # first step and DSMAX of the cycle run (AUTO's scaled variables)
+    dsmax_cycles: 5.0
+    nmx_cycles: 3000           # step limit of the cycle run

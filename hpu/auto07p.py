@@ -341,7 +341,7 @@ class AutoModel:
 def build(p: Parameters, workdir: str | os.PathLike, gamma_start: float = 1.0, name: str = "hpu") -> AutoModel:
     """Write the equations file and compile it against AUTO-07p's library (as ``@r`` does)."""
     _require()
-    workdir = Path(workdir)
+    workdir = Path(workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     scaling = critical_scaling(p, gamma_start)
     (workdir / f"{name}.f90").write_text(equations_file(p, scaling, gamma_start))
@@ -719,3 +719,205 @@ def _refined_extreme(t, v, sign):
         return float(y1)
     d = 0.5 * (y0 - y2) / den
     return float(y1 - 0.25 * (y0 - y2) * d)
+
+
+# ---------------------------------------------------------------------------
+# the cross-check of one reading (used by workflow/scripts/auto07p_crosscheck.py)
+# ---------------------------------------------------------------------------
+@dataclass
+class CrossCheck:
+    """AUTO-07p against hpu for one reading."""
+
+    reading: str
+    hopf: pd.DataFrame  # reading, source (auto|hpu), gamma, omega
+    auto_cycles: pd.DataFrame  # AMPLITUDE_COLUMNS + margins, AUTO's user points
+    hpu_cycles: pd.DataFrame  # AMPLITUDE_COLUMNS + residual, status: hpu's shooting at some of those gammas
+    differences: pd.DataFrame  # compare_amplitude(hpu_cycles, auto_cycles)
+    cycle_wall_time: float  # AUTO's cycle continuation, Hopf point to Hopf point [s]
+
+
+def crosscheck(
+    p: Parameters, reading: str, s: AutoSettings, workdir: str | os.PathLike, n_gammas: int, n_shooting: int
+) -> CrossCheck:
+    """Equilibria with Hopf detection and the cycle family from Hopf point to Hopf point, in AUTO and in hpu.
+
+    AUTO writes user points at ``n_gammas`` gammas evenly spaced strictly between the two
+    Hopf points it finds; hpu's simple shooting (:func:`reference_orbit`) is run at
+    ``n_shooting`` of them, started from AUTO's orbit. If AUTO does not find exactly two
+    Hopf points, the cycle tables are empty and the Hopf table says so.
+    """
+    am = build(p, Path(workdir))
+    eq, hopf_auto = continue_equilibria(am, s)
+    ref = reference_hopf_points(p, s.gamma_min, s.gamma_max)
+    hopf = pd.concat(
+        [
+            hopf_auto.assign(reading=reading, source="auto07p")[["reading", "source", "gamma", "omega"]],
+            pd.DataFrame({"reading": reading, "source": "hpu", "gamma": ref, "omega": np.nan}),
+        ],
+        ignore_index=True,
+    )
+    empty = pd.DataFrame(columns=[*AMPLITUDE_COLUMNS, "status"])
+    if len(hopf_auto) != 2:
+        hopf["status"] = f"AUTO found {len(hopf_auto)} Hopf points, the cycle cross-check needs 2"
+        return CrossCheck(reading, hopf, empty, empty, empty, float("nan"))
+    hopf["status"] = "ok"
+    h = hopf_auto.sort_values("gamma", ascending=False)
+    g_hi, g_lo = float(h["gamma"].iloc[0]), float(h["gamma"].iloc[1])
+    gammas = g_lo + (g_hi - g_lo) * (np.arange(1, n_gammas + 1) / (n_gammas + 1))
+    cyc, table = continue_cycles(am, eq, int(h["label"].iloc[0]), s, gammas=gammas, gamma_stop=g_lo)
+    table.insert(0, "reading", reading)
+    idx = np.unique(np.linspace(0, len(table) - 1, n_shooting).round().astype(int)) if len(table) else []
+    rows = []
+    for i in idx:
+        row = table.iloc[i]
+        sol = next(x for x in cyc.solutions if x.label == row["label"])
+        X = np.array([am.x_of(y, sol.par[0]) for y in sol.y])
+        orb = reference_orbit(p, float(row["gamma"]), X[int(np.argmin(np.abs(X[:, 1])))], float(row["period"]))
+        ok = orb.residual < 1e-10
+        rows.append({"reading": reading, "gamma": orb.gamma, "period": orb.period, "amplitude_s": orb.amplitude_s,
+                     "amplitude_theta": orb.amplitude_theta, "max_abs_floquet": orb.max_abs_floquet,
+                     "stable": orb.stable, "residual": orb.residual,
+                     "status": "ok" if ok else f"shooting did not converge (residual {orb.residual:.2e})"})  # fmt: skip
+    hpu_cycles = pd.DataFrame(rows)
+    diff = compare_amplitude(hpu_cycles, table)
+    diff.insert(0, "reading", reading)
+    diff["eta_over_limit"] = [float(table.loc[np.argmin(np.abs(table["gamma"] - g)), "eta_over_limit"]) for g in diff["gamma"]]
+    return CrossCheck(reading, hopf, table, hpu_cycles, diff, cyc.wall_time)
+
+
+#: agreement required by issue 8: Hopf gamma (absolute), period and amplitudes (relative)
+TOLERANCES = {"hopf_gamma": 1e-6, "period": 1e-6, "amplitude": 1e-4}
+_SETTING_KEYS = tuple(AutoSettings.__dataclass_fields__)
+
+
+def crosscheck_tables(config: dict, workdir: str | os.PathLike) -> dict[str, pd.DataFrame]:
+    """Run :func:`crosscheck` for every reading of ``config["analysis"]["auto07p"]["readings"]``.
+
+    Returns the tables hopf_points, auto_cycles, hpu_cycles, differences, timing and the
+    per-reading summary (one row per reading, the differences table of the report).
+    """
+    from hpu.config import apply_overrides
+    from hpu.params import build_parameters
+
+    _require()
+    sec = config["analysis"]["auto07p"]
+    s = AutoSettings.from_config({k: sec[k] for k in _SETTING_KEYS})
+    out = {k: [] for k in ("hopf_points", "auto_cycles", "hpu_cycles", "differences", "timing", "summary")}
+    for name, overrides in sec["readings"].items():
+        p = build_parameters(apply_overrides(config, overrides))
+        cc = crosscheck(p, name, s, Path(workdir) / name, sec["n_gammas"], sec["n_shooting"])
+        out["hopf_points"].append(cc.hopf)
+        out["auto_cycles"].append(cc.auto_cycles)
+        out["hpu_cycles"].append(cc.hpu_cycles)
+        out["differences"].append(cc.differences)
+        out["timing"].append(pd.DataFrame([{"reading": name, "cycle_wall_time_s": cc.cycle_wall_time,
+                                            "n_user_points": len(cc.auto_cycles), "ntst": s.ntst, "ncol": s.ncol}]))  # fmt: skip
+        out["summary"].append(_summary(name, overrides, cc))
+    return {k: pd.concat(v, ignore_index=True) for k, v in out.items()}
+
+
+def _summary(name: str, overrides: dict, cc: CrossCheck) -> pd.DataFrame:
+    h = cc.hopf
+    a = np.sort(h.loc[h["source"] == "auto07p", "gamma"].to_numpy())
+    r = np.sort(h.loc[h["source"] == "hpu", "gamma"].to_numpy())
+    row = {"reading": name, "overrides": ", ".join(f"{k}={v}" for k, v in overrides.items()) or "(defaults)",
+           "n_hopf_auto": len(a), "n_hopf_hpu": len(r)}  # fmt: skip
+    if len(a) == len(r) == 2:
+        row.update(gamma_1=a[0], gamma_2=a[1], d_gamma_1=a[0] - r[0], d_gamma_2=a[1] - r[1])
+    d = cc.differences
+    if len(d):
+        row.update(
+            period_rel=float(d["period_rel_diff"].max()),
+            amplitude_s_rel=float(d["amplitude_s_rel_diff"].max()),
+            amplitude_theta_rel=float(d["amplitude_theta_rel_diff"].max()),
+            stability=f"{int(d['stability_agrees'].sum())}/{len(d)}",
+            max_eta_over_limit=float(cc.auto_cycles["eta_over_limit"].max()),
+            all_stable_auto=bool(cc.auto_cycles["stable"].all()),
+        )
+        row["within_tolerance"] = bool(
+            max(abs(row["d_gamma_1"]), abs(row["d_gamma_2"])) < TOLERANCES["hopf_gamma"]
+            and row["period_rel"] < TOLERANCES["period"]
+            and max(row["amplitude_s_rel"], row["amplitude_theta_rel"]) < TOLERANCES["amplitude"]
+            and d["stability_agrees"].all()
+        )
+    return pd.DataFrame([row])
+
+
+def write_crosscheck(tables: dict[str, pd.DataFrame], output) -> None:
+    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.tex)."""
+    from hpu.io import write_csv, write_text
+    from hpu.tex import macros, tabular
+
+    for name in ("hopf_points", "auto_cycles", "hpu_cycles", "differences", "timing"):
+        write_csv(tables[name], output[name], float_format="%.12g")
+    summ = tables["summary"]
+    columns = {"reading": "reading", "gamma_1": r"$\gamma_1$", "d_gamma_1": r"$\Delta\gamma_1$",
+               "gamma_2": r"$\gamma_2$", "d_gamma_2": r"$\Delta\gamma_2$", "period_rel": r"$\delta T$",
+               "amplitude_s_rel": r"$\delta A_s$", "amplitude_theta_rel": r"$\delta A_\theta$",
+               "stability": "stab.", "max_eta_over_limit": r"$\max|\eta|/\rho$", "within_tolerance": "pass"}  # fmt: skip
+    shown = summ.reindex(columns=list(columns)).copy()
+    for col in ("gamma_1", "gamma_2"):  # Hopf gammas with the digits that the 1e-6 comparison needs
+        shown[col] = [f"{g:.7f}" if pd.notna(g) else "--" for g in shown[col]]
+    body = tabular(shown, columns, align="lrrrrrrrlrl", digits=3)
+    write_text(body, output["table"])
+    vals: dict[str, object] = {
+        "auto_tol_hopf": TOLERANCES["hopf_gamma"],
+        "auto_tol_period": TOLERANCES["period"],
+        "auto_tol_amplitude": TOLERANCES["amplitude"],
+        "auto_n_readings": len(summ),
+        "auto_n_pass": int(summ.get("within_tolerance", pd.Series(dtype=bool)).fillna(False).sum()),
+    }
+    for _, row in summ.iterrows():
+        key = f"auto_{row['reading']}"
+        for col in ("gamma_1", "gamma_2"):
+            if col in row and pd.notna(row[col]):
+                vals[f"{key}_{col}"] = f"${float(row[col]):.7f}$"
+        for col in ("max_eta_over_limit", "period_rel", "amplitude_s_rel", "amplitude_theta_rel"):
+            if col in row and pd.notna(row[col]):
+                vals[f"{key}_{col}"] = float(row[col])
+        if "d_gamma_1" in row and pd.notna(row["d_gamma_1"]):
+            vals[f"{key}_hopf_diff"] = float(max(abs(row["d_gamma_1"]), abs(row["d_gamma_2"])))
+    t = tables["timing"]
+    for _, row in t.iterrows():
+        vals[f"auto_{row['reading']}_cycle_time"] = float(row["cycle_wall_time_s"])
+    c = tables["auto_cycles"]
+    if len(c):
+        vals["auto_max_amplitude_s"] = float(c["amplitude_s"].max())
+    write_text(macros(vals, digits=3), output["macros"])
+
+
+def plot_crosscheck(inputs, outputs) -> None:
+    """Figures: amplitude of s and period against gamma, AUTO-07p (lines) and hpu (markers), Hopf points."""
+    from hpu.io import read_table
+    from hpu.plots import figure, save_figure
+
+    auto = read_table(inputs["auto"], required=("reading", *AMPLITUDE_COLUMNS))
+    ref = read_table(inputs["hpu"], required=("reading", *AMPLITUDE_COLUMNS))
+    hopf = read_table(inputs["hopf"], required=("reading", "source", "gamma"))
+    from matplotlib.lines import Line2D
+
+    for what, ylabel, out in (
+        ("amplitude_s", r"peak-to-peak amplitude of $s$ [p.u.]", outputs["amplitude"]),
+        ("period", r"period $T$ [s]", outputs["period"]),
+    ):
+        fig, ax = figure()
+        handles = []
+        for k, (name, a) in enumerate(auto.groupby("reading", sort=False)):
+            color = f"C{k}"
+            hp = hopf[(hopf["reading"] == name) & (hopf["source"] == "auto07p")].sort_values("gamma")
+            ends = pd.DataFrame({"gamma": hp["gamma"], what: 0.0 if what == "amplitude_s" else 2 * np.pi / hp["omega"]})
+            a = pd.concat([a[["gamma", what]], ends]).sort_values("gamma")
+            ax.plot(a["gamma"], a[what], "-", color=color)
+            r = ref[ref["reading"] == name]
+            ax.plot(r["gamma"], r[what], "o", mfc="none", color=color)
+            ax.plot(ends["gamma"], ends[what], "D", color=color, ms=4)
+            handles.append(Line2D([], [], color=color, label=name.replace("_", " ")))
+        handles += [
+            Line2D([], [], color="k", label="AUTO-07p, user points"),
+            Line2D([], [], color="k", marker="o", mfc="none", ls="none", label="hpu shooting"),
+            Line2D([], [], color="k", marker="D", ms=4, ls="none", label="Hopf points (AUTO-07p)"),
+        ]
+        ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+        ax.set_ylabel(ylabel)
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        save_figure(fig, out[0], out[1])

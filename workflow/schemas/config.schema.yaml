@@ -172,3 +172,30 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
+      auto07p:
+        type: object
+        additionalProperties: false
+        required: [in_report, readings, gamma_min, gamma_max, n_gammas, n_shooting, ntst, ncol, eps, epss,
+                   ds_equilibria, ds_cycles, dsmax_cycles, nmx_cycles]
+        properties:
+          in_report: {type: boolean}
+          readings:
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+            additionalProperties:
+              type: object
+              propertyNames: {pattern: "^(model|parameters)\\."}
+              additionalProperties: {type: [string, number, boolean]}
+          gamma_min: {$ref: '#/$defs/gamma'}
+          gamma_max: {$ref: '#/$defs/gamma'}
+          n_gammas: {type: integer, minimum: 1, maximum: 1000}
+          n_shooting: {type: integer, minimum: 1, maximum: 1000}
+          ntst: {type: integer, minimum: 2, maximum: 2000}
+          ncol: {type: integer, minimum: 2, maximum: 7}
+          eps: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4}
+          epss: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+          ds_equilibria: {type: number, exclusiveMinimum: 0, maximum: 1}
+          ds_cycles: {type: number, exclusiveMinimum: 0}
+          dsmax_cycles: {type: number, exclusiveMinimum: 0}
+          nmx_cycles: {type: integer, minimum: 1, maximum: 100000}

@@ -1,0 +1,11 @@
+"""Cross-check against AUTO-07p for each configured reading. Thin: calls hpu.auto07p."""
+
+from pathlib import Path
+
+from hpu import auto07p
+from hpu.workflow import script_config, stdout_to_log
+
+config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+with stdout_to_log(snakemake):  # noqa: F821
+    tables = auto07p.crosscheck_tables(config, Path(snakemake.params.workdir))  # noqa: F821
+auto07p.write_crosscheck(tables, snakemake.output)  # noqa: F821
