@@ -30,7 +30,6 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -68,10 +67,7 @@ def missing_reason() -> str | None:
         return "gfortran is not on PATH (apt-get install gfortran)"
     libs = sorted((auto_dir() / "lib").glob("*.o"))
     if not libs:
-        return (
-            f"AUTO-07p's library objects are not in {auto_dir() / 'lib'} "
-            "(apt-get install auto-07p, or set AUTO_DIR)"
-        )
+        return f"AUTO-07p's library objects are not in {auto_dir() / 'lib'} (apt-get install auto-07p, or set AUTO_DIR)"
     return None
 
 
@@ -119,7 +115,9 @@ class ModelLibrary:
         x = np.ascontiguousarray(x, dtype=np.float64)
         J = np.zeros((9, 9), order="F")
         fu, fm = np.empty(9), np.empty(9)
-        self._lib.hpu_jac(self._ptr(x), U, mu_0, self._ptr(self.P), J.ctypes.data_as(self._dp), self._ptr(fu), self._ptr(fm))
+        self._lib.hpu_jac(
+            self._ptr(x), U, mu_0, self._ptr(self.P), J.ctypes.data_as(self._dp), self._ptr(fu), self._ptr(fm)
+        )
         return np.array(J), fu, fm
 
     def mu_0(self, gamma: float) -> tuple[float, float]:
@@ -158,7 +156,9 @@ def operating_equilibrium(p: Parameters, gamma: float) -> np.ndarray:
     U = gamma * p.U_nom
     bal = solve_balance(U, p)
     if bal.saturated or bal.status != "ok":
-        raise AutoError(f"gamma={gamma}: the balance equation saturates or fails ({bal}); mu_0(gamma) is not smooth there")
+        raise AutoError(
+            f"gamma={gamma}: the balance equation saturates or fails ({bal}); mu_0(gamma) is not smooth there"
+        )
     return model.steady_state(U, 0.0, bal.mu_0, p)
 
 
@@ -389,8 +389,14 @@ def parse_fort7(text: str) -> pd.DataFrame:
         br, pt, ty, lab = (int(v) for v in parts[:4])
         vals = [float(v) for v in parts[4:]]
         rows.append(
-            {"branch": abs(br), "point": abs(pt), "type": POINT_TYPES.get(ty, str(ty)) if ty else "", "label": lab,
-             "stable": pt < 0, **{f"c{i}": v for i, v in enumerate(vals)}}  # fmt: skip
+            {
+                "branch": abs(br),
+                "point": abs(pt),
+                "type": POINT_TYPES.get(ty, str(ty)) if ty else "",
+                "label": lab,
+                "stable": pt < 0,
+                **{f"c{i}": v for i, v in enumerate(vals)},
+            }  # fmt: skip
         )
     return pd.DataFrame(rows)
 
@@ -460,7 +466,9 @@ class AutoSettings:
     def from_config(cls, section: dict) -> "AutoSettings":
         unknown = set(section) - set(cls.__dataclass_fields__)
         if unknown:
-            raise ValueError(f"analysis.auto07p: unknown key(s) {sorted(unknown)}; allowed: {sorted(cls.__dataclass_fields__)}")
+            raise ValueError(
+                f"analysis.auto07p: unknown key(s) {sorted(unknown)}; allowed: {sorted(cls.__dataclass_fields__)}"
+            )
         return cls(**section)
 
 
@@ -557,7 +565,8 @@ def continue_cycles(
              NMX=s.nmx_cycles, EPSL=s.eps, EPSU=s.eps, EPSS=s.epss, DS=s.ds_cycles, DSMIN=1e-8,
              DSMAX=s.dsmax_cycles, RL0=float(rl0), RL1=float(rl1), STOP=["BP1"], UZR=uzr)  # fmt: skip
     r = run(am, c, restart=eq_run.fort8)
-    stable = dict(zip(zip(r.branch["branch"], r.branch["point"]), r.branch["stable"], strict=True))
+    keys = zip(r.branch["branch"], r.branch["point"], strict=True)
+    stable = dict(zip(keys, r.branch["stable"], strict=True))
     rows = []
     for sol in r.solutions:
         if sol.type != "UZ":
@@ -658,7 +667,14 @@ class ShootingOrbit:
         return self.max_abs_floquet < 1.0
 
 
-def reference_orbit(p: Parameters, gamma: float, x0: np.ndarray, T0: float, rtol: float = 1e-12, maxiter: int = 20):
+#: tolerance of the shooting integration and the residual it must reach (max |phi_T(x0) - x0| / scale)
+SHOOTING_RTOL = 1e-12
+SHOOTING_RESIDUAL = 1e-10
+
+
+def reference_orbit(
+    p: Parameters, gamma: float, x0: np.ndarray, T0: float, rtol: float = SHOOTING_RTOL, maxiter: int = 20
+) -> ShootingOrbit:
     """Simple shooting with Newton on (x(0) with s(0) = 0, T): phi_T(x0) = x0.
 
     Integrates the state and its variational equation with DOP853 (``rtol``, atol = rtol
@@ -773,7 +789,7 @@ def crosscheck(
         sol = next(x for x in cyc.solutions if x.label == row["label"])
         X = np.array([am.x_of(y, sol.par[0]) for y in sol.y])
         orb = reference_orbit(p, float(row["gamma"]), X[int(np.argmin(np.abs(X[:, 1])))], float(row["period"]))
-        ok = orb.residual < 1e-10
+        ok = orb.residual < SHOOTING_RESIDUAL
         rows.append({"reading": reading, "gamma": orb.gamma, "period": orb.period, "amplitude_s": orb.amplitude_s,
                      "amplitude_theta": orb.amplitude_theta, "max_abs_floquet": orb.max_abs_floquet,
                      "stable": orb.stable, "residual": orb.residual,
@@ -781,7 +797,9 @@ def crosscheck(
     hpu_cycles = pd.DataFrame(rows)
     diff = compare_amplitude(hpu_cycles, table)
     diff.insert(0, "reading", reading)
-    diff["eta_over_limit"] = [float(table.loc[np.argmin(np.abs(table["gamma"] - g)), "eta_over_limit"]) for g in diff["gamma"]]
+    diff["eta_over_limit"] = [
+        float(table.loc[np.argmin(np.abs(table["gamma"] - g)), "eta_over_limit"]) for g in diff["gamma"]
+    ]
     return CrossCheck(reading, hopf, table, hpu_cycles, diff, cyc.wall_time)
 
 
@@ -810,8 +828,9 @@ def crosscheck_tables(config: dict, workdir: str | os.PathLike) -> dict[str, pd.
         out["auto_cycles"].append(cc.auto_cycles)
         out["hpu_cycles"].append(cc.hpu_cycles)
         out["differences"].append(cc.differences)
-        out["timing"].append(pd.DataFrame([{"reading": name, "cycle_wall_time_s": cc.cycle_wall_time,
-                                            "n_user_points": len(cc.auto_cycles), "ntst": s.ntst, "ncol": s.ncol}]))  # fmt: skip
+        timing = {"reading": name, "cycle_wall_time_s": cc.cycle_wall_time, "n_user_points": len(cc.auto_cycles),
+                  "ntst": s.ntst, "ncol": s.ncol}  # fmt: skip
+        out["timing"].append(pd.DataFrame([timing]))
         out["summary"].append(_summary(name, overrides, cc))
     return {k: pd.concat(v, ignore_index=True) for k, v in out.items()}
 
@@ -843,8 +862,11 @@ def _summary(name: str, overrides: dict, cc: CrossCheck) -> pd.DataFrame:
     return pd.DataFrame([row])
 
 
-def write_crosscheck(tables: dict[str, pd.DataFrame], output) -> None:
-    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.tex)."""
+def write_crosscheck(tables: dict[str, pd.DataFrame], output, section: dict | None = None) -> None:
+    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.tex).
+
+    ``section`` is ``config["analysis"]["auto07p"]``; its settings become macros too.
+    """
     from hpu.io import write_csv, write_text
     from hpu.tex import macros, tabular
 
@@ -854,7 +876,8 @@ def write_crosscheck(tables: dict[str, pd.DataFrame], output) -> None:
     columns = {"reading": "reading", "gamma_1": r"$\gamma_1$", "d_gamma_1": r"$\Delta\gamma_1$",
                "gamma_2": r"$\gamma_2$", "d_gamma_2": r"$\Delta\gamma_2$", "period_rel": r"$\delta T$",
                "amplitude_s_rel": r"$\delta A_s$", "amplitude_theta_rel": r"$\delta A_\theta$",
-               "stability": "stab.", "max_eta_over_limit": r"$\max|\eta|/\rho$", "within_tolerance": "pass"}  # fmt: skip
+               "stability": "stab.", "max_eta_over_limit": r"$\max|\eta|/\rho$",
+               "within_tolerance": "pass"}  # fmt: skip
     shown = summ.reindex(columns=list(columns)).copy()
     for col in ("gamma_1", "gamma_2"):  # Hopf gammas with the digits that the 1e-6 comparison needs
         shown[col] = [f"{g:.7f}" if pd.notna(g) else "--" for g in shown[col]]
@@ -877,6 +900,26 @@ def write_crosscheck(tables: dict[str, pd.DataFrame], output) -> None:
                 vals[f"{key}_{col}"] = float(row[col])
         if "d_gamma_1" in row and pd.notna(row["d_gamma_1"]):
             vals[f"{key}_hopf_diff"] = float(max(abs(row["d_gamma_1"]), abs(row["d_gamma_2"])))
+    vals["auto_shooting_rtol"] = SHOOTING_RTOL
+    vals["auto_shooting_residual"] = SHOOTING_RESIDUAL
+    for _, row in summ.iterrows():
+        key = f"auto_{row['reading']}"
+        if "all_stable_auto" in row and pd.notna(row["all_stable_auto"]):
+            vals[f"{key}_stability_text"] = (
+                "every cycle of the family is stable, so both Hopf bifurcations are supercritical"
+                if row["all_stable_auto"]
+                else "some cycles of the family are unstable"
+            )
+        if "max_eta_over_limit" in row and pd.notna(row["max_eta_over_limit"]):
+            eta = float(row["max_eta_over_limit"])
+            vals[f"{key}_limiter_text"] = (
+                f"the rate limiter stays inactive (its input reaches at most {eta:.3g} of its limit)"
+                if eta < 1
+                else f"the rate limiter saturates on part of the orbits (its input reaches {eta:.3g} times its limit)"
+            )
+    for key in ("ntst", "ncol", "eps", "epss", "n_gammas", "n_shooting"):
+        if section is not None:
+            vals[f"auto_{key}"] = section[key]
     t = tables["timing"]
     for _, row in t.iterrows():
         vals[f"auto_{row['reading']}_cycle_time"] = float(row["cycle_wall_time_s"])

@@ -112,9 +112,7 @@ def governor_functions(prog: Program):
 # ---------------------------------------------------------------------------
 def _symbolic_numpy() -> types.SimpleNamespace:
     """The few numpy names :func:`hpu.model.rhs` uses, acting on SymPy expressions."""
-    return types.SimpleNamespace(
-        sin=sp.sin, cos=sp.cos, sqrt=sp.sqrt, empty_like=lambda a: [sp.S.Zero] * len(a)
-    )
+    return types.SimpleNamespace(sin=sp.sin, cos=sp.cos, sqrt=sp.sqrt, empty_like=lambda a: [sp.S.Zero] * len(a))
 
 
 def _retarget(func, **names):

@@ -193,8 +193,10 @@ def test_cycles_agree(auto_result):
 # no AUTO needed
 # ---------------------------------------------------------------------------
 def test_compare_amplitude_matches_by_gamma_and_keeps_unmatched_rows():
-    auto = pd.DataFrame({"gamma": [0.87, 0.88], "period": [0.4, 0.5], "amplitude_s": [1.0, 2.0],
-                         "amplitude_theta": [1.0, 2.0], "max_abs_floquet": [0.9, 0.9], "stable": [True, True]})  # fmt: skip
+    auto = pd.DataFrame(
+        {"gamma": [0.87, 0.88], "period": [0.4, 0.5], "amplitude_s": [1.0, 2.0], "amplitude_theta": [1.0, 2.0],
+         "max_abs_floquet": [0.9, 0.9], "stable": [True, True]}
+    )  # fmt: skip
     hpu = auto.copy()
     hpu.loc[0, "amplitude_s"] = 1.001
     hpu.loc[1, "gamma"] = 0.885
