@@ -87,13 +87,22 @@ def test_traced_rhs_equals_python_rhs(flux, deadband, inertia, form):
     p = _params(flux, deadband, inertia, form)
     prog, f = codegen.symbolic_rhs(p)
     P = model.pack(p)
-    U, mu_0, states = _random_states(p, 0.9, 20, np.random.default_rng(0))
-    subs_p = dict(zip(codegen.P_SYMBOLS, P, strict=True))
+    U, mu_0, states = _random_states(p, 0.9, 50, np.random.default_rng(0))
+    args = [
+        *codegen.P_SYMBOLS,
+        *codegen.X_SYMBOLS,
+        codegen.U_SYMBOL,
+        codegen.MU0_SYMBOL,
+        *(t for t, _ in prog.statements),
+    ]
+    stmts = [sp.lambdify(args, e, modules="math") for _, e in prog.statements]
+    rhs = [sp.lambdify(args, e, modules="math") for e in f]
+    n_fixed = len(args) - len(stmts)
     for x in states:
-        vals = {**subs_p, **dict(zip(codegen.X_SYMBOLS, x, strict=True)), codegen.U_SYMBOL: U, codegen.MU0_SYMBOL: mu_0}
-        for t, e in prog.statements:
-            vals[t] = float(e.subs(vals))
-        got = np.array([float(sp.sympify(e).subs(vals)) for e in f])
+        vals = [*P, *x, U, mu_0] + [0.0] * len(stmts)
+        for k, fn in enumerate(stmts):
+            vals[n_fixed + k] = float(fn(*vals))
+        got = np.array([fn(*vals) for fn in rhs], dtype=float)
         ref = model.rhs(x, U, mu_0, P)
         scale = np.abs(model.jacobian(x, U, mu_0, P)) @ np.abs(x) + np.abs(ref)
         assert np.all(np.abs(got - ref) <= 1e-13 * scale), (got - ref) / scale
@@ -107,6 +116,13 @@ def test_generated_fortran_equals_python_rhs(tmp_path, flux, deadband, inertia, 
     lib = auto07p.compile_model_library(p, tmp_path)
     P = model.pack(p)
     U, mu_0, states = _random_states(p, 0.9, 200, np.random.default_rng(1))
+    X = np.array(states)
+    mu, eta = mu_0 + X[:, 8], -p.sigma * X[:, 1] - X[:, 8]
+    cases = {"mu < mu_min": mu < p.mu_min, "mu > mu_max": mu > p.mu_max, "eta < rho_o": eta < p.rho_o,
+             "eta > rho_c": eta > p.rho_c, "inside deadband": np.abs(X[:, 1]) < 0.5 * p.z,
+             "linear governor": (np.abs(eta) < p.rho_c) & (mu > p.mu_min) & (mu < p.mu_max)}  # fmt: skip
+    for name, hit in cases.items():
+        assert hit.any(), f"the random states never reach the case {name}"
     for x in states:
         ref = model.rhs(x, U, mu_0, P)
         J = model.jacobian(x, U, mu_0, P)
