@@ -26,6 +26,7 @@ Eigenvalues and Floquet multipliers are invariant under this change of variables
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import os
 import re
 import shutil
@@ -143,7 +144,8 @@ def compile_model_library(p: Parameters, workdir: str | os.PathLike) -> ModelLib
     tag = f"{p.deadband}_{p.governor_form}"
     src = workdir / f"hpu_model_{tag}.f90"
     src.write_text(gen.source)
-    lib = workdir / f"libhpu_model_{tag}_{abs(hash(gen.source)) % 10**8}.so"
+    digest = hashlib.sha256(gen.source.encode()).hexdigest()[:12]
+    lib = workdir / f"libhpu_model_{tag}_{digest}.so"  # distinct per source: ctypes caches by path
     _gfortran(["-O2", "-fPIC", "-shared", src.name, "-o", lib.name, "-J", "."], workdir)
     return ModelLibrary(lib, p)
 
@@ -586,7 +588,12 @@ def continue_cycles(
         }
         row["status"] = "ok" if mult is not None else "no Floquet multipliers in fort.9"
         rows.append(row)
-    return r, pd.DataFrame(rows)
+    end = r.branch["type"].iloc[-1] if len(r.branch) else "no points"
+    for g in uzr.get(1, []):
+        if not any(abs(row["gamma"] - g) <= 1e-9 * max(1.0, abs(g)) for row in rows):
+            rows.append({"gamma": g, "status": f"AUTO wrote no solution at this gamma (the branch ended with {end!r})"})
+    return r, pd.DataFrame(rows, columns=[*AMPLITUDE_COLUMNS, "label", "point", "eta_over_limit",
+                                          "mu_minus_mu_min", "mu_max_minus_mu", "status"])  # fmt: skip
 
 
 def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_tol: float = 1e-9) -> pd.DataFrame:
@@ -621,12 +628,17 @@ def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_t
 # ---------------------------------------------------------------------------
 # small hpu-side references (until hpu.hopf and hpu.cycles land)
 # ---------------------------------------------------------------------------
-def _critical_real_part(p: Parameters, gamma: float) -> float:
+def critical_pair(p: Parameters, gamma: float) -> complex:
+    """The rightmost eigenvalue with positive imaginary part of hpu.model.jacobian at x_eq(gamma)."""
     U = gamma * p.U_nom
     x = operating_equilibrium(p, gamma)
     ev = np.linalg.eigvals(model.jacobian(x, U, solve_balance(U, p).mu_0, model.pack(p)))
-    cplx = ev[np.abs(ev.imag) > 1e-6]
-    return float(cplx.real.max())
+    cplx = ev[ev.imag > 1e-6]
+    return complex(cplx[np.argmax(cplx.real)])
+
+
+def _critical_real_part(p: Parameters, gamma: float) -> float:
+    return critical_pair(p, gamma).real
 
 
 def reference_hopf_points(p: Parameters, gamma_min: float, gamma_max: float, num: int = 81, xtol: float = 1e-12):
@@ -768,7 +780,9 @@ def crosscheck(
     hopf = pd.concat(
         [
             hopf_auto.assign(reading=reading, source="auto07p")[["reading", "source", "gamma", "omega"]],
-            pd.DataFrame({"reading": reading, "source": "hpu", "gamma": ref, "omega": np.nan}),
+            pd.DataFrame(
+                {"reading": reading, "source": "hpu", "gamma": ref, "omega": [critical_pair(p, g).imag for g in ref]}
+            ),
         ],
         ignore_index=True,
     )
@@ -786,16 +800,23 @@ def crosscheck(
     rows = []
     for i in idx:
         row = table.iloc[i]
+        if row["status"] != "ok":
+            rows.append({"reading": reading, "gamma": row["gamma"], "status": "no AUTO orbit to start from"})
+            continue
         sol = next(x for x in cyc.solutions if x.label == row["label"])
         X = np.array([am.x_of(y, sol.par[0]) for y in sol.y])
-        orb = reference_orbit(p, float(row["gamma"]), X[int(np.argmin(np.abs(X[:, 1])))], float(row["period"]))
+        try:
+            orb = reference_orbit(p, float(row["gamma"]), X[int(np.argmin(np.abs(X[:, 1])))], float(row["period"]))
+        except (np.linalg.LinAlgError, ValueError, RuntimeError) as exc:
+            rows.append({"reading": reading, "gamma": row["gamma"], "status": f"shooting failed: {exc}"})
+            continue
         ok = orb.residual < SHOOTING_RESIDUAL
         rows.append({"reading": reading, "gamma": orb.gamma, "period": orb.period, "amplitude_s": orb.amplitude_s,
                      "amplitude_theta": orb.amplitude_theta, "max_abs_floquet": orb.max_abs_floquet,
                      "stable": orb.stable, "residual": orb.residual,
                      "status": "ok" if ok else f"shooting did not converge (residual {orb.residual:.2e})"})  # fmt: skip
-    hpu_cycles = pd.DataFrame(rows)
-    diff = compare_amplitude(hpu_cycles, table)
+    hpu_cycles = pd.DataFrame(rows, columns=["reading", *AMPLITUDE_COLUMNS, "residual", "status"])
+    diff = compare_amplitude(hpu_cycles[hpu_cycles["status"] == "ok"], table[table["status"] == "ok"])
     diff.insert(0, "reading", reading)
     diff["eta_over_limit"] = [
         float(table.loc[np.argmin(np.abs(table["gamma"] - g)), "eta_over_limit"]) for g in diff["gamma"]
@@ -843,6 +864,8 @@ def _summary(name: str, overrides: dict, cc: CrossCheck) -> pd.DataFrame:
            "n_hopf_auto": len(a), "n_hopf_hpu": len(r)}  # fmt: skip
     if len(a) == len(r) == 2:
         row.update(gamma_1=a[0], gamma_2=a[1], d_gamma_1=a[0] - r[0], d_gamma_2=a[1] - r[1])
+    failures = int((cc.auto_cycles["status"] != "ok").sum() + (cc.hpu_cycles["status"] != "ok").sum())
+    row["failures"] = failures
     d = cc.differences
     if len(d):
         row.update(
@@ -858,6 +881,7 @@ def _summary(name: str, overrides: dict, cc: CrossCheck) -> pd.DataFrame:
             and row["period_rel"] < TOLERANCES["period"]
             and max(row["amplitude_s_rel"], row["amplitude_theta_rel"]) < TOLERANCES["amplitude"]
             and d["stability_agrees"].all()
+            and failures == 0
         )
     return pd.DataFrame([row])
 

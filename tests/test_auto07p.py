@@ -165,6 +165,10 @@ def test_hopf_gammas_agree(auto_result):
     got = np.sort(hopf["gamma"].to_numpy())
     assert got.shape == ref.shape, f"{name}: AUTO found {got}, hpu {ref}"
     assert np.all(np.abs(got - ref) < 1e-6), (name, got, ref)
+    # the crossing frequency: AUTO's 2 pi / PAR(11) at the Hopf point against hpu's eigenvalue
+    omega_auto = hopf.sort_values("gamma")["omega"].to_numpy()
+    omega_hpu = np.array([auto07p.critical_pair(p, g).imag for g in ref])
+    assert np.allclose(omega_auto, omega_hpu, rtol=1e-6, atol=0), (omega_auto, omega_hpu)
     # the equilibrium branch is unstable exactly between the Hopf points
     br = eq.branch
     inside = (br["c0"] > got[0] + 1e-6) & (br["c0"] < got[1] - 1e-6)

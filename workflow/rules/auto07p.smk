@@ -14,11 +14,11 @@ rule auto07p_crosscheck:
         **{name: f"{AUTO07P}/{name}.csv" for name in AUTO07P_TABLES},
         macros=f"{TEX}/macros_auto07p.tex",
         table=f"{TEX}/auto07p_differences.tex",
+        work=directory(f"{AUTO07P}/work"),
     log:
         f"{RESULTS}/logs/auto07p_crosscheck.log",
     params:
         config=stage_config("auto07p"),
-        workdir=f"{AUTO07P}/work",
     conda:
         "../envs/hpu.yaml"
     script:
