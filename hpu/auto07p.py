@@ -382,7 +382,12 @@ def run(am: AutoModel, constants: dict, restart: str | None = None, timeout: flo
 # parsing
 # ---------------------------------------------------------------------------
 def parse_fort7(text: str) -> pd.DataFrame:
-    """fort.7 (the branch): one row per point; ``stable`` from the sign of PT (negative = stable)."""
+    """fort.7 (the branch): one row per point; ``stable`` from the sign of PT (negative = stable).
+
+    The real columns keep AUTO's order as c0, c1, ...: c0 is PAR(ICP(1)) (gamma), c1 the
+    principal solution measure (IPLT), then U(1..) (or their maxima for IPS=2) and, last,
+    the other free parameters of ICP (PAR(11), the period, for IPS=2).
+    """
     rows = []
     for line in text.splitlines():
         parts = line.split()
@@ -478,7 +483,11 @@ def continue_equilibria(am: AutoModel, s: AutoSettings) -> tuple[AutoRun, pd.Dat
     """Continue the operating equilibrium from gamma_start down to ``s.gamma_min`` (IPS=1), Hopf detection on.
 
     Returns the run and a table of Hopf points: gamma, omega (= 2 pi / PAR(11)), label.
+    The equations file uses the unsaturated branch of the balance equation; raises
+    :class:`AutoError` if mu_0 saturates anywhere in [gamma_min, gamma_max].
     """
+    for g in np.linspace(s.gamma_min, s.gamma_max, 201):
+        operating_equilibrium(am.p, float(g))  # raises where the balance saturates
     c = dict(BASE_CONSTANTS, IPS=1, IRS=0, ICP=[1], NTST=s.ntst, NCOL=s.ncol, IAD=3, ISP=1, NMX=5000,
              EPSL=s.eps, EPSU=s.eps, EPSS=s.epss, DS=-abs(s.ds_equilibria), DSMIN=1e-8, DSMAX=abs(s.ds_equilibria),
              RL0=s.gamma_min, RL1=s.gamma_max + 1e-9)  # fmt: skip
