@@ -111,8 +111,34 @@ def governor_functions(prog: Program):
 # tracing
 # ---------------------------------------------------------------------------
 def _symbolic_numpy() -> types.SimpleNamespace:
-    """The few numpy names :func:`hpu.model.rhs` uses, acting on SymPy expressions."""
-    return types.SimpleNamespace(sin=sp.sin, cos=sp.cos, sqrt=sp.sqrt, empty_like=lambda a: [sp.S.Zero] * len(a))
+    """The numpy/math names a right-hand side typically uses, acting on SymPy expressions.
+
+    :func:`hpu.model.rhs` uses sin, cos and empty_like today; the others are there so that a
+    rewrite of the right-hand side with ``math`` functions or preallocated arrays still traces
+    (any other name fails loudly with AttributeError, and the equality tests catch the rest).
+    """
+    return types.SimpleNamespace(
+        sin=sp.sin, cos=sp.cos, tan=sp.tan, exp=sp.exp, log=sp.log, sqrt=sp.sqrt, pi=sp.pi,
+        empty_like=lambda a: [sp.S.Zero] * len(a), zeros_like=lambda a: [sp.S.Zero] * len(a),
+        empty=lambda n, *args, **kw: [sp.S.Zero] * int(n), zeros=lambda n, *args, **kw: [sp.S.Zero] * int(n),
+    )  # fmt: skip
+
+
+def _symbolic_module_function(module, name: str, overrides: dict):
+    """``module.name`` re-bound so that it, and every numba function of ``module`` it calls, runs on SymPy.
+
+    All compiled functions of the module share one globals dict in which numpy/math are
+    :func:`_symbolic_numpy` and each dispatcher is replaced by its re-bound ``py_func``, so
+    helpers calling helpers trace too; ``overrides`` (the governor) take precedence.
+    """
+    glb = dict(vars(module))
+    glb.update(np=_symbolic_numpy(), math=_symbolic_numpy())
+    for key, obj in vars(module).items():
+        py = getattr(obj, "py_func", None)
+        if py is not None:
+            glb[key] = types.FunctionType(py.__code__, glb, py.__name__, py.__defaults__, py.__closure__)
+    glb.update(overrides)
+    return glb[name]
 
 
 def _retarget(func, **names):
@@ -149,13 +175,7 @@ def symbolic_rhs(p: Parameters) -> tuple[Program, list]:
     """
     prog = Program()
     *_, servo = governor_functions(prog)
-    names = {
-        "np": _symbolic_numpy(),
-        "currents": _retarget(model.currents),
-        "turbine_torque": _retarget(model.turbine_torque),
-        "servo_rate": servo,
-    }
-    rhs = _retarget(model.rhs, **names)
+    rhs = _symbolic_module_function(model, "rhs", {"servo_rate": servo})
     return prog, list(rhs(list(X_SYMBOLS), U_SYMBOL, MU0_SYMBOL, symbolic_parameters(p)))
 
 
