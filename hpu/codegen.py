@@ -11,8 +11,8 @@ expressions, and their exact derivatives, as Fortran 95 with
 generated code takes the same ``P`` array as the Python code.
 
 The one piece that cannot be traced is the governor (:mod:`hpu.governor`): its
-saturations branch on the numerical value of their argument. :func:`servo_rate`
-below restates :func:`hpu.governor.servo_rate` as a SymPy ``Piecewise`` (deadband
+saturations branch on the numerical value of their argument. ``servo_rate``
+(in :func:`governor_functions`) restates :func:`hpu.governor.servo_rate` as SymPy ``Piecewise`` statements (deadband
 chi_s, rate limiter chi_rho, stroke saturation chi_mu, stroke stop xi_rho, both
 governor forms). It is the only hand-kept part, and ``tests/test_auto07p.py``
 proves that the compiled Fortran equals :func:`hpu.model.rhs` to round-off at
