@@ -3,8 +3,8 @@
 # missing), a Python venv in .venv, and the hpu package with its test extras.
 # Idempotent: re-running it only installs what is missing.
 #
-#   bash tools/setup.sh            # TeX Live + venv + hpu[test]
-#   HPU_AUTO07P=1 bash tools/setup.sh   # also AUTO-07p and gfortran (cross-checks)
+#   bash tools/setup.sh            # TeX Live, AUTO-07p, gfortran + venv + hpu[test]
+#   HPU_AUTO07P=0 bash tools/setup.sh   # without AUTO-07p and gfortran (the optional cross-check)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,8 +16,8 @@ command -v pdflatex >/dev/null || apt_packages+=(texlive-latex-base texlive-late
 kpsewhich lmodern.sty >/dev/null 2>&1 || apt_packages+=(lmodern)
 kpsewhich tikz.sty >/dev/null 2>&1 || apt_packages+=(texlive-pictures)
 command -v pdftoppm >/dev/null || apt_packages+=(poppler-utils)
-if [ "${HPU_AUTO07P:-0}" = "1" ]; then
-  command -v auto-07p >/dev/null || command -v auto >/dev/null || apt_packages+=(auto-07p)
+if [ "${HPU_AUTO07P:-1}" = "1" ]; then
+  ls /usr/lib/auto-07p/lib/*.o >/dev/null 2>&1 || apt_packages+=(auto-07p)
   command -v gfortran >/dev/null || apt_packages+=(gfortran)
 fi
 if [ ${#apt_packages[@]} -gt 0 ]; then
