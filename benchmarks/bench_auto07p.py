@@ -43,6 +43,7 @@ def main() -> None:
             run, _ = auto07p.continue_cycles(am, eq, int(h["label"].iloc[0]), s, gamma_stop=float(h["gamma"].iloc[1]))
             times.append(run.wall_time)
             n_points = len(run.branch)
+    t_hpu, n_hpu, gammas_hpu, res_hpu = _hpu_branch(config, float(h["gamma"].iloc[0]), args.repeat)
     print(f"AUTO-07p build (codegen + gfortran): {t_build:.2f} s")
     print(f"AUTO-07p equilibria with Hopf detection: {eq.wall_time:.3f} s")
     print(
@@ -50,6 +51,37 @@ def main() -> None:
         f"{min(times):.3f} s (min of {args.repeat}; {n_points} points, NTST={s.ntst}, NCOL={s.ncol}, "
         f"EPSL=EPSU={s.eps:g}, OMP_NUM_THREADS=1)"
     )
+    print(
+        f"hpu cycles (shooting + pseudo-arclength, hpu.cycles.continue_branch), Hopf gamma={gammas_hpu[0]:.7f} -> "
+        f"{gammas_hpu[1]:.7f}: {t_hpu:.3f} s (min of {args.repeat}; {n_hpu} points, max shooting residual {res_hpu:.1e})"
+    )
+    print(f"ratio hpu / AUTO-07p for the same branch: {t_hpu / min(times):.2f} (target <= 2)")
+
+
+def _hpu_branch(config: dict, gamma_from: float, repeat: int):
+    """Wall time of hpu's continuation of the same branch, from the Hopf point at ``gamma_from``."""
+    import numpy as np
+
+    from hpu.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
+
+    p = build_parameters(config)
+    cc = config["analysis"]["cycles"]
+    solver = Solver.from_config(config["analysis"]["solver"])
+    hs = cc["hopf_search"]
+    hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
+    g_start = min((g for g, _, _ in hopf), key=lambda g: abs(g - gamma_from))
+    e1, e2 = cc["start_amplitudes"]
+    times, br = [], []
+    for k in range(repeat + 1):  # the first run compiles (numba cache) and is not counted
+        t0 = time.perf_counter()
+        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
+        br = continue_branch(o1, o2, p, solver, cc["ds"], cc["max_points"], tuple(cc["gamma_bounds"]),
+                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+        if k:
+            times.append(time.perf_counter() - t0)
+    ok = [o for o in br if o.status == "ok"]
+    ends = (g_start, float(np.min([o.gamma for o in ok])) if ok else float("nan"))
+    return min(times), len(ok), ends, max((o.residual for o in ok), default=float("nan"))
 
 
 if __name__ == "__main__":
