@@ -22,6 +22,7 @@ import json
 import math
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
 
@@ -118,6 +119,148 @@ def cmd_eig(args):
     lines = [f"gamma = {args.gamma}: {'stable' if stable else 'unstable'}"]
     lines += [f"  {e.real:+.6e} {e.imag:+.6e}j" for e in ev]
     return "\n".join(lines)
+
+
+def _arguments(*specs):
+    """Attach extra argparse arguments to a command."""
+
+    def deco(fn):
+        fn.arguments = specs
+        return fn
+
+    return deco
+
+
+@command("equilibria", "every equilibrium on theta in [0, 2 pi), refined, with its stability")
+def cmd_equilibria(args):
+    from hpu.equilibria import find_equilibria
+
+    p = _parameters(args)
+    eqs = find_equilibria(args.gamma, p, tol=args.cfg["analysis"]["stability"]["residual_tol"])
+    rows = [
+        {"index": e.index, "theta": e.theta, "mu_0": e.mu_0, "residual": e.residual, "max_real": e.max_real,
+         "stable": e.stable, "status": e.status, "reason": e.reason}
+        for e in eqs
+    ]  # fmt: skip
+    if args.json:
+        return {"gamma": args.gamma, "equilibria": rows}
+    if not rows:
+        return f"gamma = {args.gamma}: no equilibrium"
+    lines = [f"gamma = {args.gamma}: {len(rows)} equilibria (index 0 is the operating one)"]
+    for r in rows:
+        lines.append(
+            f"  [{r['index']}] theta = {r['theta']:.6f} rad  residual {r['residual']:.1e}  "
+            f"max Re lambda = {r['max_real']:+.3e}  {'stable' if r['stable'] else 'unstable'}  {r['status']}"
+        )
+    return "\n".join(lines)
+
+
+@command("hopf", "Hopf points of the operating equilibrium over gamma, with the first Lyapunov coefficient")
+@_arguments(
+    (("--gamma-min",), dict(type=_gamma, default=0.5, help="lower end of the search (default 0.5)")),
+    (("--gamma-max",), dict(type=_gamma, default=1.3, help="upper end of the search (default 1.3)")),
+    (("--num",), dict(type=int, default=161, help="grid points of the bracketing scan (default 161)")),
+)
+def cmd_hopf(args):
+    from hpu.hopf import find_hopf_points
+
+    if not args.gamma_min < args.gamma_max:
+        raise UsageError(f"--gamma-min {args.gamma_min} must be < --gamma-max {args.gamma_max}")
+    if args.num < 2:
+        raise UsageError(f"--num: value {args.num} is out of range; allowed: an integer >= 2")
+    p = _parameters(args)
+    hs = args.cfg["analysis"]["stability"]["hopf"]
+    pts = find_hopf_points(p, np.linspace(args.gamma_min, args.gamma_max, args.num), xtol=hs["xtol"])
+    rows = [
+        {"gamma": h.gamma, "omega": h.omega, "period": h.period, "dRe_dgamma": h.dRe_dgamma, "l1": h.l1,
+         "criticality": h.criticality, "direction": h.direction}
+        for h in pts
+    ]  # fmt: skip
+    if args.json:
+        return {"hopf_points": rows}
+    if not rows:
+        return f"no Hopf point on gamma in [{args.gamma_min}, {args.gamma_max}]"
+    return "\n".join(
+        f"gamma = {r['gamma']:.7f}  omega = {r['omega']:.5f} rad/s  period = {r['period']:.5f} s  "
+        f"dRe/dgamma = {r['dRe_dgamma']:+.4e}  l1 = {r['l1']:+.3e} ({r['criticality']})"
+        for r in rows
+    )
+
+
+@command("simulate", "integrate system (model) from the operating equilibrium (or the paper's start)")
+@_arguments(
+    (("--t-end",), dict(type=_positive("--t-end"), default=1000.0, help="integration time [s] (default 1000)")),
+    (("--ds",), dict(type=float, default=1e-3, help="initial offset of s from the equilibrium (default 1e-3)")),
+    (("--paper-start",), dict(action="store_true", help="start from the paper's initial data instead")),
+    (("--plot",), dict(metavar="FILE.png", help="save a time-series plot")),
+)
+def cmd_simulate(args):
+    from tqdm import tqdm
+
+    from hpu.balance import solve_balance
+    from hpu.model import STATE_NAMES, pack, steady_state
+    from hpu.transient import simulate
+
+    p = _parameters(args)
+    P = pack(p)
+    U = args.gamma * p.U_nom
+    b = solve_balance(U, p)
+    tc = args.cfg["analysis"]["transients"]
+    if args.paper_start:
+        x = np.array(tc["initial_state"], float)
+    else:
+        x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
+        x[1] += args.ds
+    atol = args.cfg["analysis"]["solver"]["rtol"] * np.array(args.cfg["analysis"]["solver"]["state_scale"])
+    n_chunks = max(1, int(np.ceil(args.t_end / 100.0)))
+    ts, Xs = [], []
+    t0 = 0.0
+    for k in tqdm(range(n_chunks), desc="simulate", unit="chunk", disable=args.json or n_chunks < 5, file=sys.stderr):
+        dt = min(100.0, args.t_end - t0)
+        t, X, info = simulate(x, dt, U, b.mu_0, P, tc["method"], tc["rtol"], atol, tc["dt_out"])
+        if info["status"] != "ok":
+            raise UsageError(f"integration failed at t = {t0:.1f} s: {info['reason']}")
+        ts.append(t[(k > 0) :] + t0)
+        Xs.append(X[(k > 0) :])
+        x, t0 = X[-1], t0 + dt
+    t, X = np.concatenate(ts), np.concatenate(Xs)
+    tail = X[t >= 0.8 * t[-1]]
+    out = {"gamma": args.gamma, "t_end": float(t[-1]), "final_state": dict(zip(STATE_NAMES, map(float, X[-1]), strict=True)),
+           "ptp_s_last_20pct": float(np.ptp(tail[:, 1])), "ptp_theta_last_20pct": float(np.ptp(tail[:, 0]))}  # fmt: skip
+    if args.plot:
+        from hpu.plots import figure, save_figure
+
+        fig, axes = figure(nrows=3, sharex=True, figsize=(6.0, 5.0))
+        for ax, i, label in zip(
+            axes, (1, 0, 8), (r"$s$ [p.u.]", r"$\theta_\Delta$ [rad]", r"$\mu_\Delta$ [p.u.]"), strict=True
+        ):
+            ax.plot(t, X[:, i], lw=0.6)
+            ax.set_ylabel(label)
+        axes[-1].set_xlabel("t [s]")
+        axes[0].set_title(f"gamma = {args.gamma}")
+        save_figure(fig, Path(args.plot).with_suffix(".pdf"), args.plot)
+        out["plot"] = args.plot
+    if args.json:
+        return out
+    return "\n".join(f"{k:22s} {v}" for k, v in out.items())
+
+
+@command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
+def cmd_cycle(args):
+    from hpu.cycles import cycle_at_gamma
+
+    o = cycle_at_gamma(args.cfg, args.gamma)
+    if o is None or o.status != "ok":
+        reason = "no converged orbit on the branch" if o is None else o.reason
+        raise UsageError(f"no periodic orbit at gamma = {args.gamma}: {reason}")
+    mult = np.sort(np.abs(o.multipliers))[::-1]
+    nontrivial = mult[np.argsort(np.abs(mult - 1.0))[1:]]
+    out = {"gamma": o.gamma, "period": o.T, "amplitude_s": o.amplitude_s, "amplitude_theta": o.amplitude_theta,
+           "residual": o.residual, "max_abs_floquet_nontrivial": float(nontrivial.max()),
+           "stable": bool(nontrivial.max() < 1.0), "floquet_abs": [float(m) for m in mult]}  # fmt: skip
+    if args.json:
+        return out
+    return "\n".join(f"{k:28s} {v}" for k, v in out.items())
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -103,3 +103,16 @@ def test_macro_names_unique_across_stages(build):
             assert name not in seen, f"\\{name} defined in {seen.get(name)} and {f.name}"
             seen[name] = f.name
     assert len(seen) > 50
+
+
+def test_corrupt_results_file_given_to_a_figure_rule(build, tmp_path):
+    """A garbled amplitude.csv makes the figure rule fail with a message naming the file."""
+    import shutil
+
+    work = tmp_path / "copy"
+    shutil.copytree(build, work, symlinks=True)
+    (work / "results" / "cycles" / "amplitude.csv").write_text("gamma;period\n\x00garbage\n")
+    proc = snakemake(work, "--forcerun", "fig_amplituda", "results/figures/amplituda.pdf", check=False)
+    assert proc.returncode != 0
+    log = (work / "results" / "logs" / "fig_amplituda.log").read_text() + proc.stderr
+    assert "results/cycles/amplitude.csv" in log and "lacks column(s)" in log

@@ -1,0 +1,57 @@
+"""The exploration commands of the hpu console script against the library."""
+
+import json
+
+import numpy as np
+import pytest
+
+from hpu.cli import main
+from hpu.equilibria import find_equilibria
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_equilibria_matches_library(capsys, params):
+    code, out, _ = run(capsys, "equilibria", "--gamma", "0.89", "--json")
+    got = json.loads(out)["equilibria"]
+    ref = find_equilibria(0.89, params)
+    assert code == 0 and [r["theta"] for r in got] == pytest.approx([e.theta for e in ref], abs=1e-12)
+    assert [r["stable"] for r in got] == [e.stable for e in ref]
+
+
+def test_hopf_bad_range(capsys):
+    code, _, err = run(capsys, "hopf", "--gamma-min", "0.9", "--gamma-max", "0.8")
+    assert code == 2 and "--gamma-min 0.9 must be < --gamma-max 0.8" in err
+
+
+def test_hopf_points_bracket_a_sign_change(capsys, params):
+    """Independent check: the critical real part changes sign across each reported gamma."""
+    from hpu.hopf import critical_real_part
+
+    code, out, _ = run(capsys, "hopf", "--gamma-min", "0.8", "--gamma-max", "0.95", "--num", "31", "--json")
+    pts = json.loads(out)["hopf_points"]
+    assert code == 0 and pts
+    for h in pts:
+        lo = critical_real_part(h["gamma"] - 1e-4, params)[0]
+        hi = critical_real_part(h["gamma"] + 1e-4, params)[0]
+        assert lo * hi < 0
+
+
+def test_simulate_plot_and_json(capsys, tmp_path):
+    png = tmp_path / "sim.png"
+    code, out, _ = run(capsys, "simulate", "--gamma", "1.0", "--t-end", "20", "--plot", str(png), "--json")
+    got = json.loads(out)
+    assert code == 0 and png.exists() and png.with_suffix(".pdf").exists()
+    assert got["t_end"] == pytest.approx(20.0)
+    assert np.isfinite(list(got["final_state"].values())).all()
+
+
+def test_simulate_rejects_negative_time(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["simulate", "--t-end", "-5"])
+    assert info.value.code == 2
+    assert "--t-end: value -5.0 is out of range" in capsys.readouterr().err
