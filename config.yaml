@@ -190,3 +190,7 @@ analysis:
     ds_cycles: 0.05            # first step and DSMAX of the cycle run (AUTO's scaled variables)
     dsmax_cycles: 5.0
     nmx_cycles: 3000           # step limit of the cycle run
+  map2d:                       # optional target `snakemake --cores 2 map2d`: stability and cycle amplitude over (gamma, T_c), the case for a cluster
+    gamma_grid: {start: 0.80, stop: 0.95, num: 121}
+    T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
+    chunks: 10                 # Snakemake chunk jobs (rows of T_c, round-robin)

@@ -101,3 +101,7 @@ analysis:
     ds_cycles: 0.05
     dsmax_cycles: 5.0
     nmx_cycles: 3000
+  map2d:
+    gamma_grid: {start: 0.84, stop: 0.92, num: 9}
+    T_c_grid: {start: 4.0, stop: 8.0, num: 3}
+    chunks: 2

@@ -109,6 +109,8 @@ rule fig_stability:
         hopf_alpha=figure("hopf_alpha"),
     log:
         f"{RESULTS}/logs/fig_stability.log",
+    params:
+        config=config_subset("parameters.governor"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -182,7 +182,7 @@ properties:
   analysis:
     type: object
     additionalProperties: false
-    required: [balance, stability, consistent, audit, solver, transients, cycles, auto07p]
+    required: [balance, stability, consistent, audit, solver, transients, cycles, auto07p, map2d]
     properties:
       balance:
         type: object
@@ -391,3 +391,18 @@ properties:
           ds_cycles: {type: number, exclusiveMinimum: 0}
           dsmax_cycles: {type: number, exclusiveMinimum: 0}
           nmx_cycles: {type: integer, minimum: 1, maximum: 100000}
+      map2d:
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, T_c_grid, chunks]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          T_c_grid:
+            type: object
+            additionalProperties: false
+            required: [start, stop, num]
+            properties:
+              start: {$ref: '#/$defs/positive_number'}
+              stop: {$ref: '#/$defs/positive_number'}
+              num: {type: integer, minimum: 1}
+          chunks: {type: integer, minimum: 1}

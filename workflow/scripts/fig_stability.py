@@ -5,7 +5,9 @@ import numpy as np
 from hpu.audit import published_claims
 from hpu.io import read_table
 from hpu.plots import STABLE_STYLE, UNSTABLE_STYLE, figure, save_figure
+from hpu.workflow import script_config
 
+cfg = script_config(snakemake)  # noqa: F821
 inp = snakemake.input  # noqa: F821
 out = snakemake.output  # noqa: F821
 pub = published_claims(inp.published)
@@ -70,8 +72,10 @@ a1.set_title(
     fontsize=7,
 )
 ref = rm[(rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J")]
-T0 = ref["T_c"].iloc[(ref["T_c"] - ref["T_c"].median()).abs().argmin()] if len(ref) else np.nan
-ref = ref[(ref["sigma"] == 1.0) & (ref["T_c"] == T0)] if (ref["sigma"] == 1.0).any() else ref.iloc[0:0]
+# the configured (default) T_c and sigma: always rows of the map (hpu.readings.map_cases include)
+T0 = float(cfg["parameters"]["governor"]["T_c"]["value"])
+S0 = float(cfg["parameters"]["governor"]["sigma"]["value"])
+ref = ref[np.isclose(ref["sigma"], S0) & np.isclose(ref["T_c"], T0)]
 labels = []
 for k, (_, r) in enumerate(ref.iterrows()):
     if np.isfinite(r["gamma_1"]):
@@ -83,7 +87,7 @@ for key, color, z in (("interval_rh_raw", "0.92", 0), ("interval_lsq_rh", "0.7",
 a2.set_yticks(range(len(labels)))
 a2.set_yticklabels(labels, fontsize=6)
 a2.set_xlabel(r"unstable $\gamma$")
-a2.set_title(rf"closed_form, neglected, J, $T_c$={T0:g} s, $\sigma$=1", fontsize=7)
+a2.set_title(rf"closed_form, neglected, J, $T_c$={T0:g} s, $\sigma$={S0:g} (default)", fontsize=7)
 a2.legend(fontsize=6, loc="upper right")
 a2.set_ylim(-0.5, len(labels) + 1.5)
 save_figure(fig, out.readings_map[0], out.readings_map[1])

@@ -1,0 +1,94 @@
+"""A 2-D stability and amplitude map over (gamma, T_c): the scale-out case of the sweeps.
+
+For each servomotor time constant T_c of the grid (one row), every gamma of the grid gets the
+stability of the operating equilibrium (largest real part of its eigenvalues, Sec. "Local
+analysis") and, where a cycle exists, its amplitude: the cycle branch is continued from the
+row's Hopf points (:mod:`hpu.cycles`, shooting and pseudo-arclength continuation) and its
+peak-to-peak amplitudes are interpolated onto the gamma grid. Rows are independent, so the
+map is split into chunks of rows (Snakemake wildcard jobs) and gathered.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hpu.params import Parameters
+
+COLUMNS = ("T_c", "gamma", "max_real", "stable", "amplitude_s", "amplitude_theta", "n_hopf", "status", "reason")
+
+
+def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The gamma and T_c grids of ``analysis.map2d``."""
+    g, t = spec["gamma_grid"], spec["T_c_grid"]
+    return np.linspace(g["start"], g["stop"], g["num"]), np.linspace(t["start"], t["stop"], t["num"])
+
+
+def chunk_rows(n_rows: int, n_chunks: int, chunk: int) -> list[int]:
+    """Row indices of chunk ``chunk`` of ``n_chunks`` (round-robin: similar cost per chunk)."""
+    if not 0 <= chunk < n_chunks:
+        raise ValueError(f"analysis.map2d.chunks: chunk {chunk} is outside 0..{n_chunks - 1}")
+    return list(range(chunk, n_rows, n_chunks))
+
+
+def map_row(config: dict, p: Parameters, T_c: float, gammas: np.ndarray) -> list[dict]:
+    """One row of the map at ``T_c``: stability at every gamma, amplitude where the branch reaches."""
+    from hpu.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
+    from hpu.equilibria import operating_point
+
+    q = p.replace(T_c=float(T_c))
+    rows = []
+    for g in gammas:
+        eq = operating_point(float(g), q)
+        if eq is None or eq.status != "ok":
+            reason = "no operating equilibrium" if eq is None else eq.reason
+            rows.append(_row(T_c, g, np.nan, None, "failed", reason))
+        else:
+            rows.append(_row(T_c, g, eq.max_real, eq.stable, "ok", ""))
+    cc = config["analysis"]["cycles"]
+    solver = Solver.from_config(config["analysis"]["solver"])
+    try:
+        hopf = find_hopf_points(q, gammas[0], gammas[-1], len(gammas))
+    except Exception as exc:  # a failed row is recorded, not fatal to the sweep
+        return [r | {"status": "failed", "reason": f"Hopf search: {type(exc).__name__}: {exc}"} for r in rows]
+    for r in rows:
+        r["n_hopf"] = len(hopf)
+    if not hopf:
+        return rows
+    e1, e2 = cc["start_amplitudes"]
+    g_start = hopf[0][0]
+    o1, o2 = cycle_near_hopf(g_start, q, solver, e1), cycle_near_hopf(g_start, q, solver, e2)
+    if o1.status != "ok" or o2.status != "ok":
+        bad = o1 if o1.status != "ok" else o2
+        for r in rows:
+            if r["stable"] is False:
+                r["reason"] = f"no cycle start: {bad.reason}"
+        return rows
+    br = continue_branch(o1, o2, q, solver, cc["ds"], cc["max_points"], (gammas[0], gammas[-1]),
+                         cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+    ok = sorted((o for o in [o1, o2, *br] if o.status == "ok"), key=lambda o: o.gamma)
+    if len(ok) < 2:
+        return rows
+    gs = np.array([o.gamma for o in ok])
+    a_s = np.array([o.amplitude_s for o in ok])
+    a_t = np.array([o.amplitude_theta for o in ok])
+    for r in rows:
+        if gs[0] <= r["gamma"] <= gs[-1]:
+            r["amplitude_s"] = float(np.interp(r["gamma"], gs, a_s))
+            r["amplitude_theta"] = float(np.interp(r["gamma"], gs, a_t))
+    return rows
+
+
+def _row(T_c, gamma, max_real, stable, status, reason) -> dict:
+    return {"T_c": float(T_c), "gamma": float(gamma), "max_real": float(max_real), "stable": stable,
+            "amplitude_s": 0.0 if stable else np.nan, "amplitude_theta": 0.0 if stable else np.nan,
+            "n_hopf": 0, "status": status, "reason": reason}  # fmt: skip
+
+
+def map_chunk(config: dict, p: Parameters, chunk: int) -> list[dict]:
+    """All rows (T_c values) of one chunk of ``analysis.map2d``."""
+    spec = config["analysis"]["map2d"]
+    gammas, T_cs = grid(spec)
+    out = []
+    for i in chunk_rows(len(T_cs), spec["chunks"], chunk):
+        out += map_row(config, p, T_cs[i], gammas)
+    return out

@@ -1,0 +1,57 @@
+# Optional stage (issue 6): a 2-D stability and amplitude map over (gamma, T_c), at least
+# 10,000 points, in chunk jobs gathered by one rule. Not part of `rule all`:
+#   snakemake --cores 2 map2d            (locally; the time is stated in the README)
+#   snakemake --profile profiles/slurm map2d
+
+MAP2D = f"{RESULTS}/map2d"
+MAP2D_CHUNKS = list(range(config["analysis"]["map2d"]["chunks"]))
+
+
+rule map2d_chunk:
+    output:
+        f"{MAP2D}/chunks/chunk_{{chunk}}.csv",
+    log:
+        f"{RESULTS}/logs/map2d_chunk_{{chunk}}.log",
+    params:
+        config=stage_config("map2d", "cycles", "solver"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/map2d_chunk.py"
+
+
+rule map2d_gather:
+    input:
+        expand(f"{MAP2D}/chunks/chunk_{{chunk}}.csv", chunk=MAP2D_CHUNKS),
+    output:
+        f"{MAP2D}/map.csv",
+    log:
+        f"{RESULTS}/logs/map2d_gather.log",
+    params:
+        sort=["T_c", "gamma"],
+        config=config_subset("analysis.map2d"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/gather_csv.py"
+
+
+rule fig_map2d:
+    input:
+        f"{MAP2D}/map.csv",
+    output:
+        figure("map2d"),
+    log:
+        f"{RESULTS}/logs/fig_map2d.log",
+    params:
+        config=config_subset("analysis.map2d"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/fig_map2d.py"
+
+
+rule map2d:
+    input:
+        rules.map2d_gather.output,
+        rules.fig_map2d.output,

@@ -1,0 +1,26 @@
+"""Figure map2d: largest real part and cycle amplitude over (gamma, T_c), from results/map2d/map.csv."""
+
+import numpy as np
+
+from hpu.io import read_table
+from hpu.plots import figure, save_figure
+from hpu.workflow import script_config
+
+script_config(snakemake)  # noqa: F821
+df = read_table(snakemake.input[0], required=("T_c", "gamma", "max_real", "amplitude_s", "status"))  # noqa: F821
+gam = np.sort(df["gamma"].unique())
+tcs = np.sort(df["T_c"].unique())
+piv = df.pivot_table(index="T_c", columns="gamma", values="amplitude_s", aggfunc="first").reindex(
+    index=tcs, columns=gam
+)
+alpha = df.pivot_table(index="T_c", columns="gamma", values="max_real", aggfunc="first").reindex(index=tcs, columns=gam)
+fig, ax = figure(figsize=(6.0, 3.8))
+mesh = ax.pcolormesh(gam, tcs, piv.to_numpy(), shading="nearest", cmap="viridis")
+if len(gam) > 1 and len(tcs) > 1:
+    ax.contour(gam, tcs, alpha.to_numpy(), levels=[0.0], colors="w", linewidths=1.0)
+n_failed = int((df["status"] != "ok").sum())
+ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+ax.set_ylabel(r"$T_c$ [s]")
+ax.set_title(f"{len(df)} points; white: stability boundary (max Re $\\lambda$ = 0); {n_failed} failed", fontsize=8)
+fig.colorbar(mesh, ax=ax, label="peak-to-peak $s$ of the cycle [p.u.]")
+save_figure(fig, snakemake.output[0], snakemake.output[1])  # noqa: F821
