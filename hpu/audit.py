@@ -890,7 +890,8 @@ def audit_macros(df: pd.DataFrame, manifest: dict) -> str:
     """Macros for the report: status counts, and the published and our value of every claim.
 
     ``\\hpuAuditReproduced`` ... ``\\hpuAuditNotComputed``, ``\\hpuAuditTotal``; for a claim
-    ``interval_lsq_rh``: ``\\hpuPubIntervalLsqRh`` (published) and ``\\hpuOursIntervalLsqRh``.
+    ``interval_lsq_rh``: ``\\hpuPubIntervalLsqRh`` (published), ``\\hpuOursIntervalLsqRh`` and
+    its verdict ``\\hpuStatusIntervalLsqRh``.
     """
     from hpu.tex import macros
 
@@ -900,6 +901,7 @@ def audit_macros(df: pd.DataFrame, manifest: dict) -> str:
     for _, r in df.iterrows():
         values[f"pub_{r['id']}"] = str(r["published"])
         values[f"ours_{r['id']}"] = str(r["ours"])
+        values[f"status_{r['id']}"] = str(r["status"])  # the verdict, for prose that quotes it
     return macros(values)
 
 
