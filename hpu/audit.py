@@ -62,6 +62,7 @@ import pandas as pd
 import yaml
 
 from hpu.io import ResultsFileError, read_table
+from hpu.tex import longtable_head
 
 STATUSES = ("reproduced", "depends on reading", "deviates", "not computed")
 AUDIT_COLUMNS = [
@@ -816,25 +817,13 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
         r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
         r"\textbf{reason} \\"
     )
-    lines = [
-        r"\begin{longtable}{@{}"
-        + "".join(
-            rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.235, 0.105, 0.10, 0.075, 0.11, 0.275)
-        )
-        + "@{}}",
-        r"\caption{Reproduction audit: every number of the paper (manifest \texttt{paper/published.yaml}) against "
-        r"our results (\texttt{results/reproduction.csv}).}\label{tab:audit}\\",
-        r"\toprule",
+    lines = longtable_head(
+        (0.235, 0.105, 0.10, 0.075, 0.11, 0.275),
+        r"Reproduction audit: every number of the paper (manifest \texttt{paper/published.yaml}) against "
+        r"our results (\texttt{results/reproduction.csv}).",
+        "tab:audit",
         head,
-        r"\midrule",
-        r"\endfirsthead",
-        r"\toprule",
-        head,
-        r"\midrule",
-        r"\endhead",
-        r"\bottomrule",
-        r"\endfoot",
-    ]
+    )
     group = None
     for _, r in body.iterrows():
         if r["group"] != group:
@@ -932,22 +921,9 @@ def figure_index(manifest: dict, available: set[str]) -> pd.DataFrame:
 def figure_index_tex(df: pd.DataFrame) -> str:
     """The figure index as a ``longtable``; the label links to the report's figure ``fig:<label>`` if present."""
     head = r"\textbf{label} & \textbf{sec.} & \textbf{caption in the paper} & \textbf{status} & \textbf{how / why} \\"
-    lines = [
-        r"\begin{longtable}{@{}"
-        + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.17, 0.04, 0.31, 0.11, 0.26))
-        + "@{}}",
-        r"\caption{The 18 figures of the paper, by label.}\label{tab:figures}\\",
-        r"\toprule",
-        head,
-        r"\midrule",
-        r"\endfirsthead",
-        r"\toprule",
-        head,
-        r"\midrule",
-        r"\endhead",
-        r"\bottomrule",
-        r"\endfoot",
-    ]
+    lines = longtable_head(
+        (0.17, 0.04, 0.31, 0.11, 0.26), r"The 18 figures of the paper, by label.", "tab:figures", head
+    )
     for _, r in df.iterrows():
         label = rf"\hpufigref{{{r['label']}}}{{\texttt{{\footnotesize {r['label'].replace('_', chr(92) + '_')}}}}}"
         lines.append(

@@ -20,6 +20,7 @@ from hpu.flux import closed_form_matrices, flux_matrices, paper_closed_form_inve
 from hpu.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
 from hpu.model import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
+from hpu.tex import longtable_head
 
 COLUMNS = ["id", "topic", "location", "paper", "evidence", "numbers"]
 G = 9.80665  # standard gravity [m/s^2]
@@ -302,23 +303,13 @@ def evidence_tex(df: pd.DataFrame) -> str:
     from hpu.audit import _esc
 
     head = r"\textbf{\#} & \textbf{inconsistency} & \textbf{the paper says} & \textbf{evidence (our computation)} \\"
-    lines = [
-        r"\begin{longtable}{@{}"
-        + "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in (0.03, 0.20, 0.30, 0.43))
-        + "@{}}",
-        r"\caption{Inconsistencies of the paper, with evidence computed by \texttt{hpu.inconsistencies} "
-        r"(\texttt{results/audit/inconsistencies.csv}).}\label{tab:inconsistencies}\\",
-        r"\toprule",
+    lines = longtable_head(
+        (0.03, 0.20, 0.30, 0.43),
+        r"Inconsistencies of the paper, with evidence computed by \texttt{hpu.inconsistencies} "
+        r"(\texttt{results/audit/inconsistencies.csv}).",
+        "tab:inconsistencies",
         head,
-        r"\midrule",
-        r"\endfirsthead",
-        r"\toprule",
-        head,
-        r"\midrule",
-        r"\endhead",
-        r"\bottomrule",
-        r"\endfoot",
-    ]
+    )
     for i, (_, r) in enumerate(df.iterrows(), start=1):
         topic = rf"{_esc(r['topic'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
         lines.append(f"{i} & {topic} & {_esc(r['paper'])} & {_esc(r['evidence'])}" + r" \\")

@@ -107,3 +107,23 @@ def tabular(
         lines.append(" & ".join(cells) + r" \\")
     lines += ["\\bottomrule", "\\end{tabular}"]
     return "\n".join(lines) + "\n"
+
+
+def longtable_head(widths, caption: str, label: str, head: str) -> list[str]:
+    """The opening lines of a ``longtable`` of ragged-right ``p`` columns (fractions of the line
+    width), with its caption, label and a header repeated on every page."""
+    spec = "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in widths)
+    return [
+        r"\begin{longtable}{@{}" + spec + "@{}}",
+        rf"\caption{{{caption}}}\label{{{label}}}\\",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endfirsthead",
+        r"\toprule",
+        head,
+        r"\midrule",
+        r"\endhead",
+        r"\bottomrule",
+        r"\endfoot",
+    ]
