@@ -14,7 +14,13 @@ default-resources:
   cpus_per_task: 1
   # slurm_account: "myaccount"
   # slurm_partition: "compute"
-set-resources:
-  report:
-    runtime: 15
-    mem_mb: 1000
+set-resources:              # per rule; the chunk rules are the ones a cluster spreads out
+  readings_map_chunk: {runtime: 20, mem_mb: 1500}
+  stability_test_chunk: {runtime: 30, mem_mb: 1500}
+  hidden_chunk: {runtime: 60, mem_mb: 2000}
+  brute_force_point: {runtime: 30, mem_mb: 1500}
+  map2d_chunk: {runtime: 30, mem_mb: 1500}
+  cycle_branch: {runtime: 15, mem_mb: 1500}
+  scenario: {runtime: 30, mem_mb: 3000}     # writes the 16 MB time series
+  auto07p_crosscheck: {runtime: 15, mem_mb: 1500}
+  report: {runtime: 15, mem_mb: 1000}
