@@ -94,7 +94,7 @@ analysis:
       gamma_grid: {start: 0.05, stop: 1.5, num: 59}
   audit:                       # the reproduction audit (paper/published.yaml against the results), issue 5
     manifest: paper/published.yaml
-    require_all: false         # true: the audit rule fails if any claim is 'not computed' (set in the merged DAG)
+    require_all: true          # true: the audit rule fails if any claim is 'not computed' (every stage is in the DAG)
   stability:                   # Sec. "Local analysis": equilibria, linearization, Hopf points, readings map
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}   # equilibria.csv and Fig. eq_lsqnonlin
     residual_tol: 1.0e-10      # relative residual of a refined equilibrium (hpu.equilibria.relative_residual)

@@ -55,26 +55,26 @@ def map_row(config: dict, p: Parameters, T_c: float, gammas: np.ndarray) -> list
     if not hopf:
         return rows
     e1, e2 = cc["start_amplitudes"]
-    g_start = hopf[0][0]
-    o1, o2 = cycle_near_hopf(g_start, q, solver, e1), cycle_near_hopf(g_start, q, solver, e2)
-    if o1.status != "ok" or o2.status != "ok":
-        bad = o1 if o1.status != "ok" else o2
-        for r in rows:
-            if r["stable"] is False:
-                r["reason"] = f"no cycle start: {bad.reason}"
-        return rows
-    br = continue_branch(o1, o2, q, solver, cc["ds"], cc["max_points"], (gammas[0], gammas[-1]),
-                         cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
-    ok = sorted((o for o in [o1, o2, *br] if o.status == "ok"), key=lambda o: o.gamma)
-    if len(ok) < 2:
-        return rows
+    ok, failures = [], []
+    for g_start, _, _ in hopf:  # one branch from each Hopf point; each resolves its own steep end best
+        o1, o2 = cycle_near_hopf(g_start, q, solver, e1), cycle_near_hopf(g_start, q, solver, e2)
+        if o1.status != "ok" or o2.status != "ok":
+            failures.append(f"no cycle start at gamma = {g_start:.6f}: {(o1 if o1.status != 'ok' else o2).reason}")
+            continue
+        br = continue_branch(o1, o2, q, solver, cc["ds"], cc["max_points"], (gammas[0], gammas[-1]),
+                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
+        ok += [o for o in [o1, o2, *br] if o.status == "ok"]
+    ok.sort(key=lambda o: o.gamma)
     gs = np.array([o.gamma for o in ok])
     a_s = np.array([o.amplitude_s for o in ok])
     a_t = np.array([o.amplitude_theta for o in ok])
     for r in rows:
-        if gs[0] <= r["gamma"] <= gs[-1]:
+        if len(ok) >= 2 and gs[0] <= r["gamma"] <= gs[-1]:
             r["amplitude_s"] = float(np.interp(r["gamma"], gs, a_s))
             r["amplitude_theta"] = float(np.interp(r["gamma"], gs, a_t))
+        elif r["stable"] is False:  # unstable, but no computed cycle covers it: say so
+            r["status"] = "no cycle"
+            r["reason"] = "; ".join(failures) or "the cycle branches do not reach this gamma"
     return rows
 
 

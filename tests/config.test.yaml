@@ -15,7 +15,7 @@ analysis:
       gamma_grid: {start: 0.1, stop: 1.5, num: 15}
   audit:
     manifest: paper/published.yaml
-    require_all: false
+    require_all: true
   stability:
     gamma_grid: {start: 0.1, stop: 1.5, num: 15}
     residual_tol: 1.0e-10
