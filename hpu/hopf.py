@@ -19,9 +19,12 @@ computed (l1 depends on the coordinates through the normalisation <q, q> = 1; it
 sign, the criticality, does not). l1 < 0: supercritical (a stable cycle is born on the
 unstable side), l1 > 0: subcritical.
 
-Near a Hopf point the cycle in the coordinates z has x - x0 ~ 2 Re(w q) with
-|w|^2 = -alpha(gamma) / l1; :func:`predicted_amplitude` turns this into the
-amplitude (half peak-to-peak) of each state.
+In Kuznetsov's convention (his eqs. (3.18)-(3.20), Lemma 3.4) l1 = Re c1 / omega: the
+critical coordinate w (x - x0 ~ 2 Re(w q)) obeys w' = (alpha + i omega) w + c1 w |w|^2 + ...,
+so |w|' = |w| (alpha + omega l1 |w|^2) and near a Hopf point the cycle has
+|w|^2 = -alpha(gamma) / (omega l1) + O(alpha^2) (the factor omega comes from the time
+rescaling tau = omega t in the normal form w' = (beta + i) w + l1 w |w|^2, beta = alpha / omega).
+:func:`predicted_amplitude` turns this into the amplitude (half peak-to-peak) of each state.
 """
 
 from __future__ import annotations
@@ -204,7 +207,8 @@ def first_lyapunov(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, h: floa
     """l1 of system (model) at an equilibrium ``x0`` in scaled coordinates z = x / max(|x0|, 1).
 
     Returns (l1, q_x) with q_x the critical eigenvector mapped to physical coordinates,
-    so that x ~ x0 + 2 Re(w q_x) with |w|^2 = -alpha / l1.
+    so that x ~ x0 + 2 Re(w q_x) with |w|^2 = -alpha / (omega l1) (the product
+    |w|^2 l1 does not depend on the scaling of q, so neither does the amplitude).
     """
     sc = np.maximum(np.abs(x0), 1.0)
     z0 = x0 / sc
@@ -220,10 +224,13 @@ def first_lyapunov(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, h: floa
 def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
     """Amplitude (half peak-to-peak) of each state of the cycle near ``hp`` when Re lambda = alpha.
 
-    From the normal form: |w| = sqrt(-alpha / l1) (only where -alpha / l1 > 0), and
-    x - x0 = 2 Re(w q) has amplitude 2 |w| |q_k| in state k. nan where no cycle exists.
+    From the normal form: |w| = sqrt(-alpha / (omega l1)) (only where -alpha / l1 > 0;
+    Kuznetsov's l1 = Re c1 / omega, see the module docstring), and x - x0 = 2 Re(w q) has
+    amplitude 2 |w| |q_k| in state k (peak-to-peak 4 |w| |q_k|). nan where no cycle exists.
+    The relative error is O(alpha) (the next normal-form term, l2 |w|^4, and the gamma
+    dependence of q and l1).
     """
-    r2 = -alpha / hp.l1
+    r2 = -alpha / (hp.omega * hp.l1)
     if not r2 > 0:
         return {n: float("nan") for n in STATE_NAMES}
     return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}

@@ -7,7 +7,16 @@ import pytest
 
 from hpu.audit import published_claims
 from hpu.config import load_config
-from hpu.hopf import critical_real_part, find_hopf_points, lyapunov_coefficient, multilinear_forms
+from hpu.cycles import Solver, cycle_near_hopf
+from hpu.hopf import (
+    HopfPoint,
+    critical_real_part,
+    find_hopf_points,
+    lyapunov_coefficient,
+    multilinear_forms,
+    predicted_amplitude,
+)
+from hpu.model import STATE_NAMES
 from hpu.params import build_parameters
 
 PUBLISHED = Path(__file__).resolve().parents[1] / "paper" / "published.yaml"
@@ -40,6 +49,83 @@ def test_l1_of_normal_form(a, omega, n):
         assert l1 == pytest.approx(2 * a / omega, rel=1e-6)
     else:
         assert np.sign(l1) == np.sign(a)
+
+
+def _embedded_planar(omega, alpha, g20, g11, g02, g21, T):
+    """Jacobian of x' = T F(T^-1 x) in R^9, F = a planar Hopf system (complex form) plus stable modes.
+
+    In y = T^-1 x: z = y_1 + i y_2 obeys z' = (alpha + i omega) z + g20/2 z^2 + g11 z zbar
+    + g02/2 zbar^2 + g21/2 z^2 zbar; y_3..y_9 decay linearly (rates 1..7).
+    """
+    Ti = np.linalg.inv(T)
+
+    def jac(x):
+        y = Ti @ x
+        z = y[0] + 1j * y[1]
+        zb = np.conj(z)
+        f_z = alpha + 1j * omega + g20 * z + g11 * zb + g21 * z * zb
+        f_zb = g11 * z + g02 * zb + 0.5 * g21 * z * z
+        d1, d2 = f_z + f_zb, 1j * (f_z - f_zb)  # dz'/dy_1, dz'/dy_2
+        Jy = np.diag(-np.arange(-1.0, 8.0))
+        Jy[:2, :2] = [[d1.real, d2.real], [d1.imag, d2.imag]]
+        return T @ Jy @ Ti
+
+    return jac
+
+
+def _mixed_scale_transform(seed=3):
+    """A random rotation with state scales 1e-3..1e4 (like the model's states)."""
+    Q, _ = np.linalg.qr(np.random.default_rng(seed).standard_normal((9, 9)))
+    return np.diag(10.0 ** np.linspace(-3, 4, 9)) @ Q
+
+
+@pytest.mark.parametrize(
+    "omega, g20, g11, g02, g21",
+    [(2.0, 0.0, 0.0, 0.0, -1.0 + 0.3j), (14.8, 0.4 - 0.2j, -0.3 + 0.5j, 0.25j, -0.6 - 0.1j), (0.7, 1.0, 1.0, 1.0, 0.5)],
+)
+def test_l1_against_planar_formula_in_9d(omega, g20, g11, g02, g21):
+    """Eq. (3.20) in a 9-D system with scales 1e-3..1e4 against Kuznetsov's planar c1 (eq. (3.18)).
+
+    With x = 2 Re(w q_y) in y (q_y = (1, -i, 0, ...)/2 gives z = w), l1 = Re c1 / omega with
+    c1 = i/(2 omega) (g20 g11 - 2|g11|^2 - |g02|^2/3) + g21/2; renormalising the 9-D eigenvector
+    q = T q_y / |T q_y| to <q, q> = 1 scales l1 by 1/|T q_y|^2.
+    """
+    T = _mixed_scale_transform()
+    jac = _embedded_planar(omega, 0.0, g20, g11, g02, g21, T)
+    c1 = 1j / (2 * omega) * (g20 * g11 - 2 * abs(g11) ** 2 - abs(g02) ** 2 / 3) + g21 / 2
+    q_y = np.zeros(9, complex)
+    q_y[:2] = [0.5, -0.5j]
+    expected = c1.real / omega / np.linalg.norm(T @ q_y) ** 2
+    x0 = np.zeros(9)
+    B, C = multilinear_forms(jac, x0, 1e-2)
+    l1, q, om = lyapunov_coefficient(jac(x0), B, C)
+    assert om == pytest.approx(omega, rel=1e-12)
+    assert l1 == pytest.approx(expected, rel=1e-6)
+
+
+@pytest.mark.parametrize("scaled", [False, True])
+def test_predicted_amplitude_exact_for_cubic_normal_form(scaled):
+    """The cubic normal form z' = (alpha + i omega) z + g21/2 z |z|^2 has the exact cycle
+    |z|^2 = -alpha / Re(g21/2); embedded in 9-D as above, state k oscillates with amplitude
+    |z| |T_k1 - i T_k2|. predicted_amplitude (l1, q at alpha = 0) must give exactly that, also
+    when l1 is computed in scaled coordinates x / s and q mapped back (as in first_lyapunov)."""
+    omega, g21, alpha = 14.8, -0.08 + 0.02j, 1e-4
+    T = _mixed_scale_transform()
+    sc = np.maximum(np.abs(T[:, 0]), 1.0) if scaled else np.ones(9)
+    jac_x = _embedded_planar(omega, 0.0, 0.0, 0.0, 0.0, g21, T)
+
+    def jac(zs):  # Jacobian in the coordinates x / sc
+        return jac_x(sc * zs) * sc[None, :] / sc[:, None]
+
+    # in the raw coordinates <q, q> = 1 puts q on the large states, so T^-1 (h q) ~ 1e-4 h:
+    # a larger step keeps the third differences above rounding (the forms are exact polynomials)
+    B, C = multilinear_forms(jac, np.zeros(9), 1e-2 if scaled else 1.0)
+    l1, q, om = lyapunov_coefficient(jac(np.zeros(9)), B, C)
+    hp = HopfPoint(0.0, om, 2 * np.pi / om, 1.0, l1, "supercritical", "gain", np.zeros(9), sc * q)
+    amp = predicted_amplitude(hp, alpha)
+    r = np.sqrt(-alpha / (g21.real / 2))
+    exact = r * np.abs(T[:, 0] - 1j * T[:, 1])
+    np.testing.assert_allclose([amp[n] for n in STATE_NAMES], exact, rtol=1e-6)
 
 
 @pytest.fixture(scope="module")
@@ -75,3 +161,29 @@ def test_l1_is_step_converged(hopf):
         a = hopf_point_at(hp.gamma, p, h_forms=1e-3).l1
         b = hopf_point_at(hp.gamma, p, h_forms=1e-4).l1
         assert a == pytest.approx(b, rel=1e-3)
+
+
+@pytest.mark.parametrize("epsilon", [1.0, 2.0])
+def test_predicted_amplitude_matches_cycle_branch(hopf, epsilon):
+    """Normal-form amplitude (l1, q at the Hopf point) against the cycle computed by shooting.
+
+    hpu.cycles.cycle_near_hopf solves the periodic boundary-value problem with gamma free at a
+    fixed amplitude epsilon (scaled units) along the critical eigenvector; alpha = Re lambda is
+    then evaluated at the cycle's gamma. The normal form gives |w|^2 = -alpha / (omega l1) with a
+    relative error O(alpha) (terms l2 |w|^4 and the gamma dependence of q, l1): here
+    |w|^2 = -alpha / (omega l1) <= 7e-4 (alpha <= 6e-5, omega |l1| ~ 0.06-0.08), so the correction
+    is of order 1e-3 (measured: 0.01-0.15 % for both points). The tolerance 1 % allows for it and
+    for the gamma accuracy of the shooting Newton (1e-9 in scaled units); the missing factor omega
+    in |w|^2 would be off by sqrt(omega) = 3.85.
+    """
+    p, hps = hopf
+    config = load_config()
+    solver = Solver.from_config(config["analysis"]["solver"])
+    for hp in hps:
+        o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
+        assert o.status == "ok", o.reason
+        alpha = critical_real_part(o.gamma, p)[0]
+        assert 0 < alpha < 6e-5
+        amp = predicted_amplitude(hp, alpha)
+        assert 2 * amp["s"] == pytest.approx(o.amplitude_s, rel=1e-2)
+        assert 2 * amp["theta_D"] == pytest.approx(o.amplitude_theta, rel=1e-2)
