@@ -109,6 +109,7 @@ analysis:
       xtol: 1.0e-6             # Brent tolerance in gamma
       h_transversal: 1.0e-5    # central-difference step in gamma for d Re(lambda)/d gamma
       h_forms: 1.0e-4          # central-difference step (scaled coordinates) for the forms B, C
+      amplitude_check_epsilon: 1.0  # scaled amplitude of the shooting orbit that checks the normal-form amplitude (hpu.hopf.amplitude_check)
     readings_map:
       gamma_grid: {start: 0.5, stop: 1.3, num: 161}
       flux: [printed, closed_form]

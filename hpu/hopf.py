@@ -236,6 +236,35 @@ def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
     return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}
 
 
+def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str = "currents") -> dict:
+    """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
+
+    The orbit is :func:`hpu.cycles.cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
+    scaled units of ``solver`` along the critical eigenvector); alpha = Re lambda is evaluated at
+    its gamma and :func:`predicted_amplitude` at that alpha. The ratio predicted / computed
+    peak-to-peak of s is 1 + O(alpha).
+
+    Returns a dict with alpha, the peak-to-peak s of the prediction and of the orbit, their
+    ratio, and status/reason of the orbit (nan values where it failed).
+    """
+    from hpu.cycles import cycle_near_hopf
+
+    o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
+    if o.status != "ok":
+        nan = float("nan")
+        return {"alpha": nan, "s_pred": nan, "s_cycle": nan, "ratio": nan, "status": o.status, "reason": o.reason}
+    alpha = critical_real_part(o.gamma, p, mg_form)[0]
+    s_pred = 2 * predicted_amplitude(hp, alpha)["s"]
+    return {
+        "alpha": float(alpha),
+        "s_pred": float(s_pred),
+        "s_cycle": float(o.amplitude_s),
+        "ratio": float(s_pred / o.amplitude_s),
+        "status": "ok",
+        "reason": "",
+    }
+
+
 def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
     """Stability tests of the operating equilibrium as functions gamma -> bool (True = unstable).
 

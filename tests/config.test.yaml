@@ -30,6 +30,7 @@ analysis:
       xtol: 1.0e-6
       h_transversal: 1.0e-5
       h_forms: 1.0e-4
+      amplitude_check_epsilon: 1.0
     readings_map:
       gamma_grid: {start: 0.84, stop: 0.92, num: 9}
       flux: [closed_form]

@@ -187,3 +187,16 @@ def test_predicted_amplitude_matches_cycle_branch(hopf, epsilon):
         amp = predicted_amplitude(hp, alpha)
         assert 2 * amp["s"] == pytest.approx(o.amplitude_s, rel=1e-2)
         assert 2 * amp["theta_D"] == pytest.approx(o.amplitude_theta, rel=1e-2)
+
+
+def test_amplitude_check_ratio_near_one(hopf):
+    """hpu.hopf.amplitude_check (the pipeline's number): ratio 1 + O(alpha), as in the test above."""
+    from hpu.hopf import amplitude_check
+
+    p, hps = hopf
+    solver = Solver.from_config(load_config()["analysis"]["solver"])
+    for hp in hps:
+        chk = amplitude_check(hp, p, solver, 1.0)
+        assert chk["status"] == "ok", chk["reason"]
+        assert chk["ratio"] == pytest.approx(1.0, rel=1e-2)
+        assert chk["s_cycle"] > 0 and chk["alpha"] > 0

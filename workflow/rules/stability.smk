@@ -46,7 +46,7 @@ rule hopf_points:
     log:
         f"{RESULTS}/logs/hopf_points.log",
     params:
-        config=stage_config("balance", "stability"),
+        config=stage_config("balance", "stability", "solver"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -241,12 +241,13 @@ properties:
           hopf:
             type: object
             additionalProperties: false
-            required: [gamma_grid, xtol, h_transversal, h_forms]
+            required: [gamma_grid, xtol, h_transversal, h_forms, amplitude_check_epsilon]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               xtol: {$ref: '#/$defs/tolerance'}
               h_transversal: {$ref: '#/$defs/tolerance'}
               h_forms: {$ref: '#/$defs/tolerance'}
+              amplitude_check_epsilon: {type: number, exclusiveMinimum: 0, maximum: 100}
           readings_map:
             type: object
             additionalProperties: false

@@ -3,7 +3,8 @@
 import numpy as np
 import pandas as pd
 
-from hpu.hopf import find_hopf_points, participation_factors, predicted_amplitude, scan_critical
+from hpu.cycles import Solver
+from hpu.hopf import amplitude_check, find_hopf_points, participation_factors, predicted_amplitude, scan_critical
 from hpu.io import write_csv
 from hpu.model import STATE_NAMES, jacobian, pack
 from hpu.params import build_parameters
@@ -13,6 +14,7 @@ cfg = script_config(snakemake)  # noqa: F821
 hc = cfg["analysis"]["stability"]["hopf"]
 mg_form = cfg["analysis"]["balance"]["mg_form"]
 p = build_parameters(cfg)
+solver = Solver.from_config(cfg["analysis"]["solver"])
 labels = {
     "variant": cfg["model"].get("variant", "faithful"),
     **{f"reading_{k}": v for k, v in cfg["model"]["reading"].items()},
@@ -29,6 +31,9 @@ for hp in hps:
     # normal-form amplitude of theta_D and s at Re(lambda) = 1e-4 on the unstable side (for the cycles stage)
     amp = predicted_amplitude(hp, 1e-4)
     row.update({"amp_theta_D_at_alpha_1e-4": amp["theta_D"], "amp_s_at_alpha_1e-4": amp["s"]})
+    # the same prediction against a shooting orbit at small alpha (peak-to-peak s; ratio 1 + O(alpha))
+    chk = amplitude_check(hp, p, solver, hc["amplitude_check_epsilon"], mg_form)
+    row.update({f"amp_check_{k}": chk[k] for k in ("alpha", "s_pred", "s_cycle", "ratio", "status")})
     pf = participation_factors(jacobian(hp.x0, hp.gamma * p.U_nom, hp.mu_0, pack(p)))
     row.update({f"pf_{n}": pf[n] for n in STATE_NAMES})
     rows.append(row)
@@ -47,6 +52,11 @@ cols = (
         "reason",
         "amp_theta_D_at_alpha_1e-4",
         "amp_s_at_alpha_1e-4",
+        "amp_check_alpha",
+        "amp_check_s_pred",
+        "amp_check_s_cycle",
+        "amp_check_ratio",
+        "amp_check_status",
     ]
     + [f"pf_{n}" for n in STATE_NAMES]
 )

@@ -92,10 +92,13 @@ for i in (1, 2):  # defaults where fewer Hopf points exist
     for k in ("gamma", "omega", "period", "dre", "lone"):
         v[f"hopf_{i}_{k}"] = float("nan")
     v[f"hopf_{i}_crit"] = "--"
+    v[f"hopf_{i}_amp_ratio"], v[f"hopf_{i}_amp_alpha"] = float("nan"), float("nan")
 v["hopf_err"], v["hopf_reproduced"] = float("nan"), "not reproduced (fewer than two Hopf points)"
 for i, (_, h) in enumerate(hopf.iterrows(), start=1):
     v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
     v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
+    if "amp_check_ratio" in hopf.columns:  # normal-form / shooting peak-to-peak s at small alpha
+        v[f"hopf_{i}_amp_ratio"], v[f"hopf_{i}_amp_alpha"] = h["amp_check_ratio"], h["amp_check_alpha"]
 if len(hopf) and "pf_theta_D" in hopf.columns:
     h0 = hopf.iloc[0]
     for n in ("theta_D", "s", "psi_d", "psi_q", "mu_D"):
