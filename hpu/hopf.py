@@ -19,7 +19,7 @@ computed (l1 depends on the coordinates through the normalisation <q, q> = 1; it
 sign, the criticality, does not). l1 < 0: supercritical (a stable cycle is born on the
 unstable side), l1 > 0: subcritical.
 
-In Kuznetsov's convention (his eqs. (3.18)-(3.20), Lemma 3.4) l1 = Re c1 / omega: the
+In Kuznetsov's convention (the same book, Ch. 3) l1 = Re c1 / omega: the
 critical coordinate w (x - x0 ~ 2 Re(w q)) obeys w' = (alpha + i omega) w + c1 w |w|^2 + ...,
 so |w|' = |w| (alpha + omega l1 |w|^2) and near a Hopf point the cycle has
 |w|^2 = -alpha(gamma) / (omega l1) + O(alpha^2) (the factor omega comes from the time

@@ -84,7 +84,7 @@ def _mixed_scale_transform(seed=3):
     [(2.0, 0.0, 0.0, 0.0, -1.0 + 0.3j), (14.8, 0.4 - 0.2j, -0.3 + 0.5j, 0.25j, -0.6 - 0.1j), (0.7, 1.0, 1.0, 1.0, 0.5)],
 )
 def test_l1_against_planar_formula_in_9d(omega, g20, g11, g02, g21):
-    """Eq. (3.20) in a 9-D system with scales 1e-3..1e4 against Kuznetsov's planar c1 (eq. (3.18)).
+    """Eq. (3.20) in a 9-D system with scales 1e-3..1e4 against Kuznetsov's c1 of the planar complex form.
 
     With x = 2 Re(w q_y) in y (q_y = (1, -i, 0, ...)/2 gives z = w), l1 = Re c1 / omega with
     c1 = i/(2 omega) (g20 g11 - 2|g11|^2 - |g02|^2/3) + g21/2; renormalising the 9-D eigenvector
