@@ -111,8 +111,8 @@ def test_amplitude_converged_when_tolerance_halved(orbit_B, setup):
 
 
 NOT_PEAK = (
-    "not reproduced: with the default readings the amplitude peaks at gamma ~ 0.877, "
-    "mid-way between the Hopf points 0.863 and 0.891 (see the report)"
+    "not reproduced: with the default readings the amplitude peaks mid-way between the "
+    "Hopf points, not at gamma = 0.89 (audit claim amplitude_peak in the report)"
 )
 
 

@@ -86,7 +86,7 @@ def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
 
 NOT_ABC = (
     "not reproduced: from the paper's initial data phase A settles on the other stable "
-    "equilibrium theta ~ 3.69, which stays stable at 0.89 U_nom (see the report)"
+    "equilibrium near theta_0 + pi, which stays stable at 0.89 U_nom (audit claims scenario_A/B/C)"
 )
 
 
