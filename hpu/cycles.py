@@ -591,21 +591,29 @@ def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]
     return rows, hopf, orbits
 
 
-def cycle_at_gamma(config: dict, gamma: float) -> Orbit | None:
-    """The periodic orbit of the operating equilibrium's branch at ``gamma``.
+def cycles_at_gammas(config: dict, gammas) -> list[Orbit | None]:
+    """The periodic orbits of the operating equilibrium's branch at each of ``gammas``.
 
-    Continues the branch from the Hopf points (:func:`amplitude_branch`), takes the
-    converged orbit nearest ``gamma`` and corrects it by shooting at ``gamma``
-    (:func:`newton_orbit`). None when the branch has no converged orbit.
+    Continues the branch from the Hopf points once (:func:`amplitude_branch`), takes the
+    converged orbit nearest each gamma and corrects it by shooting at that gamma
+    (:func:`newton_orbit`). None where the branch has no converged orbit.
     """
     _, _, orbits = amplitude_branch(config)
     ok = [o for o in orbits if o.status == "ok"]
     if not ok:
-        return None
+        return [None for _ in gammas]
     p = _params(config)
     solver = Solver.from_config(config["analysis"]["solver"])
-    near = min(ok, key=lambda o: abs(o.gamma - gamma))
-    return newton_orbit(near.x0, near.T, gamma, p, solver)
+    out = []
+    for gamma in gammas:
+        near = min(ok, key=lambda o: abs(o.gamma - gamma))
+        out.append(newton_orbit(near.x0, near.T, float(gamma), p, solver))
+    return out
+
+
+def cycle_at_gamma(config: dict, gamma: float) -> Orbit | None:
+    """The periodic orbit of the operating equilibrium's branch at ``gamma`` (:func:`cycles_at_gammas`)."""
+    return cycles_at_gammas(config, [gamma])[0]
 
 
 def respected_branch(config: dict, start: Orbit) -> list[dict]:

@@ -240,3 +240,34 @@ def test_fortran_literals_round_trip():
     for v in (0.1, 1e-300, 25.5e6, -3.0, 1.0 / 3.0, 14.954):
         lit = codegen.fortran_real(v)
         assert float(lit.replace("d", "e")) == v
+
+
+def test_auto_cycles_agree_with_hpu_continuation():
+    """AUTO-07p's cycles against hpu's own pipeline path: the branch continued from the Hopf
+    points by hpu.cycles (as for results/cycles/amplitude.csv) and corrected at AUTO's gammas.
+    Periods to 1e-6 and amplitudes to 1e-4 relative, and the same stability (default reading)."""
+    from hpu.cycles import cycles_at_gammas
+
+    _need_auto()
+    config = load_config()
+    p = build_parameters(config)
+    s = auto07p.AutoSettings()
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as wd:
+        am = auto07p.build(p, wd)
+        eq, hopf = auto07p.continue_equilibria(am, s)
+        h = hopf.sort_values("gamma", ascending=False)
+        g_hi, g_lo = h["gamma"].iloc[0], h["gamma"].iloc[1]
+        gammas = g_lo + (g_hi - g_lo) * np.array([0.15, 0.5, 0.85])
+        _, table = auto07p.continue_cycles(am, eq, int(h["label"].iloc[0]), s, gammas=gammas, gamma_stop=g_lo)
+    assert (table["status"] == "ok").all()
+    orbits = cycles_at_gammas(config, table["gamma"].to_numpy())
+    for (_, a), o in zip(table.iterrows(), orbits, strict=True):
+        assert o is not None and o.status == "ok", o
+        assert o.T == pytest.approx(a["period"], rel=1e-6)
+        assert o.amplitude_s == pytest.approx(a["amplitude_s"], rel=1e-4)
+        assert o.amplitude_theta == pytest.approx(a["amplitude_theta"], rel=1e-4)
+        m = np.abs(o.multipliers)
+        nontrivial = np.delete(m, np.argmin(np.abs(o.multipliers - 1.0)))  # drop the trivial multiplier
+        assert bool(nontrivial.max() < 1.0) == bool(a["stable"])
