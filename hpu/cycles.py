@@ -315,16 +315,8 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
         try:
             d = np.linalg.solve(A, -G)
         except np.linalg.LinAlgError:
-            return Orbit(
-                float(gamma),
-                z * S,
-                float(T),
-                op.U,
-                op.mu_0,
-                status="failed",
-                reason="Newton (Hopf start): singular Jacobian",
-                n_newton=it,
-            )
+            return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
+                         reason="Newton (Hopf start): singular Jacobian", n_newton=it)  # fmt: skip
         # damp large gamma steps (Newton from the linear guess)
         lim = 0.02
         if abs(d[10]) > lim:
@@ -334,17 +326,8 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
             op = operating_point(gamma, p)
             orbit = Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, n_newton=it)
             return _finalize(orbit, P, solver)
-    orbit = Orbit(
-        float(gamma),
-        z * S,
-        float(T),
-        op.U,
-        op.mu_0,
-        status="failed",
-        reason="Newton (Hopf start): no convergence",
-        n_newton=it,
-    )
-    return orbit
+    return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
+                 reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
 
 
 def _unknowns(orbit: Orbit, solver: Solver) -> np.ndarray:

@@ -17,9 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
-from hpu.balance import generator_torque_st, solve_balance, turbine_torque_st
+from hpu.balance import solve_balance
 from hpu.fast import integrate
 from hpu.model import STATE_NAMES, jacobian, pack, rhs, steady_state
 from hpu.params import Parameters
@@ -70,33 +69,19 @@ def simulate(x0, t_end, U, mu_0, P, method: str, rtol: float, atol, dt_out: floa
 
 
 def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
-    """All equilibria on theta in [0, 2 pi) at U = gamma U_nom: roots of M_G(U, theta) = M_T(mu_0).
+    """All equilibria on theta in [0, 2 pi) at U = gamma U_nom, sorted by theta.
 
-    Each dict: theta, theta_D, x (state), max_re (largest real part of the Jacobian's
-    eigenvalues), operating (True for theta = theta_0).
+    A view of :func:`hpu.equilibria.find_equilibria` (refined, classified). Each dict: theta,
+    theta_D, x (state), max_re (largest real part of the Jacobian's eigenvalues), operating
+    (True for the operating equilibrium). ``P`` is accepted for call compatibility.
     """
-    P = pack(p) if P is None else P
-    U = gamma * p.U_nom
-    mu_0 = solve_balance(U, p).mu_0
-    target = turbine_torque_st(mu_0, p)
-    grid = np.linspace(0.0, 2 * np.pi, 4001)
-    g = generator_torque_st(U, grid, p) - target
-    out = []
-    for i in range(grid.size - 1):
-        if g[i] * g[i + 1] < 0.0:
-            th = brentq(lambda t: generator_torque_st(U, t, p) - target, grid[i], grid[i + 1], xtol=1e-14)
-            x = steady_state(U, th - p.theta_0, mu_0, p)
-            re = float(np.max(np.linalg.eigvals(jacobian(x, U, mu_0, P)).real))
-            out.append(
-                {
-                    "theta": th,
-                    "theta_D": th - p.theta_0,
-                    "x": x,
-                    "max_re": re,
-                    "operating": bool(abs(th - p.theta_0) < 1e-6),
-                }
-            )
-    return out
+    from hpu.equilibria import find_equilibria
+
+    rows = [
+        {"theta": e.theta, "theta_D": float(e.x[0]), "x": e.x, "max_re": e.max_real, "operating": e.index == 0}
+        for e in find_equilibria(gamma, p)
+    ]
+    return sorted(rows, key=lambda r: r["theta"])
 
 
 def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int, osc_tol: float, eq_tol: float) -> dict:

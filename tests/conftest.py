@@ -33,3 +33,12 @@ def with_reading(config: dict, **reading) -> dict:
     c = copy.deepcopy(config)
     c["model"]["reading"].update(reading)
     return c
+
+
+def cli_run(capsys, *argv):
+    """Run the hpu console script in-process: (exit code, stdout, stderr)."""
+    from hpu.cli import main
+
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err

@@ -8,11 +8,7 @@ import pytest
 from hpu.balance import solve_balance
 from hpu.cli import main
 
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from .conftest import cli_run as run
 
 
 def test_balance_json_matches_library(capsys, params):

@@ -8,11 +8,7 @@ import pytest
 from hpu.cli import main
 from hpu.equilibria import find_equilibria
 
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from .conftest import cli_run as run
 
 
 def test_equilibria_matches_library(capsys, params):
