@@ -57,7 +57,7 @@ parameters:
   base:                 # per-unit bases the paper leaves open
     S_b:     {value: 711.111e+6, unit: VA, source: "assumption: rated apparent power 640 MW / 0.9 (renatyv/hydropower-model GenModel.m)", note: "The paper defines T_J = J omega_0^2 / S_b but never gives S_b."}
     P_rated: {value: 640.0e+6, unit: W, source: "assumption: renatyv/hydropower-model GenModel.m, rated active power"}
-  consistent:           # model.variant = consistent (issue 7): per-unit bases, rated point, typical governor (hpu.consistent)
+  consistent:           # model.variant = consistent (issue 7): per-unit bases, rated point, typical governor (hpu.model.consistent)
     cos_phi_rated: {value: 0.9, unit: "1", source: "paper Sec. 3: nominal power factor cos = 0.8 ... 0.9 (Karapetyan), 0.9 for the Sayano-Shushenskaya generators", note: "Used as a power factor (S_b = P_rated / 0.9, Q_rated = P_rated tan(phi)), not as the load angle theta_0 the paper makes of it; theta_0 and E_r then follow from the rated point."}
     R_p:     {value: 0.04, unit: p.u., source: "IEEE Working Group, Hydraulic turbine and turbine control models for system dynamic studies, IEEE Trans. PWRS 7(1), 1992 (typical permanent droop R = 0.04, as carried into the IEC CIM GovHydro1 model)", note: "sigma = 1/R_p: the rigid feedback of the paper's governor is the permanent droop."}
     T_g:     {value: 0.5, unit: s, source: "IEEE Working Group 1992 (typical gate-servo time constant T_g = 0.5 s of the PI hydro governor)", note: "T_c of the paper's governor: with the unit rigid feedback, T_c mu' = -sigma s - mu is a first-order lag of time constant T_c from speed to gate."}
@@ -83,7 +83,7 @@ analysis:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
     mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
-  consistent:                  # hpu.consistent.comparison_tables: both variants side by side (issue 7)
+  consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side (issue 7)
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
     spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors
     mg_form: currents
@@ -97,7 +97,7 @@ analysis:
     require_all: true          # true: the audit rule fails if any claim is 'not computed' (every stage is in the DAG)
   stability:                   # Sec. "Local analysis": equilibria, linearization, Hopf points, readings map
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}   # equilibria.csv and Fig. eq_lsqnonlin
-    residual_tol: 1.0e-10      # relative residual of a refined equilibrium (hpu.equilibria.relative_residual)
+    residual_tol: 1.0e-10      # relative residual of a refined equilibrium (hpu.analysis.equilibria.relative_residual)
     linearization:
       gammas: [0.5, 0.8, 0.86, 0.87, 0.88, 0.89, 0.9, 1.0, 1.2]   # python-control vs complex step, printed Jacobian
       control_eps: 1.0e-6      # control.linearize step (its default)
@@ -109,7 +109,7 @@ analysis:
       xtol: 1.0e-6             # Brent tolerance in gamma
       h_transversal: 1.0e-5    # central-difference step in gamma for d Re(lambda)/d gamma
       h_forms: 1.0e-4          # central-difference step (scaled coordinates) for the forms B, C
-      amplitude_check_epsilon: 1.0  # scaled amplitude of the shooting orbit that checks the normal-form amplitude (hpu.hopf.amplitude_check)
+      amplitude_check_epsilon: 1.0  # scaled amplitude of the shooting orbit that checks the normal-form amplitude (hpu.analysis.hopf.amplitude_check)
     readings_map:
       gamma_grid: {start: 0.5, stop: 1.3, num: 161}
       flux: [printed, closed_form]
@@ -121,7 +121,7 @@ analysis:
       chunks: 4                # number of Snakemake chunk jobs of the map
     calibration:
       T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed
-  solver:                      # shared integration and Newton settings (hpu.fast, hpu.cycles, hpu.transient)
+  solver:                      # shared integration and Newton settings (hpu.analysis.integrator, hpu.analysis.cycles, hpu.analysis.transient)
     rtol: 1.0e-10              # DOPRI5 relative tolerance of the periodic-orbit work; atol_i = rtol * state_scale_i
     state_scale: [1.0, 1.0e-2, 1.0e+2, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e+4, 1.0e-2]   # per state, the paper's order
     newton_tol: 1.0e-9         # scaled max-norm of the Newton step or residual

@@ -3,7 +3,7 @@
 Prints the time of the IPS=2 run that starts at the upper Hopf point of the default
 reading and stops at the lower one, with the discretisation and tolerances of
 ``analysis.auto07p`` in config.yaml, no user points (UZR) and one OpenMP thread. The
-lead compares it with hpu's own continuation of the same branch (hpu.cycles).
+lead compares it with hpu's own continuation of the same branch (hpu.analysis.cycles).
 
 Usage: ``PYTHONPATH=. python benchmarks/bench_auto07p.py [--repeat N]``
 """
@@ -14,9 +14,9 @@ import argparse
 import tempfile
 import time
 
-from hpu import auto07p
+from hpu.crosscheck import auto07p
 from hpu.config import load_config
-from hpu.params import build_parameters
+from hpu.model.params import build_parameters
 
 
 def main() -> None:
@@ -52,7 +52,7 @@ def main() -> None:
         f"EPSL=EPSU={s.eps:g}, OMP_NUM_THREADS=1)"
     )
     print(
-        f"hpu cycles (shooting + pseudo-arclength, hpu.cycles.continue_branch), Hopf gamma={gammas_hpu[0]:.7f} -> "
+        f"hpu cycles (shooting + pseudo-arclength, hpu.analysis.cycles.continue_branch), Hopf gamma={gammas_hpu[0]:.7f} -> "
         f"{gammas_hpu[1]:.7f}: {t_hpu:.3f} s (min of {args.repeat}; {n_hpu} points, max shooting residual {res_hpu:.1e})"
     )
     print(f"ratio hpu / AUTO-07p for the same branch: {t_hpu / min(times):.2f} (target <= 2)")
@@ -62,7 +62,7 @@ def _hpu_branch(config: dict, gamma_from: float, repeat: int):
     """Wall time of hpu's continuation of the same branch, from the Hopf point at ``gamma_from``."""
     import numpy as np
 
-    from hpu.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
+    from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
 
     p = build_parameters(config)
     cc = config["analysis"]["cycles"]

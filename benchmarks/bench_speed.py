@@ -2,8 +2,8 @@
 
 Prints, in one run on the same machine:
 
-(a) RHS evaluations per second: compiled ``hpu.model.rhs`` against the plain-numpy
-    reference ``hpu.reference.rhs_reference`` (target >= 20x);
+(a) RHS evaluations per second: compiled ``hpu.model.equations.rhs`` against the plain-numpy
+    reference ``hpu.crosscheck.reference.rhs_reference`` (target >= 20x);
 (b) wall time of the amplitude curve by continuation against brute-force long transients
     at the same gammas to the same accuracy (target >= 50x). Brute force is measured at
     ``--brute-gammas`` of the curve's gammas and extrapolated to all of them (stated);
@@ -31,13 +31,13 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hpu.balance import solve_balance  # noqa: E402
+from hpu.analysis.balance import solve_balance  # noqa: E402
 from hpu.config import load_config  # noqa: E402
-from hpu.cycles import Solver, amplitude_branch, operating_point  # noqa: E402
-from hpu.model import pack, rhs, steady_state  # noqa: E402
-from hpu.params import build_parameters  # noqa: E402
-from hpu.reference import rhs_reference  # noqa: E402
-from hpu.transient import brute_force_amplitude  # noqa: E402
+from hpu.analysis.cycles import Solver, amplitude_branch, operating_point  # noqa: E402
+from hpu.model.equations import pack, rhs, steady_state  # noqa: E402
+from hpu.model.params import build_parameters  # noqa: E402
+from hpu.crosscheck.reference import rhs_reference  # noqa: E402
+from hpu.analysis.transient import brute_force_amplitude  # noqa: E402
 
 
 def bench_rhs(n: int = 200_000) -> tuple[float, float]:

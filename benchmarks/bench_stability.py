@@ -13,11 +13,11 @@ import time
 import numpy as np
 
 from hpu.config import load_config
-from hpu.equilibria import find_equilibria, operating_point
-from hpu.linear import charpoly_exact, linearize_control, routh_hurwitz
-from hpu.model import jacobian, pack
-from hpu.params import build_parameters
-from hpu.readings import run_case
+from hpu.analysis.equilibria import find_equilibria, operating_point
+from hpu.analysis.linear import charpoly_exact, linearize_control, routh_hurwitz
+from hpu.model.equations import jacobian, pack
+from hpu.model.params import build_parameters
+from hpu.analysis.readings_map import run_case
 
 
 def timeit(f, n):

@@ -68,14 +68,14 @@ def _positive(name: str):
 
 
 def _parameters(args):
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     return build_parameters(args.cfg)
 
 
 @command("params", "derived generator parameters against the printed values")
 def cmd_params(args):
-    from hpu.params import derivation_table
+    from hpu.model.params import derivation_table
 
     rows = derivation_table(args.cfg)
     if args.json:
@@ -90,7 +90,7 @@ def cmd_params(args):
 
 @command("balance", "mu_0 from the balance equation M_T(mu_0) = M_G(U, theta_0)")
 def cmd_balance(args):
-    from hpu.balance import power, solve_balance
+    from hpu.analysis.balance import power, solve_balance
 
     p = _parameters(args)
     U = args.gamma * p.U_nom
@@ -104,8 +104,8 @@ def cmd_balance(args):
 
 @command("eig", "eigenvalues of the Jacobian at the operating equilibrium theta = theta_0")
 def cmd_eig(args):
-    from hpu.balance import solve_balance
-    from hpu.model import jacobian, pack, steady_state
+    from hpu.analysis.balance import solve_balance
+    from hpu.model.equations import jacobian, pack, steady_state
 
     p = _parameters(args)
     U = args.gamma * p.U_nom
@@ -133,7 +133,7 @@ def _arguments(*specs):
 
 @command("equilibria", "every equilibrium on theta in [0, 2 pi), refined, with its stability")
 def cmd_equilibria(args):
-    from hpu.equilibria import find_equilibria
+    from hpu.analysis.equilibria import find_equilibria
 
     p = _parameters(args)
     eqs = find_equilibria(args.gamma, p, tol=args.cfg["analysis"]["stability"]["residual_tol"])
@@ -162,7 +162,7 @@ def cmd_equilibria(args):
     (("--num",), dict(type=int, default=161, help="grid points of the bracketing scan (default 161)")),
 )
 def cmd_hopf(args):
-    from hpu.hopf import find_hopf_points
+    from hpu.analysis.hopf import find_hopf_points
 
     if not args.gamma_min < args.gamma_max:
         raise UsageError(f"--gamma-min {args.gamma_min} must be < --gamma-max {args.gamma_max}")
@@ -197,9 +197,9 @@ def cmd_hopf(args):
 def cmd_simulate(args):
     from tqdm import tqdm
 
-    from hpu.balance import solve_balance
-    from hpu.model import STATE_NAMES, pack, steady_state
-    from hpu.transient import simulate
+    from hpu.analysis.balance import solve_balance
+    from hpu.model.equations import STATE_NAMES, pack, steady_state
+    from hpu.analysis.transient import simulate
 
     p = _parameters(args)
     P = pack(p)
@@ -228,7 +228,7 @@ def cmd_simulate(args):
     out = {"gamma": args.gamma, "t_end": float(t[-1]), "final_state": dict(zip(STATE_NAMES, map(float, X[-1]), strict=True)),
            "ptp_s_last_20pct": float(np.ptp(tail[:, 1])), "ptp_theta_last_20pct": float(np.ptp(tail[:, 0]))}  # fmt: skip
     if args.plot:
-        from hpu.plots import figure, save_figure
+        from hpu.report.plots import figure, save_figure
 
         fig, axes = figure(nrows=3, sharex=True, figsize=(6.0, 5.0))
         for ax, i, label in zip(
@@ -247,7 +247,7 @@ def cmd_simulate(args):
 
 @command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
 def cmd_cycle(args):
-    from hpu.cycles import cycle_at_gamma
+    from hpu.analysis.cycles import cycle_at_gamma
 
     o = cycle_at_gamma(args.cfg, args.gamma)
     if o is None or o.status != "ok":

@@ -12,7 +12,7 @@
 # Claim keys:
 #   id, group, claim (short text), location, value (number | [a, b] | list | word | bool),
 #   unit, tolerance (absolute; a list gives one per interval end), check: {function: a name
-#   in hpu.audit.CHECKS, inputs: {name: results file}, args: {...}}; optional calibrated:
+#   in hpu.report.audit.CHECKS, inputs: {name: results file}, args: {...}}; optional calibrated:
 #   true when an unpublished value (T_c, sigma) was calibrated to this very claim, and
 #   kind: set when the value is a set of admissible values.
 # Tolerances: half a unit in the last printed digit unless the entry says otherwise.

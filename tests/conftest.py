@@ -7,7 +7,7 @@ import copy
 import pytest
 
 from hpu.config import load_config
-from hpu.params import build_parameters
+from hpu.model.params import build_parameters
 
 
 @pytest.fixture(scope="session")

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hpu.audit import (
+from hpu.report.audit import (
     CHECKS,
     STATUSES,
     ManifestError,
@@ -29,8 +29,8 @@ from hpu.audit import (
 )
 from hpu.config import load_config
 from hpu.io import write_csv
-from hpu.params import derive_generator_parameters, omega_0_from
-from hpu.tables import derived_parameters
+from hpu.model.params import derive_generator_parameters, omega_0_from
+from hpu.report.tables import derived_parameters
 
 ROOT = Path(__file__).resolve().parents[1]
 MANIFEST = ROOT / "paper" / "published.yaml"
@@ -171,7 +171,7 @@ def test_statuses_are_known(real_audit):
 
 
 def independent_value(c: dict, config: dict) -> float:
-    """Our value of a parameter-type claim, recomputed without hpu.audit."""
+    """Our value of a parameter-type claim, recomputed without hpu.report.audit."""
     gen = {k: e["value"] for k, e in config["parameters"]["generator"].items()}
     tur = {k: e["value"] for k, e in config["parameters"]["turbine"].items()}
     fn, a = c["check"]["function"], c["check"].get("args", {})
@@ -485,7 +485,7 @@ def test_contract_violation_is_reported_not_fatal(manifest, config, tmp_path):
 
 
 def test_findings_list_only_non_reproduced(real_audit):
-    from hpu.audit import findings_tex
+    from hpu.report.audit import findings_tex
 
     tex = findings_tex(real_audit)
     assert "30 mHz" in tex  # deviates

@@ -1,8 +1,8 @@
 """Cross-validation against AUTO-07p (issue 8).
 
 The tests that need AUTO-07p and gfortran are skipped, with the reason from
-:func:`hpu.auto07p.missing_reason`, when either is missing. CI installs them
-(apt packages in :data:`hpu.auto07p.APT_PACKAGES`).
+:func:`hpu.crosscheck.auto07p.missing_reason`, when either is missing. CI installs them
+(apt packages in :data:`hpu.crosscheck.auto07p.APT_PACKAGES`).
 """
 
 from __future__ import annotations
@@ -14,10 +14,14 @@ import pandas as pd
 import pytest
 import sympy as sp
 
-from hpu import auto07p, codegen, model
-from hpu.balance import solve_balance
+from hpu.crosscheck import auto07p
+
+from hpu.crosscheck import codegen
+
+from hpu.model import equations as model
+from hpu.analysis.balance import solve_balance
 from hpu.config import load_config
-from hpu.params import build_parameters
+from hpu.model.params import build_parameters
 
 pytestmark = pytest.mark.auto07p
 
@@ -79,11 +83,11 @@ def _need_gfortran():
 
 
 # ---------------------------------------------------------------------------
-# one source: the traced model equals hpu.model.rhs
+# one source: the traced model equals hpu.model.equations.rhs
 # ---------------------------------------------------------------------------
 @pytest.mark.parametrize("flux,deadband,inertia,form", READINGS)
 def test_traced_rhs_equals_python_rhs(flux, deadband, inertia, form):
-    """The SymPy trace of hpu.model.rhs, evaluated by lambdify, equals the numba rhs (no compiler needed)."""
+    """The SymPy trace of hpu.model.equations.rhs, evaluated by lambdify, equals the numba rhs (no compiler needed)."""
     p = _params(flux, deadband, inertia, form)
     prog, f = codegen.symbolic_rhs(p)
     P = model.pack(p)
@@ -110,7 +114,7 @@ def test_traced_rhs_equals_python_rhs(flux, deadband, inertia, form):
 
 @pytest.mark.parametrize("flux,deadband,inertia,form", READINGS)
 def test_generated_fortran_equals_python_rhs(tmp_path, flux, deadband, inertia, form):
-    """The compiled Fortran rhs and Jacobian equal hpu.model.rhs / hpu.model.jacobian to round-off."""
+    """The compiled Fortran rhs and Jacobian equal hpu.model.equations.rhs / hpu.model.equations.jacobian to round-off."""
     _need_gfortran()
     p = _params(flux, deadband, inertia, form)
     lib = auto07p.compile_model_library(p, tmp_path)
@@ -244,9 +248,9 @@ def test_fortran_literals_round_trip():
 
 def test_auto_cycles_agree_with_hpu_continuation():
     """AUTO-07p's cycles against hpu's own pipeline path: the branch continued from the Hopf
-    points by hpu.cycles (as for results/cycles/amplitude.csv) and corrected at AUTO's gammas.
+    points by hpu.analysis.cycles (as for results/cycles/amplitude.csv) and corrected at AUTO's gammas.
     Periods to 1e-6 and amplitudes to 1e-4 relative, and the same stability (default reading)."""
-    from hpu.cycles import cycles_at_gammas
+    from hpu.analysis.cycles import cycles_at_gammas
 
     _need_auto()
     config = load_config()

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hpu.balance import balance_table, solve_balance
+from hpu.analysis.balance import balance_table, solve_balance
 from hpu.io import ResultsFileError, read_table
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hpu.balance import (
+from hpu.analysis.balance import (
     air_gap_power_check,
     generator_torque_closed_form,
     generator_torque_printed,
@@ -12,8 +12,8 @@ from hpu.balance import (
     turbine_torque_st,
 )
 from hpu.config import load_config
-from hpu.model import pack, rhs, steady_state
-from hpu.params import build_parameters
+from hpu.model.equations import pack, rhs, steady_state
+from hpu.model.params import build_parameters
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from hpu.balance import solve_balance
+from hpu.analysis.balance import solve_balance
 from hpu.cli import main
 
 from .conftest import cli_run as run

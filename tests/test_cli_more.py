@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from hpu.cli import main
-from hpu.equilibria import find_equilibria
+from hpu.analysis.equilibria import find_equilibria
 
 from .conftest import cli_run as run
 
@@ -26,7 +26,7 @@ def test_hopf_bad_range(capsys):
 
 def test_hopf_points_bracket_a_sign_change(capsys, params):
     """Independent check: the critical real part changes sign across each reported gamma."""
-    from hpu.hopf import critical_real_part
+    from hpu.analysis.hopf import critical_real_part
 
     code, out, _ = run(capsys, "hopf", "--gamma-min", "0.8", "--gamma-max", "0.95", "--num", "31", "--json")
     pts = json.loads(out)["hopf_points"]

@@ -1,4 +1,4 @@
-"""Periodic orbits: shooting, Floquet multipliers, continuation (hpu.cycles)."""
+"""Periodic orbits: shooting, Floquet multipliers, continuation (hpu.analysis.cycles)."""
 
 from pathlib import Path
 
@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.config import load_config
-from hpu.cycles import (
+from hpu.analysis.cycles import (
     Solver,
     continue_branch,
     critical_pair,
@@ -17,9 +17,9 @@ from hpu.cycles import (
     find_hopf_points,
     newton_orbit,
 )
-from hpu.fast import flow_and_monodromy, integrate
-from hpu.model import pack, rhs
-from hpu.params import build_parameters
+from hpu.analysis.integrator import flow_and_monodromy, integrate
+from hpu.model.equations import pack, rhs
+from hpu.model.params import build_parameters
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 

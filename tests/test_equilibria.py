@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from hpu.balance import solve_balance
+from hpu.analysis.balance import solve_balance
 from hpu.config import load_config
-from hpu.equilibria import find_equilibria, relative_residual
-from hpu.model import pack, rhs, steady_state
-from hpu.params import build_parameters
+from hpu.analysis.equilibria import find_equilibria, relative_residual
+from hpu.model.equations import pack, rhs, steady_state
+from hpu.model.params import build_parameters
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +51,7 @@ def test_relative_residual_detects_a_non_equilibrium(p):
 
 
 def test_refinement_repairs_a_perturbed_state(p):
-    from hpu.equilibria import refine
+    from hpu.analysis.equilibria import refine
 
     U = 0.88 * p.U_nom
     mu_0 = solve_balance(U, p).mu_0
@@ -68,7 +68,7 @@ def test_refinement_repairs_a_perturbed_state(p):
 def test_printed_putative_points(p, gamma):
     # published: "the rest three equilibria states are always unstable" holds at the putative points
     # built from the printed closed forms alone, which are not equilibria of the model
-    from hpu.equilibria import printed_putative_equilibria
+    from hpu.analysis.equilibria import printed_putative_equilibria
 
     pts = printed_putative_equilibria(gamma, p)
     assert len(pts) == 4

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hpu.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
+from hpu.model.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
 
 X = dict(x_d=1.58, x_q=0.97, x_ad=1.396, x_aq=0.786, x_r=1.6946, x_rd=1.6155, x_rq=0.9361)
 

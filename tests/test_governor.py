@@ -2,7 +2,7 @@
 
 import pytest
 
-from hpu.governor import (
+from hpu.model.governor import (
     DEADBAND_NEGLECTED,
     DEADBAND_RESPECTED,
     FORM_DERIVATION,

@@ -5,10 +5,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.config import load_config
-from hpu.cycles import Solver, cycle_near_hopf
-from hpu.hopf import (
+from hpu.analysis.cycles import Solver, cycle_near_hopf
+from hpu.analysis.hopf import (
     HopfPoint,
     critical_real_part,
     find_hopf_points,
@@ -16,8 +16,8 @@ from hpu.hopf import (
     multilinear_forms,
     predicted_amplitude,
 )
-from hpu.model import STATE_NAMES
-from hpu.params import build_parameters
+from hpu.model.equations import STATE_NAMES
+from hpu.model.params import build_parameters
 
 PUBLISHED = Path(__file__).resolve().parents[1] / "paper" / "published.yaml"
 
@@ -154,7 +154,7 @@ def test_hopf_points_are_crossings(hopf):
 
 
 def test_l1_is_step_converged(hopf):
-    from hpu.hopf import hopf_point_at
+    from hpu.analysis.hopf import hopf_point_at
 
     p, hps = hopf
     for hp in hps:
@@ -167,7 +167,7 @@ def test_l1_is_step_converged(hopf):
 def test_predicted_amplitude_matches_cycle_branch(hopf, epsilon):
     """Normal-form amplitude (l1, q at the Hopf point) against the cycle computed by shooting.
 
-    hpu.cycles.cycle_near_hopf solves the periodic boundary-value problem with gamma free at a
+    hpu.analysis.cycles.cycle_near_hopf solves the periodic boundary-value problem with gamma free at a
     fixed amplitude epsilon (scaled units) along the critical eigenvector; alpha = Re lambda is
     then evaluated at the cycle's gamma. The normal form gives |w|^2 = -alpha / (omega l1) with a
     relative error O(alpha) (terms l2 |w|^4 and the gamma dependence of q, l1): here
@@ -190,8 +190,8 @@ def test_predicted_amplitude_matches_cycle_branch(hopf, epsilon):
 
 
 def test_amplitude_check_ratio_near_one(hopf):
-    """hpu.hopf.amplitude_check (the pipeline's number): ratio 1 + O(alpha), as in the test above."""
-    from hpu.hopf import amplitude_check
+    """hpu.analysis.hopf.amplitude_check (the pipeline's number): ratio 1 + O(alpha), as in the test above."""
+    from hpu.analysis.hopf import amplitude_check
 
     p, hps = hopf
     solver = Solver.from_config(load_config()["analysis"]["solver"])

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from hpu.config import load_config
-from hpu.equilibria import operating_point
-from hpu.linear import (
+from hpu.analysis.equilibria import operating_point
+from hpu.analysis.linear import (
     charpoly_exact,
     compare_printed_jacobian,
     linearize_control,
@@ -19,8 +19,8 @@ from hpu.linear import (
     sign_similarity,
     updfcn,
 )
-from hpu.model import jacobian, pack, rhs
-from hpu.params import build_parameters
+from hpu.model.equations import jacobian, pack, rhs
+from hpu.model.params import build_parameters
 
 
 @pytest.fixture(scope="module")

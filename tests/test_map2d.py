@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from hpu.hopf import find_hopf_points
-from hpu.map2d import chunk_rows, map_row
+from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.map2d import chunk_rows, map_row
 
 
 def test_chunks_partition_the_rows():

@@ -5,9 +5,9 @@ import itertools
 import numpy as np
 import pytest
 
-from hpu.balance import solve_balance
-from hpu.model import N_STATES, d_rhs_d_U, jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
-from hpu.params import build_parameters
+from hpu.analysis.balance import solve_balance
+from hpu.model.equations import N_STATES, d_rhs_d_U, jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
+from hpu.model.params import build_parameters
 
 from .conftest import with_reading
 

@@ -5,7 +5,7 @@ import math
 import pytest
 
 from hpu.config import parameter_values
-from hpu.params import build_parameters, derivation_table, derive_generator_parameters, inertia_constant, omega_0_from
+from hpu.model.params import build_parameters, derivation_table, derive_generator_parameters, inertia_constant, omega_0_from
 
 
 def _rows(config):

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hpu.config import load_config
-from hpu.readings import (
+from hpu.analysis.readings_map import (
     POINTS,
     chunk_cases,
     intervals_from_alpha,
@@ -55,8 +55,8 @@ def test_bad_chunk_and_empty_list():
 
 
 def test_default_case_matches_hopf_points():
-    from hpu.hopf import find_hopf_points
-    from hpu.params import build_parameters
+    from hpu.analysis.hopf import find_hopf_points
+    from hpu.model.params import build_parameters
 
     cfg = load_config()
     g = np.linspace(0.84, 0.92, 17)
@@ -83,7 +83,7 @@ def test_printed_closed_forms_give_one_wide_interval_by_both_methods():
     verdict (claim interval_rh_raw of paper/published.yaml), not asserted here."""
     from pathlib import Path
 
-    from hpu.audit import published_claims
+    from hpu.report.audit import published_claims
 
     raw = published_claims(Path(__file__).resolve().parents[1] / "paper" / "published.yaml")["interval_rh_raw"]
     cfg = load_config()

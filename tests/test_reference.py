@@ -1,13 +1,13 @@
-"""hpu.model.rhs against the independently written plain-numpy reference (hpu.reference)."""
+"""hpu.model.equations.rhs against the independently written plain-numpy reference (hpu.crosscheck.reference)."""
 
 import numpy as np
 import pytest
 
-from hpu.balance import solve_balance
+from hpu.analysis.balance import solve_balance
 from hpu.config import load_config
-from hpu.model import pack, rhs, steady_state
-from hpu.params import build_parameters
-from hpu.reference import flux_system, rhs_reference
+from hpu.model.equations import pack, rhs, steady_state
+from hpu.model.params import build_parameters
+from hpu.crosscheck.reference import flux_system, rhs_reference
 
 READINGS = [
     {},

@@ -11,11 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from hpu.audit import figure_index, figure_index_tex, load_manifest
+from hpu.report.audit import figure_index, figure_index_tex, load_manifest
 from hpu.config import load_config
-from hpu.inconsistencies import COLUMNS, evidence, evidence_tex
-from hpu.params import build_parameters
-from hpu.provenance import build_date, collect, config_hash, provenance_tex, solver_settings
+from hpu.report.inconsistencies import COLUMNS, evidence, evidence_tex
+from hpu.model.params import build_parameters
+from hpu.report.provenance import build_date, collect, config_hash, provenance_tex, solver_settings
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMATICS = ["zones_1", "construction", "scheme", "pic_rotor_stator", "scheme-coordinates", "turbina"]
@@ -31,7 +31,7 @@ def config():
 
 @pytest.mark.parametrize("label", SCHEMATICS)
 def test_schematic_compiles(label, tmp_path):
-    from hpu.report import compile_standalone, pdf_to_png
+    from hpu.report.latex import compile_standalone, pdf_to_png
 
     pdf, png = tmp_path / f"{label}.pdf", tmp_path / f"{label}.png"
     compile_standalone(str(ROOT / "paper" / "figures" / f"{label}.tex"), str(pdf), str(tmp_path / "log"))
@@ -44,7 +44,7 @@ def test_schematic_compiles(label, tmp_path):
 
 
 def test_schematic_compile_error_names_the_log(tmp_path):
-    from hpu.report import compile_standalone
+    from hpu.report.latex import compile_standalone
 
     bad = tmp_path / "bad.tex"
     bad.write_text(r"\begin{tikzpicture}\draw (0,0) -- \end{tikzpicture}")
@@ -205,7 +205,7 @@ def test_dag_has_every_figure_target_and_lint_is_clean():
 
 
 def _recompute(c: dict, root: Path, config: dict) -> float | None:
-    """Our value of a results-based claim, recomputed from its input files without hpu.audit (None: no recipe)."""
+    """Our value of a results-based claim, recomputed from its input files without hpu.report.audit (None: no recipe)."""
     import pandas as pd
 
     fn = c["check"]["function"]
@@ -245,7 +245,7 @@ def test_clean_build_audit_recomputed(tmp_path, config):
     manifest = load_manifest(tmp_path / "paper" / "published.yaml")
     assert list(audit["id"]) == [c["id"] for c in manifest["claims"]]
     claims = {c["id"]: c for c in manifest["claims"]}
-    from hpu.audit import tolerance_of, within
+    from hpu.report.audit import tolerance_of, within
 
     n = 0
     for _, row in audit[audit["status"] == "reproduced"].iterrows():

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from hpu.config import load_config
-from hpu.tables import derived_parameters, derived_tex, group_table, group_tex, printed_number, texify
+from hpu.report.tables import derived_parameters, derived_tex, group_table, group_tex, printed_number, texify
 
 
 @pytest.fixture(scope="module")

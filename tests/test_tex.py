@@ -2,7 +2,7 @@
 
 import re
 
-from hpu.tex import fmt, macro_name, macros
+from hpu.report.tex import fmt, macro_name, macros
 
 
 def test_macro_names_are_letters_only():

@@ -1,15 +1,15 @@
-"""Transients: the scenario A -> B -> C, the transient test of stability, classification (hpu.transient)."""
+"""Transients: the scenario A -> B -> C, the transient test of stability, classification (hpu.analysis.transient)."""
 
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.config import load_config
-from hpu.cycles import Solver, cycle_near_hopf, find_hopf_points, operating_point
-from hpu.params import build_parameters
-from hpu.transient import classify_end, equilibria, scenario, task_chunks, transient_stability
+from hpu.analysis.cycles import Solver, cycle_near_hopf, find_hopf_points, operating_point
+from hpu.model.params import build_parameters
+from hpu.analysis.transient import classify_end, equilibria, scenario, task_chunks, transient_stability
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 # claims scenario_A/B/C: "equilibrium" (stable) or "cycle", in this module's outcome words

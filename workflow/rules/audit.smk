@@ -6,8 +6,8 @@
 # input function, evaluated once all rules are known); claims whose inputs no rule makes
 # are 'not computed' (with analysis.audit.require_all: true the audit fails instead).
 
-from hpu.audit import load_manifest, manifest_inputs
-from hpu.provenance import git_state
+from hpu.report.audit import load_manifest, manifest_inputs
+from hpu.report.provenance import git_state
 
 MANIFEST = config["analysis"]["audit"]["manifest"]
 _MANIFEST = load_manifest(MANIFEST)

@@ -1,6 +1,6 @@
 # Beyond the paper (issue 7): the dimensionally consistent per-unit model beside the
 # faithful reading. The analyses run for BOTH variants whatever model.variant is; the
-# rest of the DAG follows model.variant through hpu.params.build_parameters.
+# rest of the DAG follows model.variant through hpu.model.params.build_parameters.
 
 CONSISTENT_TABLES = ["equilibria", "intervals", "spectra", "governor_scan", "parameters"]
 

@@ -142,7 +142,7 @@ properties:
           S_b: {$ref: '#/$defs/positive'}
           P_rated: {$ref: '#/$defs/positive'}
       consistent:
-        description: "model.variant = consistent (hpu.consistent, hpu.units): per-unit bases, rated point, typical governor"
+        description: "model.variant = consistent (hpu.model.consistent, hpu.model.units): per-unit bases, rated point, typical governor"
         type: object
         additionalProperties: false
         required: [cos_phi_rated, R_p, T_g, r_temp, gate_rate, mu_min, mu_max, z]
@@ -193,7 +193,7 @@ properties:
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           mg_form: {enum: [currents, printed]}
       consistent:
-        description: "comparison of the faithful and consistent variants (hpu.consistent.comparison_tables)"
+        description: "comparison of the faithful and consistent variants (hpu.model.consistent.comparison_tables)"
         type: object
         additionalProperties: false
         required: [gamma_grid, spectrum_gammas, mg_form, em_band_Hz, governor_scan]

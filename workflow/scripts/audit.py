@@ -1,6 +1,6 @@
 """Evaluate the published-values manifest against the results; write the audit CSV, table and macros."""
 
-from hpu.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
+from hpu.report.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
 from hpu.io import write_csv, write_text
 from hpu.workflow import script_config
 

@@ -1,8 +1,8 @@
-"""Cross-check against AUTO-07p for each configured reading. Thin: calls hpu.auto07p."""
+"""Cross-check against AUTO-07p for each configured reading. Thin: calls hpu.crosscheck.auto07p."""
 
 from pathlib import Path
 
-from hpu import auto07p
+from hpu.crosscheck import auto07p
 from hpu.workflow import script_config, stdout_to_log
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from hpu.balance import balance_table, saturation_gammas, statics_curves
+from hpu.analysis.balance import balance_table, saturation_gammas, statics_curves
 from hpu.io import write_csv, write_text
-from hpu.params import build_parameters
-from hpu.tex import macros, tabular
+from hpu.model.params import build_parameters
+from hpu.report.tex import macros, tabular
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,11 +1,11 @@
-"""One brute-force long transient of the amplitude cross-check. Thin: calls hpu.transient."""
+"""One brute-force long transient of the amplitude cross-check. Thin: calls hpu.analysis.transient."""
 
 import pandas as pd
 
-from hpu.cycles import operating_point
+from hpu.analysis.cycles import operating_point
 from hpu.io import read_table, write_csv
-from hpu.params import build_parameters
-from hpu.transient import brute_force_amplitude
+from hpu.model.params import build_parameters
+from hpu.analysis.transient import brute_force_amplitude
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

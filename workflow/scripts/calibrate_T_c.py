@@ -1,12 +1,12 @@
-"""Calibrate T_c (sigma fixed) to the published interval [0.86, 0.90]. Thin: calls hpu.readings."""
+"""Calibrate T_c (sigma fixed) to the published interval [0.86, 0.90]. Thin: calls hpu.analysis.readings_map."""
 
 import numpy as np
 import pandas as pd
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.io import write_csv
-from hpu.params import build_parameters
-from hpu.readings import calibrate_T_c, vanishing_T_c
+from hpu.model.params import build_parameters
+from hpu.analysis.readings_map import calibrate_T_c, vanishing_T_c
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,6 +1,6 @@
-"""Compile one TikZ schematic standalone to PDF, and render it to PNG. Thin: calls hpu.report."""
+"""Compile one TikZ schematic standalone to PDF, and render it to PNG. Thin: calls hpu.report.latex."""
 
-from hpu.report import compile_standalone, pdf_to_png
+from hpu.report.latex import compile_standalone, pdf_to_png
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821 (injected by Snakemake); sets up the log

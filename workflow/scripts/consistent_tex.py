@@ -1,8 +1,8 @@
 """Macros and the parameter table of the consistent-model section. Thin: calls hpu."""
 
-from hpu.consistent import report_macros, summary_table
+from hpu.model.consistent import report_macros, summary_table
 from hpu.io import read_table, write_text
-from hpu.tex import macros, tabular
+from hpu.report.tex import macros, tabular
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

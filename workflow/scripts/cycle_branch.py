@@ -1,11 +1,11 @@
-"""The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.cycles."""
+"""The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.analysis.cycles."""
 
 import numpy as np
 import pandas as pd
 
-from hpu.cycles import amplitude_branch, convergence_rows, respected_branch
+from hpu.analysis.cycles import amplitude_branch, convergence_rows, respected_branch
 from hpu.io import write_csv, write_parquet
-from hpu.model import STATE_NAMES
+from hpu.model.equations import STATE_NAMES
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -1,9 +1,9 @@
-"""All equilibria per gamma (results/stability/equilibria.csv). Thin: calls hpu.equilibria."""
+"""All equilibria per gamma (results/stability/equilibria.csv). Thin: calls hpu.analysis.equilibria."""
 
 import numpy as np
 import pandas as pd
 
-from hpu.equilibria import (
+from hpu.analysis.equilibria import (
     equilibrium_row,
     find_equilibria,
     no_equilibrium_row,
@@ -11,7 +11,7 @@ from hpu.equilibria import (
     putative_row,
 )
 from hpu.io import write_csv
-from hpu.params import build_parameters
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,7 +1,7 @@
 """Fig. amplituda: peak-to-peak amplitude of s and theta_D of the cycles against gamma."""
 
 from hpu.io import read_table
-from hpu.plots import figure, save_figure
+from hpu.report.plots import figure, save_figure
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

@@ -3,7 +3,7 @@
 import numpy as np
 
 from hpu.io import read_table
-from hpu.plots import figure, save_figure
+from hpu.report.plots import figure, save_figure
 
 out = snakemake.output  # noqa: F821
 inp = snakemake.input  # noqa: F821

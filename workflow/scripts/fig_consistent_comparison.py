@@ -1,8 +1,8 @@
 """Figure consistent_comparison: faithful vs consistent variant. Thin: reads results, calls hpu."""
 
-from hpu.consistent import comparison_figure
+from hpu.model.consistent import comparison_figure
 from hpu.io import read_table
-from hpu.plots import save_figure
+from hpu.report.plots import save_figure
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

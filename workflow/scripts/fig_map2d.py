@@ -3,7 +3,7 @@
 import numpy as np
 
 from hpu.io import read_table
-from hpu.plots import figure, save_figure
+from hpu.report.plots import figure, save_figure
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

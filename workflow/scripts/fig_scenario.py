@@ -1,8 +1,8 @@
 """Figs. U2, 0.9U2, 0.8U2 (time series of the states) and U3, 0.9U3, 0.8U3 (projection onto (theta_D, mu_D, s))."""
 
 from hpu.io import read_table
-from hpu.model import STATE_NAMES, STATE_TEX, STATE_UNITS
-from hpu.plots import figure, save_figure
+from hpu.model.equations import STATE_NAMES, STATE_TEX, STATE_UNITS
+from hpu.report.plots import figure, save_figure
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

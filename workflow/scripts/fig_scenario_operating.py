@@ -1,7 +1,7 @@
 """The scenario A -> B -> C started from the operating equilibrium: s and theta_D over time."""
 
 from hpu.io import read_table
-from hpu.plots import figure, save_figure
+from hpu.report.plots import figure, save_figure
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

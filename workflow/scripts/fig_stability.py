@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.io import read_table
-from hpu.plots import STABLE_STYLE, UNSTABLE_STYLE, figure, save_figure
+from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure, save_figure
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
@@ -72,7 +72,7 @@ a1.set_title(
     fontsize=7,
 )
 ref = rm[(rm["flux"] == "closed_form") & (rm["deadband"] == "neglected") & (rm["inertia"] == "J")]
-# the configured (default) T_c and sigma: always rows of the map (hpu.readings.map_cases include)
+# the configured (default) T_c and sigma: always rows of the map (hpu.analysis.readings_map.map_cases include)
 T0 = float(cfg["parameters"]["governor"]["T_c"]["value"])
 S0 = float(cfg["parameters"]["governor"]["sigma"]["value"])
 ref = ref[np.isclose(ref["sigma"], S0) & np.isclose(ref["T_c"], T0)]

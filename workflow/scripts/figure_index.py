@@ -1,6 +1,6 @@
 """The index of the paper's 18 figures (manifest `figures`), with the status of each in this build."""
 
-from hpu.audit import figure_index, figure_index_tex, load_manifest
+from hpu.report.audit import figure_index, figure_index_tex, load_manifest
 from hpu.io import write_csv, write_text
 from hpu.workflow import script_config
 

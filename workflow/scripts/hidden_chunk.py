@@ -1,11 +1,11 @@
-"""One chunk of the search for coexisting (hidden) attractors. Thin: calls hpu.transient."""
+"""One chunk of the search for coexisting (hidden) attractors. Thin: calls hpu.analysis.transient."""
 
 import numpy as np
 import pandas as pd
 
 from hpu.io import read_table, write_csv
-from hpu.model import STATE_NAMES
-from hpu.transient import hidden_chunk, hidden_tasks
+from hpu.model.equations import STATE_NAMES
+from hpu.analysis.transient import hidden_chunk, hidden_tasks
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

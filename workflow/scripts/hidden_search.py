@@ -3,7 +3,7 @@
 import pandas as pd
 
 from hpu.io import read_table, write_csv
-from hpu.transient import classify_hidden
+from hpu.analysis.transient import classify_hidden
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

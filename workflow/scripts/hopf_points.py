@@ -1,13 +1,13 @@
-"""Hopf points of the operating equilibrium and the critical real part over gamma. Thin: calls hpu.hopf."""
+"""Hopf points of the operating equilibrium and the critical real part over gamma. Thin: calls hpu.analysis.hopf."""
 
 import numpy as np
 import pandas as pd
 
-from hpu.cycles import Solver
-from hpu.hopf import amplitude_check, find_hopf_points, participation_factors, predicted_amplitude, scan_critical
+from hpu.analysis.cycles import Solver
+from hpu.analysis.hopf import amplitude_check, find_hopf_points, participation_factors, predicted_amplitude, scan_critical
 from hpu.io import write_csv
-from hpu.model import STATE_NAMES, jacobian, pack
-from hpu.params import build_parameters
+from hpu.model.equations import STATE_NAMES, jacobian, pack
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,6 +1,6 @@
 """The paper's inconsistencies with evidence from our computations (CSV, table, macros)."""
 
-from hpu.inconsistencies import evidence, evidence_macros, evidence_tex
+from hpu.report.inconsistencies import evidence, evidence_macros, evidence_tex
 from hpu.io import write_csv, write_text
 from hpu.workflow import script_config
 

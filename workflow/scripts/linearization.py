@@ -1,15 +1,15 @@
 """python-control vs complex step, the printed Jacobian, eig vs Routh-Hurwitz, sign-flip candidates.
 
-Thin: calls hpu.linear, hpu.equilibria, hpu.readings.
+Thin: calls hpu.analysis.linear, hpu.analysis.equilibria, hpu.analysis.readings_map.
 """
 
 import numpy as np
 import pandas as pd
 
-from hpu.equilibria import operating_point
-from hpu.hopf import boundary_by_bisection, find_hopf_points, unstable_verdicts
+from hpu.analysis.equilibria import operating_point
+from hpu.analysis.hopf import boundary_by_bisection, find_hopf_points, unstable_verdicts
 from hpu.io import write_csv
-from hpu.linear import (
+from hpu.analysis.linear import (
     charpoly_exact,
     compare_printed_jacobian,
     critical_pair,
@@ -19,9 +19,9 @@ from hpu.linear import (
     routh_hurwitz,
     sign_similarity,
 )
-from hpu.model import jacobian, pack
-from hpu.params import build_parameters
-from hpu.readings import sign_flip_candidates
+from hpu.model.equations import jacobian, pack
+from hpu.model.params import build_parameters
+from hpu.analysis.readings_map import sign_flip_candidates
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,8 +1,8 @@
-"""Macros and the hidden-search table of the cycles section. Thin: calls hpu.cycles."""
+"""Macros and the hidden-search table of the cycles section. Thin: calls hpu.analysis.cycles."""
 
-from hpu.cycles import cycle_macros
+from hpu.analysis.cycles import cycle_macros
 from hpu.io import read_table, write_text
-from hpu.tex import macros, tabular
+from hpu.report.tex import macros, tabular
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -1,8 +1,8 @@
-"""Macros of the transients section (results/tex/macros_transients.tex). Thin: calls hpu.transient."""
+"""Macros of the transients section (results/tex/macros_transients.tex). Thin: calls hpu.analysis.transient."""
 
 from hpu.io import read_table, write_text
-from hpu.tex import macros
-from hpu.transient import transient_macros
+from hpu.report.tex import macros
+from hpu.analysis.transient import transient_macros
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -1,10 +1,10 @@
-"""One chunk of the (gamma, T_c) map (rows of T_c). Thin: calls hpu.map2d."""
+"""One chunk of the (gamma, T_c) map (rows of T_c). Thin: calls hpu.analysis.map2d."""
 
 import pandas as pd
 
 from hpu.io import write_csv
-from hpu.map2d import COLUMNS, map_chunk
-from hpu.params import build_parameters
+from hpu.analysis.map2d import COLUMNS, map_chunk
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,7 +1,7 @@
 """Write one parameter table (CSV + LaTeX tabular) from the config. Thin: calls hpu."""
 
 from hpu.io import write_csv, write_text
-from hpu.tables import derived_parameters, derived_tex, group_table, group_tex
+from hpu.report.tables import derived_parameters, derived_tex, group_table, group_tex
 from hpu.workflow import script_config
 
 which = snakemake.params.which  # noqa: F821 (injected by Snakemake)

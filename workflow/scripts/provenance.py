@@ -3,7 +3,7 @@
 import json
 
 from hpu.io import write_text
-from hpu.provenance import collect, provenance_tex
+from hpu.report.provenance import collect, provenance_tex
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

@@ -1,10 +1,10 @@
-"""One chunk of the readings map (results/stability/readings_map/chunk_{i}.csv). Thin: calls hpu.readings."""
+"""One chunk of the readings map (results/stability/readings_map/chunk_{i}.csv). Thin: calls hpu.analysis.readings_map."""
 
 import numpy as np
 import pandas as pd
 
 from hpu.io import write_csv
-from hpu.readings import chunk_cases, map_cases, run_case
+from hpu.analysis.readings_map import chunk_cases, map_cases, run_case
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821

@@ -1,12 +1,12 @@
 """Scenario A -> B -> C (Sec. "Analysis of transient processes"), from the paper's initial data and
-from the operating equilibrium. Thin: calls hpu.transient."""
+from the operating equilibrium. Thin: calls hpu.analysis.transient."""
 
 import numpy as np
 import pandas as pd
 
 from hpu.io import read_table, write_csv, write_parquet
-from hpu.model import STATE_NAMES
-from hpu.transient import run_scenario
+from hpu.model.equations import STATE_NAMES
+from hpu.analysis.transient import run_scenario
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -1,9 +1,9 @@
-"""One chunk of the paper's transient test of stability. Thin: calls hpu.transient."""
+"""One chunk of the paper's transient test of stability. Thin: calls hpu.analysis.transient."""
 
 import pandas as pd
 
 from hpu.io import write_csv
-from hpu.transient import stability_chunk
+from hpu.analysis.transient import stability_chunk
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

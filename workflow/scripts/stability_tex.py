@@ -3,10 +3,10 @@
 import numpy as np
 import pandas as pd
 
-from hpu.audit import published_claims
+from hpu.report.audit import published_claims
 from hpu.io import read_table, write_text
-from hpu.readings import interval_error
-from hpu.tex import macros, tabular
+from hpu.analysis.readings_map import interval_error
+from hpu.report.tex import macros, tabular
 
 inp = snakemake.input  # noqa: F821
 out = snakemake.output  # noqa: F821

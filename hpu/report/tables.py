@@ -7,7 +7,7 @@ import re
 
 import pandas as pd
 
-from hpu.params import derivation_table
+from hpu.model.params import derivation_table
 
 #: symbol (LaTeX) of each config key, for the tables
 SYMBOLS = {
@@ -131,7 +131,7 @@ def texify(text: str) -> str:
     Everything else is escaped for LaTeX. ``theta_D`` and ``mu_D`` are the paper's
     theta_Delta and mu_Delta; ``psi`` is the flux linkage Psi.
     """
-    from hpu.tex import escape
+    from hpu.report.tex import escape
 
     out, pos = [], 0
     for m in _TOKEN.finditer(str(text)):

@@ -17,7 +17,7 @@ Two readings of the rotor-damper rows exist (see ``model.reading.flux``):
     psi_rd = x_ad^2/x_rd i_d + x_ad/x_rd E_q + E_rq,
     psi_rq = x_aq^2/x_rq i_q - E_rd.
 
-The inverses are computed once per parameter set (:class:`hpu.params.Parameters`).
+The inverses are computed once per parameter set (:class:`hpu.model.params.Parameters`).
 """
 
 from __future__ import annotations

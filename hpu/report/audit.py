@@ -29,7 +29,7 @@ present, selects the rows with ``status == "ok"``. Where a file holds several re
 The paths are the manifest's; the columns are those the stages wrote when this was written.
 
 ``results/tables/derived_parameters.csv``
-    name, computed (``hpu.tables.derived_parameters``).
+    name, computed (``hpu.report.tables.derived_parameters``).
 ``results/stability/hopf_points.csv``
     gamma (one row per Hopf point), l1 (first Lyapunov coefficient).
 ``results/stability/readings_map.csv``
@@ -62,7 +62,7 @@ import pandas as pd
 import yaml
 
 from hpu.io import ResultsFileError, read_table
-from hpu.tex import longtable_head
+from hpu.report.tex import longtable_head
 
 STATUSES = ("reproduced", "depends on reading", "deviates", "not computed")
 AUDIT_COLUMNS = [
@@ -375,11 +375,11 @@ def check_penstock_length(claim, inputs, config) -> Outcome:
 def check_operating_power(claim, inputs, config) -> Outcome:
     """Turbine power (p_u - p_l) Q^st [MW] at the rated point A, against 475 MW before the accident.
 
-    mu_0 solves the balance equation at U = U_nom (hpu.balance); Q^st = C mu_0 sqrt(p_u - p_l).
+    mu_0 solves the balance equation at U = U_nom (hpu.analysis.balance); Q^st = C mu_0 sqrt(p_u - p_l).
     Also reports the hydraulic power rho g H Q_nom at the printed head.
     """
-    from hpu.balance import solve_balance
-    from hpu.params import build_parameters
+    from hpu.analysis.balance import solve_balance
+    from hpu.model.params import build_parameters
 
     p = build_parameters(config)
     sol = solve_balance(p.U_nom, p)
@@ -799,8 +799,8 @@ STATUS_TEX = {
 
 
 def _esc(text: str) -> str:
-    """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.tables.texify`)."""
-    from hpu.tables import texify
+    """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.report.tables.texify`)."""
+    from hpu.report.tables import texify
 
     return texify(str(text))
 
@@ -849,7 +849,7 @@ def audit_tex(df: pd.DataFrame, collapse_groups: tuple[str, ...] = ("parameters"
         ok = inputs[inputs["status"] == "reproduced"]
         bad = inputs[inputs["status"] != "reproduced"]
         lines.append(r"\multicolumn{6}{@{}l}{\emph{input parameters}} \\")
-        from hpu.tables import SYMBOLS
+        from hpu.report.tables import SYMBOLS
 
         names = ", ".join(SYMBOLS.get(i[len("param_") :], _esc(i[len("param_") :])) for i in ok["id"])
         lines.append(
@@ -882,7 +882,7 @@ def audit_macros(df: pd.DataFrame, manifest: dict) -> str:
     ``interval_lsq_rh``: ``\\hpuPubIntervalLsqRh`` (published), ``\\hpuOursIntervalLsqRh`` and
     its verdict ``\\hpuStatusIntervalLsqRh``.
     """
-    from hpu.tex import macros
+    from hpu.report.tex import macros
 
     counts = summary(df)
     values: dict[str, object] = {f"audit_{s}": n for s, n in counts.items()}

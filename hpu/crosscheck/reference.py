@@ -1,11 +1,11 @@
 """A plain-numpy reference right-hand side of system (model), written independently.
 
 It does not use the packed parameter array, the precomputed flux inverses or the
-compiled governor of :mod:`hpu.model` / :mod:`hpu.governor`: every call writes the
+compiled governor of :mod:`hpu.model.equations` / :mod:`hpu.model.governor`: every call writes the
 flux equations (equation_flux) of the selected reading from the paper's symbols and
 solves them with ``np.linalg.solve``, and the governor chain of Sec. "Mathematical
 model of speed governor" is re-coded from the text. It serves two purposes: a test
-that :func:`hpu.model.rhs` agrees with it to round-off, and the baseline of the speed
+that :func:`hpu.model.equations.rhs` agrees with it to round-off, and the baseline of the speed
 benchmark (``benchmarks/bench_speed.py``).
 """
 
@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from hpu.params import Parameters
+from hpu.model.params import Parameters
 
 
 def flux_system(p: Parameters) -> tuple[np.ndarray, np.ndarray]:
@@ -52,7 +52,7 @@ def governor_rate(s: float, mu_D: float, mu_0: float, p: Parameters) -> float:
 
 
 def rhs_reference(x: np.ndarray, U: float, mu_0: float, p: Parameters) -> np.ndarray:
-    """Right-hand side of system (model), plain numpy, from :class:`hpu.params.Parameters` directly."""
+    """Right-hand side of system (model), plain numpy, from :class:`hpu.model.params.Parameters` directly."""
     theta_D, s, Q, psi_d, psi_q, psi_r, psi_rd, psi_rq, mu_D = (float(v) for v in x)
     A, B = flux_system(p)
     i_d, E_q, E_rq = np.linalg.solve(A, np.array([psi_d, psi_r, psi_rd]))

@@ -2,7 +2,7 @@
 
 AUTO-07p (Doedel et al.) is the field's standard for numerical continuation. This
 module drives it without its interactive shell: it writes an equations file whose
-right-hand side is *generated* from :func:`hpu.model.rhs` (:mod:`hpu.codegen`),
+right-hand side is *generated* from :func:`hpu.model.equations.rhs` (:mod:`hpu.crosscheck.codegen`),
 compiles it with gfortran against AUTO's library objects (what AUTO's ``@r``
 command does), writes the constants file ``fort.2`` and, for restarts, ``fort.3``,
 runs the executable and parses ``fort.7`` (branch), ``fort.8`` (solutions) and
@@ -16,7 +16,7 @@ AUTO's Newton and step-size tests use max-norms relative to the solution, while 
 states span 1e-3..1e4 (the oscillation of s is tiny beside the flux linkages, ~1e4).
 The equations file therefore works in scaled, shifted variables
 y = (x - x_eq(gamma)) / c, with x_eq(gamma) the operating equilibrium
-(:func:`hpu.model.steady_state`, traced into Fortran as well) and c the moduli of
+(:func:`hpu.model.equations.steady_state`, traced into Fortran as well) and c the moduli of
 the critical eigenvector, so that the equilibrium branch is y = 0 and every
 component of the oscillation is O(1) in y. The Jacobian is transformed exactly,
 and all results are mapped back to x.
@@ -38,9 +38,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hpu import codegen, model
-from hpu.balance import solve_balance
-from hpu.params import Parameters
+from hpu.crosscheck import codegen
+
+from hpu.model import equations as model
+from hpu.analysis.balance import solve_balance
+from hpu.model.params import Parameters
 
 #: Debian's location of AUTO-07p (package auto-07p); $AUTO_DIR overrides it.
 DEFAULT_AUTO_DIR = "/usr/lib/auto-07p"
@@ -164,7 +166,7 @@ def compile_model_library(p: Parameters, workdir: str | os.PathLike) -> ModelLib
 # equations file
 # ---------------------------------------------------------------------------
 def operating_equilibrium(p: Parameters, gamma: float) -> np.ndarray:
-    """x_eq(gamma): :func:`hpu.model.steady_state` at theta_D = 0 with mu_0 from :func:`hpu.balance.solve_balance`."""
+    """x_eq(gamma): :func:`hpu.model.equations.steady_state` at theta_D = 0 with mu_0 from :func:`hpu.analysis.balance.solve_balance`."""
     U = gamma * p.U_nom
     bal = solve_balance(U, p)
     if bal.saturated or bal.status != "ok":
@@ -213,10 +215,10 @@ def _farray(name: str, values) -> list[str]:
 def equations_file(p: Parameters, scaling: Scaling, gamma_start: float) -> str:
     """The AUTO-07p equations file (Fortran 95) for system (model) with readings ``p``.
 
-    FUNC evaluates the generated :func:`hpu.model.rhs` (module ``hpu_model``) at
+    FUNC evaluates the generated :func:`hpu.model.equations.rhs` (module ``hpu_model``) at
     x = x_eq(gamma) + c y, U = gamma U_nom, mu_0 = mu_0(gamma), with the exact Jacobian
     (JAC=1) and d/d gamma; STPNT gives y = 0 at ``gamma_start``, i.e. the equilibrium
-    :func:`hpu.model.steady_state` with mu_0 from :func:`hpu.balance.solve_balance`.
+    :func:`hpu.model.equations.steady_state` with mu_0 from :func:`hpu.analysis.balance.solve_balance`.
     """
     operating_equilibrium(p, gamma_start)  # raises if the balance saturates at the start
     gen = codegen.generate_fortran(p)
@@ -536,7 +538,7 @@ def nontrivial_floquet(mult: np.ndarray) -> float:
 
 
 def governor_margin(sol: Solution, am: AutoModel) -> dict[str, float]:
-    """How far the orbit stays from the governor's nonsmooth pieces (hpu.governor).
+    """How far the orbit stays from the governor's nonsmooth pieces (hpu.model.governor).
 
     Returns the largest |eta| / rho_limit (eta = -sigma chi_s(s) - mu_Delta; rate limiter
     inactive while < 1), the smallest mu - mu_min and mu_max - mu (stroke stops inactive
@@ -645,10 +647,10 @@ def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_t
 
 
 # ---------------------------------------------------------------------------
-# small hpu-side references (until hpu.hopf and hpu.cycles land)
+# small hpu-side references (until hpu.analysis.hopf and hpu.analysis.cycles land)
 # ---------------------------------------------------------------------------
 def critical_pair(p: Parameters, gamma: float) -> complex:
-    """The rightmost eigenvalue with positive imaginary part of hpu.model.jacobian at x_eq(gamma)."""
+    """The rightmost eigenvalue with positive imaginary part of hpu.model.equations.jacobian at x_eq(gamma)."""
     U = gamma * p.U_nom
     x = operating_equilibrium(p, gamma)
     ev = np.linalg.eigvals(model.jacobian(x, U, solve_balance(U, p).mu_0, model.pack(p)))
@@ -661,7 +663,7 @@ def _critical_real_part(p: Parameters, gamma: float) -> float:
 
 
 def reference_hopf_points(p: Parameters, gamma_min: float, gamma_max: float, num: int = 81, xtol: float = 1e-12):
-    """Hopf gammas by bracketing the real part of the rightmost complex pair of hpu.model.jacobian.
+    """Hopf gammas by bracketing the real part of the rightmost complex pair of hpu.model.equations.jacobian.
 
     A grid of ``num`` gammas, then Brent's method on each sign change. Independent of AUTO:
     complex-step Jacobian and LAPACK eigenvalues.
@@ -679,7 +681,7 @@ def reference_hopf_points(p: Parameters, gamma_min: float, gamma_max: float, num
 
 @dataclass
 class ShootingOrbit:
-    """A periodic orbit of hpu.model.rhs by simple shooting."""
+    """A periodic orbit of hpu.model.equations.rhs by simple shooting."""
 
     gamma: float
     period: float
@@ -709,7 +711,7 @@ def reference_orbit(
     """Simple shooting with Newton on (x(0) with s(0) = 0, T): phi_T(x0) = x0.
 
     Integrates the state and its variational equation with DOP853 (``rtol``, atol = rtol
-    times the state's scale) on hpu.model.rhs / hpu.model.jacobian. The initial guess
+    times the state's scale) on hpu.model.equations.rhs / hpu.model.equations.jacobian. The initial guess
     (x0, T0) only starts Newton; the converged orbit depends on hpu's equations alone.
     """
     from scipy.integrate import solve_ivp
@@ -855,7 +857,7 @@ def crosscheck_tables(config: dict, workdir: str | os.PathLike) -> dict[str, pd.
     per-reading summary (one row per reading, the differences table of the report).
     """
     from hpu.config import apply_overrides
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     _require()
     sec = config["analysis"]["auto07p"]
@@ -906,12 +908,12 @@ def _summary(name: str, overrides: dict, cc: CrossCheck) -> pd.DataFrame:
 
 
 def write_crosscheck(tables: dict[str, pd.DataFrame], output, section: dict | None = None) -> None:
-    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.tex).
+    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.report.tex).
 
     ``section`` is ``config["analysis"]["auto07p"]``; its settings become macros too.
     """
     from hpu.io import write_csv, write_text
-    from hpu.tex import macros, tabular
+    from hpu.report.tex import macros, tabular
 
     for name in ("hopf_points", "auto_cycles", "hpu_cycles", "differences", "timing"):
         write_csv(tables[name], output[name], float_format="%.12g")
@@ -975,7 +977,7 @@ def write_crosscheck(tables: dict[str, pd.DataFrame], output, section: dict | No
 def plot_crosscheck(inputs, outputs) -> None:
     """Figures: amplitude of s and period against gamma, AUTO-07p (lines) and hpu (markers), Hopf points."""
     from hpu.io import read_table
-    from hpu.plots import figure, save_figure
+    from hpu.report.plots import figure, save_figure
 
     auto = read_table(inputs["auto"], required=("reading", *AMPLITUDE_COLUMNS))
     ref = read_table(inputs["hpu"], required=("reading", *AMPLITUDE_COLUMNS))

@@ -143,7 +143,7 @@ def collect(config: dict, git: dict[str, str]) -> dict:
 
 def provenance_tex(facts: dict) -> str:
     """The provenance block (a section) that ends the report."""
-    from hpu.tex import escape
+    from hpu.report.tex import escape
 
     def tt(x):
         return r"\texttt{" + escape(x) + "}"

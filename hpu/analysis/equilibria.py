@@ -1,6 +1,6 @@
 """All equilibria of system (model) for one voltage, Sec. "Local analysis".
 
-With mu_0 fixed by the balance equation (:func:`hpu.balance.solve_balance`), an
+With mu_0 fixed by the balance equation (:func:`hpu.analysis.balance.solve_balance`), an
 equilibrium has s = 0, mu_D = 0, Q = C mu_0 sqrt(p_u - p_l), E_q = E_r,
 E_rd = E_rq = 0, and theta = theta_0 + theta_D a root of
 
@@ -8,7 +8,7 @@ E_rd = E_rq = 0, and theta = theta_0 + theta_D a root of
 
 on [0, 2 pi). M_G is a trigonometric polynomial of degree 2 in theta (the product
 of two currents linear in sin and cos), so there are 0 to 4 roots, as the paper
-says. Each root gives a putative equilibrium (:func:`hpu.model.steady_state`),
+says. Each root gives a putative equilibrium (:func:`hpu.model.equations.steady_state`),
 which is refined on the full nine-state right-hand side by a Newton iteration in
 scaled coordinates with the complex-step Jacobian (the paper used MATLAB's
 lsqnonlin) to a relative residual <= ``tol`` (:func:`relative_residual`).
@@ -21,10 +21,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from hpu.balance import MG_FORMS, solve_balance, turbine_torque_st
-from hpu.linear import critical_pair, sorted_eigenvalues
-from hpu.model import jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
-from hpu.params import Parameters
+from hpu.analysis.balance import MG_FORMS, solve_balance, turbine_torque_st
+from hpu.analysis.linear import critical_pair, sorted_eigenvalues
+from hpu.model.equations import jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
+from hpu.model.params import Parameters
 
 TWO_PI = 2.0 * np.pi
 
@@ -58,9 +58,9 @@ def putative_state(U: float, theta: float, mu_0: float, p: Parameters, printed_c
                    printed_psi_rq: bool = False) -> np.ndarray:  # fmt: skip
     """A putative equilibrium built from the steady-state closed forms of Sec. "Operating modes".
 
-    With both flags False this is :func:`hpu.model.steady_state` (an equilibrium when mu_0
+    With both flags False this is :func:`hpu.model.equations.steady_state` (an equilibrium when mu_0
     balances at theta). ``printed_currents``: i_d^st, i_q^st from the printed closed forms
-    (:func:`hpu.model.steady_currents_printed`, +r U cos(theta) in i_q where the stator equations
+    (:func:`hpu.model.equations.steady_currents_printed`, +r U cos(theta) in i_q where the stator equations
     give -r U cos(theta)). ``printed_psi_rq``: Psi_rq^st = x_aq^2/x_rd i_q as printed (the flux
     equations give x_aq^2/x_rq i_q). The other printed Psi^st agree with the flux equations.
     """
@@ -167,7 +167,7 @@ def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float = 1e
 def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> list[Equilibrium]:
     """Every equilibrium with theta in [0, 2 pi) at U = gamma U_nom, refined and classified.
 
-    mu_0 comes from :func:`hpu.balance.solve_balance` (clamped and balanced by theta where it
+    mu_0 comes from :func:`hpu.analysis.balance.solve_balance` (clamped and balanced by theta where it
     saturates). Index 0 is the root nearest the balance angle (theta_0 unless mu_0 saturates).
     """
     U = gamma * p.U_nom
@@ -216,7 +216,7 @@ def operating_point(gamma: float, p: Parameters, mg_form: str = "currents", tol:
 
 def putative_row(eq: dict, gamma: float, labels: dict) -> dict:
     """A results row for a putative (unrefined) equilibrium of :func:`printed_putative_equilibria`."""
-    from hpu.model import STATE_NAMES
+    from hpu.model.equations import STATE_NAMES
 
     ev = eq["eigenvalues"]
     lam = critical_pair(ev)
@@ -234,7 +234,7 @@ def putative_row(eq: dict, gamma: float, labels: dict) -> dict:
 
 def equilibrium_row(eq: Equilibrium, labels: dict) -> dict:
     """A results row: labels, gamma, index, theta, state, residuals, eigenvalue summary, stability."""
-    from hpu.model import STATE_NAMES
+    from hpu.model.equations import STATE_NAMES
 
     lam = critical_pair(eq.eigenvalues)
     real_ev = eq.eigenvalues[np.abs(eq.eigenvalues.imag) <= 1e-8 * np.abs(eq.eigenvalues).max()]

@@ -2,8 +2,8 @@
 
 :func:`evidence` returns one row per inconsistency (columns :data:`COLUMNS`): what the
 paper says, where, and the numbers that show the contradiction, computed here from the
-configuration with the same functions the analyses use (``hpu.flux``, ``hpu.balance``,
-``hpu.model``, ``hpu.governor``, ``hpu.params``). :func:`evidence_macros` gives the numbers
+configuration with the same functions the analyses use (``hpu.model.flux``, ``hpu.analysis.balance``,
+``hpu.model.equations``, ``hpu.model.governor``, ``hpu.model.params``). :func:`evidence_macros` gives the numbers
 as LaTeX macros for the report's text.
 """
 
@@ -14,20 +14,20 @@ import math
 import numpy as np
 import pandas as pd
 
-from hpu.balance import generator_torque_printed, generator_torque_st, power, solve_balance
+from hpu.analysis.balance import generator_torque_printed, generator_torque_st, power, solve_balance
 from hpu.config import parameter_values
-from hpu.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
-from hpu.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
-from hpu.model import jacobian, pack, steady_currents, steady_currents_printed, steady_state
-from hpu.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
-from hpu.tex import longtable_head
+from hpu.model.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
+from hpu.model.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
+from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
+from hpu.model.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
+from hpu.report.tex import longtable_head
 
 COLUMNS = ["id", "topic", "location", "paper", "evidence", "numbers"]
 G = 9.80665  # standard gravity [m/s^2]
 
 
 def _g(x: float, digits: int = 4) -> str:
-    from hpu.audit import num
+    from hpu.report.audit import num
 
     return num(x, digits)
 
@@ -300,12 +300,12 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
 
 def evidence_tex(df: pd.DataFrame) -> str:
     """The evidence table as a ``longtable``: inconsistency, where, the paper says, evidence."""
-    from hpu.audit import _esc
+    from hpu.report.audit import _esc
 
     head = r"\textbf{\#} & \textbf{inconsistency} & \textbf{the paper says} & \textbf{evidence (our computation)} \\"
     lines = longtable_head(
         (0.03, 0.20, 0.30, 0.43),
-        r"Inconsistencies of the paper, with evidence computed by \texttt{hpu.inconsistencies} "
+        r"Inconsistencies of the paper, with evidence computed by \texttt{hpu.report.inconsistencies} "
         r"(\texttt{results/audit/inconsistencies.csv}).",
         "tab:inconsistencies",
         head,
@@ -319,6 +319,6 @@ def evidence_tex(df: pd.DataFrame) -> str:
 
 def evidence_macros(numbers: dict[str, float]) -> str:
     """``\\hpuIncPenstockTable`` ... for every number behind the evidence table."""
-    from hpu.tex import macros
+    from hpu.report.tex import macros
 
     return macros({f"inc_{k}": v for k, v in numbers.items()})

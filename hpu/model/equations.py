@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from hpu.governor import DEADBAND_CODES, FORM_CODES, servo_rate
-from hpu.params import Parameters
+from hpu.model.governor import DEADBAND_CODES, FORM_CODES, servo_rate
+from hpu.model.params import Parameters
 
 STATE_NAMES = ("theta_D", "s", "Q", "psi_d", "psi_q", "psi_r", "psi_rd", "psi_rq", "mu_D")
 STATE_UNITS = ("rad", "p.u.", "m^3/s", "p.u.", "p.u.", "p.u.", "p.u.", "p.u.", "p.u.")
@@ -146,7 +146,7 @@ def steady_state(U: float, theta_D: float, mu_0: float, p: Parameters) -> np.nda
     s = 0, mu_D = 0, Q = C mu_0 sqrt(p_u - p_l), E_q = E_r, E_rq = E_rd = 0, and the
     stator currents from the stator equations with s = 0. The fluxes follow from
     (equation_flux). This is an equilibrium of system (model) iff mu_0 solves the
-    balance equation at theta = theta_0 + theta_D (:mod:`hpu.balance`).
+    balance equation at theta = theta_0 + theta_D (:mod:`hpu.analysis.balance`).
     """
     i_d, i_q = steady_currents(U, p.theta_0 + theta_D, p)
     psi_dr = np.linalg.solve(p.D_inv, np.array([i_d, p.E_r, 0.0]))

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from hpu.model import steady_currents
-from hpu.params import Parameters
+from hpu.model.equations import steady_currents
+from hpu.model.params import Parameters
 
 
 def turbine_torque_st(mu_0, p: Parameters):

@@ -16,7 +16,7 @@ For each case the operating equilibrium (theta = theta_0, mu_0 from the balance
 equation) is linearized on a gamma grid, and the set where it is unstable is
 reported as intervals. Endpoints are interpolated linearly in the real part of the
 rightmost eigenvalue (method ``eig``) or are grid midpoints (``routh_hurwitz``,
-whose verdict is boolean). Precise Hopf points are in :mod:`hpu.hopf`.
+whose verdict is boolean). Precise Hopf points are in :mod:`hpu.analysis.hopf`.
 """
 
 from __future__ import annotations
@@ -25,11 +25,11 @@ import itertools
 
 import numpy as np
 
-from hpu.balance import solve_balance
-from hpu.equilibria import putative_state
-from hpu.linear import routh_hurwitz
-from hpu.model import jacobian, pack
-from hpu.params import Parameters
+from hpu.analysis.balance import solve_balance
+from hpu.analysis.equilibria import putative_state
+from hpu.analysis.linear import routh_hurwitz
+from hpu.model.equations import jacobian, pack
+from hpu.model.params import Parameters
 
 #: where the Jacobian is evaluated
 POINTS = {
@@ -59,7 +59,7 @@ def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarra
         printed_psi_rq=point in ("printed_psi_rq", "printed_all"),
     )  # fmt: skip
     if point == "refined":
-        from hpu.equilibria import refine
+        from hpu.analysis.equilibria import refine
 
         x, res, _ = refine(x, U, bal.mu_0, pack(p))
         if not res <= 1e-10:
@@ -188,7 +188,7 @@ def chunk_cases(cases: list[dict], n_chunks: int, chunk: int) -> list[dict]:
 def case_parameters(config: dict, case: dict) -> Parameters:
     """The :class:`Parameters` of one case: the config with the case's readings and T_c, sigma."""
     from hpu.config import apply_overrides
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     cfg = apply_overrides(
         config,
@@ -271,11 +271,11 @@ def calibrate_T_c(p: Parameters, target: tuple[float, float], T_c_grid, gammas) 
 def sign_flip_candidates(p: Parameters, gammas) -> list[dict]:
     """Which single sign error in the printed Jacobian would give the footnote's results?
 
-    The printed Jacobian (:func:`hpu.linear.printed_jacobian`) at the refined operating
+    The printed Jacobian (:func:`hpu.analysis.linear.printed_jacobian`) at the refined operating
     equilibrium, as printed (``entry = "none"``) and with one printed entry negated at a
     time. Each row gives the eig and Routh--Hurwitz instability intervals over ``gammas``.
     """
-    from hpu.linear import PRINTED_ENTRIES, printed_jacobian
+    from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian
 
     gammas = np.asarray(gammas, dtype=float)
     mats = []

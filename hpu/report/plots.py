@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from hpu.io import atomic_path  # noqa: E402
 
-STYLE = Path(__file__).with_name("data") / "hpu.mplstyle"
+STYLE = Path(__file__).resolve().parents[1] / "data" / "hpu.mplstyle"
 STABLE_STYLE = dict(marker="+", color="tab:blue", linestyle="none", label="stable")
 UNSTABLE_STYLE = dict(marker="x", color="tab:red", linestyle="none", label="unstable")
 

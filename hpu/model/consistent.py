@@ -1,8 +1,8 @@
 """The dimensionally consistent per-unit model (``model.variant: consistent``, issue 7).
 
-The equations are those of :func:`hpu.model.rhs` (system (model) of the paper); only the
+The equations are those of :func:`hpu.model.equations.rhs` (system (model) of the paper); only the
 parameter set differs. :func:`build_consistent_parameters` maps ``config.yaml`` to a
-:class:`hpu.params.Parameters` in which
+:class:`hpu.model.params.Parameters` in which
 
 * the generator is per unit on S_b = P_rated / cos(phi_rated), U_b = 15.75 kV and the
   electrical base frequency omega_b = 2 pi f (Kundur 1994, Sec. 3.4). The packed
@@ -22,7 +22,7 @@ parameter set differs. :func:`build_consistent_parameters` maps ``config.yaml`` 
   (= 2 pi 142.86 / 60 rad/s);
 * the turbine coefficient k is derived, not fitted: the turbine term equals the rated
   mechanical torque M_G(rated) [p.u.] at the rated flow Q_nom and the head p_u - p_l
-  (:func:`hpu.units.turbine_coefficient`); C, S, l, rho, p_u - p_l are the paper's
+  (:func:`hpu.model.units.turbine_coefficient`); C, S, l, rho, p_u - p_l are the paper's
   physical values, so the water-starting time T_w is physical;
 * the governor has typical values (IEEE Working Group 1992): sigma = 1 / R_p (permanent
   droop), T_c the gate-servo time constant, gate-velocity and stroke limits.
@@ -42,7 +42,7 @@ import numpy as np
 from scipy.optimize import brentq, fsolve
 
 from hpu.config import ConfigError, parameter_values
-from hpu.units import (
+from hpu.model.units import (
     bases,
     head_pressure,
     hydraulic_efficiency,
@@ -89,7 +89,7 @@ def reactive_power(U, theta, i_d, i_q):
 
 
 def _currents(U, theta, E_r, r, x_d, x_q):
-    """Steady stator currents; the same formula as :func:`hpu.model.steady_currents`."""
+    """Steady stator currents; the same formula as :func:`hpu.model.equations.steady_currents`."""
     det = r**2 + x_d * x_q
     s, c = np.sin(theta), np.cos(theta)
     i_d = (r * U * s + x_q * (U * c - E_r)) / det
@@ -134,13 +134,13 @@ def rated_operating_point(r: float, x_d: float, x_q: float, P: float, cos_phi: f
     if ier != 1 or max(abs(v) for v in residual(sol)) > 1e-10:
         raise RuntimeError(f"rated_operating_point: no solution for P = {P}, cos_phi = {cos_phi}: {msg}")
     i_d, i_q = _currents(U, theta_0, E_r, r, x_d, x_q)
-    M_G = (x_d - x_q) * i_d * i_q + E_r * i_q  # = hpu.balance.generator_torque_st
+    M_G = (x_d - x_q) * i_d * i_q + E_r * i_q  # = hpu.analysis.balance.generator_torque_st
     return RatedPoint(U, P, Q, E_r, theta_0, float(i_d), float(i_q), float(M_G))
 
 
 def damper_resistances(gen: dict[str, float], omega_b: float) -> dict[str, float]:
     """r_rd, r_rq [p.u.] and T_rd, T_rq [s] from the paper's formulas with the electrical omega_b."""
-    from hpu.params import derive_generator_parameters
+    from hpu.model.params import derive_generator_parameters
 
     d = derive_generator_parameters(gen, omega_b)
     return {k: d[k] for k in ("r_rd", "r_rq", "T_rd", "T_rq")}
@@ -150,9 +150,9 @@ def consistent_summary(config: dict) -> dict[str, float]:
     """Every derived number of the consistent mapping (bases, rated point, k, T_J, T_w, ...).
 
     The single place where the consistent numbers are computed; :func:`build_consistent_parameters`
-    packs them into :class:`hpu.params.Parameters` and the report tables print them.
+    packs them into :class:`hpu.model.params.Parameters` and the report tables print them.
     """
-    from hpu.params import derive_generator_parameters
+    from hpu.model.params import derive_generator_parameters
 
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
@@ -222,14 +222,14 @@ def consistent_summary(config: dict) -> dict[str, float]:
 
 
 def build_consistent_parameters(config: dict):
-    """The :class:`hpu.params.Parameters` of the consistent variant (see the module docstring).
+    """The :class:`hpu.model.params.Parameters` of the consistent variant (see the module docstring).
 
     Readings kept from ``model.reading``: ``derived`` (published or recomputed reactances,
     the latter with omega_b), ``penstock_length``, ``deadband`` and ``governor_form``.
     Readings replaced: ``flux`` (always closed_form, the Park model), ``inertia`` (2H on
     S_b, i.e. the base_power reading), ``omega_0`` (electrical 2 pi f).
     """
-    from hpu.params import _with_flux
+    from hpu.model.params import _with_flux
 
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
@@ -337,8 +337,8 @@ def equilibrium_row(p, gamma: float, mg_form: str = "currents") -> dict:
     and s, the three most participating states), the electromechanical mode (``em_*``: the
     oscillatory mode with the largest theta_D + s participation), and a status.
     """
-    from hpu.balance import solve_balance
-    from hpu.model import STATE_NAMES, jacobian, pack, rhs, steady_state
+    from hpu.analysis.balance import solve_balance
+    from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
 
     U = gamma * p.U_nom
     row = {"gamma": gamma, "U": U}
@@ -470,8 +470,8 @@ def governor_scan(p, sigmas, T_cs, gammas, mg_form: str = "currents") -> list[di
 
 def spectrum_rows(p, gamma: float, mg_form: str = "currents") -> list[dict]:
     """Every eigenvalue at theta_0, U = gamma U_nom, with the participation of each state."""
-    from hpu.balance import solve_balance
-    from hpu.model import STATE_NAMES, jacobian, pack, steady_state
+    from hpu.analysis.balance import solve_balance
+    from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_state
 
     U = gamma * p.U_nom
     bal = solve_balance(U, p, mg_form)
@@ -505,7 +505,7 @@ def comparison_tables(config: dict) -> dict[str, list[dict]]:
         ``equilibria``, ``intervals``, ``spectra``, ``governor_scan`` and ``parameters``
         (the consistent mapping, :func:`consistent_summary`), each a list of rows.
     """
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     ana = config["analysis"]["consistent"]
     mg_form = ana["mg_form"]
@@ -739,7 +739,7 @@ def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=No
     import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap
 
-    from hpu.plots import figure
+    from hpu.report.plots import figure
 
     fig, axes = figure(nrows=3, figsize=(6.5, 7.8))
     colors = {"faithful": "tab:red", "consistent": "tab:blue"}

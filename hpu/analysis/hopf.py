@@ -35,10 +35,10 @@ import numpy as np
 from scipy.linalg import eig, solve
 from scipy.optimize import brentq
 
-from hpu.equilibria import operating_point
-from hpu.linear import critical_pair
-from hpu.model import STATE_NAMES, jacobian, pack
-from hpu.params import Parameters
+from hpu.analysis.equilibria import operating_point
+from hpu.analysis.linear import critical_pair
+from hpu.model.equations import STATE_NAMES, jacobian, pack
+from hpu.model.params import Parameters
 
 
 @dataclass(frozen=True)
@@ -239,7 +239,7 @@ def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
 def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str = "currents") -> dict:
     """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
 
-    The orbit is :func:`hpu.cycles.cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
+    The orbit is :func:`hpu.analysis.cycles.cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
     scaled units of ``solver`` along the critical eigenvector); alpha = Re lambda is evaluated at
     its gamma and :func:`predicted_amplitude` at that alpha. The ratio predicted / computed
     peak-to-peak of s is 1 + O(alpha).
@@ -247,7 +247,7 @@ def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_for
     Returns a dict with alpha, the peak-to-peak s of the prediction and of the orbit, their
     ratio, and status/reason of the orbit (nan values where it failed).
     """
-    from hpu.cycles import cycle_near_hopf
+    from hpu.analysis.cycles import cycle_near_hopf
 
     o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
     if o.status != "ok":
@@ -270,9 +270,9 @@ def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
 
     ``eig``: the largest real part of the eigenvalues is positive; ``rh_float``: Routh--Hurwitz on
     ``numpy.poly`` (floating point, via the eigenvalues, like MATLAB's ``poly``); ``rh_exact``:
-    Routh--Hurwitz on the exact characteristic polynomial (:func:`hpu.linear.charpoly_exact`).
+    Routh--Hurwitz on the exact characteristic polynomial (:func:`hpu.analysis.linear.charpoly_exact`).
     """
-    from hpu.linear import charpoly_exact, routh_hurwitz
+    from hpu.analysis.linear import charpoly_exact, routh_hurwitz
 
     P = pack(p)
 

@@ -2,7 +2,7 @@
 
 Three independent routes to the A-matrix of system (model) at an equilibrium:
 
-* :func:`hpu.model.jacobian`, complex-step differentiation (exact to round-off);
+* :func:`hpu.model.equations.jacobian`, complex-step differentiation (exact to round-off);
 * :func:`linearize_control`, python-control's ``control.linearize`` of the model
   wrapped as a ``control.nlsys`` (:func:`make_nlsys`), i.e. forward differences
   with an absolute step ``eps`` (1e-6 by default), optionally in scaled coordinates;
@@ -24,9 +24,9 @@ from functools import lru_cache
 import control
 import numpy as np
 
-from hpu.flux import paper_closed_form_inverse
-from hpu.model import N_STATES, STATE_NAMES, jacobian, pack, rhs
-from hpu.params import Parameters, _with_flux
+from hpu.model.flux import paper_closed_form_inverse
+from hpu.model.equations import N_STATES, STATE_NAMES, jacobian, pack, rhs
+from hpu.model.params import Parameters, _with_flux
 
 # --------------------------------------------------------------------------------------
 # python-control wrapper
@@ -69,7 +69,7 @@ def make_nlsys(p: Parameters, mu_0: float, scale: np.ndarray | None = None) -> c
     p : Parameters
         Model parameters (readings included).
     mu_0 : float
-        Guide-vane setting from the balance equation (:func:`hpu.balance.solve_balance`).
+        Guide-vane setting from the balance equation (:func:`hpu.analysis.balance.solve_balance`).
     scale : array of 9 floats, optional
         If given, the system is written in scaled states z = x / scale (outputs are the
         physical states x), so that a finite-difference step is relative to each state.
@@ -321,7 +321,7 @@ def printed_jacobian(x_eq: np.ndarray, U: float, mu_0: float, p: Parameters) -> 
     """The paper's analytic Jacobian {j_ik} (Sec. "Local analysis"), as printed.
 
     Evaluated with the printed closed-form inverse coefficients
-    (:func:`hpu.flux.paper_closed_form_inverse`), Q^st = x_eq[2], the fluxes of ``x_eq`` and
+    (:func:`hpu.model.flux.paper_closed_form_inverse`), Q^st = x_eq[2], the fluxes of ``x_eq`` and
     theta_0 + theta_D^st = theta_0 + x_eq[0]. The printed entries carry no sigma and no
     deadband (j_92 = 1/T_c) and the signs of j_29, j_39, j_92 as printed.
     """
@@ -429,5 +429,5 @@ def sign_similarity() -> np.ndarray:
 
 
 def jacobian_of(x_eq, U: float, mu_0: float, p: Parameters) -> np.ndarray:
-    """Complex-step Jacobian of system (model) (convenience around :func:`hpu.model.jacobian`)."""
+    """Complex-step Jacobian of system (model) (convenience around :func:`hpu.model.equations.jacobian`)."""
     return jacobian(np.asarray(x_eq, dtype=float), float(U), float(mu_0), pack(p))

@@ -7,7 +7,7 @@ problem, so that they need not be waited for:
 * **Shooting** with the period unknown: find ``(x0, T)`` with ``phi(T, x0) = x0``
   and the phase condition ``<f(x_ref), x0 - x_ref> = 0`` (scaled), by Newton's
   method on the monodromy matrix from the variational equations
-  (:func:`hpu.fast.flow_and_monodromy`).
+  (:func:`hpu.analysis.integrator.flow_and_monodromy`).
 * **Start at a Hopf point** (the analogue of the Andronov-Hopf bifurcation the paper
   names): the first orbit is found with gamma free and its amplitude along the
   critical eigenvector fixed, so Newton cannot fall onto the equilibrium.
@@ -26,10 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hpu.balance import solve_balance
-from hpu.fast import flow_and_monodromy, integrate
-from hpu.model import jacobian, pack, rhs, steady_state
-from hpu.params import Parameters
+from hpu.analysis.balance import solve_balance
+from hpu.analysis.integrator import flow_and_monodromy, integrate
+from hpu.model.equations import jacobian, pack, rhs, steady_state
+from hpu.model.params import Parameters
 
 
 @dataclass(frozen=True)
@@ -260,11 +260,11 @@ def critical_pair(gamma: float, p: Parameters, P=None):
 def find_hopf_points(p: Parameters, gamma_lo: float, gamma_hi: float, num: int, tol: float = 1e-10):
     """Hopf points of the operating equilibrium on [gamma_lo, gamma_hi], as branch starts.
 
-    A thin view of :func:`hpu.hopf.find_hopf_points` (the stability stage owns the Hopf
+    A thin view of :func:`hpu.analysis.hopf.find_hopf_points` (the stability stage owns the Hopf
     analysis): a list of (gamma_H, omega_H, direction), direction +1 where the equilibrium
     loses stability as gamma increases.
     """
-    from hpu.hopf import find_hopf_points as hopf_points
+    from hpu.analysis.hopf import find_hopf_points as hopf_points
 
     return [
         (h.gamma, h.omega, 1 if h.direction == "gain" else -1)
@@ -481,7 +481,7 @@ AMPLITUDE_COLUMNS = [
 
 def _params(config: dict, deadband: str | None = None) -> Parameters:
     from hpu.config import apply_overrides
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     if deadband is not None:
         config = apply_overrides(config, {"model.reading.deadband": deadband})

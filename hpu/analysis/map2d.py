@@ -3,7 +3,7 @@
 For each servomotor time constant T_c of the grid (one row), every gamma of the grid gets the
 stability of the operating equilibrium (largest real part of its eigenvalues, Sec. "Local
 analysis") and, where a cycle exists, its amplitude: the cycle branch is continued from the
-row's Hopf points (:mod:`hpu.cycles`, shooting and pseudo-arclength continuation) and its
+row's Hopf points (:mod:`hpu.analysis.cycles`, shooting and pseudo-arclength continuation) and its
 peak-to-peak amplitudes are interpolated onto the gamma grid. Rows are independent, so the
 map is split into chunks of rows (Snakemake wildcard jobs) and gathered.
 """
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hpu.params import Parameters
+from hpu.model.params import Parameters
 
 COLUMNS = ("T_c", "gamma", "max_real", "stable", "amplitude_s", "amplitude_theta", "n_hopf", "status", "reason")
 
@@ -32,8 +32,8 @@ def chunk_rows(n_rows: int, n_chunks: int, chunk: int) -> list[int]:
 
 def map_row(config: dict, p: Parameters, T_c: float, gammas: np.ndarray) -> list[dict]:
     """One row of the map at ``T_c``: stability at every gamma, amplitude where the branch reaches."""
-    from hpu.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
-    from hpu.equilibria import operating_point
+    from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
+    from hpu.analysis.equilibria import operating_point
 
     q = p.replace(T_c=float(T_c))
     rows = []

@@ -2,7 +2,7 @@
 
 * :func:`simulate` integrates system (model) with a stated method and tolerances:
   the stiff-capable LSODA / Radau / BDF of SciPy (compiled RHS and Jacobian of
-  :mod:`hpu.model`) or the compiled DOPRI5 of :mod:`hpu.fast`.
+  :mod:`hpu.model.equations`) or the compiled DOPRI5 of :mod:`hpu.analysis.integrator`.
 * :func:`scenario` runs the paper's A -> B -> C scenario: rated voltage from the paper's
   initial data, then steps of U with mu_0 re-set from the balance equation.
 * :func:`classify_end` says where a phase settled: which equilibrium (its theta mod 2 pi)
@@ -10,7 +10,7 @@
 * :func:`transient_stability` is the paper's transient test of stability: start near the
   equilibrium, integrate 1000 s, and ask whether the trajectory leaves a neighbourhood.
 * :func:`brute_force_amplitude` waits for the oscillation by a long transient (the
-  cross-check of the periodic orbits of :mod:`hpu.cycles`).
+  cross-check of the periodic orbits of :mod:`hpu.analysis.cycles`).
 """
 
 from __future__ import annotations
@@ -18,10 +18,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hpu.balance import solve_balance
-from hpu.fast import integrate
-from hpu.model import STATE_NAMES, jacobian, pack, rhs, steady_state
-from hpu.params import Parameters
+from hpu.analysis.balance import solve_balance
+from hpu.analysis.integrator import integrate
+from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
+from hpu.model.params import Parameters
 
 METHODS = ("lsoda", "radau", "bdf", "dopri5")
 #: an oscillation whose peak-to-peak shrinks by more than this factor from one window to
@@ -71,11 +71,11 @@ def simulate(x0, t_end, U, mu_0, P, method: str, rtol: float, atol, dt_out: floa
 def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
     """All equilibria on theta in [0, 2 pi) at U = gamma U_nom, sorted by theta.
 
-    A view of :func:`hpu.equilibria.find_equilibria` (refined, classified). Each dict: theta,
+    A view of :func:`hpu.analysis.equilibria.find_equilibria` (refined, classified). Each dict: theta,
     theta_D, x (state), max_re (largest real part of the Jacobian's eigenvalues), operating
     (True for the operating equilibrium). ``P`` is accepted for call compatibility.
     """
-    from hpu.equilibria import find_equilibria
+    from hpu.analysis.equilibria import find_equilibria
 
     rows = [
         {"theta": e.theta, "theta_D": float(e.x[0]), "x": e.x, "max_re": e.max_real, "operating": e.index == 0}
@@ -146,15 +146,15 @@ _NO_CYCLE = {
 
 
 def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, candidates=(), ptp_end=None) -> dict:
-    """Shooting (:func:`hpu.cycles.newton_orbit`) from the end state of an oscillating run.
+    """Shooting (:func:`hpu.analysis.cycles.newton_orbit`) from the end state of an oscillating run.
 
     Near a Hopf point the cycle attracts so weakly that Newton from a transient's end state
     may not converge; then each of ``candidates``, computed cycles ``(gamma_c, T_c, x_c)`` (e.g.
     of the continuation at a nearby gamma), is continued to ``gamma``
-    (:func:`hpu.cycles.orbit_at_gamma`); the result says which start converged.
+    (:func:`hpu.analysis.cycles.orbit_at_gamma`); the result says which start converged.
     ``cycle_ptp_rel_diff`` compares the run's final peak-to-peak of s with the cycle's.
     """
-    from hpu.cycles import newton_orbit, orbit_at_gamma
+    from hpu.analysis.cycles import newton_orbit, orbit_at_gamma
 
     tried = [("end state", None)] + [(f"computed cycle {k}", c) for k, c in enumerate(candidates)]
     reasons = []
@@ -199,7 +199,7 @@ def scenario(
     """
     import pandas as pd
 
-    from hpu.cycles import Solver
+    from hpu.analysis.cycles import Solver
 
     P = pack(p)
     solver = Solver(state_scale=tuple(scale)) if solver is None else solver
@@ -356,7 +356,7 @@ def brute_force_amplitude(
 
 def _params(config: dict, deadband: str | None = None) -> Parameters:
     from hpu.config import apply_overrides
-    from hpu.params import build_parameters
+    from hpu.model.params import build_parameters
 
     if deadband is not None:
         config = apply_overrides(config, {"model.reading.deadband": deadband})
@@ -373,7 +373,7 @@ def run_scenario(config: dict, start: str = "paper", cycle_points=None):
     """
     tc = config["analysis"]["transients"]
     p = _params(config)
-    from hpu.cycles import Solver, operating_point
+    from hpu.analysis.cycles import Solver, operating_point
 
     solver = Solver.from_config(config["analysis"]["solver"])
     scale = config["analysis"]["solver"]["state_scale"]
@@ -496,7 +496,7 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
     hc["state_scale"] = np.asarray(config["analysis"]["solver"]["state_scale"], float)
     tc = config["analysis"]["transients"]
     tasks = hidden_tasks(config)
-    from hpu.cycles import Solver
+    from hpu.analysis.cycles import Solver
 
     solver = Solver.from_config(config["analysis"]["solver"])
     rows = []

@@ -2,7 +2,7 @@
 
 The paper mixes physical and per-unit quantities (U in volts beside E_r = 530 "p.u.",
 T_J without a base power, the mechanical omega_0 in the stator equations). The
-consistent variant (:mod:`hpu.consistent`) puts the generator on one per-unit system,
+consistent variant (:mod:`hpu.model.consistent`) puts the generator on one per-unit system,
 following Kundur, *Power System Stability and Control* (1994), Sec. 3.4 (the per-unit
 system of the synchronous machine) and Sec. 3.9 (the equation of motion, 2H):
 

@@ -3,26 +3,26 @@
 AUTO-07p (and any other compiled tool) needs the right-hand side of system
 (model) in Fortran or C. To keep one source of the model, this module does not
 hold a second copy of the equations: it *traces* the Python source of
-:func:`hpu.model.rhs` (its ``py_func``, the function numba compiles) with SymPy
+:func:`hpu.model.equations.rhs` (its ``py_func``, the function numba compiles) with SymPy
 symbols in place of the state, the voltage ``U``, the setting ``mu_0`` and the
-packed parameters ``P`` (:func:`hpu.model.pack`), and prints the resulting
+packed parameters ``P`` (:func:`hpu.model.equations.pack`), and prints the resulting
 expressions, and their exact derivatives, as Fortran 95 with
 :func:`sympy.fcode`. The flux inverses D_inv/Q_inv stay packed parameters, so the
 generated code takes the same ``P`` array as the Python code.
 
-The one piece that cannot be traced is the governor (:mod:`hpu.governor`): its
+The one piece that cannot be traced is the governor (:mod:`hpu.model.governor`): its
 saturations branch on the numerical value of their argument. ``servo_rate``
-(in :func:`governor_functions`) restates :func:`hpu.governor.servo_rate` as SymPy ``Piecewise`` statements (deadband
+(in :func:`governor_functions`) restates :func:`hpu.model.governor.servo_rate` as SymPy ``Piecewise`` statements (deadband
 chi_s, rate limiter chi_rho, stroke saturation chi_mu, stroke stop xi_rho, both
 governor forms). It is the only hand-kept part, and ``tests/test_auto07p.py``
-proves that the compiled Fortran equals :func:`hpu.model.rhs` to round-off at
+proves that the compiled Fortran equals :func:`hpu.model.equations.rhs` to round-off at
 random states, including states where every saturation is active, for every
 reading.
 
 The guide-vane setting as a function of the voltage, mu_0(U) = M_G(U, theta_0) /
-M_T(1) (eq. balance, :func:`hpu.balance.solve_balance` on its unsaturated
-branch), is traced the same way from :func:`hpu.balance.generator_torque_st` and
-:func:`hpu.balance.turbine_torque_st`.
+M_T(1) (eq. balance, :func:`hpu.analysis.balance.solve_balance` on its unsaturated
+branch), is traced the same way from :func:`hpu.analysis.balance.generator_torque_st` and
+:func:`hpu.analysis.balance.turbine_torque_st`.
 """
 
 from __future__ import annotations
@@ -33,10 +33,14 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from hpu import balance, governor, model
-from hpu.params import Parameters
+from hpu.analysis import balance
 
-#: symbols of the state, in the order of :data:`hpu.model.STATE_NAMES`
+from hpu.model import governor
+
+from hpu.model import equations as model
+from hpu.model.params import Parameters
+
+#: symbols of the state, in the order of :data:`hpu.model.equations.STATE_NAMES`
 X_SYMBOLS = sp.symbols("x1:10", real=True)
 U_SYMBOL, MU0_SYMBOL, GAMMA_SYMBOL = sp.symbols("U mu_0 gamma", real=True)
 #: symbols of the packed parameter array (Fortran ``P(1:N_PACKED)`` -> ``p0 ... p36``)
@@ -44,13 +48,13 @@ P_SYMBOLS = sp.symbols(f"p0:{model.N_PACKED}", real=True)
 
 
 # ---------------------------------------------------------------------------
-# governor, Sec. "Mathematical model of speed governor" (restated from hpu.governor)
+# governor, Sec. "Mathematical model of speed governor" (restated from hpu.model.governor)
 # ---------------------------------------------------------------------------
 class Program:
     """Straight-line code: named intermediate quantities, each defined once, in order.
 
     The governor's saturations are written as one statement each (a ``Piecewise`` of
-    earlier symbols), as in :mod:`hpu.governor`, so that neither the expressions nor
+    earlier symbols), as in :mod:`hpu.model.governor`, so that neither the expressions nor
     their derivatives nest Piecewise inside Piecewise.
     """
 
@@ -65,27 +69,27 @@ class Program:
 
 
 def governor_functions(prog: Program):
-    """chi_s, chi_rho, chi_mu, xi_rho and servo_rate of :mod:`hpu.governor`, writing into ``prog``."""
+    """chi_s, chi_rho, chi_mu, xi_rho and servo_rate of :mod:`hpu.model.governor`, writing into ``prog``."""
 
     def chi_s(s, z, deadband: int):
-        """Deadband chi_s(s), as :func:`hpu.governor.chi_s`."""
+        """Deadband chi_s(s), as :func:`hpu.model.governor.chi_s`."""
         if deadband == governor.DEADBAND_NEGLECTED:
             return s
         return prog.let("chi_s", sp.Piecewise((s - 0.5 * z, s >= 0.5 * z), (s + 0.5 * z, s <= -0.5 * z), (0, True)))
 
     def chi_rho(eta, rho_o, rho_c):
-        """Rate limiter chi_rho(eta), as :func:`hpu.governor.chi_rho`."""
+        """Rate limiter chi_rho(eta), as :func:`hpu.model.governor.chi_rho`."""
         return prog.let("chi_rho", sp.Piecewise((rho_o, eta < rho_o), (rho_c, eta > rho_c), (eta, True)))
 
     def chi_mu(mu_D, mu_0, mu_min, mu_max):
-        """Stroke saturation chi_mu(mu_Delta, mu_0), as :func:`hpu.governor.chi_mu`."""
+        """Stroke saturation chi_mu(mu_Delta, mu_0), as :func:`hpu.model.governor.chi_mu`."""
         return prog.let(
             "chi_mu",
             sp.Piecewise((mu_min - mu_0, mu_0 + mu_D < mu_min), (mu_max - mu_0, mu_0 + mu_D > mu_max), (mu_D, True)),
         )
 
     def xi_rho(mu_D, mu_0, rho, mu_min, mu_max):
-        """Stroke stop xi_rho(mu_Delta, mu_0), as :func:`hpu.governor.xi_rho`."""
+        """Stroke stop xi_rho(mu_Delta, mu_0), as :func:`hpu.model.governor.xi_rho`."""
         return prog.let(
             "xi_rho",
             sp.Piecewise(
@@ -96,7 +100,7 @@ def governor_functions(prog: Program):
         )
 
     def servo_rate(s, mu_D, mu_0, sigma, T_c, z, rho_o, rho_c, mu_min, mu_max, deadband: int, form: int):
-        """d(mu_Delta)/dt of the governor, as :func:`hpu.governor.servo_rate` (same signature)."""
+        """d(mu_Delta)/dt of the governor, as :func:`hpu.model.governor.servo_rate` (same signature)."""
         eta = prog.let("eta", -sigma * chi_s(s, z, deadband) - chi_mu(mu_D, mu_0, mu_min, mu_max))
         rho = chi_rho(eta, rho_o, rho_c)
         stop = xi_rho(mu_D, mu_0, rho, mu_min, mu_max)
@@ -113,7 +117,7 @@ def governor_functions(prog: Program):
 def _symbolic_numpy() -> types.SimpleNamespace:
     """The numpy/math names a right-hand side typically uses, acting on SymPy expressions.
 
-    :func:`hpu.model.rhs` uses sin, cos and empty_like today; the others are there so that a
+    :func:`hpu.model.equations.rhs` uses sin, cos and empty_like today; the others are there so that a
     rewrite of the right-hand side with ``math`` functions or preallocated arrays still traces
     (any other name fails loudly with AttributeError, and the equality tests catch the rest).
     """
@@ -153,7 +157,7 @@ def symbolic_parameters(p: Parameters) -> list:
     """The packed parameter list with symbols, except the reading codes, which stay integers.
 
     The deadband and governor-form codes select code paths (they are ``int(P[...])`` in
-    :func:`hpu.model.rhs`), so the generated code is specific to those two readings; every
+    :func:`hpu.model.equations.rhs`), so the generated code is specific to those two readings; every
     other reading enters only through the numbers in ``P``.
     """
     P = list(P_SYMBOLS)
@@ -164,7 +168,7 @@ def symbolic_parameters(p: Parameters) -> list:
 
 
 def symbolic_rhs(p: Parameters) -> tuple[Program, list]:
-    """System (model) traced from :func:`hpu.model.rhs` with SymPy symbols.
+    """System (model) traced from :func:`hpu.model.equations.rhs` with SymPy symbols.
 
     Returns
     -------
@@ -182,7 +186,7 @@ def symbolic_rhs(p: Parameters) -> tuple[Program, list]:
 def symbolic_mu_0(p: Parameters):
     """mu_0 as a function of gamma (U = gamma U_nom) on the unsaturated branch of (balance).
 
-    mu_0 = M_G(gamma U_nom, theta_0) / M_T(1), traced from :mod:`hpu.balance`; valid where
+    mu_0 = M_G(gamma U_nom, theta_0) / M_T(1), traced from :mod:`hpu.analysis.balance`; valid where
     mu_min <= mu_0 <= mu_max (checked by the caller).
     """
     U = GAMMA_SYMBOL * p.U_nom
@@ -190,7 +194,7 @@ def symbolic_mu_0(p: Parameters):
 
 
 def symbolic_steady_state(p: Parameters) -> list:
-    """The operating equilibrium x_eq(gamma) (theta_D = 0), traced from :func:`hpu.model.steady_state`.
+    """The operating equilibrium x_eq(gamma) (theta_D = 0), traced from :func:`hpu.model.equations.steady_state`.
 
     mu_0 is :func:`symbolic_mu_0`; the two linear solves of ``steady_state`` become products
     with the numerically inverted matrices (equal to round-off).
@@ -256,14 +260,14 @@ def generate_fortran(p: Parameters) -> GeneratedModel:
     It contains (all ``bind(C)``, so that a test can call them through ctypes):
 
     ``hpu_rhs(x, U, mu_0, P, f)``
-        f = rhs(x, U, mu_0, P) of :func:`hpu.model.rhs`.
+        f = rhs(x, U, mu_0, P) of :func:`hpu.model.equations.rhs`.
     ``hpu_jac(x, U, mu_0, P, dfdx, dfdU, dfdmu0)``
         the exact derivatives of f (``dfdx(i, k) = d f_i / d x_k``, column-major), the
         derivatives of the governor's saturations taken piecewise (zero where saturated).
     ``hpu_mu0(gamma, mu_0, dmu0)``
         mu_0(gamma) of (balance) on its unsaturated branch, and d mu_0 / d gamma.
     ``hpu_xeq(gamma, x, dx)``
-        the operating equilibrium x_eq(gamma) of :func:`hpu.model.steady_state` and its
+        the operating equilibrium x_eq(gamma) of :func:`hpu.model.equations.steady_state` and its
         derivative in gamma.
     """
     prog, f = symbolic_rhs(p)
@@ -297,7 +301,7 @@ def generate_fortran(p: Parameters) -> GeneratedModel:
     xeq = symbolic_steady_state(p)
 
     src = [
-        "! generated by hpu.codegen from hpu.model.rhs (and hpu.balance for mu_0); do not edit",
+        "! generated by hpu.crosscheck.codegen from hpu.model.equations.rhs (and hpu.analysis.balance for mu_0); do not edit",
         f"! code paths for deadband={p.deadband}, governor_form={p.governor_form};"
         " all other readings enter through the packed parameters P",
         "module hpu_model",

@@ -179,7 +179,7 @@ def _half_last_digit(x: float) -> float:
 class Parameters:
     """All numbers used by the model (system (model) of the paper), in the model's units.
 
-    The flux inverse matrices are computed once here (:mod:`hpu.flux`) and reused by
+    The flux inverse matrices are computed once here (:mod:`hpu.model.flux`) and reused by
     the right-hand side, the Jacobian, the balance equation and the plots.
     """
 
@@ -261,7 +261,7 @@ def build_parameters(config: dict) -> Parameters:
     """Assemble :class:`Parameters` from a validated config, following ``model.reading``.
 
     With ``model.variant: consistent`` the parameter set is that of the dimensionally
-    consistent per-unit model, :func:`hpu.consistent.build_consistent_parameters`.
+    consistent per-unit model, :func:`hpu.model.consistent.build_consistent_parameters`.
 
     Parameters
     ----------
@@ -270,7 +270,7 @@ def build_parameters(config: dict) -> Parameters:
     """
     variant = config["model"].get("variant", "faithful")
     if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)
-        from hpu.consistent import build_consistent_parameters
+        from hpu.model.consistent import build_consistent_parameters
 
         return build_consistent_parameters(config)
     if variant != "faithful":
@@ -330,7 +330,7 @@ def build_parameters(config: dict) -> Parameters:
 
 
 def _with_flux(d: dict) -> Parameters:
-    from hpu.flux import flux_matrices
+    from hpu.model.flux import flux_matrices
 
     D, Q = flux_matrices(d["x_d"], d["x_q"], d["x_ad"], d["x_aq"], d["x_r"], d["x_rd"], d["x_rq"], d["flux"])
     return Parameters(**d, D_inv=np.linalg.inv(D), Q_inv=np.linalg.inv(Q))

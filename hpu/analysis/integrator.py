@@ -1,9 +1,9 @@
 """Compiled integrators: Dormand-Prince 5(4) with dense output, and the variational system.
 
-The periodic-orbit computations (:mod:`hpu.cycles`) and the long transients
-(:mod:`hpu.transient`) integrate system (model) of the paper millions of times, so
+The periodic-orbit computations (:mod:`hpu.analysis.cycles`) and the long transients
+(:mod:`hpu.analysis.transient`) integrate system (model) of the paper millions of times, so
 the stepping loop is compiled with numba around the compiled right-hand side
-:func:`hpu.model.rhs`. The method is the explicit Dormand-Prince pair
+:func:`hpu.model.equations.rhs`. The method is the explicit Dormand-Prince pair
 (Hairer, Norsett, Wanner, *Solving ODEs I*, Sec. II.5) with its fourth-order
 continuous extension for output at prescribed times, and step-size control on
 the mixed error ``|err_i| / (atol_i + rtol max(|y_i|, |y_new_i|))`` (RMS norm).
@@ -13,7 +13,7 @@ spectral radius is about 25 1/s (see :func:`spectral_radius`), while accuracy at
 the 15 rad/s oscillation already limits the step to ~1e-3 s; DOPRI5 is stable for
 h |lambda| < 3.3, so the problem is not stiff there and an explicit pair is the
 fast choice. Where it is stiff (the paper's start transient, when the guide vanes
-close, mu -> 0 makes the Q equation fast), :mod:`hpu.transient` uses the stiff
+close, mu -> 0 makes the Q equation fast), :mod:`hpu.analysis.transient` uses the stiff
 LSODA/Radau of SciPy with the compiled RHS and Jacobian. Every result records
 its status: 0 ok, 1 step budget exhausted, 2 step size underflow, 3 non-finite state.
 """
@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from hpu.model import N_STATES, jacobian, rhs
+from hpu.model.equations import N_STATES, jacobian, rhs
 
 STATUS_TEXT = {0: "ok", 1: "step budget exhausted", 2: "step size underflow", 3: "non-finite state"}
 
@@ -163,7 +163,7 @@ def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf
     U, mu_0 : float
         Voltage [V] and guide-vane setting.
     P : array
-        Packed parameters, :func:`hpu.model.pack`.
+        Packed parameters, :func:`hpu.model.equations.pack`.
     rtol : float
         Relative tolerance.
     atol : array (9,)

@@ -1,0 +1,1 @@
+"""The analyses: operating point, balance, equilibria, linearization, Hopf, cycles, transients, sweeps."""

@@ -1,0 +1,1 @@
+"""The report layer: audit, inconsistencies, tables, macros, figures and the LaTeX build."""
