@@ -10,9 +10,11 @@ Examples::
     hpu simulate --gamma 0.89 --t-end 2000 --plot out.png
     hpu cycle --gamma 0.88
 
-Every command takes ``--config FILE`` and repeatable ``--set key=value`` overrides,
-validated like the workflow's config, and ``--json`` for machine-readable output.
-Bad arguments give a one-line error and exit status 2.
+Every command reads ``./config.yaml`` of the working directory; ``--config FILE`` is an
+overlay merged over it (as ``snakemake --configfile FILE``), and repeatable ``--set key=value``
+overrides come last; the result is validated like the workflow's config. ``--json`` prints
+strict JSON (``null`` for a missing value, with the status saying why). A bad argument or
+config value prints one line and exits with status 2; Ctrl-C exits with status 130.
 """
 
 from __future__ import annotations
@@ -20,13 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
-from hpu.config import ConfigError, load_config
+from hpu.config import LIFT_ENV, ConfigError, load_config_with_overlay, load_schema
 
 COMMANDS: dict[str, Callable] = {}
 
@@ -44,33 +47,85 @@ def command(name: str, help: str):
     return deco
 
 
-def _gamma(text: str) -> float:
+def _number(name: str, text: str) -> float:
     try:
-        g = float(text)
+        v = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"--gamma: {text!r} is not a number") from None
-    if not (0.0 < g <= 2.0) or math.isnan(g):
+        raise argparse.ArgumentTypeError(f"{name}: {text!r} is not a number") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"{name}: value {v} is out of range; allowed: a finite number")
+    return v
+
+
+def _gamma(text: str) -> float:
+    g = _number("--gamma", text)
+    if not 0.0 < g <= 2.0:
         raise argparse.ArgumentTypeError(f"--gamma: value {g} is out of range; allowed: 0 < gamma <= 2")
     return g
 
 
-def _positive(name: str):
+def _positive(name: str, bound: float):
     def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name}: {text!r} is not a number") from None
-        if not v > 0 or math.isinf(v):
-            raise argparse.ArgumentTypeError(f"{name}: value {v} is out of range; allowed: a finite number > 0")
+        v = _number(name, text)
+        if not 0 < v <= bound:
+            raise argparse.ArgumentTypeError(f"{name}: value {v} is out of range; allowed: 0 < {name[2:]} <= {bound:g}")
         return v
 
     return parse
+
+
+#: |ds| bound of ``simulate --ds``: s is the slip in p.u.; beyond 0.1 the start is far from the
+#: equilibrium, outside the model's range, and the integration can crawl without end.
+DS_MAX = 0.1
+#: ``simulate --t-end`` above this many seconds is refused unless HPU_ALLOW_LONG_RUNS=1 (1000 s take seconds).
+T_END_BOUND = 20_000.0
+
+
+def _ds(text: str) -> float:
+    v = _number("--ds", text)
+    if not abs(v) <= DS_MAX:
+        raise argparse.ArgumentTypeError(f"--ds: value {v} is out of range; allowed: |ds| <= {DS_MAX} (p.u. of slip)")
+    return v
+
+
+def _grid_num(text: str) -> int:
+    bound = load_schema()["$defs"]["grid_num"]["maximum"]
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--num: {text!r} is not an integer") from None
+    if not 2 <= n <= bound:
+        raise argparse.ArgumentTypeError(
+            f"--num: value {n} is out of range; allowed: 2 <= num <= {bound} (the bound of a grid in the config schema)"
+        )
+    return n
+
+
+def _writable(text: str) -> str:
+    parent = Path(text).resolve().parent
+    if not parent.is_dir():
+        raise argparse.ArgumentTypeError(
+            f"--plot: {text!r} cannot be written: directory {str(parent)!r} does not exist"
+        )
+    if not os.access(parent, os.W_OK):
+        raise argparse.ArgumentTypeError(f"--plot: {text!r} cannot be written: directory {str(parent)!r} is read-only")
+    return text
 
 
 def _parameters(args):
     from hpu.model.params import build_parameters
 
     return build_parameters(args.cfg)
+
+
+def _operating_balance(args, p):
+    """The balance at ``args.gamma``, refused with one line when no operating equilibrium exists."""
+    from hpu.analysis.balance import solve_balance
+
+    b = solve_balance(args.gamma * p.U_nom, p)
+    if b.status != "ok":
+        raise UsageError(f"--gamma {args.gamma}: no operating equilibrium: {b.status}")
+    return b
 
 
 @command("params", "derived generator parameters against the printed values")
@@ -104,12 +159,11 @@ def cmd_balance(args):
 
 @command("eig", "eigenvalues of the Jacobian at the operating equilibrium theta = theta_0")
 def cmd_eig(args):
-    from hpu.analysis.balance import solve_balance
     from hpu.model.equations import jacobian, pack, steady_state
 
     p = _parameters(args)
     U = args.gamma * p.U_nom
-    b = solve_balance(U, p)
+    b = _operating_balance(args, p)
     x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
     ev = np.linalg.eigvals(jacobian(x, U, b.mu_0, pack(p)))
     ev = ev[np.lexsort((ev.imag, -ev.real))]
@@ -159,18 +213,21 @@ def cmd_equilibria(args):
 @_arguments(
     (("--gamma-min",), dict(type=_gamma, default=0.5, help="lower end of the search (default 0.5)")),
     (("--gamma-max",), dict(type=_gamma, default=1.3, help="upper end of the search (default 1.3)")),
-    (("--num",), dict(type=int, default=161, help="grid points of the bracketing scan (default 161)")),
+    (("--num",), dict(type=_grid_num, default=161, help="grid points of the bracketing scan (default 161)")),
 )
 def cmd_hopf(args):
     from hpu.analysis.hopf import find_hopf_points
 
     if not args.gamma_min < args.gamma_max:
         raise UsageError(f"--gamma-min {args.gamma_min} must be < --gamma-max {args.gamma_max}")
-    if args.num < 2:
-        raise UsageError(f"--num: value {args.num} is out of range; allowed: an integer >= 2")
     p = _parameters(args)
     hs = args.cfg["analysis"]["stability"]["hopf"]
-    pts = find_hopf_points(p, np.linspace(args.gamma_min, args.gamma_max, args.num), xtol=hs["xtol"])
+    grid = np.linspace(args.gamma_min, args.gamma_max, args.num)
+    # neighbouring sub-grids share their end points, so every bracket (g_i, g_i+1) is scanned once
+    step = 200
+    pts = []
+    for k in _progress(range(0, args.num - 1, step), "hopf", "grid block", args):
+        pts += find_hopf_points(p, grid[k : k + step + 1], xtol=hs["xtol"])
     rows = [
         {"gamma": h.gamma, "omega": h.omega, "period": h.period, "dRe_dgamma": h.dRe_dgamma, "l1": h.l1,
          "criticality": h.criticality, "direction": h.direction}
@@ -189,22 +246,27 @@ def cmd_hopf(args):
 
 @command("simulate", "integrate system (model) from the operating equilibrium (or the paper's start)")
 @_arguments(
-    (("--t-end",), dict(type=_positive("--t-end"), default=1000.0, help="integration time [s] (default 1000)")),
-    (("--ds",), dict(type=float, default=1e-3, help="initial offset of s from the equilibrium (default 1e-3)")),
+    (("--t-end",), dict(type=_positive("--t-end", 1.0e6), default=1000.0, help="integration time [s] (default 1000)")),
+    (
+        ("--ds",),
+        dict(type=_ds, default=1e-3, help=f"initial offset of s from the equilibrium, |ds| <= {DS_MAX} (default 1e-3)"),
+    ),
     (("--paper-start",), dict(action="store_true", help="start from the paper's initial data instead")),
-    (("--plot",), dict(metavar="FILE.png", help="save a time-series plot")),
+    (("--plot",), dict(type=_writable, metavar="FILE.png", help="save a time-series plot")),
 )
 def cmd_simulate(args):
-    from tqdm import tqdm
-
-    from hpu.analysis.balance import solve_balance
-    from hpu.model.equations import STATE_NAMES, pack, steady_state
     from hpu.analysis.transient import simulate
+    from hpu.model.equations import STATE_NAMES, pack, steady_state
 
+    if args.t_end > T_END_BOUND and os.environ.get(LIFT_ENV) != "1":
+        raise UsageError(
+            f"--t-end: value {args.t_end} exceeds the bound {T_END_BOUND:g} s (long runs belong in the workflow); "
+            f"set {LIFT_ENV}=1 to lift it"
+        )
     p = _parameters(args)
     P = pack(p)
     U = args.gamma * p.U_nom
-    b = solve_balance(U, p)
+    b = _operating_balance(args, p)
     tc = args.cfg["analysis"]["transients"]
     if args.paper_start:
         x = np.array(tc["initial_state"], float)
@@ -215,7 +277,7 @@ def cmd_simulate(args):
     n_chunks = max(1, int(np.ceil(args.t_end / 100.0)))
     ts, Xs = [], []
     t0 = 0.0
-    for k in tqdm(range(n_chunks), desc="simulate", unit="chunk", disable=args.json or n_chunks < 5, file=sys.stderr):
+    for k in _progress(range(n_chunks), "simulate", "100 s", args):
         dt = min(100.0, args.t_end - t0)
         t, X, info = simulate(x, dt, U, b.mu_0, P, tc["method"], tc["rtol"], atol, tc["dt_out"])
         if info["status"] != "ok":
@@ -263,15 +325,32 @@ def cmd_cycle(args):
     return "\n".join(f"{k:28s} {v}" for k, v in out.items())
 
 
+def _progress(iterable, desc: str, unit: str, args):
+    """A progress bar on stderr for a terminal (none for --json, a pipe, or a short run)."""
+    from tqdm import tqdm
+
+    short = len(iterable) < 5
+    return tqdm(iterable, desc=desc, unit=unit, file=sys.stderr, disable=True if args.json or short else None)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (``hpu COMMAND: message``) instead of the usage block."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="hpu", description=__doc__.split("\n\n")[0])
-    common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("--config", metavar="FILE", help="config file (default: the repository's config.yaml)")
+    parser = _Parser(prog="hpu", description=__doc__.split("\n\n")[0])
+    common = _Parser(add_help=False)
+    common.add_argument(
+        "--config", metavar="FILE", help="overlay merged over ./config.yaml, as snakemake --configfile (default: none)"
+    )
     common.add_argument(
         "--set", metavar="KEY=VALUE", action="append", default=[], help="override a config key (repeatable)"
     )
     common.add_argument("--json", action="store_true", help="print JSON")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
     for name, fn in COMMANDS.items():
         sp = sub.add_parser(name, parents=[common], help=fn.help, description=fn.help)
         for arg in getattr(fn, "arguments", ()):
@@ -287,24 +366,57 @@ def _overrides(items: list[str]) -> dict:
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ConfigError(f"--set: {item!r} is not of the form key=value")
-        out[key] = value
+        if key in out:
+            raise ConfigError(f"--set: {key!r} is given twice")
+        out[key] = value  # parsed as YAML 1.2 by hpu.config.apply_overrides
     return out
 
 
+def strict_json(value):
+    """``value`` with every non-finite float replaced by None (strict JSON has no NaN)."""
+    if isinstance(value, dict):
+        return {k: strict_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict_json(v) for v in value]
+    if isinstance(value, (float, np.floating)):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    return value
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``hpu`` console script."""
+    """Entry point of the ``hpu`` console script.
+
+    Exit status 0 on success, 2 for a bad argument or config value (one line on stderr),
+    130 on Ctrl-C, 1 for an unexpected failure (one line; ``HPU_DEBUG=1`` shows the traceback).
+    """
     parser = build_parser()
-    args = parser.parse_args(argv)
     try:
-        args.cfg = load_config(args.config, _overrides(args.set))
+        args = parser.parse_args(argv)
+    except KeyboardInterrupt:
+        print("hpu: interrupted", file=sys.stderr)
+        return 130
+    name = f"hpu {args.command}"
+    try:
+        args.cfg = load_config_with_overlay(args.config, _overrides(args.set))
         result = COMMANDS[args.command](args)
+        text = json.dumps(strict_json(result), indent=2, allow_nan=False) if args.json else str(result)
     except (ConfigError, UsageError) as err:
-        print(f"hpu {args.command}: {err}", file=sys.stderr)
+        print(f"{name}: {err}", file=sys.stderr)
         return 2
-    if args.json:
-        print(json.dumps(result, indent=2, default=float))
-    else:
-        print(result)
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as err:  # one line instead of a traceback (principle 6); HPU_DEBUG=1 re-raises
+        if os.environ.get("HPU_DEBUG") == "1":
+            raise
+        detail = str(err).splitlines()[0] if str(err) else ""
+        print(f"{name}: failed: {type(err).__name__}: {detail} (HPU_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return 1
+    print(text)
     return 0
 
 

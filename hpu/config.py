@@ -1,44 +1,161 @@
 """Loading and validating ``config.yaml``.
 
-The schema lives in ``workflow/schemas/config.schema.yaml`` and is shared by the
-Snakemake workflow (``snakemake.utils.validate``) and by the command line and the
-tests (:func:`validate_config`). Errors are one line naming the key, the bad value
+The schema is package data (``hpu/data/config.schema.yaml``, :func:`schema_path`). It is
+shared by the Snakemake workflow (``workflow/rules/common.smk``) and by the command line
+and the tests (:func:`validate_config`). Errors are one line naming the key, the bad value
 and what is allowed.
+
+YAML is read with :func:`load_yaml`: YAML 1.2 number rules (``1e-9`` is a float, as in
+JSON) and duplicate keys refused. Every number must be finite; a key whose schema type is
+``integer`` takes a true integer (``161``, not ``161.0``).
 """
 
 from __future__ import annotations
 
 import copy
+import functools
 import json
+import math
+import os
+import re
+from importlib import resources
 from pathlib import Path
 
 import jsonschema
 import yaml
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-SCHEMA_PATH = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
-DEFAULT_CONFIG = REPO_ROOT / "config.yaml"
+#: The file the CLI and :func:`load_config` read by default, in the working directory.
+DEFAULT_CONFIG = "config.yaml"
 
 
 class ConfigError(ValueError):
     """A configuration value is missing, of the wrong type, or out of range."""
 
 
+# --- YAML ------------------------------------------------------------------------------
+
+
+class StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2 floats and duplicate keys refused."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            seen: dict = {}
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    first = seen.setdefault(key, key_node.start_mark.line + 1)
+                except TypeError:  # an unhashable key: the base class reports it
+                    continue
+                if first != key_node.start_mark.line + 1:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {key!r} (first on line {first})", key_node.start_mark
+                    )
+        return super().construct_mapping(node, deep)
+
+
+# YAML 1.2 (core schema) floats without a dot: 1e-9, 25e6, -3E+2 (YAML 1.1 reads them as strings).
+StrictLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
+def _yaml_problem(exc: yaml.YAMLError) -> str:
+    mark = getattr(exc, "problem_mark", None)
+    where = f"line {mark.line + 1}: " if mark is not None else ""
+    what = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+    return f"{where}{what}"
+
+
+def load_yaml(text: str, what: str):
+    """Parse YAML ``text`` with :class:`StrictLoader`; ``what`` names it in the one-line error."""
+    try:
+        return yaml.load(text, Loader=StrictLoader)  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{what} is not valid YAML: {_yaml_problem(exc)}") from None
+
+
+def read_config_file(path: str | Path) -> dict:
+    """The mapping in the YAML file ``path``, read strictly; :class:`ConfigError` names the file."""
+    name = repr(str(path))
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"config file {name} does not exist") from None
+    except IsADirectoryError:
+        raise ConfigError(f"config file {name} is a directory, not a YAML file") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"config file {name} is not UTF-8 text (byte {exc.start})") from None
+    except OSError as exc:
+        raise ConfigError(f"config file {name} cannot be read: {exc.strerror}") from None
+    data = load_yaml(text, f"config file {name}")
+    if not isinstance(data, dict):
+        raise ConfigError(f"config file {name}: the top level must be a mapping")
+    return data
+
+
+def merge_overlay(config: dict, overlay: dict) -> dict:
+    """``config`` updated recursively with ``overlay``, in place, as ``snakemake --configfile`` merges.
+
+    Mappings merge key by key; any other value (a list, a number) replaces the old one.
+    """
+    for key, value in overlay.items():
+        if isinstance(value, dict) and isinstance(config.get(key), dict):
+            merge_overlay(config[key], value)
+        else:
+            config[key] = copy.deepcopy(value)
+    return config
+
+
+# --- schema ----------------------------------------------------------------------------
+
+
+def schema_path() -> Path:
+    """The path of the configuration's JSON schema (package data)."""
+    return Path(str(resources.files("hpu") / "data" / "config.schema.yaml"))
+
+
+@functools.cache
 def load_schema() -> dict:
-    """The JSON schema of the configuration."""
-    with open(SCHEMA_PATH) as fh:
-        return yaml.safe_load(fh)
+    """The JSON schema of the configuration (the one place it is loaded)."""
+    return load_yaml(schema_path().read_text(encoding="utf-8"), "the schema")
+
+
+def _is_integer(checker, instance) -> bool:
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+#: Draft 2020-12 with "integer" meaning a true integer (the draft also accepts 161.0).
+_Validator = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer),
+)
+
+
+@functools.cache
+def _validator():
+    return _Validator(load_schema())
 
 
 def _key(path) -> str:
     return ".".join(str(p) for p in path) or "<config>"
 
 
+_LIFT = "the documented bound in hpu/data/config.schema.yaml; raise it there to lift it"
+
+
 def _allowed(error: jsonschema.ValidationError) -> str:
     s = error.schema
     v = error.validator
     if v == "type":
-        return f"a value of type {s['type']}"
+        hint = ""
+        if s["type"] == "integer" and isinstance(error.instance, float) and error.instance.is_integer():
+            hint = f" (write {int(error.instance)}, not {error.instance})"
+        return f"a value of type {s['type']}{hint}"
     if v == "enum":
         return "one of " + ", ".join(repr(x) for x in s["enum"])
     if v == "exclusiveMinimum":
@@ -48,9 +165,13 @@ def _allowed(error: jsonschema.ValidationError) -> str:
     if v == "exclusiveMaximum":
         return f"a number < {s['exclusiveMaximum']}"
     if v == "maximum":
-        return f"a number <= {s['maximum']}"
+        return (
+            f"an integer <= {s['maximum']} ({_LIFT})" if s.get("type") == "integer" else f"a number <= {s['maximum']}"
+        )
     if v == "minItems":
         return f"a list with at least {s['minItems']} item(s)"
+    if v == "maxItems":
+        return f"a list with at most {s['maxItems']} item(s)" + (f" ({_LIFT})" if s["maxItems"] >= 100 else "")
     if v == "additionalProperties":
         return "only the keys " + ", ".join(sorted(s.get("properties", {})))
     if v == "required":
@@ -76,44 +197,155 @@ def explain(error: jsonschema.ValidationError) -> str:
     return f"config key {_key(path)}: value {value} is invalid; allowed: {_allowed(error)}"
 
 
+def _check_finite(node, path=()) -> None:
+    """Refuse NaN and infinity anywhere (JSON Schema's bounds let NaN pass, and inf is "> 0")."""
+    if isinstance(node, float) and not math.isfinite(node):
+        raise ConfigError(f"config key {_key(path)}: value {node} is invalid; allowed: a finite number")
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _check_finite(v, (*path, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            _check_finite(v, (*path, i))
+
+
 def validate_config(config: dict) -> dict:
     """Validate ``config`` against the schema and the cross-field rules.
 
     Returns the config unchanged. Raises :class:`ConfigError` with a one-line
     message on the first problem found (the most specific error first).
     """
-    validator = jsonschema.Draft202012Validator(load_schema())
-    errors = sorted(validator.iter_errors(config), key=lambda e: (-len(e.absolute_path), str(e.absolute_path)))
-    if errors:
-        raise ConfigError(explain(errors[0]))
-    _check_cross_field(config)
+    _validate(config)
+    _check_costs(config)
+    for name, overrides in config["analysis"]["auto07p"]["readings"].items():
+        try:
+            _validate(apply_overrides(config, overrides))
+        except ConfigError as err:
+            raise ConfigError(f"config key analysis.auto07p.readings.{name}: {err}") from None
     return config
 
 
+def _validate(config: dict) -> None:
+    """Finite numbers, the schema, then the cross-field rules."""
+    _check_finite(config)
+    errors = sorted(_validator().iter_errors(config), key=lambda e: (-len(e.absolute_path), str(e.absolute_path)))
+    if errors:
+        raise ConfigError(explain(errors[0]))
+    _check_cross_field(config)
+
+
+def _order(values: list[tuple[str, float]], where: str = "") -> None:
+    """Refuse unless ``values`` (name, value) are strictly increasing; one line naming the first pair."""
+    for (a, va), (b, vb) in zip(values, values[1:], strict=False):
+        if not va < vb:
+            chain = " < ".join(name for name, _ in values)
+            raise ConfigError(f"config key {where}{a}: value {va} must be < {where}{b} = {vb} (required: {chain})")
+
+
+def _grids(node, path=()):
+    """Every evenly spaced grid {start, stop, num} in ``node``, with its dotted path."""
+    if isinstance(node, dict):
+        if set(node) == {"start", "stop", "num"}:
+            yield _key(path), node
+        for k, v in node.items():
+            yield from _grids(v, (*path, k))
+
+
 def _check_cross_field(config: dict) -> None:
+    """The orderings the model and the analyses need, each checked once here (one line each)."""
+    gen = parameter_values(config, "generator")
+    # Park-Gorev reactances: x_r = x_ad^2/(x_d - x_d'), x_rd and x_rq divide by x_d'' - x_s, x_q'' - x_s
+    _order([(k, gen[k]) for k in ("x_s", "x_d_pp", "x_d_p", "x_d")], "parameters.generator.")
+    _order([(k, gen[k]) for k in ("x_s", "x_q_pp", "x_q")], "parameters.generator.")
+    if config["model"]["reading"]["derived"] == "published":
+        der = parameter_values(config, "derived")
+        # the flux matrices invert with a_4 = x_ad/x_r < 1, a_6 = x_ad/x_rd < 1, x_aq/x_rq < 1
+        for small, big in (("x_ad", "x_r"), ("x_ad", "x_rd"), ("x_aq", "x_rq")):
+            _order([(small, der[small]), (big, der[big])], "parameters.derived.")
     gov = parameter_values(config, "governor")
-    if not gov["mu_min"] < gov["mu_max"]:
-        raise ConfigError(
-            f"config key parameters.governor.mu_min: value {gov['mu_min']} "
-            f"must be < parameters.governor.mu_max = {gov['mu_max']}"
-        )
+    _order([(k, gov[k]) for k in ("mu_min", "mu_max")], "parameters.governor.")
     if not gov["rho_o"] < 0.0 < gov["rho_c"]:
         raise ConfigError(
             f"config key parameters.governor.rho_o/rho_c: values {gov['rho_o']}, {gov['rho_c']} "
             "must satisfy rho_o < 0 < rho_c"
         )
-    if "consistent" in config["parameters"]:
-        con = parameter_values(config, "consistent")
-        if not con["mu_min"] < con["mu_max"]:
-            raise ConfigError(
-                f"config key parameters.consistent.mu_min: value {con['mu_min']} must be < "
-                f"parameters.consistent.mu_max = {con['mu_max']}"
-            )
+    con = parameter_values(config, "consistent")
+    _order([(k, con[k]) for k in ("mu_min", "mu_max")], "parameters.consistent.")
     tur = parameter_values(config, "turbine")
-    if not tur["p_u"] > tur["p_l"]:
+    _order([(k, tur[k]) for k in ("p_l", "p_u")], "parameters.turbine.")
+    an = config["analysis"]
+    for where, grid in _grids(an, ("analysis",)):
+        _order([("start", grid["start"]), ("stop", grid["stop"])], where + ".")
+    pairs = {
+        "analysis.auto07p.": [("gamma_min", an["auto07p"]["gamma_min"]), ("gamma_max", an["auto07p"]["gamma_max"])],
+        "analysis.cycles.gamma_bounds.": list(enumerate(an["cycles"]["gamma_bounds"])),
+        "analysis.cycles.start_amplitudes.": list(enumerate(an["cycles"]["start_amplitudes"])),
+        "analysis.consistent.em_band_Hz.": list(enumerate(an["consistent"]["em_band_Hz"])),
+        "analysis.stability.calibration.T_c_grid.": list(enumerate(an["stability"]["calibration"]["T_c_grid"])),
+    }
+    for where, values in pairs.items():
+        _order([(str(k), v) for k, v in values], where)
+    bf = an["cycles"]["brute_force"]
+    if not bf["chunk"] <= bf["t_max"]:
         raise ConfigError(
-            f"config key parameters.turbine.p_u: value {tur['p_u']} must be > parameters.turbine.p_l = {tur['p_l']}"
+            f"config key analysis.cycles.brute_force.chunk: value {bf['chunk']} must be <= "
+            f"analysis.cycles.brute_force.t_max = {bf['t_max']}"
         )
+    au = an["auto07p"]
+    if not au["ds_cycles"] <= au["dsmax_cycles"]:
+        raise ConfigError(
+            f"config key analysis.auto07p.ds_cycles: value {au['ds_cycles']} must be <= "
+            f"analysis.auto07p.dsmax_cycles = {au['dsmax_cycles']}"
+        )
+
+
+#: Cost bounds of the settings whose work is a product of several sizes (refused above them
+#: unless the environment sets HPU_ALLOW_LONG_RUNS=1). Core time from the default build.
+COST_BOUNDS = {
+    "analysis.map2d": (200_000, "grid points (gamma_grid.num x T_c_grid.num)", 0.04),
+    "analysis.stability.readings_map": (1_000_000, "cases x gamma points", 0.002),
+}
+LIFT_ENV = "HPU_ALLOW_LONG_RUNS"
+
+
+def cost_refusal(key: str, count: int, what: str, bound: int, seconds_each: float) -> str:
+    """The one-line refusal of a run whose size ``count`` exceeds ``bound``."""
+    hours = count * seconds_each / 3600.0
+    return (
+        f"config key {key}: {count} {what} exceed the bound {bound} (about {hours:.3g} core-hours); "
+        f"reduce them, or set {LIFT_ENV}=1 to lift the bound"
+    )
+
+
+def _check_costs(config: dict) -> None:
+    """Refuse runs whose estimated cost explodes, and chunkings with empty chunks."""
+    an = config["analysis"]
+    m2 = an["map2d"]
+    if m2["chunks"] > m2["T_c_grid"]["num"]:
+        raise ConfigError(
+            f"config key analysis.map2d.chunks: value {m2['chunks']} must be <= analysis.map2d.T_c_grid.num = "
+            f"{m2['T_c_grid']['num']} (a chunk is a set of T_c rows)"
+        )
+    rm = an["stability"]["readings_map"]
+    n_cases = math.prod(len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma"))
+    if rm["chunks"] > n_cases:
+        raise ConfigError(
+            f"config key analysis.stability.readings_map.chunks: value {rm['chunks']} must be <= the number of "
+            f"cases {n_cases} (flux x deadband x inertia x T_c x sigma)"
+        )
+    if os.environ.get(LIFT_ENV) == "1":
+        return
+    counts = {
+        "analysis.map2d": m2["gamma_grid"]["num"] * m2["T_c_grid"]["num"],
+        "analysis.stability.readings_map": n_cases * rm["gamma_grid"]["num"],
+    }
+    for key, count in counts.items():
+        bound, what, seconds = COST_BOUNDS[key]
+        if count > bound:
+            raise ConfigError(cost_refusal(key, count, what, bound, seconds))
+
+
+# --- loading and overrides -------------------------------------------------------------
 
 
 def load_config(path: str | Path | None = None, overrides: dict | None = None) -> dict:
@@ -122,28 +354,57 @@ def load_config(path: str | Path | None = None, overrides: dict | None = None) -
     Parameters
     ----------
     path : path-like, optional
-        The YAML file; ``config.yaml`` of the repository by default.
+        The YAML file; ``config.yaml`` in the working directory by default.
     overrides : dict, optional
         Dotted keys and values, e.g. ``{"model.reading.deadband": "respected"}``;
         see :func:`apply_overrides`.
     """
-    path = Path(path) if path is not None else DEFAULT_CONFIG
-    try:
-        with open(path) as fh:
-            config = yaml.safe_load(fh)
-    except FileNotFoundError:
-        raise ConfigError(f"config file {str(path)!r} does not exist") from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"config file {str(path)!r} is not valid YAML: {str(exc).splitlines()[0]}") from None
-    if not isinstance(config, dict):
-        raise ConfigError(f"config file {str(path)!r}: the top level must be a mapping")
+    config = read_config_file(DEFAULT_CONFIG if path is None else path)
     if overrides:
         config = apply_overrides(config, overrides)
     return validate_config(config)
 
 
+def load_config_with_overlay(overlay: str | Path | None = None, overrides: dict | None = None) -> dict:
+    """``./config.yaml`` with the overlay file merged over it, as ``snakemake --configfile FILE`` does.
+
+    Without ``./config.yaml`` in the working directory, the overlay must be a whole config.
+    """
+    base = Path(DEFAULT_CONFIG)
+    if overlay is None and not base.is_file():
+        raise ConfigError(
+            f"no {DEFAULT_CONFIG} in the working directory {str(Path.cwd())!r}; run in the repository or give --config FILE"
+        )
+    config = read_config_file(base) if base.is_file() else {}
+    if overlay is not None:
+        merge_overlay(config, read_config_file(overlay))
+    if overrides:
+        config = apply_overrides(config, overrides)
+    return validate_config(config)
+
+
+def layered_config(files: list[str | Path], command_line: dict | None = None) -> dict:
+    """The config of a Snakemake run, re-read strictly and validated.
+
+    ``files`` are the config files in the order Snakemake merges them (the Snakefile's
+    ``configfile:``, then each ``--configfile``); ``command_line`` is the ``--config``
+    mapping, merged last, whose ``set`` entry is expanded (:func:`expand_set_key`).
+    Snakemake reads YAML 1.1 and merges duplicate keys silently; this reading does neither.
+    """
+    config: dict = {}
+    for f in files:
+        merge_overlay(config, read_config_file(f))
+    merge_overlay(config, dict(command_line or {}))
+    return validate_config(expand_set_key(config))
+
+
+def parse_value(text: str, key: str):
+    """A ``key=value`` override's value, parsed as a YAML scalar (YAML 1.2 numbers, ``8`` -> 8)."""
+    return load_yaml(text, f"the value {text!r} of {key}")
+
+
 def apply_overrides(config: dict, overrides: dict) -> dict:
-    """Return a copy of ``config`` with dotted-key overrides applied.
+    """Return a copy of ``config`` with dotted-key overrides applied (not validated).
 
     A key naming a parameter entry (``parameters.governor.T_c``) sets its ``value``.
     Values given as strings are parsed as YAML scalars (``"8"`` -> 8).
@@ -151,7 +412,7 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
     config = copy.deepcopy(config)
     for dotted, value in overrides.items():
         if isinstance(value, str):
-            value = yaml.safe_load(value)
+            value = parse_value(value, dotted)
         keys = dotted.split(".")
         node = config
         for depth, k in enumerate(keys):
@@ -168,24 +429,38 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
     return config
 
 
+def apply_overrides_validated(config: dict, overrides: dict) -> dict:
+    """:func:`apply_overrides`, then the result validated as a full config (schema and cross-field rules)."""
+    out = apply_overrides(config, overrides)
+    _validate(out)
+    return out
+
+
+def set_pairs(spec: str) -> dict[str, str]:
+    """The ``dotted.key=value`` pairs of a ``;``-separated ``set=`` string."""
+    pairs = {}
+    for item in filter(None, (s.strip() for s in str(spec).split(";"))):
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"config key set: entry {item!r} is not of the form dotted.key=value")
+        if key.strip() in pairs:
+            raise ConfigError(f"config key set: {key.strip()!r} is given twice")
+        pairs[key.strip()] = value.strip()
+    return pairs
+
+
 def expand_set_key(config: dict) -> dict:
     """Apply the ``set`` key of ``snakemake --config set="a.b=1;c.d=x"`` in place.
 
     Snakemake's ``--config`` accepts top-level identifiers only and parses nested
     values as strings, so dotted overrides travel in one ``set`` entry: ``;``-separated
     ``dotted.key=value`` pairs, applied with :func:`apply_overrides` (a key naming a
-    parameter entry sets its ``value``; values are parsed as YAML). Returns ``config``.
+    parameter entry sets its ``value``; values are parsed as YAML 1.2). Returns ``config``.
     """
     spec = config.pop("set", None)
     if spec is None:
         return config
-    pairs = {}
-    for item in filter(None, (s.strip() for s in str(spec).split(";"))):
-        key, sep, value = item.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"config key set: entry {item!r} is not of the form dotted.key=value")
-        pairs[key.strip()] = value.strip()
-    merged = apply_overrides(config, pairs)
+    merged = apply_overrides(config, set_pairs(spec))
     config.clear()
     config.update(merged)
     return config

@@ -266,7 +266,7 @@ def build_parameters(config: dict) -> Parameters:
     Parameters
     ----------
     config : dict
-        The validated configuration (see ``workflow/schemas/config.schema.yaml``).
+        The validated configuration (see ``hpu/data/config.schema.yaml``).
     """
     variant = config["model"].get("variant", "faithful")
     if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)

@@ -1,27 +1,33 @@
 # Validation of the configuration and the paths shared by all stages.
 import glob
 import sys
+from pathlib import Path
 
 from snakemake.utils import validate
 
-from hpu.config import ConfigError, expand_set_key, validate_config
+from hpu.config import ConfigError, layered_config, schema_path
+
+
+def _strict_config():
+    """Re-read the files Snakemake loaded (config.yaml, then each --configfile) with hpu's strict
+    YAML 1.2 reader (duplicate keys refused), merge --config over them, and validate."""
+    if sum(a.startswith(("set=", "--config=set=")) for a in sys.argv) > 1:
+        raise ConfigError("--config set=... is given twice; join the overrides with ';' in one set=\"a=1;b=2\"")
+    cli_files = [Path(f).absolute() for f in workflow.config_settings.configfiles]
+    own = [] if workflow.config_settings.replace_workflow_config else [
+        f for f in workflow.configfiles if Path(f).absolute() not in cli_files
+    ]
+    return layered_config(own + cli_files, dict(workflow.config_settings.config))
+
 
 try:
-    expand_set_key(config)  # --config set="parameters.governor.T_c=6;model.variant=consistent"
-except ConfigError as err:
-    sys.exit(f"hpu: invalid configuration: {err}")
-try:
-    validate(config, schema="../schemas/config.schema.yaml")
-except Exception:
-    try:
-        validate_config(config)
-    except ConfigError as err:
-        sys.exit(f"hpu: invalid configuration: {err}")
-    raise
-try:
-    validate_config(config)  # cross-field rules (mu_min < mu_max, ...)
-except ConfigError as err:
-    sys.exit(f"hpu: invalid configuration: {err}")
+    _checked = _strict_config()  # --config set="parameters.governor.T_c=6;model.variant=consistent"
+except ConfigError as err:  # one line on stderr, exit status 2 (as the hpu command line)
+    print(f"hpu: invalid configuration: {err}", file=sys.stderr)
+    sys.exit(2)
+config.clear()
+config.update(_checked)
+validate(config, schema=str(schema_path()))
 
 RESULTS = "results"
 TEX = f"{RESULTS}/tex"

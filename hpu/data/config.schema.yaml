@@ -1,6 +1,12 @@
-# JSON schema of config.yaml (Draft 2020-12, as Snakemake uses), used by snakemake.utils.validate in
-# workflow/rules/common.smk and by hpu.config.validate_config (CLI, tests).
-# Every key is listed; unknown keys are errors.
+# JSON schema of config.yaml (Draft 2020-12, as Snakemake uses): package data of hpu, loaded by
+# hpu.config.load_schema and used by hpu.config.validate_config (CLI, tests, and
+# workflow/rules/common.smk, which also passes hpu.config.schema_path() to snakemake.utils.validate).
+# Every key is listed; unknown keys are errors. Numbers must be finite, and "integer" means a true
+# integer (161, not 161.0); hpu.config adds the cross-field orderings (x_s < x_d'' < x_d' < x_d, ...,
+# every grid start < stop) and the cost bounds of hpu.config.COST_BOUNDS.
+# Upper bounds of size-like settings: each "maximum" of an integer count below is a documented
+# ceiling against runs that would not end (a gamma grid of 1e8 points is about three days);
+# raise it here to lift it.
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: hpu configuration
 type: object
@@ -44,19 +50,30 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 2
+  grid_num:
+    description: "points of an evenly spaced grid: at least 2 (an interval), at most 10000 (about 30 s of eigenvalues per grid)"
+    type: integer
+    minimum: 2
+    maximum: 10000
   gamma_grid:
-    description: "an evenly spaced grid of gamma = U/U_nom, within (0, 2]"
+    description: "an evenly spaced grid of gamma = U/U_nom, within (0, 2], start < stop"
     type: object
     additionalProperties: false
     required: [start, stop, num]
     properties:
       start: {$ref: '#/$defs/gamma'}
       stop: {$ref: '#/$defs/gamma'}
-      num: {type: integer, minimum: 1}
+      num: {$ref: '#/$defs/grid_num'}
   gamma_list:
     type: array
     minItems: 1
+    maxItems: 10000
     items: {$ref: '#/$defs/gamma'}
+  duration:
+    description: "an integration time [s], at most 1e6 s"
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+6
   tolerance:
     type: number
     exclusiveMinimum: 0
@@ -211,8 +228,8 @@ properties:
             additionalProperties: false
             required: [sigma, T_c, gamma_grid]
             properties:
-              sigma: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
-              T_c: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              sigma: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
+              T_c: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
       audit:
         type: object
@@ -257,8 +274,8 @@ properties:
               flux: {type: array, minItems: 1, uniqueItems: true, items: {enum: [printed, closed_form]}}
               deadband: {type: array, minItems: 1, uniqueItems: true, items: {enum: [respected, neglected]}}
               inertia: {type: array, minItems: 1, uniqueItems: true, items: {enum: [J, J_omega_0, base_power]}}
-              T_c: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
-              sigma: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              T_c: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
+              sigma: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               points:
                 type: array
                 minItems: 1
@@ -270,7 +287,7 @@ properties:
             additionalProperties: false
             required: [T_c_grid]
             properties:
-              T_c_grid: {type: array, minItems: 2, items: {$ref: '#/$defs/positive_number'}}
+              T_c_grid: {type: array, minItems: 2, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
       solver:
         type: object
         additionalProperties: false
@@ -281,7 +298,7 @@ properties:
           newton_tol: {$ref: '#/$defs/tolerance'}
           newton_max_iter: {type: integer, minimum: 1, maximum: 100}
           fd_gamma: {type: number, exclusiveMinimum: 0, maximum: 0.01}
-          samples_per_period: {type: integer, minimum: 64}
+          samples_per_period: {type: integer, minimum: 64, maximum: 100000}
       transients:
         type: object
         additionalProperties: false
@@ -292,7 +309,7 @@ properties:
             additionalProperties: false
             required: [durations, method, dt_out]
             properties:
-              durations: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              durations: {type: array, minItems: 1, maxItems: 100, items: {$ref: '#/$defs/duration'}}
               method: {enum: [lsoda, radau, bdf, dopri5]}
               dt_out: {$ref: '#/$defs/positive_number'}
           initial_state: {type: array, minItems: 9, maxItems: 9, items: {type: number}}
@@ -306,7 +323,7 @@ properties:
               properties:
                 label: {type: string, pattern: "^[A-Za-z0-9_]+$"}
                 gamma: {$ref: '#/$defs/gamma'}
-                duration: {$ref: '#/$defs/positive_number'}
+                duration: {$ref: '#/$defs/duration'}
           method: {enum: [lsoda, radau, bdf, dopri5]}
           rtol: {$ref: '#/$defs/tolerance'}
           dt_out: {$ref: '#/$defs/positive_number'}
@@ -315,7 +332,7 @@ properties:
             additionalProperties: false
             required: [window, osc_tol, eq_tol]
             properties:
-              window: {type: integer, minimum: 2}
+              window: {type: integer, minimum: 2, maximum: 1000000}
               osc_tol: {$ref: '#/$defs/positive_number'}
               eq_tol: {$ref: '#/$defs/positive_number'}
           stability_test:
@@ -326,8 +343,8 @@ properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
               delta: {$ref: '#/$defs/positive_number'}
-              radius_factors: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
-              t_end: {$ref: '#/$defs/positive_number'}
+              radius_factors: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
+              t_end: {$ref: '#/$defs/duration'}
               rtol: {$ref: '#/$defs/tolerance'}
               n_chunks: {type: integer, minimum: 1, maximum: 1000}
       cycles:
@@ -338,7 +355,7 @@ properties:
           hopf_search: {$ref: '#/$defs/gamma_grid'}
           start_amplitudes: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/$defs/positive_number'}}
           ds: {$ref: '#/$defs/positive_number'}
-          max_points: {type: integer, minimum: 3}
+          max_points: {type: integer, minimum: 3, maximum: 100000}
           weight_gamma: {$ref: '#/$defs/positive_number'}
           gamma_bounds: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/$defs/gamma'}}
           amplitude_stop: {$ref: '#/$defs/positive_number'}
@@ -348,8 +365,8 @@ properties:
             required: [gammas, t_max, chunk, rel_change, rtol]
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
-              t_max: {$ref: '#/$defs/positive_number'}
-              chunk: {$ref: '#/$defs/positive_number'}
+              t_max: {$ref: '#/$defs/duration'}
+              chunk: {$ref: '#/$defs/duration'}
               rel_change: {$ref: '#/$defs/tolerance'}
               rtol: {$ref: '#/$defs/tolerance'}
           convergence_gammas: {$ref: '#/$defs/gamma_list'}
@@ -360,9 +377,9 @@ properties:
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
-              s_offsets: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+              s_offsets: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               manifold_offset: {$ref: '#/$defs/positive_number'}
-              t_end: {$ref: '#/$defs/positive_number'}
+              t_end: {$ref: '#/$defs/duration'}
               rtol: {$ref: '#/$defs/tolerance'}
               n_chunks: {type: integer, minimum: 1, maximum: 1000}
       auto07p:
@@ -405,5 +422,5 @@ properties:
             properties:
               start: {$ref: '#/$defs/positive_number'}
               stop: {$ref: '#/$defs/positive_number'}
-              num: {type: integer, minimum: 1}
-          chunks: {type: integer, minimum: 1}
+              num: {$ref: '#/$defs/grid_num'}
+          chunks: {type: integer, minimum: 1, maximum: 1000}
