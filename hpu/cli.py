@@ -23,13 +23,23 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
+from hpu.analysis.balance import power, solve_balance
+from hpu.analysis.cycles import cycle_at_gamma
+from hpu.analysis.equilibria import find_equilibria
+from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.transient import simulate
 from hpu.config import LIFT_ENV, ConfigError, load_config_with_overlay, load_schema
+from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_state
+from hpu.model.params import build_parameters, derivation_table
+from hpu.report.plots import figure, save_figure
 
 COMMANDS: dict[str, Callable] = {}
 
@@ -113,14 +123,12 @@ def _writable(text: str) -> str:
 
 
 def _parameters(args):
-    from hpu.model.params import build_parameters
 
     return build_parameters(args.cfg)
 
 
 def _operating_balance(args, p):
     """The balance at ``args.gamma``, refused with one line when no operating equilibrium exists."""
-    from hpu.analysis.balance import solve_balance
 
     b = solve_balance(args.gamma * p.U_nom, p)
     if b.status != "ok":
@@ -130,7 +138,6 @@ def _operating_balance(args, p):
 
 @command("params", "derived generator parameters against the printed values")
 def cmd_params(args):
-    from hpu.model.params import derivation_table
 
     rows = derivation_table(args.cfg)
     if args.json:
@@ -145,7 +152,6 @@ def cmd_params(args):
 
 @command("balance", "mu_0 from the balance equation M_T(mu_0) = M_G(U, theta_0)")
 def cmd_balance(args):
-    from hpu.analysis.balance import power, solve_balance
 
     p = _parameters(args)
     U = args.gamma * p.U_nom
@@ -159,7 +165,6 @@ def cmd_balance(args):
 
 @command("eig", "eigenvalues of the Jacobian at the operating equilibrium theta = theta_0")
 def cmd_eig(args):
-    from hpu.model.equations import jacobian, pack, steady_state
 
     p = _parameters(args)
     U = args.gamma * p.U_nom
@@ -187,7 +192,6 @@ def _arguments(*specs):
 
 @command("equilibria", "every equilibrium on theta in [0, 2 pi), refined, with its stability")
 def cmd_equilibria(args):
-    from hpu.analysis.equilibria import find_equilibria
 
     p = _parameters(args)
     eqs = find_equilibria(args.gamma, p, tol=args.cfg["analysis"]["stability"]["residual_tol"])
@@ -197,7 +201,7 @@ def cmd_equilibria(args):
         for e in eqs
     ]  # fmt: skip
     if args.json:
-        return {"gamma": args.gamma, "equilibria": rows}
+        return {"gamma": args.gamma, "status": "ok" if rows else "no equilibrium", "equilibria": rows}
     if not rows:
         return f"gamma = {args.gamma}: no equilibrium"
     lines = [f"gamma = {args.gamma}: {len(rows)} equilibria (index 0 is the operating one)"]
@@ -216,7 +220,6 @@ def cmd_equilibria(args):
     (("--num",), dict(type=_grid_num, default=161, help="grid points of the bracketing scan (default 161)")),
 )
 def cmd_hopf(args):
-    from hpu.analysis.hopf import find_hopf_points
 
     if not args.gamma_min < args.gamma_max:
         raise UsageError(f"--gamma-min {args.gamma_min} must be < --gamma-max {args.gamma_max}")
@@ -233,10 +236,11 @@ def cmd_hopf(args):
          "criticality": h.criticality, "direction": h.direction}
         for h in pts
     ]  # fmt: skip
+    status = "ok" if rows else f"no Hopf point on gamma in [{args.gamma_min}, {args.gamma_max}] ({args.num} points)"
     if args.json:
-        return {"hopf_points": rows}
+        return {"status": status, "hopf_points": rows}
     if not rows:
-        return f"no Hopf point on gamma in [{args.gamma_min}, {args.gamma_max}]"
+        return status
     return "\n".join(
         f"gamma = {r['gamma']:.7f}  omega = {r['omega']:.5f} rad/s  period = {r['period']:.5f} s  "
         f"dRe/dgamma = {r['dRe_dgamma']:+.4e}  l1 = {r['l1']:+.3e} ({r['criticality']})"
@@ -255,8 +259,6 @@ def cmd_hopf(args):
     (("--plot",), dict(type=_writable, metavar="FILE.png", help="save a time-series plot")),
 )
 def cmd_simulate(args):
-    from hpu.analysis.transient import simulate
-    from hpu.model.equations import STATE_NAMES, pack, steady_state
 
     if args.t_end > T_END_BOUND and os.environ.get(LIFT_ENV) != "1":
         raise UsageError(
@@ -290,8 +292,6 @@ def cmd_simulate(args):
     out = {"gamma": args.gamma, "t_end": float(t[-1]), "final_state": dict(zip(STATE_NAMES, map(float, X[-1]), strict=True)),
            "ptp_s_last_20pct": float(np.ptp(tail[:, 1])), "ptp_theta_last_20pct": float(np.ptp(tail[:, 0]))}  # fmt: skip
     if args.plot:
-        from hpu.report.plots import figure, save_figure
-
         fig, axes = figure(nrows=3, sharex=True, figsize=(6.0, 5.0))
         for ax, i, label in zip(
             axes, (1, 0, 8), (r"$s$ [p.u.]", r"$\theta_\Delta$ [rad]", r"$\mu_\Delta$ [p.u.]"), strict=True
@@ -309,7 +309,6 @@ def cmd_simulate(args):
 
 @command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
 def cmd_cycle(args):
-    from hpu.analysis.cycles import cycle_at_gamma
 
     o = cycle_at_gamma(args.cfg, args.gamma)
     if o is None or o.status != "ok":
@@ -327,8 +326,6 @@ def cmd_cycle(args):
 
 def _progress(iterable, desc: str, unit: str, args):
     """A progress bar on stderr for a terminal (none for --json, a pipe, or a short run)."""
-    from tqdm import tqdm
-
     short = len(iterable) < 5
     return tqdm(iterable, desc=desc, unit=unit, file=sys.stderr, disable=True if args.json or short else None)
 
@@ -337,6 +334,7 @@ class _Parser(argparse.ArgumentParser):
     """argparse with a one-line error (``hpu COMMAND: message``) instead of the usage block."""
 
     def error(self, message: str):
+        message = re.sub(r"^argument (\S+): \1: ", r"\1: ", message)  # our type checks name the option
         self.exit(2, f"{self.prog}: {message}\n")
 
 

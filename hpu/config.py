@@ -56,11 +56,12 @@ class StrictLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
 
-# YAML 1.2 (core schema) floats without a dot: 1e-9, 25e6, -3E+2 (YAML 1.1 reads them as strings).
+# YAML 1.2 (core schema) floats with an exponent: 1e-9, 25.5e6, -3E+2, .5e3 (YAML 1.1 needs a dot
+# and a signed exponent, and reads these as strings).
 StrictLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+$"),
-    list("-+0123456789"),
+    re.compile(r"^[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
 )
 
 

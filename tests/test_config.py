@@ -72,10 +72,12 @@ def test_load_config_file_errors(tmp_path):
         load_config(bad)
 
 
-def test_scientific_notation_without_dot_is_caught(base_config, tmp_path):
-    """PyYAML reads 25.5e6 as a string; the schema catches it rather than the model failing later."""
-    text = yaml.safe_dump(base_config).replace("25500000.0", "25.5e6")
+def test_scientific_notation_is_a_number(base_config, tmp_path):
+    """YAML 1.2 number rules: 25.5e6 and 1e-9 are floats in a config file (PyYAML 1.1 reads strings)."""
+    text = yaml.safe_dump(base_config).replace("25500000.0", "25.5e6").replace("1.0e-10", "1e-10")
+    assert "25.5e6" in text and "1e-10" in text
     f = tmp_path / "c.yaml"
     f.write_text(text)
-    with pytest.raises(ConfigError, match=r"parameters\.generator\.J\.value: value \"25\.5e6\""):
-        load_config(f)
+    cfg = load_config(f)
+    assert cfg["parameters"]["generator"]["J"]["value"] == 25.5e6
+    assert cfg["analysis"]["stability"]["residual_tol"] == 1e-10
