@@ -303,17 +303,18 @@ def _check_cross_field(config: dict) -> None:
 #: Cost bounds of the settings whose work is a product of several sizes (refused above them
 #: unless the environment sets HPU_ALLOW_LONG_RUNS=1). Core time from the default build.
 COST_BOUNDS = {
-    "analysis.map2d": (200_000, "grid points (gamma_grid.num x T_c_grid.num)", 0.04),
-    "analysis.stability.readings_map": (1_000_000, "cases x gamma points", 0.002),
+    "analysis.map2d": (200_000, "grid points (gamma_grid.num x T_c_grid.num)", "about {:.3g} core-hours", 0.04 / 3600),
+    "analysis.stability.readings_map": (1_000_000, "cases x gamma points", "about {:.3g} core-hours", 0.002 / 3600),
+    "analysis.transients": (10_000_000, "output samples of the longest run (duration / dt_out)", "{:.3g} GB", 72e-9),
 }
 LIFT_ENV = "HPU_ALLOW_LONG_RUNS"
 
 
-def cost_refusal(key: str, count: int, what: str, bound: int, seconds_each: float) -> str:
-    """The one-line refusal of a run whose size ``count`` exceeds ``bound``."""
-    hours = count * seconds_each / 3600.0
+def cost_refusal(key: str, count: int) -> str:
+    """The one-line refusal of a run of ``key`` whose size ``count`` exceeds its bound in :data:`COST_BOUNDS`."""
+    bound, what, cost, each = COST_BOUNDS[key]
     return (
-        f"config key {key}: {count} {what} exceed the bound {bound} (about {hours:.3g} core-hours); "
+        f"config key {key}: {count} {what} exceed the bound {bound} ({cost.format(count * each)}); "
         f"reduce them, or set {LIFT_ENV}=1 to lift the bound"
     )
 
@@ -328,22 +329,29 @@ def _check_costs(config: dict) -> None:
             f"{m2['T_c_grid']['num']} (a chunk is a set of T_c rows)"
         )
     rm = an["stability"]["readings_map"]
-    n_cases = math.prod(len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma"))
+    # at least this many (hpu.analysis.readings_map.map_cases adds the configured T_c, sigma)
+    n_cases = math.prod(len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma", "points"))
     if rm["chunks"] > n_cases:
         raise ConfigError(
             f"config key analysis.stability.readings_map.chunks: value {rm['chunks']} must be <= the number of "
-            f"cases {n_cases} (flux x deadband x inertia x T_c x sigma)"
+            f"cases {n_cases} (flux x deadband x inertia x T_c x sigma x points)"
         )
     if os.environ.get(LIFT_ENV) == "1":
         return
+    tr = an["transients"]
+    longest = max(
+        max(ph["duration"] for ph in tr["phases"]) / tr["dt_out"],
+        tr["stability_test"]["t_end"] / tr["dt_out"],
+        max(tr["operating_start"]["durations"]) / tr["operating_start"]["dt_out"],
+    )
     counts = {
         "analysis.map2d": m2["gamma_grid"]["num"] * m2["T_c_grid"]["num"],
         "analysis.stability.readings_map": n_cases * rm["gamma_grid"]["num"],
+        "analysis.transients": int(longest),
     }
     for key, count in counts.items():
-        bound, what, seconds = COST_BOUNDS[key]
-        if count > bound:
-            raise ConfigError(cost_refusal(key, count, what, bound, seconds))
+        if count > COST_BOUNDS[key][0]:
+            raise ConfigError(cost_refusal(key, count))
 
 
 # --- loading and overrides -------------------------------------------------------------

@@ -259,6 +259,12 @@ CASES = [
         r"x_ad",
         env={"HPU_ALLOW_LONG_RUNS": "1"},
     ),
+    C(
+        "transients-samples",
+        "hpu params --set analysis.transients.dt_out=1e-6",
+        2,
+        r"analysis\.transients: 1500000000 output samples .* exceed the bound 10000000 .*HPU_ALLOW_LONG_RUNS=1",
+    ),
     # 7. the AUTO-07p readings are validated as full configs
     C(
         "auto-reading-sm",
@@ -348,6 +354,13 @@ CASES = [
         0,
         r'"stable": false',
         files={"partial.yaml": "parameters:\n  governor:\n    T_c: {value: 5.94, unit: s, source: test}\n"},
+    ),
+    C(
+        "whole-config-no-base",
+        "hpu eig --gamma 0.89 --config full.yaml --json",
+        0,
+        r'"stable": false',
+        files={"config.yaml": None, "full.yaml": (REPO / "config.yaml").read_text()},
     ),
     C("overlay-missing", "hpu eig --config none.yaml", 2, r"config file 'none\.yaml' does not exist"),
     C(
@@ -484,7 +497,7 @@ def _run_sm(case: Case, base: Path) -> tuple[int, str, str, set[str]]:
     _write_files(extra, case.files)
     before = _results_files(root)
     argv = [str(BIN / "snakemake"), "-n", "--cores", "1"] + [a.format(tmp=extra) for a in case.argv[1:]]
-    env = {**os.environ, **case.env}
+    env = {**os.environ, "PYTHONPATH": str(root), **case.env}  # the copy's hpu, as tests/e2e.py runs it
     proc = subprocess.run(argv, cwd=root, capture_output=True, text=True, env=env, timeout=300)
     return proc.returncode, proc.stdout, proc.stderr, _results_files(root) - before
 
