@@ -170,7 +170,13 @@ def cmd_eig(args):
     U = args.gamma * p.U_nom
     b = _operating_balance(args, p)
     x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
-    ev = np.linalg.eigvals(jacobian(x, U, b.mu_0, pack(p)))
+    J = jacobian(x, U, b.mu_0, pack(p))
+    if not np.all(np.isfinite(J)):
+        raise UsageError(
+            f"--gamma {args.gamma}: the Jacobian at the operating equilibrium is not finite "
+            "(a parameter is outside the range the model can evaluate)"
+        )
+    ev = np.linalg.eigvals(J)
     ev = ev[np.lexsort((ev.imag, -ev.real))]
     stable = bool(ev.real.max() < 0)
     if args.json:

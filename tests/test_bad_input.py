@@ -213,6 +213,12 @@ CASES = [
     C("ctrl-c-in-process", "hpu simulate --t-end 20", 130, r"^hpu simulate: interrupted$", interrupt=True),
     C("unknown-option", "hpu eig --gama 0.9", 2, r"^hpu: unrecognized arguments: --gama 0\.9$"),
     C("missing-value", "hpu eig --gamma", 2, r"^hpu eig: argument --gamma: expected one argument$"),
+    C(
+        "jacobian-not-finite",
+        "hpu eig --set parameters.generator.J=1e-300",
+        2,
+        r"--gamma 1\.0: the Jacobian at the operating equilibrium is not finite",
+    ),
     # 5. hangs: bounds documented in the schema, cost estimates with a way to lift them
     C(
         "ds-huge",
@@ -572,6 +578,20 @@ def test_bad_input(case: Case, tmp_path, capsys, monkeypatch, request):
         assert len(lines) == 1, err
         assert re.search(case.line, lines[0]), lines[0]
     assert not new, f"new files under results/: {sorted(new)}"
+
+
+@pytest.mark.e2e
+def test_concurrent_cli_calls_agree(tmp_path):
+    """Held in the trial: two hpu processes at once give the same answer (nothing shared is written)."""
+    shutil.copy2(REPO / "config.yaml", tmp_path / "config.yaml")
+    argv = [str(BIN / "hpu"), "eig", "--gamma", "0.89", "--json"]
+    procs = [
+        subprocess.Popen(argv, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in "ab"
+    ]
+    outs = [p.communicate(timeout=120) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0]
+    assert outs[0][0] == outs[1][0] and not outs[0][1].strip() and not outs[1][1].strip()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["config.yaml"]
 
 
 def test_the_table_is_large_enough():
