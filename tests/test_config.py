@@ -1,6 +1,7 @@
 """Configuration validation: one-line errors naming the key, the value and what is allowed."""
 
 import copy
+from pathlib import Path
 
 import pytest
 import yaml
@@ -81,3 +82,25 @@ def test_scientific_notation_is_a_number(base_config, tmp_path):
     cfg = load_config(f)
     assert cfg["parameters"]["generator"]["J"]["value"] == 25.5e6
     assert cfg["analysis"]["stability"]["residual_tol"] == 1e-10
+
+
+def test_overlay_merges_like_snakemake(base_config):
+    """hpu --config FILE merges as snakemake --configfile FILE does (snakemake's own update_config)."""
+    from snakemake.utils import update_config
+
+    from hpu.config import merge_overlay, read_config_file
+
+    over = read_config_file(Path(__file__).parent / "config.test.yaml")
+    expected = copy.deepcopy(base_config)
+    update_config(expected, copy.deepcopy(over))
+    assert merge_overlay(copy.deepcopy(base_config), over) == expected
+
+
+def test_apply_overrides_validated(base_config):
+    """An override set is validated as a full config (the AUTO-07p readings use this)."""
+    from hpu.config import apply_overrides_validated
+
+    ok = apply_overrides_validated(base_config, {"model.reading.penstock_length": "table"})
+    assert ok["model"]["reading"]["penstock_length"] == "table"
+    with pytest.raises(ConfigError, match=r"parameters\.governor\.T_c\.value: value -5 is invalid"):
+        apply_overrides_validated(base_config, {"parameters.governor.T_c": -5})
