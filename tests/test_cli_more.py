@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from hpu.cli import main
 from hpu.analysis.equilibria import find_equilibria
+from hpu.cli import main
 
 from .conftest import cli_run as run
 
