@@ -286,6 +286,16 @@ def _check_cross_field(config: dict) -> None:
     }
     for where, values in pairs.items():
         _order([(str(k), v) for k, v in values], where)
+    tr = an["transients"]
+    labels = [ph["label"] for ph in tr["phases"]]
+    if len(set(labels)) != len(labels):
+        twice = next(lab for lab in labels if labels.count(lab) > 1)
+        raise ConfigError(f"config key analysis.transients.phases: label {twice!r} is given twice; labels name files")
+    if len(tr["operating_start"]["durations"]) != len(labels):
+        raise ConfigError(
+            f"config key analysis.transients.operating_start.durations: {len(tr['operating_start']['durations'])} "
+            f"values for {len(labels)} phases; give one duration per phase"
+        )
     bf = an["cycles"]["brute_force"]
     if not bf["chunk"] <= bf["t_max"]:
         raise ConfigError(

@@ -165,6 +165,22 @@ CASES = [
         2,
         r"analysis\.consistent\.em_band_Hz\.0: value 2\.0 must be < analysis\.consistent\.em_band_Hz\.1 = 0\.5",
     ),
+    C(
+        "phase-label-twice",
+        "hpu params --config phases.yaml",
+        2,
+        r"analysis\.transients\.phases: label 'A' is given twice",
+        files={
+            "phases.yaml": "analysis:\n  transients:\n    phases:\n      - {label: A, gamma: 1.0, duration: 10.0}\n"
+            "      - {label: A, gamma: 0.9, duration: 10.0}\n      - {label: C, gamma: 0.7, duration: 10.0}\n"
+        },
+    ),
+    C(
+        "durations-per-phase",
+        "hpu params --set analysis.transients.operating_start.durations=[100.0]",
+        2,
+        r"operating_start\.durations: 1 values for 3 phases; give one duration per phase",
+    ),
     # 4. tracebacks become one line, exit 2 (130 on Ctrl-C)
     C("eig-no-balance", "hpu eig --gamma 0.1 --set parameters.governor.mu_min=0.5", 2, NO_BALANCE),
     C("simulate-no-balance", "hpu simulate --gamma 0.1 --set parameters.governor.mu_min=0.5", 2, NO_BALANCE),
