@@ -195,3 +195,16 @@ analysis:
     gamma_grid: {start: 0.80, stop: 0.95, num: 121}
     T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
     chunks: 10                 # Snakemake chunk jobs (rows of T_c, round-robin)
+  andes:                       # issue 17: the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
+    in_report: auto            # true: the report depends on the cross-check; false: its section says it was not run; auto: true when ANDES imports
+    gammas: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2]   # small-signal comparison
+    x_line: 1.0e-3             # p.u. on S_b: reactance between the machine bus and the slack (infinite) bus, in both tools
+    Tq10: 1.0                  # s: T'_q0 of GENROU's inert q-axis transient circuit (only its decoupled eigenvalue -1/T'_q0)
+    r_over_R: 1.0e-3           # HYGOV temporary droop r = R r_over_R: the limit r -> 0 is hpu's droop governor
+    Tf: 1.0e-3                 # s: HYGOV filter time constant (hpu has none)
+    Tr: 5.0                    # s: HYGOV governor time constant (declared, unused by ANDES 2.0.0's HYGOV); IEEE WG 1992 typical
+    sensitivity: {gamma: 1.0, r_over_R: [1.0e-2, 1.0e-3, 1.0e-4], Tf: [1.0e-2, 1.0e-3]}   # swing mode against the governor-equivalent settings
+    pflow_tol: 1.0e-10         # ANDES power-flow mismatch tolerance (its default 1e-6 leaves ~1e-5 in delta and vf)
+    tds_tol: 1.0e-8            # ANDES TDS Newton tolerance (its default 1e-4)
+    crossing_xtol: 1.0e-4      # Brent tolerance of the gammas where the swing damping changes sign
+    step: {gamma_0: 1.0, gamma_1: 0.9, t_step: 1.0, t_end: 30.0, dt_out: 0.001, andes_tstep: 0.005, rtol: 1.0e-9, settle_window: 1.0}   # infinite-bus voltage step
