@@ -18,6 +18,7 @@ include: "workflow/rules/schematics.smk"
 # the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/auto07p.smk"
+include: "workflow/rules/andes.smk"
 include: "workflow/rules/map2d.smk"
 include: "workflow/rules/report.smk"
 

@@ -268,11 +268,19 @@ def mapping_table(config: dict) -> pd.DataFrame:
     rows = []
     for model, name, source, note in MAPPING_NOTES:
         v = [values[model][k.strip()] for k in name.split(",")]
-        rows.append({"model": model, "parameter": name, "value": ", ".join(f"{x:.6g}" for x in v),
-                     "hpu": source, "note": note})  # fmt: skip
+        rows.append(
+            {"model": model, "parameter": name, "value": ", ".join(f"{x:.6g}" for x in v), "hpu": source, "note": note}
+        )
     st = subtransient(p)
-    rows.append({"model": "(data)", "parameter": "x''_q circuit", "value": f"{st['x_q2']:.6g}",
-                 "hpu": "x_l + (1/x_aq + 1/x_1q)^-1", "note": "hpu's own x''_q"})  # fmt: skip
+    rows.append(
+        {
+            "model": "(data)",
+            "parameter": "x''_q circuit",
+            "value": f"{st['x_q2']:.6g}",
+            "hpu": "x_l + (1/x_aq + 1/x_1q)^-1",
+            "note": "hpu's own x''_q",
+        }
+    )
     return pd.DataFrame(rows)
 
 
@@ -307,8 +315,7 @@ def operating_point(gamma: float, p: Parameters, x_e: float) -> OperatingPoint:
     I = complex(-i_d, i_q) * rot  # ANDES's (Id, Iq) = (-i_d, i_q)
     V_t = V_inf + 1j * x_e * I
     S_t = V_t * np.conj(I)
-    return OperatingPoint(gamma, U, bal.mu_0, theta, x, float(S_t.real), float(S_t.imag), float(abs(V_t)),
-                          bal.status)  # fmt: skip
+    return OperatingPoint(gamma, U, bal.mu_0, theta, x, float(S_t.real), float(S_t.imag), float(abs(V_t)), bal.status)
 
 
 def case_records(config: dict, gamma: float) -> dict[str, list[dict]]:
@@ -320,14 +327,26 @@ def case_records(config: dict, gamma: float) -> dict[str, list[dict]]:
     common = {"Sn": b["S_b"], "Vn": b["V_n"]}
     gov = hygov_values(p, a["r_over_R"], a["Tf"], a["Tr"])
     return {
-        "Bus": [{"idx": GEN_BUS, "name": "machine", "Vn": b["V_n"], "v0": op.V_t},
-                {"idx": INF_BUS, "name": "infinite", "Vn": b["V_n"], "v0": gamma}],  # fmt: skip
-        "Line": [{"idx": "L1", "bus1": GEN_BUS, "bus2": INF_BUS, "r": 0.0, "x": a["x_line"], "b": 0.0,
-                  "Vn1": b["V_n"], "Vn2": b["V_n"], "Sn": b["S_b"]}],  # fmt: skip
+        "Bus": [
+            {"idx": GEN_BUS, "name": "machine", "Vn": b["V_n"], "v0": op.V_t},
+            {"idx": INF_BUS, "name": "infinite", "Vn": b["V_n"], "v0": gamma},
+        ],
+        "Line": [
+            {
+                "idx": "L1",
+                "bus1": GEN_BUS,
+                "bus2": INF_BUS,
+                "r": 0.0,
+                "x": a["x_line"],
+                "b": 0.0,
+                "Vn1": b["V_n"],
+                "Vn2": b["V_n"],
+                "Sn": b["S_b"],
+            }
+        ],
         "Slack": [{"idx": "SL", "bus": INF_BUS, "v0": gamma, "a0": 0.0, **common}],
         "PV": [{"idx": "PV1", "bus": GEN_BUS, "p0": op.P, "v0": op.V_t, **common}],
-        "GENROU": [{"idx": "G1", "bus": GEN_BUS, "gen": "PV1", "fn": b["f"], **common,
-                    **genrou_values(p, a["Tq10"])}],  # fmt: skip
+        "GENROU": [{"idx": "G1", "bus": GEN_BUS, "gen": "PV1", "fn": b["f"], **common, **genrou_values(p, a["Tq10"])}],
         governor_model(p): [{"idx": "T1", "syn": "G1", **gov}],
     }
 
@@ -337,12 +356,15 @@ def records_table(records: dict[str, list[dict]]) -> pd.DataFrame:
     rows = []
     for model, devices in records.items():
         for dev in devices:
-            rows += [{"model": model, "idx": dev["idx"], "parameter": k, "value": v} for k, v in dev.items() if k != "idx"]
+            rows += [
+                {"model": model, "idx": dev["idx"], "parameter": k, "value": v} for k, v in dev.items() if k != "idx"
+            ]
     return pd.DataFrame(rows)
 
 
-def andes_system(records: dict[str, list[dict]], S_b: float, f: float, tol: tuple[float, float],
-                 events: list[tuple[str, dict]] = ()):  # fmt: skip
+def andes_system(
+    records: dict[str, list[dict]], S_b: float, f: float, tol: tuple[float, float], events: list[tuple[str, dict]] = ()
+):
     """An ANDES ``System`` of the records (Python API), set up; ``tol`` = (power flow, TDS) tolerances;
     ``events`` are extra (model, record) pairs."""
     try:
@@ -350,6 +372,7 @@ def andes_system(records: dict[str, list[dict]], S_b: float, f: float, tol: tupl
     except ImportError as err:
         raise AndesMissing(missing_reason()) from err
     andes.config_logger(stream_level=logging.ERROR)
+    logging.getLogger("andes").setLevel(logging.WARNING)  # its debug records would flood the rule logs
     ss = andes.System(default_config=True, config_option=[f"System.mva={S_b}", f"System.freq={f}"])
     for model, devices in records.items():
         for dev in devices:
@@ -439,10 +462,17 @@ def andes_point(config: dict, gamma: float, overrides: dict | None = None) -> di
     )
     ss.EIG.run()
     names = list(ss.EIG.x_name)
-    lam, part = swing_mode(np.asarray(ss.EIG.As.todense() if hasattr(ss.EIG.As, "todense") else ss.EIG.As),
-                           tuple(names.index(n) for n in ANDES_EM))  # fmt: skip
-    row.update(andes_real=lam.real, andes_imag=lam.imag, andes_em_participation=part,
-               andes_max_real=float(np.max(np.real(ss.EIG.mu))), eig_ok=True)  # fmt: skip
+    lam, part = swing_mode(
+        np.asarray(ss.EIG.As.todense() if hasattr(ss.EIG.As, "todense") else ss.EIG.As),
+        tuple(names.index(n) for n in ANDES_EM),
+    )
+    row.update(
+        andes_real=lam.real,
+        andes_imag=lam.imag,
+        andes_em_participation=part,
+        andes_max_real=float(np.max(np.real(ss.EIG.mu))),
+        eig_ok=True,
+    )
     return row
 
 
@@ -497,7 +527,9 @@ def governor_sensitivity(config: dict) -> pd.DataFrame:
     for r_over_R in s["r_over_R"]:
         for Tf in s["Tf"]:
             row = andes_point(config, s["gamma"], {"r_over_R": r_over_R, "Tf": Tf})
-            rows.append({"r_over_R": r_over_R, "Tf": Tf, "andes_real": row["andes_real"], "andes_imag": row["andes_imag"]})
+            rows.append(
+                {"r_over_R": r_over_R, "Tf": Tf, "andes_real": row["andes_real"], "andes_imag": row["andes_imag"]}
+            )
     return pd.DataFrame(rows)
 
 
@@ -517,10 +549,19 @@ def step_response(config: dict) -> pd.DataFrame:
     op = operating_point(st["gamma_0"], p, a["x_line"])
     t = np.arange(0.0, st["t_end"] + 0.5 * st["dt_out"], st["dt_out"])
     # ANDES
-    alter = {"idx": "step", "t": st["t_step"], "model": "Slack", "dev": "SL", "src": "v0", "attr": "v",
-             "method": "=", "amount": st["gamma_1"] * p.U_nom}  # fmt: skip
-    ss = andes_system(case_records(config, st["gamma_0"]), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]),
-                      [("Alter", alter)])
+    alter = {
+        "idx": "step",
+        "t": st["t_step"],
+        "model": "Slack",
+        "dev": "SL",
+        "src": "v0",
+        "attr": "v",
+        "method": "=",
+        "amount": st["gamma_1"] * p.U_nom,
+    }
+    ss = andes_system(
+        case_records(config, st["gamma_0"]), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]), [("Alter", alter)]
+    )
     ss.PFlow.run()
     if not ss.PFlow.converged:
         raise RuntimeError(f"ANDES power flow did not converge at gamma = {st['gamma_0']}")
@@ -541,18 +582,28 @@ def step_response(config: dict) -> pd.DataFrame:
     P = pack(pl)
     atol = st["rtol"] * np.maximum(np.abs(op.x), 1.0)
     after = t[t >= st["t_step"]]
-    _, X, info = integrate(op.x, after[-1] - st["t_step"], st["gamma_1"] * p.U_nom, op.mu_0, P, st["rtol"], atol,
-                           t_out=after - st["t_step"])  # fmt: skip
+    _, X, info = integrate(
+        op.x,
+        after[-1] - st["t_step"],
+        st["gamma_1"] * p.U_nom,
+        op.mu_0,
+        P,
+        st["rtol"],
+        atol,
+        t_out=after - st["t_step"],
+    )
     if info["status"] != 0:
         raise RuntimeError(f"hpu integration of the step failed: {info['reason']}")
     Xh = np.vstack([np.tile(op.x, (int(np.sum(t < st["t_step"])), 1)), X])
-    return pd.DataFrame({
-        "t": t,
-        "hpu_omega": 1.0 + Xh[:, STATE_NAMES.index("s")],
-        "hpu_gate": op.mu_0 + Xh[:, STATE_NAMES.index("mu_D")],
-        "hpu_delta": pl.theta_0 + Xh[:, STATE_NAMES.index("theta_D")],
-        **andes,
-    })  # fmt: skip
+    return pd.DataFrame(
+        {
+            "t": t,
+            "hpu_omega": 1.0 + Xh[:, STATE_NAMES.index("s")],
+            "hpu_gate": op.mu_0 + Xh[:, STATE_NAMES.index("mu_D")],
+            "hpu_delta": pl.theta_0 + Xh[:, STATE_NAMES.index("theta_D")],
+            **andes,
+        }
+    )
 
 
 def step_metrics(df: pd.DataFrame, t_step: float, f_network: float, settle_window: float) -> pd.DataFrame:
@@ -591,3 +642,32 @@ def _first_peak(dev: np.ndarray) -> int:
         if m[i] >= m[i - 1] and m[i] > m[i + 1] and m[i] > 0.5 * m.max():
             return i
     return int(np.argmax(m))
+
+
+def stator_mode_Hz(p: Parameters, gamma: float) -> float:
+    """Frequency [Hz] of hpu's stator-flux pair (largest psi_d + psi_q participation) at gamma, no line."""
+    op = operating_point(gamma, p, 0.0)
+    return swing_mode(hpu_jacobian(p, op, 0.0), STATOR)[0].imag / (2.0 * math.pi)
+
+
+def critical_mode_Hz(p: Parameters, gamma: float) -> float:
+    """Frequency [Hz] of hpu's rightmost complex pair at gamma, no line (the paper's critical mode)."""
+    lam = np.linalg.eigvals(hpu_jacobian(p, operating_point(gamma, p, 0.0), 0.0))
+    lam = lam[lam.imag > 1e-6]
+    return float(lam[np.argmax(lam.real)].imag / (2.0 * math.pi))
+
+
+def meta_table(config: dict) -> pd.DataFrame:
+    """The ANDES version, and hpu's modes that ANDES cannot have, at gamma = 1.
+
+    The consistent model's stator-flux pair, and the critical pair of the model of ``config``
+    as read (the faithful variant by default: half stator flux, half rotor angle).
+    """
+    from importlib.metadata import version
+
+    rows = [
+        {"key": "andes_version", "value": version("andes")},
+        {"key": "stator_Hz_consistent", "value": stator_mode_Hz(consistent_parameters(config), 1.0)},
+        {"key": "critical_Hz_config", "value": critical_mode_Hz(build_parameters(config), 1.0)},
+    ]
+    return pd.DataFrame(rows)

@@ -392,6 +392,42 @@ properties:
           ds_cycles: {type: number, exclusiveMinimum: 0}
           dsmax_cycles: {type: number, exclusiveMinimum: 0}
           nmx_cycles: {type: integer, minimum: 1, maximum: 100000}
+      andes:
+        type: object
+        additionalProperties: false
+        required: [in_report, gammas, x_line, Tq10, r_over_R, Tf, Tr, sensitivity, pflow_tol, tds_tol, crossing_xtol, step]
+        properties:
+          in_report: {enum: [true, false, auto]}
+          gammas: {$ref: '#/$defs/gamma_list'}
+          x_line: {$ref: '#/$defs/positive_number'}
+          Tq10: {$ref: '#/$defs/positive_number'}
+          r_over_R: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          Tf: {$ref: '#/$defs/positive_number'}
+          Tr: {$ref: '#/$defs/positive_number'}
+          sensitivity:
+            type: object
+            additionalProperties: false
+            required: [gamma, r_over_R, Tf]
+            properties:
+              gamma: {$ref: '#/$defs/gamma'}
+              r_over_R: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 0.1}}
+              Tf: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
+          pflow_tol: {$ref: '#/$defs/tolerance'}
+          tds_tol: {$ref: '#/$defs/tolerance'}
+          crossing_xtol: {$ref: '#/$defs/tolerance'}
+          step:
+            type: object
+            additionalProperties: false
+            required: [gamma_0, gamma_1, t_step, t_end, dt_out, andes_tstep, rtol, settle_window]
+            properties:
+              gamma_0: {$ref: '#/$defs/gamma'}
+              gamma_1: {$ref: '#/$defs/gamma'}
+              t_step: {$ref: '#/$defs/positive_number'}
+              t_end: {$ref: '#/$defs/positive_number'}
+              dt_out: {$ref: '#/$defs/positive_number'}
+              andes_tstep: {$ref: '#/$defs/positive_number'}
+              rtol: {$ref: '#/$defs/tolerance'}
+              settle_window: {$ref: '#/$defs/positive_number'}
       map2d:
         type: object
         additionalProperties: false

@@ -1,0 +1,175 @@
+"""Figures, macros and tables of the ANDES cross-check (issue 17), from its results files.
+
+The numbers come from :mod:`hpu.crosscheck.andes` (results/andes/*.csv); this module only
+formats and plots them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hpu.report.plots import figure, save_figure
+from hpu.report.tex import escape, tabular
+
+#: hpu's variant closest to ANDES's model (machine as mapped, stator transients and speed voltages removed)
+CLOSEST = "mapped_reduced_w1"
+SMALL_COLUMNS = (
+    "gamma",
+    "pflow_converged",
+    "andes_freq_Hz",
+    "andes_zeta",
+    "full_freq_Hz",
+    "full_zeta",
+    f"{CLOSEST}_freq_Hz",
+    f"{CLOSEST}_zeta",
+    "delta_err",
+    "vf_err",
+    "gate_err",
+)
+
+
+def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, object]:
+    """The macro values of the section (names become ``\\hpuAndes...``).
+
+    ``tables``: the results files of the cross-check by name (small_signal, crossings,
+    sensitivity, metrics, mapping, meta).
+    """
+    small, crossings, sens = tables["small_signal"], tables["crossings"], tables["sensitivity"]
+    metrics, mapping, meta = tables["metrics"], tables["mapping"], tables["meta"]
+    a = config["analysis"]["andes"]
+    info = meta.set_index("key")["value"]
+    ok = small[small["pflow_converged"].astype(bool)]
+    ref = ok.iloc[(ok["gamma"] - 1.0).abs().argmin()]
+    m = {
+        "andes_version": str(info["andes_version"]),
+        "andes_stator_hz": float(info["stator_Hz_consistent"]),
+        "andes_critical_hz_config": float(info["critical_Hz_config"]),
+        "andes_n_gammas": len(small),
+        "andes_n_converged": int(ok.shape[0]),
+        "andes_gamma_min": float(small["gamma"].min()),
+        "andes_gamma_max": float(small["gamma"].max()),
+        "andes_x_line": a["x_line"],
+        "andes_r_over_R": a["r_over_R"],
+        "andes_Tf": a["Tf"],
+        "andes_Tq_one_zero": a["Tq10"],
+        "andes_init_delta_max": float(ok["delta_err"].abs().max()),
+        "andes_init_vf_max": float(ok["vf_err"].abs().max()),
+        "andes_init_gate_max": float(ok["gate_err"].abs().max()),
+        "andes_em_part_min": float(ok["andes_em_participation"].min()),
+        "andes_ref_gamma": float(ref["gamma"]),
+        "andes_ref_freq": float(ref["andes_freq_Hz"]),
+        "andes_ref_zeta": float(ref["andes_zeta"]),
+        "andes_ref_full_freq": float(ref["full_freq_Hz"]),
+        "andes_ref_full_zeta": float(ref["full_zeta"]),
+        "andes_ref_mapped_full_zeta": float(ref["mapped_full_zeta"]),
+        "andes_ref_mapped_reduced_zeta": float(ref["mapped_reduced_zeta"]),
+        "andes_ref_closest_zeta": float(ref[f"{CLOSEST}_zeta"]),
+    }
+    for name, col in (("full", "full"), ("mapped_full", "mapped_full"), ("closest", CLOSEST)):
+        m[f"andes_freq_rel_{name}_max_pct"] = 100.0 * float(
+            (ok["andes_freq_Hz"] / ok[f"{col}_freq_Hz"] - 1).abs().max()
+        )
+        m[f"andes_zeta_diff_{name}_max"] = float((ok["andes_zeta"] - ok[f"{col}_zeta"]).abs().max())
+    for tool, label in (("andes", "andes"), ("full", "full"), (CLOSEST, "closest")):
+        c = crossings[crossings["tool"] == tool].sort_values("gamma")
+        m[f"andes_cross_{label}_n"] = int(c.shape[0])
+        for kind in ("loss", "gain"):
+            k = c[c["kind"] == kind]
+            m[f"andes_cross_{label}_{kind}"] = float(k["gamma"].iloc[0]) if len(k) else float("nan")
+    base = sens[(sens["r_over_R"] == a["r_over_R"]) & (sens["Tf"] == a["Tf"])].iloc[0]
+    m["andes_sens_freq_pct"] = 100.0 * float((sens["andes_imag"] / base["andes_imag"] - 1).abs().max())
+    m["andes_sens_real_pct"] = 100.0 * float((sens["andes_real"] / base["andes_real"] - 1).abs().max())
+    m["andes_sens_gamma"] = a["sensitivity"]["gamma"]
+    for _, r in metrics.iterrows():
+        s = r["signal"]
+        m[f"andes_step_{s}_peak_pct"] = 100.0 * float(r["peak_rel"])
+        m[f"andes_step_{s}_andes_peak"] = float(r["andes_peak"])
+        m[f"andes_step_{s}_hpu_peak"] = float(r["hpu_peak"])
+        m[f"andes_step_{s}_andes_peak_t"] = float(r["andes_peak_t"])
+        m[f"andes_step_{s}_hpu_peak_t"] = float(r["hpu_peak_t"])
+        m[f"andes_step_{s}_final_pct"] = 100.0 * float(r["final_rel"])
+        m[f"andes_step_{s}_hpu_final"] = float(r["hpu_final"])
+    st = a["step"]
+    m.update(
+        andes_step_gamma_zero=st["gamma_0"],
+        andes_step_gamma_one=st["gamma_1"],
+        andes_step_t_end=st["t_end"],
+        andes_step_t_step=st["t_step"],
+    )
+    val = dict(zip(mapping["parameter"], mapping["value"], strict=True))
+    m.update(
+        andes_xd_two=float(val["xd2"]),
+        andes_xq_two_circuit=float(val["x''_q circuit"]),
+        andes_Td_two_zero=float(val["Td20"]),
+        andes_Tw=float(val["Tw"]),
+        andes_At=float(val["At"]),
+    )
+    return m
+
+
+def comparison_table(small: pd.DataFrame) -> str:
+    """The ``tabular`` of the swing mode over gamma: ANDES, hpu, hpu closest to ANDES."""
+    df = small[small["pflow_converged"].astype(bool)].copy()
+    df["d_full"] = 100.0 * (df["andes_freq_Hz"] / df["full_freq_Hz"] - 1)
+    df["d_closest"] = 100.0 * (df["andes_freq_Hz"] / df[f"{CLOSEST}_freq_Hz"] - 1)
+    cols = {
+        "gamma": r"$\gamma$",
+        "andes_freq_Hz": r"$f_{\mathrm{ANDES}}$ [Hz]",
+        "full_freq_Hz": r"$f_{\mathrm{hpu}}$ [Hz]",
+        "d_full": r"$\delta f$ [\%]",
+        f"{CLOSEST}_freq_Hz": r"$f_{\mathrm{hpu}}^{\star}$ [Hz]",
+        "d_closest": r"$\delta f^{\star}$ [\%]",
+        "andes_zeta": r"$\zeta_{\mathrm{ANDES}}$",
+        "full_zeta": r"$\zeta_{\mathrm{hpu}}$",
+        f"{CLOSEST}_zeta": r"$\zeta_{\mathrm{hpu}}^{\star}$",
+    }
+    return tabular(df, cols, align="r" * len(cols), digits=4, math_cols=tuple(cols))
+
+
+def mapping_tex(mapping: pd.DataFrame) -> str:
+    """The ``tabular`` of the parameter mapping (ANDES parameter, value, hpu source, note)."""
+    df = mapping.copy()
+    df["hpu"] = df["hpu"].map(lambda s: r"\texttt{" + escape(s) + "}")
+    cols = {"model": "model", "parameter": "parameter", "value": "value", "hpu": "from hpu", "note": "note"}
+    return tabular(df, cols, align="lllll", raw_cols=("hpu",))
+
+
+def plot_swing(small: pd.DataFrame, crossings: pd.DataFrame, outputs) -> None:
+    """Figure andes_swing: swing-mode frequency and damping ratio against gamma, ANDES and hpu."""
+    df = small[small["pflow_converged"].astype(bool)].sort_values("gamma")
+    fig, (ax_f, ax_z) = figure(nrows=2, sharex=True, figsize=(6.0, 4.6))
+    series = (
+        ("full", "-", "C0", "hpu (9 states)"),
+        (CLOSEST, "--", "C2", r"hpu, $x''_q=x''_d$, stator quasi-steady, $\omega=1$ in stator"),
+    )
+    for col, ls, color, label in series:
+        ax_f.plot(df["gamma"], df[f"{col}_freq_Hz"], ls, color=color, label=label)
+        ax_z.plot(df["gamma"], df[f"{col}_zeta"], ls, color=color)
+    ax_f.plot(df["gamma"], df["andes_freq_Hz"], "o", mfc="none", color="C1", label="ANDES EIG (GENROU + HYGOV)")
+    ax_z.plot(df["gamma"], df["andes_zeta"], "o", mfc="none", color="C1")
+    ax_z.axhline(0.0, color="k", lw=0.6)
+    for tool, marker, color in (("andes", "x", "C1"), ("full", "|", "C0")):
+        c = crossings[crossings["tool"] == tool]
+        ax_z.plot(c["gamma"], np.zeros(len(c)), marker, color=color, ms=8, mew=1.5)
+    ax_f.set_ylabel("swing frequency [Hz]")
+    ax_z.set_ylabel(r"damping ratio $\zeta$")
+    ax_z.set_xlabel(r"$\gamma = U/U_{nom}$")
+    ax_f.legend(loc="upper left")
+    save_figure(fig, outputs[0], outputs[1])
+
+
+def plot_step(step: pd.DataFrame, t_step: float, outputs, window: float = 8.0) -> None:
+    """Figure andes_step: rotor speed and gate after the infinite-bus voltage step, ANDES and hpu overlaid."""
+    df = step[(step["t"] >= t_step - 0.5) & (step["t"] <= t_step + window)]
+    t = df["t"] - t_step
+    fig, (ax_w, ax_g) = figure(nrows=2, sharex=True, figsize=(6.0, 4.6))
+    ax_w.plot(t, 1e3 * (df["hpu_omega"] - 1.0), "-", color="C0", lw=0.8, label="hpu (9 states)")
+    ax_w.plot(t, 1e3 * (df["andes_omega"] - 1.0), "--", color="C1", label="ANDES TDS")
+    ax_g.plot(t, df["hpu_gate"], "-", color="C0", lw=0.8)
+    ax_g.plot(t, df["andes_gate"], "--", color="C1")
+    ax_w.set_ylabel(r"$\omega-1$ [$10^{-3}$ p.u.]")
+    ax_g.set_ylabel(r"gate $\mu$ [p.u.]")
+    ax_g.set_xlabel(r"time after the step $t-t_0$ [s]")
+    ax_w.legend(loc="upper right")
+    save_figure(fig, outputs[0], outputs[1])

@@ -1,0 +1,16 @@
+"""The consistent model against ANDES: mapping, case, swing mode over gamma, damping crossings, governor sensitivity."""
+
+from hpu.crosscheck import andes
+from hpu.io import write_csv
+from hpu.workflow import script_config, stdout_to_log
+
+config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+out = snakemake.output  # noqa: F821
+with stdout_to_log(snakemake):  # noqa: F821
+    write_csv(andes.meta_table(config), out.meta)
+    write_csv(andes.mapping_table(config), out.mapping)
+    write_csv(andes.records_table(andes.case_records(config, config["analysis"]["andes"]["step"]["gamma_0"])), out.case)
+    small = andes.small_signal_table(config)
+    write_csv(small, out.small_signal)
+    write_csv(andes.damping_crossings(config, small), out.crossings)
+    write_csv(andes.governor_sensitivity(config), out.sensitivity)
