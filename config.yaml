@@ -198,6 +198,7 @@ analysis:
   andes:                       # issue 17: the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
     in_report: auto            # true: the report depends on the cross-check; false: its section says it was not run; auto: true when ANDES imports
     gammas: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]   # small-signal comparison (mu_0 reaches mu_max = 1 near gamma = 1.2)
+    pflow_grid: {start: 0.02, stop: 1.6, num: 80}   # where ANDES's power flow converges at hpu's operating point
     x_line: 1.0e-3             # p.u. on S_b: reactance between the machine bus and the slack (infinite) bus, in both tools
     Tq10: 1.0                  # s: T'_q0 of GENROU's inert q-axis transient circuit (only its decoupled eigenvalue -1/T'_q0)
     r_over_R: 1.0e-3           # HYGOV temporary droop r = R r_over_R: the limit r -> 0 is hpu's droop governor

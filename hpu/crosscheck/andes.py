@@ -476,6 +476,27 @@ def andes_point(config: dict, gamma: float, overrides: dict | None = None) -> di
     return row
 
 
+def power_flow_scan(config: dict) -> pd.DataFrame:
+    """Whether ANDES's power flow converges at hpu's operating point, over ``analysis.andes.pflow_grid``."""
+    a = config["analysis"]["andes"]
+    grid = a["pflow_grid"]
+    b = base_values(config)
+    rows = []
+    for g in np.linspace(grid["start"], grid["stop"], grid["num"]):
+        rec = case_records(config, float(g))
+        ss = andes_system(rec, b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]))
+        ss.PFlow.run()
+        rows.append(
+            {
+                "gamma": float(g),
+                "P": rec["PV"][0]["p0"],
+                "V_t": rec["PV"][0]["v0"],
+                "converged": bool(ss.PFlow.converged),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 def damping_ratio(lam: complex) -> float:
     """zeta = -Re(lambda)/|lambda|."""
     return -lam.real / abs(lam)

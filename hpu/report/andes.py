@@ -37,6 +37,7 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     """
     small, crossings, sens = tables["small_signal"], tables["crossings"], tables["sensitivity"]
     metrics, mapping, meta = tables["metrics"], tables["mapping"], tables["meta"]
+    pf = tables["pflow"]
     a = config["analysis"]["andes"]
     info = meta.set_index("key")["value"]
     ok = small[small["pflow_converged"].astype(bool)]
@@ -46,6 +47,10 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
         "andes_stator_hz": float(info["stator_Hz_consistent"]),
         "andes_critical_hz_config": float(info["critical_Hz_config"]),
         "andes_n_gammas": len(small),
+        "andes_pf_n": len(pf),
+        "andes_pf_n_converged": int(pf["converged"].astype(bool).sum()),
+        "andes_pf_gamma_min": float(pf["gamma"].min()),
+        "andes_pf_gamma_max": float(pf["gamma"].max()),
         "andes_n_converged": int(ok.shape[0]),
         "andes_gamma_min": float(small["gamma"].min()),
         "andes_gamma_max": float(small["gamma"].max()),

@@ -15,6 +15,7 @@ rule andes_crosscheck:
     output:
         meta=f"{ANDES}/meta.csv",
         mapping=f"{ANDES}/mapping.csv",
+        pflow=f"{ANDES}/power_flow.csv",
         case=f"{ANDES}/case.csv",
         small_signal=f"{ANDES}/small_signal.csv",
         crossings=f"{ANDES}/crossings.csv",
@@ -47,6 +48,7 @@ rule andes_tex:
     input:
         meta=rules.andes_crosscheck.output.meta,
         mapping=rules.andes_crosscheck.output.mapping,
+        pflow=rules.andes_crosscheck.output.pflow,
         small_signal=rules.andes_crosscheck.output.small_signal,
         crossings=rules.andes_crosscheck.output.crossings,
         sensitivity=rules.andes_crosscheck.output.sensitivity,

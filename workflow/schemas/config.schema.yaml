@@ -395,10 +395,11 @@ properties:
       andes:
         type: object
         additionalProperties: false
-        required: [in_report, gammas, x_line, Tq10, r_over_R, Tf, Tr, sensitivity, pflow_tol, tds_tol, crossing_xtol, step]
+        required: [in_report, gammas, pflow_grid, x_line, Tq10, r_over_R, Tf, Tr, sensitivity, pflow_tol, tds_tol, crossing_xtol, step]
         properties:
           in_report: {enum: [true, false, auto]}
           gammas: {$ref: '#/$defs/gamma_list'}
+          pflow_grid: {$ref: '#/$defs/gamma_grid'}
           x_line: {$ref: '#/$defs/positive_number'}
           Tq10: {$ref: '#/$defs/positive_number'}
           r_over_R: {type: number, exclusiveMinimum: 0, maximum: 0.1}

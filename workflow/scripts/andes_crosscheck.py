@@ -9,6 +9,7 @@ out = snakemake.output  # noqa: F821
 with stdout_to_log(snakemake):  # noqa: F821
     write_csv(andes.meta_table(config), out.meta)
     write_csv(andes.mapping_table(config), out.mapping)
+    write_csv(andes.power_flow_scan(config), out.pflow)
     write_csv(andes.records_table(andes.case_records(config, config["analysis"]["andes"]["step"]["gamma_0"])), out.case)
     small = andes.small_signal_table(config)
     write_csv(small, out.small_signal)
