@@ -204,7 +204,7 @@ analysis:
     r_over_R: 1.0e-3           # HYGOV temporary droop r = R r_over_R: the limit r -> 0 is hpu's droop governor
     Tf: 1.0e-3                 # s: HYGOV filter time constant (hpu has none)
     Tr: 5.0                    # s: HYGOV governor time constant (declared, unused by ANDES 2.0.0's HYGOV); IEEE WG 1992 typical
-    sensitivity: {gamma: 1.0, r_over_R: [1.0e-2, 1.0e-3, 1.0e-4], Tf: [1.0e-2, 1.0e-3]}   # swing mode against the governor-equivalent settings
+    sensitivity: {gamma: 0.1, r_over_R: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5], Tf: [1.0e-3, 1.0e-4]}   # swing mode against the governor-equivalent settings (gamma of the largest residual)
     pflow_tol: 1.0e-10         # ANDES power-flow mismatch tolerance (its default 1e-6 leaves ~1e-5 in delta and vf)
     tds_tol: 1.0e-8            # ANDES TDS Newton tolerance (its default 1e-4)
     crossing_xtol: 1.0e-4      # Brent tolerance of the gammas where the swing damping changes sign

@@ -541,15 +541,27 @@ def damping_crossings(config: dict, df: pd.DataFrame) -> pd.DataFrame:
 
 
 def governor_sensitivity(config: dict) -> pd.DataFrame:
-    """ANDES's swing mode at ``analysis.andes.sensitivity.gamma`` for each governor-equivalent setting."""
+    """ANDES's swing mode against HYGOV's governor-equivalent settings (r/R, T_f), at ``sensitivity.gamma``.
+
+    Each row also has the relative difference from hpu's variant closest to ANDES (machine as
+    mapped, stator quasi-steady, omega = 1 in the stator): it should vanish as r/R, T_f -> 0.
+    """
     a = config["analysis"]["andes"]
     s = a["sensitivity"]
+    ref = hpu_swing_modes(consistent_parameters(config), s["gamma"], a["x_line"])["mapped_reduced_w1"]
     rows = []
     for r_over_R in s["r_over_R"]:
         for Tf in s["Tf"]:
             row = andes_point(config, s["gamma"], {"r_over_R": r_over_R, "Tf": Tf})
             rows.append(
-                {"r_over_R": r_over_R, "Tf": Tf, "andes_real": row["andes_real"], "andes_imag": row["andes_imag"]}
+                {
+                    "r_over_R": r_over_R,
+                    "Tf": Tf,
+                    "andes_real": row["andes_real"],
+                    "andes_imag": row["andes_imag"],
+                    "imag_rel": row["andes_imag"] / ref.imag - 1.0,
+                    "real_rel": row["andes_real"] / ref.real - 1.0,
+                }
             )
     return pd.DataFrame(rows)
 

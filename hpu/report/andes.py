@@ -83,8 +83,13 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
             k = c[c["kind"] == kind]
             m[f"andes_cross_{label}_{kind}"] = float(k["gamma"].iloc[0]) if len(k) else float("nan")
     base = sens[(sens["r_over_R"] == a["r_over_R"]) & (sens["Tf"] == a["Tf"])].iloc[0]
-    m["andes_sens_freq_pct"] = 100.0 * float((sens["andes_imag"] / base["andes_imag"] - 1).abs().max())
-    m["andes_sens_real_pct"] = 100.0 * float((sens["andes_real"] / base["andes_real"] - 1).abs().max())
+    best = sens.sort_values(["r_over_R", "Tf"]).iloc[0]
+    m["andes_sens_base_imag_pct"] = 100.0 * abs(float(base["imag_rel"]))
+    m["andes_sens_base_real_pct"] = 100.0 * abs(float(base["real_rel"]))
+    m["andes_sens_best_imag_pct"] = 100.0 * abs(float(best["imag_rel"]))
+    m["andes_sens_best_real_pct"] = 100.0 * abs(float(best["real_rel"]))
+    m["andes_sens_best_r_over_R"] = float(best["r_over_R"])
+    m["andes_sens_best_Tf"] = float(best["Tf"])
     m["andes_sens_gamma"] = a["sensitivity"]["gamma"]
     for _, r in metrics.iterrows():
         s = r["signal"]
