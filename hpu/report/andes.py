@@ -119,22 +119,24 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
 
 
 def comparison_table(small: pd.DataFrame) -> str:
-    """The ``tabular`` of the swing mode over gamma: ANDES, hpu, hpu closest to ANDES."""
+    """The ``tabular`` of the swing mode over gamma: ANDES, hpu, hpu closest to ANDES (fixed decimals)."""
     df = small[small["pflow_converged"].astype(bool)].copy()
     df["d_full"] = 100.0 * (df["andes_freq_Hz"] / df["full_freq_Hz"] - 1)
     df["d_closest"] = 100.0 * (df["andes_freq_Hz"] / df[f"{CLOSEST}_freq_Hz"] - 1)
     cols = {
-        "gamma": r"$\gamma$",
-        "andes_freq_Hz": r"$f_{\mathrm{ANDES}}$ [Hz]",
-        "full_freq_Hz": r"$f_{\mathrm{hpu}}$ [Hz]",
-        "d_full": r"$\delta f$ [\%]",
-        f"{CLOSEST}_freq_Hz": r"$f_{\mathrm{hpu}}^{\star}$ [Hz]",
-        "d_closest": r"$\delta f^{\star}$ [\%]",
-        "andes_zeta": r"$\zeta_{\mathrm{ANDES}}$",
-        "full_zeta": r"$\zeta_{\mathrm{hpu}}$",
-        f"{CLOSEST}_zeta": r"$\zeta_{\mathrm{hpu}}^{\star}$",
+        "gamma": (r"$\gamma$", "{:.2f}"),
+        "andes_freq_Hz": (r"$f_{\mathrm{ANDES}}$ [Hz]", "{:.4f}"),
+        "full_freq_Hz": (r"$f_{\mathrm{hpu}}$ [Hz]", "{:.4f}"),
+        "d_full": (r"$\delta f$ [\%]", "{:.3f}"),
+        f"{CLOSEST}_freq_Hz": (r"$f_{\mathrm{hpu}}^{\star}$ [Hz]", "{:.4f}"),
+        "d_closest": (r"$\delta f^{\star}$ [\%]", "{:.3f}"),
+        "andes_zeta": (r"$\zeta_{\mathrm{ANDES}}$", "{:.4f}"),
+        "full_zeta": (r"$\zeta_{\mathrm{hpu}}$", "{:.4f}"),
+        f"{CLOSEST}_zeta": (r"$\zeta_{\mathrm{hpu}}^{\star}$", "{:.4f}"),
     }
-    return tabular(df, cols, align="r" * len(cols), digits=4, math_cols=tuple(cols))
+    for col, (_, form) in cols.items():
+        df[col] = df[col].map(lambda v, form=form: "$" + form.format(v) + "$")
+    return tabular(df, {c: h for c, (h, _) in cols.items()}, align="r" * len(cols), raw_cols=tuple(cols))
 
 
 def mapping_tex(mapping: pd.DataFrame) -> str:
