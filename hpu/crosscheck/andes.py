@@ -227,33 +227,33 @@ def governor_model(p: Parameters) -> str:
     return "HYGOVDB" if p.deadband == "respected" else "HYGOV"
 
 
-#: the mapping table of the report: (ANDES model, parameter, hpu source, note)
+#: the mapping table of the report: (ANDES model, parameter, hpu source, note), source and note in LaTeX
 MAPPING_NOTES = (
-    ("GENROU", "M", "T_J", "2H on S_b"),
-    ("GENROU", "ra", "r", ""),
-    ("GENROU", "xd", "x_d", ""),
-    ("GENROU", "xq", "x_q", ""),
-    ("GENROU", "xl", "x_d - x_ad", "stator leakage x_s"),
-    ("GENROU", "xd1", "x_d - x_ad^2/x_r", "x'_d"),
-    ("GENROU", "xd2", "circuit x''_d", "x_l + (1/x_ad + 1/x_fd + 1/x_1d)^-1"),
-    ("GENROU", "xq2", "= xd2", "GENROU needs x''_q = x''_d; circuit x''_q differs"),
-    ("GENROU", "xq1", "x_q", "q-axis transient circuit inert"),
-    ("GENROU", "Td10", "T_r", "field open-circuit"),
-    ("GENROU", "Td20", "T_rd (x_1d + x'_d - x_l)/x_rd", "Sauer-Pai T''_d0"),
-    ("GENROU", "Tq10", "config", "inert circuit: only the decoupled eigenvalue -1/T'_q0"),
-    ("GENROU", "Tq20", "T_rq", "q damper open-circuit"),
+    ("GENROU", "M", r"$T_J$", r"$2H$ on $S_b$"),
+    ("GENROU", "ra", r"$r$", ""),
+    ("GENROU", "xd", r"$x_d$", ""),
+    ("GENROU", "xq", r"$x_q$", ""),
+    ("GENROU", "xl", r"$x_d-x_{ad}$", r"stator leakage $x_s$"),
+    ("GENROU", "xd1", r"$x_d-x_{ad}^2/x_r$", r"$x'_d$"),
+    ("GENROU", "xd2", r"$x_l+(1/x_{ad}+1/x_{fd}+1/x_{1d})^{-1}$", r"circuit $x''_d$"),
+    ("GENROU", "xq2", r"$=x''_d$", r"GENROU needs $x''_q=x''_d$"),
+    ("GENROU", "xq1", r"$x_q$", "q-axis transient circuit inert"),
+    ("GENROU", "Td10", r"$T_r$", "field, open circuit"),
+    ("GENROU", "Td20", r"$T_{rd}(x_{1d}+x'_d-x_l)/x_{rd}$", r"Sauer--Pai $T''_{d0}$"),
+    ("GENROU", "Tq10", "config", r"inert: only the eigenvalue $-1/T'_{q0}$"),
+    ("GENROU", "Tq20", r"$T_{rq}$", "q damper, open circuit"),
     ("GENROU", "S10, S12", "0, 1", "saturation off"),
-    ("HYGOV", "R", "1/sigma", "permanent droop R_p"),
-    ("HYGOV", "r", "R r/R (config)", "PI limit r -> 0: hpu has no transient droop"),
+    ("HYGOV", "R", r"$1/\sigma$", r"permanent droop $R_p$"),
+    ("HYGOV", "r", r"$R\cdot r/R$ (config)", r"limit $r\to 0$: no transient droop in hpu"),
     ("HYGOV", "Tf", "config", "small: hpu has no filter"),
     ("HYGOV", "Tr", "config", "unused by ANDES 2.0.0's HYGOV"),
-    ("HYGOV", "Tg", "T_c", "servo"),
-    ("HYGOV", "Tw", "l rho Q_b/(S dp)", "Q_b = C sqrt(dp): flow at full gate"),
-    ("HYGOV", "At", "k Q_b dp/omega_0^2", "M_T at mu = 1"),
-    ("HYGOV", "Dt", "= At", "linearisation of the 1/(1+s) of hpu's torque"),
+    ("HYGOV", "Tg", r"$T_c$", "servo"),
+    ("HYGOV", "Tw", r"$l\rho Q_b/(S\,dp)$", r"$Q_b=C\sqrt{dp}$: flow at full gate"),
+    ("HYGOV", "At", r"$k Q_b\,dp/\omega_0^2$", r"$M_T$ at $\mu=1$"),
+    ("HYGOV", "Dt", r"$=A_t$", r"linearisation of hpu's $1/(1+s)$"),
     ("HYGOV", "qNL", "0", "no no-load flow in hpu's turbine"),
-    ("HYGOV", "GMAX, GMIN", "mu_max, mu_min", ""),
-    ("HYGOV", "VELM", "rho_c/T_c", "acts on c's integral part, not the servo"),
+    ("HYGOV", "GMAX, GMIN", r"$\mu_{\max}$, $\mu_{\min}$", ""),
+    ("HYGOV", "VELM", r"$\rho_c/T_c$", "limits the PI's integral part, not the servo"),
 )
 
 
@@ -277,8 +277,8 @@ def mapping_table(config: dict) -> pd.DataFrame:
             "model": "(data)",
             "parameter": "x''_q circuit",
             "value": f"{st['x_q2']:.6g}",
-            "hpu": "x_l + (1/x_aq + 1/x_1q)^-1",
-            "note": "hpu's own x''_q",
+            "hpu": r"$x_l+(1/x_{aq}+1/x_{1q})^{-1}$",
+            "note": r"hpu's own $x''_q$ (not passed to ANDES)",
         }
     )
     return pd.DataFrame(rows)

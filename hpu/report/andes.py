@@ -140,31 +140,34 @@ def comparison_table(small: pd.DataFrame) -> str:
 
 
 def mapping_tex(mapping: pd.DataFrame) -> str:
-    """The ``tabular`` of the parameter mapping (ANDES parameter, value, hpu source, note)."""
-    df = mapping.copy()
-    df["hpu"] = df["hpu"].map(lambda s: r"\texttt{" + escape(s) + "}")
+    """The ``tabular`` of the parameter mapping (ANDES parameter, value, hpu source, note; the last two LaTeX)."""
+    df = mapping.fillna("").copy()
+    df["parameter"] = df["parameter"].map(lambda s: r"\texttt{" + escape(s) + "}")
     cols = {"model": "model", "parameter": "parameter", "value": "value", "hpu": "from hpu", "note": "note"}
-    return tabular(df, cols, align="lllll", raw_cols=("hpu",))
+    return tabular(df, cols, align="lllll", raw_cols=("parameter", "hpu", "note"))
 
 
 def plot_swing(small: pd.DataFrame, crossings: pd.DataFrame, outputs) -> None:
-    """Figure andes_swing: swing-mode frequency and damping ratio against gamma, ANDES and hpu."""
+    """Figure andes_swing: swing-mode frequency, its relative difference and the damping ratio against gamma."""
     df = small[small["pflow_converged"].astype(bool)].sort_values("gamma")
-    fig, (ax_f, ax_z) = figure(nrows=2, sharex=True, figsize=(6.0, 4.6))
+    fig, (ax_f, ax_d, ax_z) = figure(nrows=3, sharex=True, figsize=(6.0, 6.0), height_ratios=(2, 1, 2))
     series = (
         ("full", "-", "C0", "hpu (9 states)"),
         (CLOSEST, "--", "C2", r"hpu, $x''_q=x''_d$, stator quasi-steady, $\omega=1$ in stator"),
     )
     for col, ls, color, label in series:
         ax_f.plot(df["gamma"], df[f"{col}_freq_Hz"], ls, color=color, label=label)
+        ax_d.plot(df["gamma"], 100.0 * (df["andes_freq_Hz"] / df[f"{col}_freq_Hz"] - 1.0), ls, color=color, marker=".")
         ax_z.plot(df["gamma"], df[f"{col}_zeta"], ls, color=color)
     ax_f.plot(df["gamma"], df["andes_freq_Hz"], "o", mfc="none", color="C1", label="ANDES EIG (GENROU + HYGOV)")
     ax_z.plot(df["gamma"], df["andes_zeta"], "o", mfc="none", color="C1")
-    ax_z.axhline(0.0, color="k", lw=0.6)
+    for ax in (ax_d, ax_z):
+        ax.axhline(0.0, color="k", lw=0.6)
     for tool, marker, color in (("andes", "x", "C1"), ("full", "|", "C0")):
         c = crossings[crossings["tool"] == tool]
         ax_z.plot(c["gamma"], np.zeros(len(c)), marker, color=color, ms=8, mew=1.5)
     ax_f.set_ylabel("swing frequency [Hz]")
+    ax_d.set_ylabel(r"$f_{\mathrm{ANDES}}/f_{\mathrm{hpu}}-1$ [%]")
     ax_z.set_ylabel(r"damping ratio $\zeta$")
     ax_z.set_xlabel(r"$\gamma = U/U_{nom}$")
     ax_f.legend(loc="upper left")
