@@ -110,16 +110,16 @@ class AndesMissing(RuntimeError):
 
 
 def missing_reason() -> str | None:
-    """Why the cross-check cannot run here (``None`` if ANDES imports)."""
-    try:
-        import andes  # noqa: F401
-    except ImportError as err:
-        return f"ANDES is not installed ({err}); pip install 'andes>=2.0' or the 'test' extra"
+    """Why the cross-check cannot run here (``None`` if ANDES is installed; found without importing it)."""
+    from importlib.util import find_spec
+
+    if find_spec("andes") is None:
+        return "ANDES is not installed; pip install 'andes>=2.0' (it is in the 'test' extra)"
     return None
 
 
 def in_report(setting: bool | str) -> bool:
-    """Whether the report includes the cross-check: ``analysis.andes.in_report`` (``"auto"``: if ANDES imports)."""
+    """Whether the report includes the cross-check: ``analysis.andes.in_report`` (``"auto"``: if ANDES is installed)."""
     if setting == "auto":
         return missing_reason() is None
     return bool(setting)
@@ -366,20 +366,34 @@ def andes_system(
     records: dict[str, list[dict]], S_b: float, f: float, tol: tuple[float, float], events: list[tuple[str, dict]] = ()
 ):
     """An ANDES ``System`` of the records (Python API), set up; ``tol`` = (power flow, TDS) tolerances;
-    ``events`` are extra (model, record) pairs."""
+    ``events`` are extra (model, record) pairs.
+
+    Importing ANDES replaces ``sympy.Piecewise`` by its own subclass for its code generation
+    (andes/core/symprocessor.py), which breaks SymPy's Python printer for everyone else in the
+    process (hpu.crosscheck.codegen). The original is restored once the system is set up; ANDES
+    only needs its subclass while it generates code.
+    """
+    import sympy
+
+    original = getattr(sympy, "OldPiecewise", sympy.Piecewise)
     try:
         import andes
+        from andes.thirdparty.sympymod import FixPiecewise
     except ImportError as err:
         raise AndesMissing(missing_reason()) from err
-    andes.config_logger(stream_level=logging.ERROR)
-    logging.getLogger("andes").setLevel(logging.WARNING)  # its debug records would flood the rule logs
-    ss = andes.System(default_config=True, config_option=[f"System.mva={S_b}", f"System.freq={f}"])
-    for model, devices in records.items():
-        for dev in devices:
+    sympy.Piecewise = FixPiecewise
+    try:
+        andes.config_logger(stream_level=logging.ERROR)
+        logging.getLogger("andes").setLevel(logging.WARNING)  # its debug records would flood the rule logs
+        ss = andes.System(default_config=True, config_option=[f"System.mva={S_b}", f"System.freq={f}"])
+        for model, devices in records.items():
+            for dev in devices:
+                ss.add(model, dict(dev))
+        for model, dev in events:
             ss.add(model, dict(dev))
-    for model, dev in events:
-        ss.add(model, dict(dev))
-    ss.setup()
+        ss.setup()
+    finally:
+        sympy.Piecewise = original
     ss.PFlow.config.tol, ss.TDS.config.tol = tol
     return ss
 
