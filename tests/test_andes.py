@@ -150,3 +150,15 @@ def test_inert_q_axis_circuit_is_a_decoupled_eigenvalue(config):
     ss.TDS.init()
     ss.EIG.run()
     assert np.min(np.abs(np.asarray(ss.EIG.mu) + 1.0 / a["Tq10"])) < 1e-8
+
+
+def test_andes_leaves_sympy_piecewise_alone(config):
+    """Importing ANDES replaces sympy.Piecewise; after a set-up, hpu's SymPy code generation sees the original."""
+    pytest.importorskip("andes", reason="ANDES is not installed (pip install andes; it is in the 'test' extra)")
+    import sympy
+    from sympy.functions.elementary.piecewise import Piecewise
+
+    a = config["analysis"]["andes"]
+    b = A.base_values(config)
+    A.andes_system(A.case_records(config, 1.0), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]))
+    assert sympy.Piecewise is Piecewise
