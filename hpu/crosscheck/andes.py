@@ -659,7 +659,8 @@ def step_metrics(df: pd.DataFrame, t_step: float, f_network: float, settle_windo
     The signals are first averaged over one network period 1/f (a moving mean), which removes
     hpu's stator-flux oscillation at the network frequency (absent in ANDES) and leaves the
     swing. The first swing peak is the first local extremum of |deviation| above half its
-    maximum; the final value is the mean over the last ``settle_window`` seconds.
+    maximum; the final value is the mean over the last ``settle_window`` seconds; ``max_rate`` is
+    the largest |d/dt| of the averaged deviation (for the gate: against the velocity limit).
     """
     t = df["t"].to_numpy()
     n = max(int(round(1.0 / (f_network * (t[1] - t[0])))), 1)
@@ -676,6 +677,7 @@ def step_metrics(df: pd.DataFrame, t_step: float, f_network: float, settle_windo
             out[f"{tool}_peak"] = float(dev[i])
             out[f"{tool}_peak_t"] = float(t[post][i] - t_step)
             out[f"{tool}_final"] = float(np.mean(y[late]) - y0)
+            out[f"{tool}_max_rate"] = float(np.max(np.abs(np.gradient(dev, t[post]))))
         out["peak_rel"] = out["andes_peak"] / out["hpu_peak"] - 1.0
         out["final_rel"] = out["andes_final"] / out["hpu_final"] - 1.0
         rows.append(out)

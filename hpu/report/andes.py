@@ -100,6 +100,7 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
         m[f"andes_step_{s}_hpu_peak_t"] = float(r["hpu_peak_t"])
         m[f"andes_step_{s}_final_pct"] = 100.0 * float(r["final_rel"])
         m[f"andes_step_{s}_hpu_final"] = float(r["hpu_final"])
+        m[f"andes_step_{s}_max_rate"] = max(float(r["andes_max_rate"]), float(r["hpu_max_rate"]))
     st = a["step"]
     m.update(
         andes_step_gamma_zero=st["gamma_0"],
@@ -109,6 +110,7 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     )
     val = dict(zip(mapping["parameter"], mapping["value"], strict=True))
     m.update(
+        andes_velm=float(val["VELM"]),
         andes_xd_two=float(val["xd2"]),
         andes_xq_two_circuit=float(val["x''_q circuit"]),
         andes_Td_two_zero=float(val["Td20"]),
