@@ -104,14 +104,10 @@ def cmd_balance(args):
 
 @command("eig", "eigenvalues of the Jacobian at the operating equilibrium theta = theta_0")
 def cmd_eig(args):
-    from hpu.analysis.balance import solve_balance
-    from hpu.model.equations import jacobian, pack, steady_state
+    from hpu.analysis.operating import operating_point
 
     p = _parameters(args)
-    U = args.gamma * p.U_nom
-    b = solve_balance(U, p)
-    x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
-    ev = np.linalg.eigvals(jacobian(x, U, b.mu_0, pack(p)))
+    ev = np.linalg.eigvals(operating_point(args.gamma, p).jacobian())
     ev = ev[np.lexsort((ev.imag, -ev.real))]
     stable = bool(ev.real.max() < 0)
     if args.json:
@@ -197,19 +193,19 @@ def cmd_hopf(args):
 def cmd_simulate(args):
     from tqdm import tqdm
 
-    from hpu.analysis.balance import solve_balance
-    from hpu.model.equations import STATE_NAMES, pack, steady_state
+    from hpu.analysis.operating import operating_point
     from hpu.analysis.transient import simulate
+    from hpu.model.equations import STATE_NAMES, pack
 
     p = _parameters(args)
     P = pack(p)
-    U = args.gamma * p.U_nom
-    b = solve_balance(U, p)
+    b = operating_point(args.gamma, p)
+    U = b.U
     tc = args.cfg["analysis"]["transients"]
     if args.paper_start:
         x = np.array(tc["initial_state"], float)
     else:
-        x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
+        x = b.x.copy()
         x[1] += args.ds
     atol = args.cfg["analysis"]["solver"]["rtol"] * np.array(args.cfg["analysis"]["solver"]["state_scale"])
     n_chunks = max(1, int(np.ceil(args.t_end / 100.0)))
@@ -247,9 +243,11 @@ def cmd_simulate(args):
 
 @command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
 def cmd_cycle(args):
-    from hpu.analysis.cycles import cycle_at_gamma
+    from hpu.analysis.cycles import Continuation, Solver, cycles_at_gammas
 
-    o = cycle_at_gamma(args.cfg, args.gamma)
+    an = args.cfg["analysis"]
+    solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+    o = cycles_at_gammas(_parameters(args), solver, cont, [args.gamma])[0]
     if o is None or o.status != "ok":
         reason = "no converged orbit on the branch" if o is None else o.reason
         raise UsageError(f"no periodic orbit at gamma = {args.gamma}: {reason}")

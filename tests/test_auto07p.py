@@ -14,13 +14,10 @@ import pandas as pd
 import pytest
 import sympy as sp
 
-from hpu.crosscheck import auto07p
-
-from hpu.crosscheck import codegen
-
-from hpu.model import equations as model
 from hpu.analysis.balance import solve_balance
 from hpu.config import load_config
+from hpu.crosscheck import auto07p, codegen
+from hpu.model import equations as model
 from hpu.model.params import build_parameters
 
 pytestmark = pytest.mark.auto07p
@@ -171,7 +168,7 @@ def test_hopf_gammas_agree(auto_result):
     assert np.all(np.abs(got - ref) < 1e-6), (name, got, ref)
     # the crossing frequency: AUTO's 2 pi / PAR(11) at the Hopf point against hpu's eigenvalue
     omega_auto = hopf.sort_values("gamma")["omega"].to_numpy()
-    omega_hpu = np.array([auto07p.critical_pair(p, g).imag for g in ref])
+    omega_hpu = np.array([auto07p.critical_eigenvalue(p, g).imag for g in ref])
     assert np.allclose(omega_auto, omega_hpu, rtol=1e-6, atol=0), (omega_auto, omega_hpu)
     # the equilibrium branch is unstable exactly between the Hopf points
     br = eq.branch
@@ -250,7 +247,7 @@ def test_auto_cycles_agree_with_hpu_continuation():
     """AUTO-07p's cycles against hpu's own pipeline path: the branch continued from the Hopf
     points by hpu.analysis.cycles (as for results/cycles/amplitude.csv) and corrected at AUTO's gammas.
     Periods to 1e-6 and amplitudes to 1e-4 relative, and the same stability (default reading)."""
-    from hpu.analysis.cycles import cycles_at_gammas
+    from hpu.analysis.cycles import Continuation, Solver, cycles_at_gammas
 
     _need_auto()
     config = load_config()
@@ -266,7 +263,9 @@ def test_auto_cycles_agree_with_hpu_continuation():
         gammas = g_lo + (g_hi - g_lo) * np.array([0.15, 0.5, 0.85])
         _, table = auto07p.continue_cycles(am, eq, int(h["label"].iloc[0]), s, gammas=gammas, gamma_stop=g_lo)
     assert (table["status"] == "ok").all()
-    orbits = cycles_at_gammas(config, table["gamma"].to_numpy())
+    an = config["analysis"]
+    solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+    orbits = cycles_at_gammas(p, solver, cont, table["gamma"].to_numpy())
     for (_, a), o in zip(table.iterrows(), orbits, strict=True):
         assert o is not None and o.status == "ok", o
         assert o.T == pytest.approx(a["period"], rel=1e-6)

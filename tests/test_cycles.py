@@ -6,20 +6,14 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from hpu.report.audit import published_claims
-from hpu.config import load_config
-from hpu.analysis.cycles import (
-    Solver,
-    continue_branch,
-    critical_pair,
-    cycle_at_gamma,
-    cycle_near_hopf,
-    find_hopf_points,
-    newton_orbit,
-)
+from hpu.analysis.cycles import Continuation, Solver, continue_branch, cycle_near_hopf, cycles_at_gammas, newton_orbit
+from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import flow_and_monodromy, integrate
+from hpu.analysis.operating import operating_point
+from hpu.config import load_config
 from hpu.model.equations import pack, rhs
 from hpu.model.params import build_parameters
+from hpu.report.audit import published_claims
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 
@@ -35,7 +29,7 @@ def setup():
 def orbit_B(setup):
     """The cycle at point B (gamma = 0.89): the branch continued from the Hopf points, corrected at 0.89."""
     config, p, P, solver = setup
-    o = cycle_at_gamma(config, 0.89)
+    (o,) = cycles_at_gammas(p, solver, Continuation.from_config(config["analysis"]["cycles"]), [0.89])
     assert o is not None
     return o
 
@@ -78,19 +72,23 @@ def test_monodromy_against_finite_differences(orbit_B, setup):
 
 def test_hopf_points_are_sign_changes_of_the_critical_real_part(setup):
     _, p, P, _ = setup
-    hopf = find_hopf_points(p, 0.8, 0.95, 31)
+    hopf = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10)
     assert len(hopf) == 2
-    for g, omega, _ in hopf:
-        lo, hi = critical_pair(g - 1e-6, p, P)[0].real, critical_pair(g + 1e-6, p, P)[0].real
-        assert lo * hi < 0
-        assert omega == pytest.approx(abs(critical_pair(g, p, P)[0].imag), rel=1e-6)
+
+    def lam(g):  # the rightmost complex pair at the closed-form operating point, by plain eigvals
+        ev = np.linalg.eigvals(operating_point(g, p).jacobian())
+        return max(ev[ev.imag > 0], key=lambda e: e.real)
+
+    for h in hopf:
+        assert lam(h.gamma - 1e-6).real * lam(h.gamma + 1e-6).real < 0
+        assert h.omega == pytest.approx(lam(h.gamma).imag, rel=1e-6)
 
 
 def test_branch_joins_the_two_hopf_points(setup):
     """Continuation from the first Hopf point ends at the second with amplitude -> 0 (the configured steps)."""
     config, p, P, solver = setup
     cc = config["analysis"]["cycles"]
-    (g1, _, _), (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
+    g1, g2 = (h.gamma for h in find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10))
     o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
     br = continue_branch(o1, o2, p, solver, cc["ds"], cc["max_points"], (0.5, 1.3), 1e-4, cc["weight_gamma"])
     ok = [o for o in br if o.status == "ok"]
@@ -119,7 +117,7 @@ NOT_PEAK = (
 @pytest.mark.xfail(strict=True, reason=NOT_PEAK)
 def test_amplitude_peak_gamma_against_published(setup):
     config, p, P, solver = setup
-    (g1, _, _), _ = find_hopf_points(p, 0.8, 0.95, 31)
+    g1 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10)[0].gamma
     o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
     br = continue_branch(o1, o2, p, solver, 0.025, 300, (0.5, 1.3), 1e-4, 0.01)
     peak = max((o for o in br if o.status == "ok"), key=lambda o: o.amplitude_s)

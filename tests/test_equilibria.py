@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from hpu.analysis.balance import solve_balance
+from hpu.analysis.equilibria import find_equilibria
+from hpu.analysis.operating import refine, relative_residual
 from hpu.config import load_config
-from hpu.analysis.equilibria import find_equilibria, relative_residual
 from hpu.model.equations import pack, rhs, steady_state
 from hpu.model.params import build_parameters
 
@@ -51,8 +52,6 @@ def test_relative_residual_detects_a_non_equilibrium(p):
 
 
 def test_refinement_repairs_a_perturbed_state(p):
-    from hpu.analysis.equilibria import refine
-
     U = 0.88 * p.U_nom
     mu_0 = solve_balance(U, p).mu_0
     x_true = steady_state(U, 0.0, mu_0, p)

@@ -5,8 +5,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hpu.report.audit import published_claims
-from hpu.config import load_config
 from hpu.analysis.cycles import Solver, cycle_near_hopf
 from hpu.analysis.hopf import (
     HopfPoint,
@@ -16,8 +14,10 @@ from hpu.analysis.hopf import (
     multilinear_forms,
     predicted_amplitude,
 )
+from hpu.config import load_config
 from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters
+from hpu.report.audit import published_claims
 
 PUBLISHED = Path(__file__).resolve().parents[1] / "paper" / "published.yaml"
 
@@ -190,8 +190,8 @@ def test_predicted_amplitude_matches_cycle_branch(hopf, epsilon):
 
 
 def test_amplitude_check_ratio_near_one(hopf):
-    """hpu.analysis.hopf.amplitude_check (the pipeline's number): ratio 1 + O(alpha), as in the test above."""
-    from hpu.analysis.hopf import amplitude_check
+    """hpu.analysis.cycles.amplitude_check (the pipeline's number): ratio 1 + O(alpha), as in the test above."""
+    from hpu.analysis.cycles import amplitude_check
 
     p, hps = hopf
     solver = Solver.from_config(load_config()["analysis"]["solver"])

@@ -6,8 +6,6 @@ import control
 import numpy as np
 import pytest
 
-from hpu.config import load_config
-from hpu.analysis.equilibria import operating_point
 from hpu.analysis.linear import (
     charpoly_exact,
     compare_printed_jacobian,
@@ -19,6 +17,8 @@ from hpu.analysis.linear import (
     sign_similarity,
     updfcn,
 )
+from hpu.analysis.operating import operating_point
+from hpu.config import load_config
 from hpu.model.equations import jacobian, pack, rhs
 from hpu.model.params import build_parameters
 
@@ -30,7 +30,7 @@ def p():
 
 @pytest.fixture(scope="module")
 def eq88(p):
-    return operating_point(0.88, p)
+    return operating_point(0.88, p, refined=True)
 
 
 def _central_jacobian(x, U, mu_0, P, rel=1e-6):
@@ -83,7 +83,7 @@ def test_printed_jacobian_is_similar_to_ours(p, eq88):
 
 def test_printed_j92_needs_sigma_one(p):
     q = p.replace(sigma=2.0)
-    eq = operating_point(0.88, q)
+    eq = operating_point(0.88, q, refined=True)
     A = jacobian(eq.x, eq.U, eq.mu_0, pack(q))
     rows = compare_printed_jacobian(A, printed_jacobian(eq.x, eq.U, eq.mu_0, q), q)
     j92 = next(r for r in rows if r["entry"] == "j_9,2")
@@ -118,5 +118,5 @@ def test_routh_hurwitz_on_model(p, eq88):
     A = jacobian(eq88.x, eq88.U, eq88.mu_0, pack(p))
     rh = routh_hurwitz(charpoly_exact(A))
     assert not rh.stable and rh.sign_changes == 2  # the critical pair at gamma = 0.88
-    eq = operating_point(1.0, p)
+    eq = operating_point(1.0, p, refined=True)
     assert routh_hurwitz(charpoly_exact(jacobian(eq.x, eq.U, eq.mu_0, pack(p)))).stable

@@ -3,16 +3,9 @@
 import numpy as np
 import pytest
 
+from hpu.analysis.operating import instability_intervals
+from hpu.analysis.readings_map import POINTS, map_cases, run_case, summarize
 from hpu.config import load_config
-from hpu.analysis.readings_map import (
-    POINTS,
-    chunk_cases,
-    intervals_from_alpha,
-    intervals_from_flags,
-    map_cases,
-    run_case,
-    summarize,
-)
 
 SPEC = {
     "flux": ["printed", "closed_form"],
@@ -27,29 +20,30 @@ SPEC = {
 def test_intervals_from_alpha():
     g = np.linspace(0.0, 1.0, 11)
     alpha = -(g - 0.25) * (g - 0.55)  # positive on (0.25, 0.55)
-    ((lo, hi),) = intervals_from_alpha(g, alpha)
+    ((lo, hi),) = instability_intervals(g, alpha)
     assert lo == pytest.approx(0.25, abs=0.01) and hi == pytest.approx(0.55, abs=0.01)
-    assert intervals_from_alpha(g, -np.ones(11)) == []
-    assert summarize(intervals_from_alpha(g, np.ones(11)), g)["verdict"] == "all_unstable"
+    # with the function itself, the endpoints are its roots
+    ((lo, hi),) = instability_intervals(g, alpha, alpha_of=lambda x: -(x - 0.25) * (x - 0.55), xtol=1e-12)
+    assert lo == pytest.approx(0.25, abs=1e-10) and hi == pytest.approx(0.55, abs=1e-10)
+    assert instability_intervals(g, -np.ones(11)) == []
+    assert summarize(instability_intervals(g, np.ones(11)), g)["verdict"] == "all_unstable"
 
 
 def test_intervals_from_flags():
     g = np.linspace(0.0, 1.0, 11)
     f = (g > 0.25) & (g < 0.55)
-    assert intervals_from_flags(g, f) == [(pytest.approx(0.25), pytest.approx(0.55))]
+    assert instability_intervals(g, f) == [(pytest.approx(0.25), pytest.approx(0.55))]
 
 
-@pytest.mark.parametrize("n", [1, 3, 7])
-def test_chunks_partition_the_cases(n):
+def test_every_combination_is_one_case():
     cases = map_cases(SPEC)
-    assert len(cases) == 2 * 2 * 2 * 2 * 1 * len(POINTS)
-    got = sorted(c["case"] for k in range(n) for c in chunk_cases(cases, n, k))
-    assert got == list(range(len(cases)))
+    combos = {(c["flux"], c["deadband"], c["inertia"], c["T_c"], c["sigma"], c["point"]) for c in cases}
+    assert len(combos) == len(cases)
+    assert len(cases) == np.prod([len(v) for v in SPEC.values()])
+    assert [c["case"] for c in cases] == list(range(len(cases)))
 
 
-def test_bad_chunk_and_empty_list():
-    with pytest.raises(ValueError, match="chunk 3"):
-        chunk_cases(map_cases(SPEC), 3, 3)
+def test_empty_list():
     with pytest.raises(ValueError, match="readings_map.T_c"):
         map_cases({**SPEC, "T_c": []})
 

@@ -5,11 +5,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hpu.report.audit import published_claims
+from hpu.analysis.cycles import Solver, cycle_near_hopf
+from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.operating import operating_point
+from hpu.analysis.transient import classify_end, equilibria, scenario, transient_stability
 from hpu.config import load_config
-from hpu.analysis.cycles import Solver, cycle_near_hopf, find_hopf_points, operating_point
 from hpu.model.params import build_parameters
-from hpu.analysis.transient import classify_end, equilibria, scenario, task_chunks, transient_stability
+from hpu.report.audit import published_claims
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 # claims scenario_A/B/C: "equilibrium" (stable) or "cycle", in this module's outcome words
@@ -31,16 +33,9 @@ def _outcome(row) -> str:
     return f"{row['settled']} (theta {row['equilibrium_theta']:.3f})"
 
 
-def test_task_chunks_partition_the_tasks():
-    chunks = [task_chunks(17, 4, c) for c in range(4)]
-    assert sorted(i for c in chunks for i in c) == list(range(17))
-    with pytest.raises(ValueError, match="chunk 4"):
-        task_chunks(17, 4, 4)
-
-
 def test_classify_end_equilibrium_and_oscillation(p):
     op = operating_point(1.0, p)
-    X = np.tile(op.x_eq, (800, 1))
+    X = np.tile(op.x, (800, 1))
     assert classify_end(X, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "equilibrium"
     Y = X.copy()
     Y[:, 1] += 1e-3 * np.sin(np.arange(800) * 0.3)
@@ -65,9 +60,9 @@ def test_transient_test_grows_only_where_the_equilibrium_is_unstable(p):
 def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
     """The paper's A/B/C narrative, with phase A started at the operating equilibrium."""
     solver = Solver(state_scale=tuple(SCALE))
-    _, (g2, _, _) = find_hopf_points(p, 0.8, 0.95, 31)
+    g2 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10)[1].gamma
     near = cycle_near_hopf(g2, p, solver, 0.1)  # a small cycle off the upper Hopf point, to start the shooting check
-    x0 = operating_point(1.0, p).x_eq
+    x0 = operating_point(1.0, p).x
     _, summary = scenario(
         p,
         x0,

@@ -26,9 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hpu.analysis.balance import solve_balance
+from hpu.analysis.hopf import HopfPoint, critical_real_part, find_hopf_points, predicted_amplitude
 from hpu.analysis.integrator import flow_and_monodromy, integrate
-from hpu.model.equations import jacobian, pack, rhs, steady_state
+from hpu.analysis.operating import critical_mode, operating_point
+from hpu.model.equations import pack, rhs
 from hpu.model.params import Parameters
 
 
@@ -72,25 +73,6 @@ class Solver:
             self.fd_gamma,
             self.samples_per_period,
         )
-
-
-@dataclass(frozen=True)
-class OperatingPoint:
-    """The operating equilibrium theta = theta_0 at U = gamma U_nom (Sec. "Operating modes")."""
-
-    gamma: float
-    U: float
-    mu_0: float
-    x_eq: np.ndarray
-    status: str
-
-
-def operating_point(gamma: float, p: Parameters) -> OperatingPoint:
-    """U, mu_0 from the balance equation (eq. balance), and the equilibrium theta_D = 0."""
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p)
-    theta_D = bal.theta - p.theta_0 if np.isfinite(bal.theta) else 0.0
-    return OperatingPoint(gamma, U, bal.mu_0, steady_state(U, theta_D, bal.mu_0, p), bal.status)
 
 
 @dataclass
@@ -148,7 +130,7 @@ def _gamma_column(z, T, gamma, p, P, solver):
     S = solver.scale
     out = []
     for g in (gamma + h, gamma - h):
-        op = operating_point(g, p)
+        op = operating_point(g, p, P=P)
         xT, info = _flow(z * S, T, op.U, op.mu_0, P, solver)
         out.append((xT - z * S) / S)
     return (out[0] - out[1]) / (2 * h)
@@ -247,31 +229,6 @@ def newton_orbit(x0, T, gamma, p: Parameters, solver: Solver, P=None, x_ref=None
     return _finalize(orbit, P, solver) if orbit.status == "ok" else orbit
 
 
-def critical_pair(gamma: float, p: Parameters, P=None):
-    """The eigenvalue of largest real part (Im > 0) at the operating equilibrium, and its eigenvector."""
-    P = pack(p) if P is None else P
-    op = operating_point(gamma, p)
-    ev, V = np.linalg.eig(jacobian(op.x_eq, op.U, op.mu_0, P))
-    mask = ev.imag > 1e-6
-    i = np.flatnonzero(mask)[np.argmax(ev.real[mask])]
-    return ev[i], V[:, i], op
-
-
-def find_hopf_points(p: Parameters, gamma_lo: float, gamma_hi: float, num: int, tol: float = 1e-10):
-    """Hopf points of the operating equilibrium on [gamma_lo, gamma_hi], as branch starts.
-
-    A thin view of :func:`hpu.analysis.hopf.find_hopf_points` (the stability stage owns the Hopf
-    analysis): a list of (gamma_H, omega_H, direction), direction +1 where the equilibrium
-    loses stability as gamma increases.
-    """
-    from hpu.analysis.hopf import find_hopf_points as hopf_points
-
-    return [
-        (h.gamma, h.omega, 1 if h.direction == "gain" else -1)
-        for h in hopf_points(p, np.linspace(gamma_lo, gamma_hi, num), xtol=tol)
-    ]
-
-
 def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: float, P=None) -> Orbit:
     """The first orbit off a Hopf point: gamma free, amplitude ``epsilon`` along the critical eigenvector.
 
@@ -281,7 +238,9 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
     """
     P = pack(p) if P is None else P
     S = solver.scale
-    lam, v, op = critical_pair(gamma_H, p, P)
+    op = operating_point(gamma_H, p, P=P)
+    mode = critical_mode(op.jacobian(), vectors="right")
+    lam, v = mode.eigenvalue, mode.right
     v = v / S
     # rotate v so that Re v is orthogonal to Im v
     a, b = v.real, v.imag
@@ -290,7 +249,7 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
     er, ei = v.real / np.linalg.norm(v.real), v.imag / np.linalg.norm(v.imag)
 
     def z_eq(g):
-        return operating_point(g, p).x_eq / S
+        return operating_point(g, p).x / S
 
     gamma = gamma_H
     z = z_eq(gamma) + epsilon * er
@@ -328,6 +287,33 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
             return _finalize(orbit, P, solver)
     return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
                  reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
+
+
+def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str = "currents") -> dict:
+    """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
+
+    The orbit is :func:`cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
+    scaled units of ``solver`` along the critical eigenvector); alpha = Re lambda is evaluated at
+    its gamma and :func:`hpu.analysis.hopf.predicted_amplitude` at that alpha. The ratio predicted / computed
+    peak-to-peak of s is 1 + O(alpha).
+
+    Returns a dict with alpha, the peak-to-peak s of the prediction and of the orbit, their
+    ratio, and status/reason of the orbit (nan values where it failed).
+    """
+    o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
+    if o.status != "ok":
+        nan = float("nan")
+        return {"alpha": nan, "s_pred": nan, "s_cycle": nan, "ratio": nan, "status": o.status, "reason": o.reason}
+    alpha = critical_real_part(o.gamma, p, mg_form)[0]
+    s_pred = 2 * predicted_amplitude(hp, alpha)["s"]
+    return {
+        "alpha": float(alpha),
+        "s_pred": float(s_pred),
+        "s_cycle": float(o.amplitude_s),
+        "ratio": float(s_pred / o.amplitude_s),
+        "status": "ok",
+        "reason": "",
+    }
 
 
 def _unknowns(orbit: Orbit, solver: Solver) -> np.ndarray:
@@ -440,7 +426,7 @@ def continue_branch(
         f_ref_orbit = orbit
         # near a Hopf point the branch turns vertically in (gamma, amplitude): shrink the
         # step with the distance from the equilibrium so the amplitude reaches zero
-        a_dist = np.linalg.norm(z - operating_point(gamma, p).x_eq / S)
+        a_dist = np.linalg.norm(z - operating_point(gamma, p).x / S)
         step = max(min(ds, step * 1.5, 0.25 * a_dist), ds_min)
         prev = branch[-2]
         a_max = max(o.amplitude_s for o in branch if o.status == "ok")
@@ -479,13 +465,63 @@ AMPLITUDE_COLUMNS = [
 ]
 
 
-def _params(config: dict, deadband: str | None = None) -> Parameters:
-    from hpu.config import apply_overrides
-    from hpu.model.params import build_parameters
+@dataclass(frozen=True)
+class Continuation:
+    """Settings of the cycle branch (config ``analysis.cycles``).
 
-    if deadband is not None:
-        config = apply_overrides(config, {"model.reading.deadband": deadband})
-    return build_parameters(config)
+    ``hopf_search`` is the (start, stop, num) grid on which the Hopf points are bracketed;
+    ``start_amplitudes`` the scaled amplitudes of the first two orbits off each Hopf point
+    (:func:`cycle_near_hopf`); the rest are the arguments of :func:`continue_branch`.
+    """
+
+    hopf_search: tuple[float, float, int] = (0.80, 0.96, 33)
+    start_amplitudes: tuple[float, float] = (0.05, 0.1)
+    ds: float = 0.025
+    max_points: int = 300
+    weight_gamma: float = 0.01
+    gamma_bounds: tuple[float, float] = (0.5, 1.3)
+    amplitude_stop: float = 1e-4
+
+    @classmethod
+    def from_config(cls, cycles_cfg: dict) -> "Continuation":
+        hs = cycles_cfg["hopf_search"]
+        return cls(
+            hopf_search=(float(hs["start"]), float(hs["stop"]), int(hs["num"])),
+            start_amplitudes=tuple(float(e) for e in cycles_cfg["start_amplitudes"]),
+            ds=float(cycles_cfg["ds"]),
+            max_points=int(cycles_cfg["max_points"]),
+            weight_gamma=float(cycles_cfg["weight_gamma"]),
+            gamma_bounds=tuple(float(g) for g in cycles_cfg["gamma_bounds"]),
+            amplitude_stop=float(cycles_cfg["amplitude_stop"]),
+        )
+
+    def hopf_points(self, p: Parameters) -> list:
+        """The Hopf points of the operating equilibrium on ``hopf_search`` (:func:`hpu.analysis.hopf.find_hopf_points`)."""
+        start, stop, num = self.hopf_search
+        return find_hopf_points(p, np.linspace(start, stop, num), xtol=1e-10)
+
+
+def branches_from_hopf(
+    hopf_gammas, p: Parameters, solver: Solver, cont: Continuation, gamma_bounds=None
+) -> list[tuple[Orbit, Orbit, list[Orbit] | None]]:
+    """One branch of cycles continued from each Hopf point (each resolves the steep end near its own start best).
+
+    For each gamma_H: the first two orbits off the Hopf point (:func:`cycle_near_hopf` at the two
+    ``start_amplitudes``) and the branch continued from them (:func:`continue_branch`, within
+    ``gamma_bounds``, by default ``cont.gamma_bounds``); the branch is None when a start failed.
+    """
+    bounds = tuple(cont.gamma_bounds if gamma_bounds is None else gamma_bounds)
+    e1, e2 = cont.start_amplitudes
+    out = []
+    for g_start in hopf_gammas:
+        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
+        if o1.status != "ok" or o2.status != "ok":
+            out.append((o1, o2, None))
+            continue
+        br = continue_branch(o1, o2, p, solver, cont.ds, cont.max_points, bounds, cont.amplitude_stop,
+                             cont.weight_gamma)  # fmt: skip
+        out.append((o1, o2, br))
+    return out
 
 
 def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
@@ -507,26 +543,22 @@ def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
     }
 
 
-def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]]:
-    """The cycle branch of the operating equilibrium, from its first Hopf point, by continuation.
+def amplitude_branch(p: Parameters, solver: Solver, cont: Continuation) -> tuple[list[dict], list, list[Orbit]]:
+    """The cycle branch of the operating equilibrium, from its Hopf points, by continuation.
 
-    One branch is continued from each Hopf point (column ``branch``); both should join the
-    two Hopf points, and each resolves the steep end near its own start best.
-    Returns (rows, hopf_points, orbits).
+    One branch is continued from each Hopf point (column ``branch``, :func:`branches_from_hopf`);
+    both should join the two Hopf points, and each resolves the steep end near its own start best.
+    Returns (rows, Hopf points, orbits).
     """
-    cc = config["analysis"]["cycles"]
-    solver = Solver.from_config(config["analysis"]["solver"])
-    deadband = config["model"]["reading"]["deadband"]
-    p = _params(config)
-    hs = cc["hopf_search"]
-    hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
+    deadband = p.deadband
+    hopf = cont.hopf_points(p)
     rows: list[dict] = []
     orbits: list[Orbit] = []
-    for g, om, _direction in hopf:
+    for h in hopf:
         rows.append(
             {
-                "gamma": g,
-                "period": 2 * np.pi / om,
+                "gamma": h.gamma,
+                "period": 2 * np.pi / h.omega,
                 "amplitude_s": 0.0,
                 "amplitude_theta": 0.0,
                 "max_abs_floquet": 1.0,
@@ -540,53 +572,38 @@ def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]
             }
         )
     if not hopf:
+        start, stop, _ = cont.hopf_search
         rows.append(
             {c: np.nan for c in AMPLITUDE_COLUMNS}
             | {
                 "method": "continuation",
                 "status": "no branch",
-                "reason": f"no Hopf point of the operating equilibrium on gamma in [{hs['start']}, {hs['stop']}]",
+                "reason": f"no Hopf point of the operating equilibrium on gamma in [{start:g}, {stop:g}]",
                 "deadband": deadband,
                 "stable": None,
             }
         )
         return rows, hopf, orbits
-    # one branch from each Hopf point (each covers the steep end near its own start best)
-    e1, e2 = cc["start_amplitudes"]
-    for k, (g_start, _, _) in enumerate(hopf):
-        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
-        if o1.status != "ok" or o2.status != "ok":
+    for k, (o1, o2, br) in enumerate(branches_from_hopf([h.gamma for h in hopf], p, solver, cont)):
+        if br is None:
             rows.append(orbit_row(o1 if o1.status != "ok" else o2, "continuation", deadband) | {"branch": k + 1})
             continue
-        br = continue_branch(
-            o1,
-            o2,
-            p,
-            solver,
-            cc["ds"],
-            cc["max_points"],
-            tuple(cc["gamma_bounds"]),
-            cc["amplitude_stop"],
-            cc["weight_gamma"],
-        )
         orbits += br
         rows += [orbit_row(o, "continuation", deadband) | {"branch": k + 1} for o in br]
     return rows, hopf, orbits
 
 
-def cycles_at_gammas(config: dict, gammas) -> list[Orbit | None]:
+def cycles_at_gammas(p: Parameters, solver: Solver, cont: Continuation, gammas) -> list[Orbit | None]:
     """The periodic orbits of the operating equilibrium's branch at each of ``gammas``.
 
     Continues the branch from the Hopf points once (:func:`amplitude_branch`), takes the
     converged orbit nearest each gamma and corrects it by shooting at that gamma
     (:func:`newton_orbit`). None where the branch has no converged orbit.
     """
-    _, _, orbits = amplitude_branch(config)
+    _, _, orbits = amplitude_branch(p, solver, cont)
     ok = [o for o in orbits if o.status == "ok"]
     if not ok:
         return [None for _ in gammas]
-    p = _params(config)
-    solver = Solver.from_config(config["analysis"]["solver"])
     out = []
     for gamma in gammas:
         near = min(ok, key=lambda o: abs(o.gamma - gamma))
@@ -594,19 +611,13 @@ def cycles_at_gammas(config: dict, gammas) -> list[Orbit | None]:
     return out
 
 
-def cycle_at_gamma(config: dict, gamma: float) -> Orbit | None:
-    """The periodic orbit of the operating equilibrium's branch at ``gamma`` (:func:`cycles_at_gammas`)."""
-    return cycles_at_gammas(config, [gamma])[0]
-
-
-def respected_branch(config: dict, start: Orbit) -> list[dict]:
+def respected_branch(p: Parameters, solver: Solver, cont: Continuation, start: Orbit) -> list[dict]:
     """Cycles with the deadband respected, from ``start`` (a cycle of the neglected-deadband model).
 
-    Newton at the gamma of ``start`` with the deadband model; then continuation both ways.
+    Newton at the gamma of ``start`` with ``p.replace(deadband="respected")``; then continuation
+    both ways (``cont.max_points // 2`` points each).
     """
-    cc = config["analysis"]["cycles"]
-    solver = Solver.from_config(config["analysis"]["solver"])
-    p = _params(config, "respected")
+    p = p.replace(deadband="respected")
     o = newton_orbit(start.x0, start.T, start.gamma, p, solver)
     if o.status != "ok":
         return [orbit_row(o, "continuation", "respected")]
@@ -617,28 +628,17 @@ def respected_branch(config: dict, start: Orbit) -> list[dict]:
         if o2.status != "ok":
             rows.append(orbit_row(o2, "continuation", "respected"))
             continue
-        br = continue_branch(
-            o,
-            o2,
-            p,
-            solver,
-            cc["ds"],
-            cc["max_points"] // 2,
-            tuple(cc["gamma_bounds"]),
-            cc["amplitude_stop"],
-            cc["weight_gamma"],
-        )
+        br = continue_branch(o, o2, p, solver, cont.ds, cont.max_points // 2, tuple(cont.gamma_bounds),
+                             cont.amplitude_stop, cont.weight_gamma)  # fmt: skip
         rows += [orbit_row(b, "continuation", "respected") for b in br[1:]]
     return rows
 
 
-def convergence_rows(config: dict, orbits: list[Orbit]) -> list[dict]:
-    """Amplitudes at ``convergence_gammas`` with the tolerance as set and halved (relative change)."""
-    solver = Solver.from_config(config["analysis"]["solver"])
-    p = _params(config)
+def convergence_rows(p: Parameters, solver: Solver, gammas, orbits: list[Orbit]) -> list[dict]:
+    """Amplitudes at ``gammas`` with the tolerance as set and halved (relative change)."""
     good = [o for o in orbits if o.status == "ok"]
     rows = []
-    for g in config["analysis"]["cycles"]["convergence_gammas"]:
+    for g in gammas:
         if not good:
             break
         near = min(good, key=lambda o: abs(o.gamma - g))

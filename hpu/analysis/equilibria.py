@@ -21,37 +21,19 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from hpu.analysis.balance import MG_FORMS, solve_balance, turbine_torque_st
-from hpu.analysis.linear import critical_pair, sorted_eigenvalues
-from hpu.model.equations import jacobian, pack, rhs, steady_currents, steady_currents_printed, steady_state
+from hpu.analysis.balance import MG_FORMS, turbine_torque_st
+from hpu.analysis.operating import (
+    Spectrum,
+    critical_mode,
+    operating_point,
+    refine,
+    relative_residual,
+    sorted_eigenvalues,
+)
+from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.params import Parameters
 
 TWO_PI = 2.0 * np.pi
-
-
-def relative_residual(x: np.ndarray, U: float, mu_0: float, P: np.ndarray) -> float:
-    """max_i |f_i(x)| / s_i, with s_i = sum_k |J_ik| max(|x_k|, 1) + |f_i(x_fixed)|.
-
-    s_i is the size of the terms that cancel in equation i: the Jacobian row times the state
-    magnitudes (states that vanish at equilibrium, s and mu_D, counted in units of 1, so that
-    a one-term equation such as theta_D' = omega_0 s is not always at relative residual 1),
-    plus the forcing the row carries with the fluxes, s and mu_D set to zero (e.g.
-    omega_0 U sin(theta)).
-    """
-    f = rhs(x, U, mu_0, P)
-    Jm = jacobian(x, U, mu_0, P)
-    scale = np.abs(Jm) @ np.maximum(np.abs(x), 1.0) + np.abs(rhs(np.zeros_like(x) + _zero_state_offset(x), U, mu_0, P))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = np.where(scale > 0, np.abs(f) / scale, np.where(f == 0, 0.0, np.inf))
-    return float(r.max())
-
-
-def _zero_state_offset(x):
-    # the zero state keeps Q and theta_D (Q = 0 would divide nothing but keeps the turbine terms finite)
-    z = np.zeros_like(x)
-    z[0] = x[0]
-    z[2] = x[2]
-    return z
 
 
 def putative_state(U: float, theta: float, mu_0: float, p: Parameters, printed_currents: bool = False,
@@ -82,11 +64,10 @@ def printed_putative_equilibria(gamma: float, p: Parameters) -> list[dict]:
     state from :func:`putative_state` with the printed currents and Psi_rq^st. Returns dicts
     theta, x, mu_0, residual (relative residual on the model) and eigenvalues.
     """
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p, "printed")
+    bal = operating_point(gamma, p, "printed")
     if bal.status != "ok":
         return []
-    P = pack(p)
+    U, P = bal.U, pack(p)
     out = []
     roots = theta_roots(U, bal.mu_0, p, "printed")
     theta_op = bal.theta % TWO_PI
@@ -102,7 +83,7 @@ def printed_putative_equilibria(gamma: float, p: Parameters) -> list[dict]:
 
 
 @dataclass(frozen=True)
-class Equilibrium:
+class Equilibrium(Spectrum):
     """One equilibrium of system (model)."""
 
     gamma: float
@@ -117,14 +98,6 @@ class Equilibrium:
     eigenvalues: np.ndarray = field(repr=False)
     status: str  # "ok" or "not_converged"
     reason: str = ""
-
-    @property
-    def max_real(self) -> float:
-        return float(self.eigenvalues.real.max())
-
-    @property
-    def stable(self) -> bool:
-        return self.max_real < 0.0
 
 
 def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str = "currents", n_grid: int = 4096) -> list[float]:
@@ -142,39 +115,16 @@ def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str = "currents",
     return roots
 
 
-def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float = 1e-10, max_iter: int = 20):
-    """Newton iteration on rhs(x) = 0 in scaled coordinates z = x / max(|x0|, 1).
-
-    Returns (x, relative residual, iterations). theta_D keeps its branch (mod 2 pi).
-    """
-    sc = np.maximum(np.abs(x0), 1.0)
-    x = x0.copy()
-    res = relative_residual(x, U, mu_0, P)
-    it = 0
-    while res > tol and it < max_iter:
-        f = rhs(x, U, mu_0, P)
-        Jz = jacobian(x, U, mu_0, P) * sc[None, :]
-        dz = np.linalg.lstsq(Jz, -f, rcond=None)[0]
-        x_new = x + sc * dz
-        res_new = relative_residual(x_new, U, mu_0, P)
-        it += 1
-        if not res_new < res:
-            break
-        x, res = x_new, res_new
-    return x, res, it
-
-
 def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> list[Equilibrium]:
     """Every equilibrium with theta in [0, 2 pi) at U = gamma U_nom, refined and classified.
 
     mu_0 comes from :func:`hpu.analysis.balance.solve_balance` (clamped and balanced by theta where it
     saturates). Index 0 is the root nearest the balance angle (theta_0 unless mu_0 saturates).
     """
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p, mg_form)
+    bal = operating_point(gamma, p, mg_form)
     if bal.status != "ok":
         return []
-    P = pack(p)
+    U, P = bal.U, pack(p)
     roots = theta_roots(U, bal.mu_0, p, mg_form)
     if not roots:
         return []
@@ -208,18 +158,10 @@ def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol:
     return out
 
 
-def operating_point(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> Equilibrium | None:
-    """The equilibrium theta = theta_0 (index 0) at U = gamma U_nom, or None."""
-    eqs = find_equilibria(gamma, p, mg_form, tol)
-    return eqs[0] if eqs else None
-
-
 def putative_row(eq: dict, gamma: float, labels: dict) -> dict:
     """A results row for a putative (unrefined) equilibrium of :func:`printed_putative_equilibria`."""
-    from hpu.model.equations import STATE_NAMES
-
     ev = eq["eigenvalues"]
-    lam = critical_pair(ev)
+    lam = critical_mode(ev).eigenvalue
     row = dict(labels)
     row.update(gamma=gamma, U=eq["U"], mu_0=eq["mu_0"], index=eq["index"], theta=eq["theta"])
     row.update({name: float(v) for name, v in zip(STATE_NAMES, eq["x"], strict=True)})
@@ -234,9 +176,7 @@ def putative_row(eq: dict, gamma: float, labels: dict) -> dict:
 
 def equilibrium_row(eq: Equilibrium, labels: dict) -> dict:
     """A results row: labels, gamma, index, theta, state, residuals, eigenvalue summary, stability."""
-    from hpu.model.equations import STATE_NAMES
-
-    lam = critical_pair(eq.eigenvalues)
+    lam = critical_mode(eq.eigenvalues).eigenvalue
     real_ev = eq.eigenvalues[np.abs(eq.eigenvalues.imag) <= 1e-8 * np.abs(eq.eigenvalues).max()]
     row = dict(labels)
     row.update(gamma=eq.gamma, U=eq.U, mu_0=eq.mu_0, index=eq.index, theta=eq.theta)

@@ -32,11 +32,11 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-from scipy.linalg import eig, solve
+from scipy.linalg import solve
 from scipy.optimize import brentq
 
-from hpu.analysis.equilibria import operating_point
-from hpu.analysis.linear import critical_pair
+from hpu.analysis.linear import charpoly_exact, routh_hurwitz
+from hpu.analysis.operating import critical_mode, operating_point
 from hpu.model.equations import STATE_NAMES, jacobian, pack
 from hpu.model.params import Parameters
 
@@ -67,10 +67,10 @@ class HopfPoint:
 
 def critical_real_part(gamma: float, p: Parameters, mg_form: str = "currents") -> tuple[float, float]:
     """(alpha, omega) of the rightmost complex pair at the operating equilibrium; nan if none."""
-    eq = operating_point(gamma, p, mg_form)
-    if eq is None or eq.status != "ok":
+    eq = operating_point(gamma, p, mg_form, refined=True)
+    if eq.status != "ok":
         return float("nan"), float("nan")
-    lam = critical_pair(eq.eigenvalues)
+    lam = critical_mode(eq.eigenvalues).eigenvalue
     return lam.real, lam.imag
 
 
@@ -116,7 +116,7 @@ def hopf_point_at(
     gamma: float, p: Parameters, mg_form: str = "currents", h_transversal: float = 1e-5, h_forms: float = 1e-4
 ) -> HopfPoint:
     """Frequency, transversality and l1 at a crossing gamma (see the module docstring)."""
-    eq = operating_point(gamma, p, mg_form)
+    eq = operating_point(gamma, p, mg_form, refined=True)
     _, omega = critical_real_part(gamma, p, mg_form)
     ap = critical_real_part(gamma + h_transversal, p, mg_form)[0]
     am = critical_real_part(gamma - h_transversal, p, mg_form)[0]
@@ -188,12 +188,11 @@ def lyapunov_coefficient(A: np.ndarray, B, C) -> tuple[float, np.ndarray, float]
 
     Returns (l1, q, omega) with A q = i omega q, <q, q> = 1.
     """
-    w, vl, vr = eig(A, left=True, right=True)
-    i = int(np.argmax(np.where(w.imag > 0, w.real, -np.inf)))
-    omega = float(w[i].imag)
-    q = vr[:, i] / np.linalg.norm(vr[:, i])
+    mode = critical_mode(A, vectors="both")
+    omega = float(mode.eigenvalue.imag)
+    q = mode.right / np.linalg.norm(mode.right)
     # left eigenvector: A^T p = -i omega p  <=>  p^H A = i omega p^H; scipy's vl satisfies vl^H A = w vl^H
-    pv = vl[:, i]
+    pv = mode.left
     pv = pv / np.conj(np.vdot(pv, q))  # <p, q> = conj(p)^T q = 1
     n = A.shape[0]
     qb = np.conj(q)
@@ -236,35 +235,6 @@ def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
     return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}
 
 
-def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str = "currents") -> dict:
-    """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
-
-    The orbit is :func:`hpu.analysis.cycles.cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
-    scaled units of ``solver`` along the critical eigenvector); alpha = Re lambda is evaluated at
-    its gamma and :func:`predicted_amplitude` at that alpha. The ratio predicted / computed
-    peak-to-peak of s is 1 + O(alpha).
-
-    Returns a dict with alpha, the peak-to-peak s of the prediction and of the orbit, their
-    ratio, and status/reason of the orbit (nan values where it failed).
-    """
-    from hpu.analysis.cycles import cycle_near_hopf
-
-    o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
-    if o.status != "ok":
-        nan = float("nan")
-        return {"alpha": nan, "s_pred": nan, "s_cycle": nan, "ratio": nan, "status": o.status, "reason": o.reason}
-    alpha = critical_real_part(o.gamma, p, mg_form)[0]
-    s_pred = 2 * predicted_amplitude(hp, alpha)["s"]
-    return {
-        "alpha": float(alpha),
-        "s_pred": float(s_pred),
-        "s_cycle": float(o.amplitude_s),
-        "ratio": float(s_pred / o.amplitude_s),
-        "status": "ok",
-        "reason": "",
-    }
-
-
 def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
     """Stability tests of the operating equilibrium as functions gamma -> bool (True = unstable).
 
@@ -272,13 +242,10 @@ def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
     ``numpy.poly`` (floating point, via the eigenvalues, like MATLAB's ``poly``); ``rh_exact``:
     Routh--Hurwitz on the exact characteristic polynomial (:func:`hpu.analysis.linear.charpoly_exact`).
     """
-    from hpu.analysis.linear import charpoly_exact, routh_hurwitz
-
     P = pack(p)
 
     def A_of(g):
-        eq = operating_point(float(g), p, mg_form)
-        return jacobian(eq.x, eq.U, eq.mu_0, P)
+        return operating_point(float(g), p, mg_form, refined=True, P=P).jacobian()
 
     return {
         "eig": lambda g: bool(np.linalg.eigvals(A_of(g)).real.max() > 0),
@@ -299,12 +266,3 @@ def boundary_by_bisection(unstable, lo: float, hi: float, xtol: float = 1e-10) -
         else:
             hi = mid
     return 0.5 * (lo + hi)
-
-
-def participation_factors(A: np.ndarray) -> dict[str, float]:
-    """Participation factors |p_k q_k| / sum of the rightmost complex eigenvalue of ``A``, per state."""
-    w, vl, vr = eig(A, left=True, right=True)
-    i = int(np.argmax(np.where(w.imag > 0, w.real, -np.inf)))
-    pf = np.abs(np.conj(vl[:, i]) * vr[:, i])
-    pf = pf / pf.sum()
-    return {n: float(v) for n, v in zip(STATE_NAMES, pf, strict=True)}

@@ -24,8 +24,9 @@ from functools import lru_cache
 import control
 import numpy as np
 
+from hpu.analysis.operating import critical_mode
+from hpu.model.equations import N_STATES, STATE_NAMES, pack, rhs
 from hpu.model.flux import paper_closed_form_inverse
-from hpu.model.equations import N_STATES, STATE_NAMES, jacobian, pack, rhs
 from hpu.model.params import Parameters, _with_flux
 
 # --------------------------------------------------------------------------------------
@@ -132,24 +133,10 @@ def linearize_control(p: Parameters, x_eq, U: float, mu_0: float, eps: float = 1
 # --------------------------------------------------------------------------------------
 
 
-def sorted_eigenvalues(A: np.ndarray) -> np.ndarray:
-    """Eigenvalues of ``A``, rightmost first."""
-    ev = np.linalg.eigvals(A)
-    return ev[np.lexsort((-np.abs(ev.imag), -ev.real))]
-
-
-def critical_pair(ev: np.ndarray, imag_tol: float = 1e-8) -> complex:
-    """The rightmost eigenvalue with positive imaginary part (nan if there is none)."""
-    cpx = ev[ev.imag > imag_tol * max(1.0, np.abs(ev).max())]
-    if cpx.size == 0:
-        return complex(np.nan, np.nan)
-    return complex(cpx[np.argmax(cpx.real)])
-
-
 def eigenvalue_error_at(A_test: np.ndarray, A_ref: np.ndarray) -> dict:
     """Error of ``A_test`` against ``A_ref``: entrywise, and at the critical eigenvalue."""
-    lam_ref = critical_pair(np.linalg.eigvals(A_ref))
-    lam_test = critical_pair(np.linalg.eigvals(A_test))
+    lam_ref = critical_mode(A_ref).eigenvalue
+    lam_test = critical_mode(A_test).eigenvalue
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(A_ref != 0, np.abs(A_test - A_ref) / np.abs(A_ref), np.abs(A_test - A_ref))
     return {
@@ -426,8 +413,3 @@ def sign_similarity() -> np.ndarray:
     S = np.eye(N_STATES)
     S[8, 8] = -1.0
     return S
-
-
-def jacobian_of(x_eq, U: float, mu_0: float, p: Parameters) -> np.ndarray:
-    """Complex-step Jacobian of system (model) (convenience around :func:`hpu.model.equations.jacobian`)."""
-    return jacobian(np.asarray(x_eq, dtype=float), float(U), float(mu_0), pack(p))

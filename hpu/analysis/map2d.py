@@ -12,6 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from hpu.analysis.cycles import Continuation, Solver, branches_from_hopf
+from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.operating import operating_point
+from hpu.analysis.sweeps import chunk_indices
 from hpu.model.params import Parameters
 
 COLUMNS = ("T_c", "gamma", "max_real", "stable", "amplitude_s", "amplitude_theta", "n_hopf", "status", "reason")
@@ -23,46 +27,29 @@ def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
     return np.linspace(g["start"], g["stop"], g["num"]), np.linspace(t["start"], t["stop"], t["num"])
 
 
-def chunk_rows(n_rows: int, n_chunks: int, chunk: int) -> list[int]:
-    """Row indices of chunk ``chunk`` of ``n_chunks`` (round-robin: similar cost per chunk)."""
-    if not 0 <= chunk < n_chunks:
-        raise ValueError(f"analysis.map2d.chunks: chunk {chunk} is outside 0..{n_chunks - 1}")
-    return list(range(chunk, n_rows, n_chunks))
-
-
-def map_row(config: dict, p: Parameters, T_c: float, gammas: np.ndarray) -> list[dict]:
+def map_row(p: Parameters, T_c: float, gammas: np.ndarray, solver: Solver, cont: Continuation) -> list[dict]:
     """One row of the map at ``T_c``: stability at every gamma, amplitude where the branch reaches."""
-    from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
-    from hpu.analysis.equilibria import operating_point
-
     q = p.replace(T_c=float(T_c))
     rows = []
     for g in gammas:
-        eq = operating_point(float(g), q)
-        if eq is None or eq.status != "ok":
-            reason = "no operating equilibrium" if eq is None else eq.reason
-            rows.append(_row(T_c, g, np.nan, None, "failed", reason))
+        eq = operating_point(float(g), q, refined=True)
+        if eq.status != "ok":
+            rows.append(_row(T_c, g, np.nan, None, "failed", eq.reason or eq.status))
         else:
             rows.append(_row(T_c, g, eq.max_real, eq.stable, "ok", ""))
-    cc = config["analysis"]["cycles"]
-    solver = Solver.from_config(config["analysis"]["solver"])
     try:
-        hopf = find_hopf_points(q, gammas[0], gammas[-1], len(gammas))
+        hopf = find_hopf_points(q, np.linspace(gammas[0], gammas[-1], len(gammas)), xtol=1e-10)
     except Exception as exc:  # a failed row is recorded, not fatal to the sweep
         return [r | {"status": "failed", "reason": f"Hopf search: {type(exc).__name__}: {exc}"} for r in rows]
     for r in rows:
         r["n_hopf"] = len(hopf)
     if not hopf:
         return rows
-    e1, e2 = cc["start_amplitudes"]
     ok, failures = [], []
-    for g_start, _, _ in hopf:  # one branch from each Hopf point; each resolves its own steep end best
-        o1, o2 = cycle_near_hopf(g_start, q, solver, e1), cycle_near_hopf(g_start, q, solver, e2)
-        if o1.status != "ok" or o2.status != "ok":
-            failures.append(f"no cycle start at gamma = {g_start:.6f}: {(o1 if o1.status != 'ok' else o2).reason}")
+    for o1, o2, br in branches_from_hopf([h.gamma for h in hopf], q, solver, cont, (gammas[0], gammas[-1])):
+        if br is None:
+            failures.append(f"no cycle start at gamma = {o1.gamma:.6f}: {(o1 if o1.status != 'ok' else o2).reason}")
             continue
-        br = continue_branch(o1, o2, q, solver, cc["ds"], cc["max_points"], (gammas[0], gammas[-1]),
-                             cc["amplitude_stop"], cc["weight_gamma"])  # fmt: skip
         ok += [o for o in [o1, o2, *br] if o.status == "ok"]
     ok.sort(key=lambda o: o.gamma)
     gs = np.array([o.gamma for o in ok])
@@ -84,11 +71,10 @@ def _row(T_c, gamma, max_real, stable, status, reason) -> dict:
             "n_hopf": 0, "status": status, "reason": reason}  # fmt: skip
 
 
-def map_chunk(config: dict, p: Parameters, chunk: int) -> list[dict]:
-    """All rows (T_c values) of one chunk of ``analysis.map2d``."""
-    spec = config["analysis"]["map2d"]
+def map_chunk(p: Parameters, spec: dict, chunk: int, solver: Solver, cont: Continuation) -> list[dict]:
+    """All rows (T_c values) of chunk ``chunk`` of the map ``spec`` (config ``analysis.map2d``)."""
     gammas, T_cs = grid(spec)
     out = []
-    for i in chunk_rows(len(T_cs), spec["chunks"], chunk):
-        out += map_row(config, p, T_cs[i], gammas)
+    for i in chunk_indices(len(T_cs), spec["chunks"], chunk, "analysis.map2d.chunks"):
+        out += map_row(p, T_cs[i], gammas, solver, cont)
     return out

@@ -1,5 +1,5 @@
 """The readings map: the instability interval [gamma_1, gamma_2] of the operating
-equilibrium over the choices the paper leaves open (issue 3, item 6).
+equilibrium over the choices the paper leaves open.
 
 A *case* is one combination of
 
@@ -25,9 +25,9 @@ import itertools
 
 import numpy as np
 
-from hpu.analysis.balance import solve_balance
 from hpu.analysis.equilibria import putative_state
-from hpu.analysis.linear import routh_hurwitz
+from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian, routh_hurwitz
+from hpu.analysis.operating import instability_intervals, operating_point
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
 
@@ -48,23 +48,16 @@ def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarra
     """(x, U, mu_0, status) of the operating point of reading ``point`` at U = gamma U_nom."""
     if point not in POINTS:
         raise ValueError(f"analysis.stability.readings_map.points: {point!r} is not one of {sorted(POINTS)}")
-    U = gamma * p.U_nom
     mg_form = "printed" if point in ("printed_mg", "printed_both", "printed_all") else "currents"
-    bal = solve_balance(U, p, mg_form)
-    if bal.status != "ok":
-        return np.full(9, np.nan), U, bal.mu_0, bal.status
+    op = operating_point(gamma, p, mg_form, refined=point == "refined")
+    if op.status != "ok" or point == "refined":
+        return op.x, op.U, op.mu_0, f"{op.status} ({op.reason})" if op.reason else op.status
     x = putative_state(
-        U, bal.theta, bal.mu_0, p,
+        op.U, op.theta, op.mu_0, p,
         printed_currents=point in ("printed_currents", "printed_both", "printed_all"),
         printed_psi_rq=point in ("printed_psi_rq", "printed_all"),
     )  # fmt: skip
-    if point == "refined":
-        from hpu.analysis.equilibria import refine
-
-        x, res, _ = refine(x, U, bal.mu_0, pack(p))
-        if not res <= 1e-10:
-            return x, U, bal.mu_0, f"not_converged (relative residual {res:.3g})"
-    return x, U, bal.mu_0, "ok"
+    return x, op.U, op.mu_0, "ok"
 
 
 def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, np.ndarray]:
@@ -90,51 +83,6 @@ def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, n
         # np.poly(A) is poly(eigvals(A)); reuse the eigenvalues (the same coefficients, MATLAB-like)
         rh_unstable[i] = not routh_hurwitz(list(np.real(np.poly(ev))), with_minors=False).stable
     return {"alpha": alpha, "omega": omega, "rh_unstable": rh_unstable, "status": np.array(status)}
-
-
-def intervals_from_alpha(gammas: np.ndarray, alpha: np.ndarray) -> list[tuple[float, float]]:
-    """Maximal gamma intervals with alpha > 0, endpoints by linear interpolation (grid ends kept)."""
-    g = np.asarray(gammas, dtype=float)
-    pos = np.isfinite(alpha) & (alpha > 0)
-    out = []
-    i = 0
-    while i < len(g):
-        if not pos[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < len(g) and pos[j + 1]:
-            j += 1
-        lo = g[i] if i == 0 or not np.isfinite(alpha[i - 1]) else _cross(g[i - 1], g[i], alpha[i - 1], alpha[i])
-        hi = (
-            g[j] if j == len(g) - 1 or not np.isfinite(alpha[j + 1]) else _cross(g[j], g[j + 1], alpha[j], alpha[j + 1])
-        )
-        out.append((float(lo), float(hi)))
-        i = j + 1
-    return out
-
-
-def intervals_from_flags(gammas: np.ndarray, flags: np.ndarray) -> list[tuple[float, float]]:
-    """Maximal gamma intervals where ``flags`` is True, endpoints at grid midpoints (grid ends kept)."""
-    g = np.asarray(gammas, dtype=float)
-    out = []
-    i = 0
-    while i < len(g):
-        if not flags[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < len(g) and flags[j + 1]:
-            j += 1
-        lo = g[i] if i == 0 else 0.5 * (g[i - 1] + g[i])
-        hi = g[j] if j == len(g) - 1 else 0.5 * (g[j] + g[j + 1])
-        out.append((float(lo), float(hi)))
-        i = j + 1
-    return out
-
-
-def _cross(g0, g1, a0, a1):
-    return g0 + (g1 - g0) * (-a0) / (a1 - a0)
 
 
 def summarize(intervals: list[tuple[float, float]], gammas: np.ndarray) -> dict:
@@ -178,13 +126,6 @@ def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
     return cases
 
 
-def chunk_cases(cases: list[dict], n_chunks: int, chunk: int) -> list[dict]:
-    """The cases of chunk ``chunk`` of ``n_chunks`` (round-robin, so chunks have similar cost)."""
-    if not 0 <= chunk < n_chunks:
-        raise ValueError(f"readings map chunk {chunk} is outside 0..{n_chunks - 1}")
-    return [c for c in cases if c["case"] % n_chunks == chunk]
-
-
 def case_parameters(config: dict, case: dict) -> Parameters:
     """The :class:`Parameters` of one case: the config with the case's readings and T_c, sigma."""
     from hpu.config import apply_overrides
@@ -215,9 +156,9 @@ def run_case(config: dict, case: dict, gammas: np.ndarray) -> list[dict]:
     rows = []
     for method in METHODS:
         if method == "eig":
-            iv = intervals_from_alpha(gammas, scan["alpha"])
+            iv = instability_intervals(gammas, scan["alpha"])
         else:
-            iv = intervals_from_flags(gammas, scan["rh_unstable"])
+            iv = instability_intervals(gammas, scan["rh_unstable"])
         row = dict(case, method=method, **summarize(iv, gammas))
         finite = np.isfinite(scan["alpha"])
         k = int(np.nanargmax(np.where(finite, scan["alpha"], -np.inf))) if finite.any() else 0
@@ -250,7 +191,7 @@ def calibrate_T_c(p: Parameters, target: tuple[float, float], T_c_grid, gammas) 
     from scipy.optimize import minimize_scalar
 
     def err(T_c):
-        iv = intervals_from_alpha(gammas, stability_scan(gammas, p.replace(T_c=float(T_c)))["alpha"])
+        iv = instability_intervals(gammas, stability_scan(gammas, p.replace(T_c=float(T_c)))["alpha"])
         s = summarize(iv, gammas)
         return interval_error(s["gamma_1"], s["gamma_2"], target), s
 
@@ -275,8 +216,6 @@ def sign_flip_candidates(p: Parameters, gammas) -> list[dict]:
     equilibrium, as printed (``entry = "none"``) and with one printed entry negated at a
     time. Each row gives the eig and Routh--Hurwitz instability intervals over ``gammas``.
     """
-    from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian
-
     gammas = np.asarray(gammas, dtype=float)
     mats = []
     for g in gammas:
@@ -296,8 +235,8 @@ def sign_flip_candidates(p: Parameters, gammas) -> list[dict]:
             rh[i] = not routh_hurwitz(list(np.poly(Jf))).stable
         name = "none" if entry is None else f"j_{entry[0]},{entry[1]}"
         for method, iv in (
-            ("eig", intervals_from_alpha(gammas, alpha)),
-            ("routh_hurwitz", intervals_from_flags(gammas, rh)),
+            ("eig", instability_intervals(gammas, alpha)),
+            ("routh_hurwitz", instability_intervals(gammas, rh)),
         ):
             rows.append(
                 {"flipped_entry": name, "method": method, **summarize(iv, gammas), "max_alpha": float(np.nanmax(alpha))}

@@ -15,12 +15,17 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hpu.analysis.balance import solve_balance
+from hpu.analysis.cycles import Solver, newton_orbit, orbit_at_gamma
+from hpu.analysis.equilibria import find_equilibria
 from hpu.analysis.integrator import integrate
-from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
+from hpu.analysis.operating import operating_point
+from hpu.analysis.sweeps import chunk_indices
+from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs
 from hpu.model.params import Parameters
 
 METHODS = ("lsoda", "radau", "bdf", "dopri5")
@@ -75,8 +80,6 @@ def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
     theta_D, x (state), max_re (largest real part of the Jacobian's eigenvalues), operating
     (True for the operating equilibrium). ``P`` is accepted for call compatibility.
     """
-    from hpu.analysis.equilibria import find_equilibria
-
     rows = [
         {"theta": e.theta, "theta_D": float(e.x[0]), "x": e.x, "max_re": e.max_real, "operating": e.index == 0}
         for e in find_equilibria(gamma, p)
@@ -134,7 +137,7 @@ def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int,
     return row
 
 
-_NO_CYCLE = {
+NO_CYCLE = {
     "cycle_status": "",
     "cycle_amplitude_s": np.nan,
     "cycle_amplitude_theta": np.nan,
@@ -154,8 +157,6 @@ def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, cand
     (:func:`hpu.analysis.cycles.orbit_at_gamma`); the result says which start converged.
     ``cycle_ptp_rel_diff`` compares the run's final peak-to-peak of s with the cycle's.
     """
-    from hpu.analysis.cycles import newton_orbit, orbit_at_gamma
-
     tried = [("end state", None)] + [(f"computed cycle {k}", c) for k, c in enumerate(candidates)]
     reasons = []
     for name, cand in tried:
@@ -175,7 +176,7 @@ def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, cand
                 "cycle_ptp_rel_diff": rel,
             }
         reasons.append(f"{name}: {o.reason or 'converged to the equilibrium'}")
-    return _NO_CYCLE | {"cycle_status": "no cycle converged (" + "; ".join(reasons) + ")"}
+    return NO_CYCLE | {"cycle_status": "no cycle converged (" + "; ".join(reasons) + ")"}
 
 
 def scenario(
@@ -199,8 +200,6 @@ def scenario(
     """
     import pandas as pd
 
-    from hpu.analysis.cycles import Solver
-
     P = pack(p)
     solver = Solver(state_scale=tuple(scale)) if solver is None else solver
     atol = rtol * np.asarray(scale, float)
@@ -208,27 +207,27 @@ def scenario(
     frames, summary = [], []
     t_start = 0.0
     for label, gamma, duration in phases:
-        U = gamma * p.U_nom
-        bal = solve_balance(U, p)
-        t, X, info = simulate(x, duration, U, bal.mu_0, P, method, rtol, atol, dt_out)
+        op = operating_point(gamma, p)
+        U = op.U
+        t, X, info = simulate(x, duration, U, op.mu_0, P, method, rtol, atol, dt_out)
         df = pd.DataFrame(X, columns=list(STATE_NAMES))
         df.insert(0, "t", t_start + t)
         df.insert(1, "phase", label)
         df.insert(2, "gamma", gamma)
-        df.insert(3, "mu_0", bal.mu_0)
+        df.insert(3, "mu_0", op.mu_0)
         frames.append(df if not frames else df.iloc[1:])
         end = classify_end(X, gamma, p, scale, classify["window"], classify["osc_tol"], classify["eq_tol"])
         if end["settled"] == "oscillation":
             cands = cycle_points(gamma) if cycle_points is not None else []
             end |= confirm_cycle(X[-1], gamma, p, P, solver, candidates=cands, ptp_end=end["ptp_s"])
         else:
-            end |= _NO_CYCLE
+            end |= NO_CYCLE
         summary.append(
             {
                 "phase": label,
                 "gamma": gamma,
                 "U": U,
-                "mu_0": bal.mu_0,
+                "mu_0": op.mu_0,
                 "t_start": t_start,
                 "t_end": t_start + duration,
                 "status": info["status"],
@@ -254,20 +253,19 @@ def transient_stability(
     factor whether the trajectory left (d_end > factor d_0).
     """
     P = pack(p)
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p)
-    x_eq = steady_state(U, 0.0, bal.mu_0, p)
+    op = operating_point(gamma, p)
+    U, mu_0, x_eq = op.U, op.mu_0, op.x
     x0 = x_eq.copy()
     x0[1] += delta
     S = np.asarray(scale, float)
-    t, X, info = simulate(x0, t_end, U, bal.mu_0, P, "dopri5", rtol, rtol * S, dt_out)
+    t, X, info = simulate(x0, t_end, U, mu_0, P, "dopri5", rtol, rtol * S, dt_out)
     d = np.max(np.abs((X - x_eq) / S), axis=1)
     d0 = float(d[0])
     d_end = float(np.max(d[t >= t_end - 10.0]))
     d_100 = float(np.max(d[(t >= 90.0) & (t <= 100.0)])) if t_end > 100.0 else np.nan
     row = {
         "gamma": gamma,
-        "mu_0": bal.mu_0,
+        "mu_0": mu_0,
         "delta": delta,
         "d_0": d0,
         "d_end": d_end,
@@ -303,8 +301,7 @@ def brute_force_amplitude(
     or at ``t_max`` (status "not converged").
     """
     P = pack(p)
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p)
+    op = operating_point(gamma, p)
     S = np.asarray(scale, float)
     x = np.asarray(x0, float)
     t = 0.0
@@ -313,7 +310,7 @@ def brute_force_amplitude(
     while t < t_max:
         win = window_periods * period
         tout = np.linspace(chunk - win, chunk, int(400 * window_periods) + 1)
-        x, X, info = integrate(x, chunk, U, bal.mu_0, P, rtol, rtol * S, t_out=tout)
+        x, X, info = integrate(x, chunk, op.U, op.mu_0, P, rtol, rtol * S, t_out=tout)
         n_steps += info["n_steps"]
         t += chunk
         if info["status"] != 0 or not np.all(np.isfinite(X)):
@@ -354,256 +351,123 @@ def brute_force_amplitude(
 # --------------------------------------------------------------------------------------
 
 
-def _params(config: dict, deadband: str | None = None) -> Parameters:
-    from hpu.config import apply_overrides
-    from hpu.model.params import build_parameters
+@dataclass(frozen=True)
+class Classify:
+    """Where a run settled (:func:`classify_end`): window of samples, oscillation and equilibrium tolerances."""
 
-    if deadband is not None:
-        config = apply_overrides(config, {"model.reading.deadband": deadband})
-    return build_parameters(config)
+    window: int = 400
+    osc_tol: float = 1e-5
+    eq_tol: float = 1e-3
+
+    @classmethod
+    def from_config(cls, classify_cfg: dict) -> "Classify":
+        return cls(int(classify_cfg["window"]), float(classify_cfg["osc_tol"]), float(classify_cfg["eq_tol"]))
 
 
-def run_scenario(config: dict, start: str = "paper", cycle_points=None):
-    """Scenario A -> B -> C of the paper from ``analysis.transients`` (time series, summaries).
+@dataclass(frozen=True)
+class ScenarioSettings:
+    """The scenario A -> B -> C (config ``analysis.transients``).
+
+    ``phases`` are (label, gamma, duration [s]); the run from the operating equilibrium uses
+    ``operating_durations`` instead, with its own method and output step.
+    """
+
+    phases: tuple[tuple[str, float, float], ...]
+    initial_state: tuple[float, ...]
+    method: str
+    rtol: float
+    dt_out: float
+    classify: Classify
+    operating_durations: tuple[float, ...]
+    operating_method: str
+    operating_dt_out: float
+
+    @classmethod
+    def from_config(cls, transients_cfg: dict) -> "ScenarioSettings":
+        tc = transients_cfg
+        os_ = tc["operating_start"]
+        return cls(
+            phases=tuple((ph["label"], ph["gamma"], ph["duration"]) for ph in tc["phases"]),
+            initial_state=tuple(tc["initial_state"]),
+            method=tc["method"],
+            rtol=tc["rtol"],
+            dt_out=tc["dt_out"],
+            classify=Classify.from_config(tc["classify"]),
+            operating_durations=tuple(os_["durations"]),
+            operating_method=os_["method"],
+            operating_dt_out=os_["dt_out"],
+        )
+
+
+def run_scenario(p: Parameters, solver: Solver, sc: ScenarioSettings, start: str = "paper", cycle_points=None):
+    """Scenario A -> B -> C of the paper (time series, summaries).
 
     ``start="paper"``: phase A from the paper's initial data (0, 1, 0, ..., 0).
     ``start="operating"``: phase A from the operating equilibrium at the first gamma, with
-    the phase durations of ``analysis.transients.operating_start`` (the reading under which
-    the paper's narrative A -> B -> C holds, see the report).
+    the phase durations ``sc.operating_durations`` (the reading under which the paper's
+    narrative A -> B -> C holds, see the report).
     """
-    tc = config["analysis"]["transients"]
-    p = _params(config)
-    from hpu.analysis.cycles import Solver, operating_point
-
-    solver = Solver.from_config(config["analysis"]["solver"])
-    scale = config["analysis"]["solver"]["state_scale"]
-    phases = [(ph["label"], ph["gamma"], ph["duration"]) for ph in tc["phases"]]
+    scale = solver.state_scale
+    cl = {"window": sc.classify.window, "osc_tol": sc.classify.osc_tol, "eq_tol": sc.classify.eq_tol}
+    phases = list(sc.phases)
     if start == "paper":
-        return scenario(
-            p,
-            tc["initial_state"],
-            phases,
-            tc["method"],
-            tc["rtol"],
-            scale,
-            tc["dt_out"],
-            tc["classify"],
-            solver,
-            cycle_points,
-        )
+        return scenario(p, list(sc.initial_state), phases, sc.method, sc.rtol, scale, sc.dt_out, cl, solver,
+                        cycle_points)  # fmt: skip
     if start == "operating":
-        os_ = tc["operating_start"]
-        phases = [(lab, g, d) for (lab, g, _), d in zip(phases, os_["durations"], strict=True)]
-        x0 = operating_point(phases[0][1], p).x_eq
-        return scenario(
-            p, x0, phases, os_["method"], tc["rtol"], scale, os_["dt_out"], tc["classify"], solver, cycle_points
-        )
+        phases = [(lab, g, d) for (lab, g, _), d in zip(phases, sc.operating_durations, strict=True)]
+        x0 = operating_point(phases[0][1], p).x
+        return scenario(p, x0, phases, sc.operating_method, sc.rtol, scale, sc.operating_dt_out, cl, solver,
+                        cycle_points)  # fmt: skip
     raise ValueError(f"run_scenario: start {start!r} is not one of 'paper', 'operating'")
 
 
-def task_chunks(n_tasks: int, n_chunks: int, chunk: int) -> list[int]:
-    """Indices of the tasks of chunk ``chunk`` (round robin, so chunks have similar cost)."""
-    if not 0 <= chunk < n_chunks:
-        raise ValueError(f"chunk {chunk} is not in [0, {n_chunks})")
-    return list(range(chunk, n_tasks, n_chunks))
+@dataclass(frozen=True)
+class StabilityTest:
+    """The paper's transient test of stability (config ``analysis.transients.stability_test``)."""
+
+    gammas: tuple[float, ...]
+    deadbands: tuple[str, ...]
+    delta: float
+    radius_factors: tuple[float, ...]
+    t_end: float
+    rtol: float
+    n_chunks: int
+
+    @classmethod
+    def from_config(cls, st: dict) -> "StabilityTest":
+        g = st["gamma_grid"]
+        return cls(
+            gammas=tuple(float(x) for x in np.linspace(g["start"], g["stop"], g["num"])),
+            deadbands=tuple(st["deadbands"]),
+            delta=st["delta"],
+            radius_factors=tuple(st["radius_factors"]),
+            t_end=st["t_end"],
+            rtol=st["rtol"],
+            n_chunks=int(st["n_chunks"]),
+        )
+
+    def tasks(self) -> list[tuple[str, float]]:
+        """(deadband, gamma) of every run, deadband-major."""
+        return [(db, g) for db in self.deadbands for g in self.gammas]
 
 
-def stability_tasks(config: dict) -> list[tuple[str, float]]:
-    st = config["analysis"]["transients"]["stability_test"]
-    g = st["gamma_grid"]
-    gammas = np.linspace(g["start"], g["stop"], g["num"])
-    return [(db, float(x)) for db in st["deadbands"] for x in gammas]
+def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int) -> list[dict]:
+    """Rows of the transient test of stability for chunk ``chunk`` of the (deadband, gamma) tasks.
 
-
-def stability_chunk(config: dict, chunk: int) -> list[dict]:
-    """Rows of the transient test of stability for one chunk of (deadband, gamma) tasks."""
-    st = config["analysis"]["transients"]["stability_test"]
-    scale = config["analysis"]["solver"]["state_scale"]
-    tasks = stability_tasks(config)
+    Each task runs :func:`transient_stability` with ``p.replace(deadband=...)``.
+    """
+    tasks = st.tasks()
     rows = []
     params = {}
-    for i in task_chunks(len(tasks), st["n_chunks"], chunk):
+    for i in chunk_indices(len(tasks), st.n_chunks, chunk, "analysis.transients.stability_test.n_chunks"):
         db, g = tasks[i]
-        p = params.setdefault(db, _params(config, db))
+        q = params.setdefault(db, p.replace(deadband=db))
         try:
-            row = transient_stability(g, p, st["delta"], st["radius_factors"], st["t_end"], st["rtol"], scale)
+            row = transient_stability(g, q, st.delta, st.radius_factors, st.t_end, st.rtol, scale)
         except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
             row = {"gamma": g, "status": "failed", "reason": f"{type(exc).__name__}: {exc}"}
         rows.append({"deadband": db, **row})
     return rows
-
-
-def hidden_tasks(config: dict) -> list[tuple[str, float]]:
-    hc = config["analysis"]["cycles"]["hidden"]
-    return [(db, float(g)) for db in hc["deadbands"] for g in hc["gammas"]]
-
-
-def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start, cycle_points: list) -> list[tuple]:
-    """The documented set of starts of the search for coexisting attractors.
-
-    (name, near_equilibrium, x0): the paper's initial data; the operating equilibrium with
-    s offset by each of ``s_offsets``, and displaced along its least stable eigenvector by the
-    same amounts in s (the smallest of each counts as a start in the equilibrium's
-    neighbourhood); both directions of the unstable eigenvectors of every unstable
-    equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
-    procedure for self-excited oscillations); and points on computed cycles of the
-    neglected-deadband model (``cycle_points``: (gamma_c, T_c, x_c), from the amplitude branch).
-    """
-    P = pack(p)
-    eqs = equilibria(gamma, p, P)
-    U = gamma * p.U_nom
-    mu_0 = solve_balance(U, p).mu_0
-    op = next((e for e in eqs if e["operating"]), None)
-    ics = [("paper_start", False, np.asarray(paper_start, float))]
-    if op is not None:
-        for k, ds in enumerate(sorted(hc["s_offsets"])):
-            x = op["x"].copy()
-            x[1] += ds
-            ics.append((f"operating_s+{ds:g}", k == 0, x))
-        # along the least stable eigenvector of the operating equilibrium, same sizes in s
-        ev, V = np.linalg.eig(jacobian(op["x"], U, mu_0, P))
-        v = V[:, int(np.argmax(ev.real))].real
-        if abs(v[1]) > 0:
-            for k, ds in enumerate(sorted(hc["s_offsets"])):
-                ics.append((f"operating_eigvec_s+{ds:g}", k == 0, op["x"] + ds * v / v[1]))
-    for e in eqs:
-        ev, V = np.linalg.eig(jacobian(e["x"], U, mu_0, P))
-        for j in np.flatnonzero(ev.real > 0):
-            v = V[:, j].real if abs(ev[j].imag) < 1e-12 else V[:, j].real
-            v = v / np.max(np.abs(v / hc["state_scale"]))
-            for sign in (+1, -1):
-                ics.append(
-                    (
-                        f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}",
-                        True,
-                        e["x"] + sign * hc["manifold_offset"] * v * hc["state_scale"],
-                    )
-                )
-            if abs(ev[j].imag) > 1e-12:
-                break  # one of a complex pair is enough
-    for k, (_, _, xc) in enumerate(cycle_points):
-        ics.append((f"on_cycle_{k}", False, np.asarray(xc, float)))
-    return ics
-
-
-def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
-    """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
-
-    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, T_c, x_c).
-    Each run is classified by :func:`classify_end`.
-    """
-    hc = dict(config["analysis"]["cycles"]["hidden"])
-    hc["state_scale"] = np.asarray(config["analysis"]["solver"]["state_scale"], float)
-    tc = config["analysis"]["transients"]
-    tasks = hidden_tasks(config)
-    from hpu.analysis.cycles import Solver
-
-    solver = Solver.from_config(config["analysis"]["solver"])
-    rows = []
-    for i in task_chunks(len(tasks), hc["n_chunks"], chunk):
-        db, g = tasks[i]
-        p = _params(config, db)
-        P = pack(p)
-        U = g * p.U_nom
-        mu_0 = solve_balance(U, p).mu_0
-        eqs = equilibria(g, p, P)
-        op = next((e for e in eqs if e["operating"]), None)
-        pts = cycle_points.get(round(g, 6), [])
-        for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
-            # two 4 s windows, 500 s apart: the second against the first tells decay from a sustained oscillation
-            t1 = hc["t_end"] - 500.0
-            t_out = np.concatenate([np.linspace(t1 - 4.0, t1, 401), np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)])
-            _, X, info = integrate(x0, hc["t_end"], U, mu_0, P, hc["rtol"], hc["rtol"] * hc["state_scale"], t_out=t_out)
-            end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
-            cyc = _NO_CYCLE
-            if end["settled"] == "oscillation":
-                cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=pts, ptp_end=end["ptp_s"])
-            rows.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "start": name,
-                    "start_near_equilibrium": near_eq,
-                    "operating_max_re": op["max_re"] if op else np.nan,
-                    "operating_locally_stable": bool(op and op["max_re"] < 0),
-                    "status": "ok" if info["status"] == 0 else "failed",
-                    "reason": info["reason"] if info["status"] else "",
-                    **end,
-                    **cyc,
-                }
-            )
-    return rows
-
-
-def classify_hidden(df):
-    """Per (deadband, gamma): the oscillations found and their class by the paper's footnote.
-
-    An oscillation (peak-to-peak of s above the threshold at the end of a run) is
-    *self-excited* when some start in a small neighbourhood of an equilibrium (the smallest
-    s offset from the operating equilibrium, or the unstable manifolds of the unstable
-    equilibria) reaches it, and *hidden* when only starts away from every equilibrium do.
-    Only oscillations confirmed by shooting (a converged, stable cycle whose peak-to-peak the
-    run's final peak-to-peak matches to 5 %) count as attractors; they are told apart by the
-    cycle's peak-to-peak of s (to 1 %).
-    """
-    import pandas as pd
-
-    out = []
-    for (db, g), grp in df.groupby(["deadband", "gamma"], sort=True):
-        osc = grp[
-            (grp["settled"] == "oscillation") & (grp["cycle_status"] == "stable") & (grp["cycle_ptp_rel_diff"] < 0.05)
-        ].copy()
-        osc["ptp_s"] = osc["cycle_amplitude_s"]
-        unsettled = grp[(grp["settled"] == "oscillation") & ~grp.index.isin(osc.index)]
-        classes = []
-        if len(unsettled):
-            classes.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "ptp_s": np.nan,
-                    "n_starts": int(len(unsettled)),
-                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                    "class": "still oscillating at t_end, not (yet) within 5 % of a computed stable cycle",
-                    "starts": ";".join(unsettled["start"].tolist()),
-                }
-            )
-        amps = sorted(osc["ptp_s"].tolist())
-        groups: list[list[float]] = []
-        for a in amps:
-            if groups and abs(a - groups[-1][-1]) <= 0.01 * a:
-                groups[-1].append(a)
-            else:
-                groups.append([a])
-        for gr in groups:
-            members = osc[(osc["ptp_s"] >= min(gr) * (1 - 1e-12)) & (osc["ptp_s"] <= max(gr) * (1 + 1e-12))]
-            self_exc = bool(members["start_near_equilibrium"].any())
-            classes.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "ptp_s": float(np.mean(gr)),
-                    "n_starts": int(len(members)),
-                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                    "class": "self-excited" if self_exc else "hidden",
-                    "starts": ";".join(members["start"].tolist()),
-                }
-            )
-        if not groups and not len(unsettled):
-            eq_found = sorted({round(t, 4) for t in grp.loc[grp["settled"] == "equilibrium", "equilibrium_theta"]})
-            classes.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "ptp_s": 0.0,
-                    "n_starts": 0,
-                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                    "class": "none (equilibria only: theta = " + ", ".join(f"{t:.4f}" for t in eq_found) + ")",
-                    "starts": "",
-                }
-            )
-        out.extend(classes)
-    return pd.DataFrame(out)
 
 
 def _interval(gammas) -> tuple[float, float]:
@@ -611,12 +475,12 @@ def _interval(gammas) -> tuple[float, float]:
     return (g[0], g[-1]) if g else (float("nan"), float("nan"))
 
 
-def transient_macros(summary, summary_op, stab, config: dict) -> dict:
+def transient_macros(summary, summary_op, stab, st: StabilityTest) -> dict:
     """Numbers of the transients section: per-phase outcome (both starts), the transient-test intervals."""
     out: dict[str, object] = {}
     for prefix, summ in (("scen", summary), ("op", summary_op)):
         out.update(_phase_macros(summ, prefix))
-    _stability_macros(stab, config, out)
+    _stability_macros(stab, st, out)
     return out
 
 
@@ -648,13 +512,12 @@ def _phase_macros(summary, prefix: str) -> dict:
     return out
 
 
-def _stability_macros(stab, config: dict, out: dict) -> None:
-    st = config["analysis"]["transients"]["stability_test"]
-    out["stab delta"] = float(st["delta"])
-    out["stab t end"] = float(st["t_end"])
-    out["stab gamma lo"] = float(st["gamma_grid"]["start"])
-    out["stab gamma hi"] = float(st["gamma_grid"]["stop"])
-    out["stab n"] = int(st["gamma_grid"]["num"])
+def _stability_macros(stab, st: StabilityTest, out: dict) -> None:
+    out["stab delta"] = float(st.delta)
+    out["stab t end"] = float(st.t_end)
+    out["stab gamma lo"] = float(st.gammas[0])
+    out["stab gamma hi"] = float(st.gammas[-1])
+    out["stab n"] = len(st.gammas)
     for db in ("neglected", "respected"):
         d = stab[stab["deadband"] == db]
         if not len(d):
@@ -664,7 +527,7 @@ def _stability_macros(stab, config: dict, out: dict) -> None:
         out[f"stab {db} n grows"] = int(len(grows))
         out[f"stab {db} grows lo"] = lo
         out[f"stab {db} grows hi"] = hi
-        for f in st["radius_factors"]:
+        for f in st.radius_factors:
             col = f"left_{f:g}"
             if col in d:
                 left = d[d[col].astype(str) == "True"]["gamma"]

@@ -38,10 +38,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from hpu.analysis.operating import critical_mode, operating_point
 from hpu.crosscheck import codegen
-
 from hpu.model import equations as model
-from hpu.analysis.balance import solve_balance
 from hpu.model.params import Parameters
 
 #: Debian's location of AUTO-07p (package auto-07p); $AUTO_DIR overrides it.
@@ -166,14 +165,14 @@ def compile_model_library(p: Parameters, workdir: str | os.PathLike) -> ModelLib
 # equations file
 # ---------------------------------------------------------------------------
 def operating_equilibrium(p: Parameters, gamma: float) -> np.ndarray:
-    """x_eq(gamma): :func:`hpu.model.equations.steady_state` at theta_D = 0 with mu_0 from :func:`hpu.analysis.balance.solve_balance`."""
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p)
-    if bal.saturated or bal.status != "ok":
+    """x_eq(gamma), the state of :func:`hpu.analysis.operating.operating_point`, where mu_0 does not saturate."""
+    op = operating_point(gamma, p)
+    if op.saturated or op.status != "ok":
         raise AutoError(
-            f"gamma={gamma}: the balance equation saturates or fails ({bal}); mu_0(gamma) is not smooth there"
+            f"gamma={gamma}: the balance equation saturates or fails ({op.saturated or op.status}); "
+            "mu_0(gamma) is not smooth there"
         )
-    return model.steady_state(U, 0.0, bal.mu_0, p)
+    return op.x
 
 
 @dataclass(frozen=True)
@@ -192,12 +191,8 @@ def critical_scaling(p: Parameters, gamma: float) -> Scaling:
     The eigenvector is normalised so that its s-component has modulus 1e-3; components
     below 1e-6 of the largest are raised to that floor (so that no scale is zero).
     """
-    U = gamma * p.U_nom
-    x = operating_equilibrium(p, gamma)
-    ev, V = np.linalg.eig(model.jacobian(x, U, solve_balance(U, p).mu_0, model.pack(p)))
-    cplx = np.abs(ev.imag) > 1e-9
-    i = int(np.argmax(np.where(cplx, ev.real, -np.inf)))
-    v = np.abs(V[:, i])
+    operating_equilibrium(p, gamma)  # raises where the balance saturates
+    v = np.abs(critical_mode(operating_point(gamma, p).jacobian(), vectors="right").right)
     v = v / v[1] * 1e-3
     v = np.maximum(v, 1e-6 * v.max())
     return Scaling(v)
@@ -547,7 +542,7 @@ def governor_margin(sol: Solution, am: AutoModel) -> dict[str, float]:
     p = am.p
     gamma = float(sol.par[0])
     x = np.array([am.x_of(y, gamma) for y in sol.y])
-    mu_0 = solve_balance(gamma * p.U_nom, p).mu_0
+    mu_0 = operating_point(gamma, p).mu_0
     s_, mu_D = x[:, 1], x[:, 8]
     chi = s_ if p.deadband == "neglected" else np.sign(s_) * np.maximum(np.abs(s_) - 0.5 * p.z, 0.0)
     eta = -p.sigma * chi - mu_D
@@ -649,17 +644,14 @@ def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_t
 # ---------------------------------------------------------------------------
 # small hpu-side references (until hpu.analysis.hopf and hpu.analysis.cycles land)
 # ---------------------------------------------------------------------------
-def critical_pair(p: Parameters, gamma: float) -> complex:
-    """The rightmost eigenvalue with positive imaginary part of hpu.model.equations.jacobian at x_eq(gamma)."""
-    U = gamma * p.U_nom
-    x = operating_equilibrium(p, gamma)
-    ev = np.linalg.eigvals(model.jacobian(x, U, solve_balance(U, p).mu_0, model.pack(p)))
-    cplx = ev[ev.imag > 1e-6]
-    return complex(cplx[np.argmax(cplx.real)])
+def critical_eigenvalue(p: Parameters, gamma: float) -> complex:
+    """The critical eigenvalue (:func:`hpu.analysis.operating.critical_mode`) at x_eq(gamma)."""
+    operating_equilibrium(p, gamma)  # raises where the balance saturates
+    return critical_mode(operating_point(gamma, p).jacobian()).eigenvalue
 
 
 def _critical_real_part(p: Parameters, gamma: float) -> float:
-    return critical_pair(p, gamma).real
+    return critical_eigenvalue(p, gamma).real
 
 
 def reference_hopf_points(p: Parameters, gamma_min: float, gamma_max: float, num: int = 81, xtol: float = 1e-12):
@@ -716,8 +708,8 @@ def reference_orbit(
     """
     from scipy.integrate import solve_ivp
 
-    U = gamma * p.U_nom
-    mu_0 = solve_balance(U, p).mu_0
+    op = operating_point(gamma, p)
+    U, mu_0 = op.U, op.mu_0
     P = model.pack(p)
     scale = np.maximum(np.abs(operating_equilibrium(p, gamma)), 1e-3)
     atol = np.concatenate([rtol * scale, np.full(81, rtol)])
@@ -802,7 +794,7 @@ def crosscheck(
         [
             hopf_auto.assign(reading=reading, source="auto07p")[["reading", "source", "gamma", "omega"]],
             pd.DataFrame(
-                {"reading": reading, "source": "hpu", "gamma": ref, "omega": [critical_pair(p, g).imag for g in ref]}
+                {"reading": reading, "source": "hpu", "gamma": ref, "omega": [critical_eigenvalue(p, g).imag for g in ref]}
             ),
         ],
         ignore_index=True,

@@ -2,10 +2,10 @@
 
 import pandas as pd
 
-from hpu.analysis.cycles import operating_point
+from hpu.analysis.operating import operating_point
+from hpu.analysis.transient import brute_force_amplitude
 from hpu.io import read_table, write_csv
 from hpu.model.params import build_parameters
-from hpu.analysis.transient import brute_force_amplitude
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
@@ -14,7 +14,7 @@ gamma = bf["gammas"][int(snakemake.wildcards.i)]  # noqa: F821
 p = build_parameters(config)
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period"))  # noqa: F821
 period = float(orbits["period"].median()) if len(orbits) else 0.424
-x0 = operating_point(gamma, p).x_eq.copy()
+x0 = operating_point(gamma, p).x.copy()
 x0[1] += 0.01  # documented start: the operating equilibrium with s offset by 0.01
 scale = config["analysis"]["solver"]["state_scale"]
 row = brute_force_amplitude(gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], scale, bf["rel_change"], period=period)

@@ -3,9 +3,9 @@
 import numpy as np
 import pandas as pd
 
+from hpu.analysis.hidden import hidden_chunk, hidden_tasks
 from hpu.io import read_table, write_csv
 from hpu.model.equations import STATE_NAMES
-from hpu.analysis.transient import hidden_chunk, hidden_tasks
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -2,8 +2,8 @@
 
 import pandas as pd
 
+from hpu.analysis.hidden import classify_hidden
 from hpu.io import read_table, write_csv
-from hpu.analysis.transient import classify_hidden
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821

@@ -3,8 +3,9 @@
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.cycles import Solver
-from hpu.analysis.hopf import amplitude_check, find_hopf_points, participation_factors, predicted_amplitude, scan_critical
+from hpu.analysis.cycles import Solver, amplitude_check
+from hpu.analysis.hopf import find_hopf_points, predicted_amplitude, scan_critical
+from hpu.analysis.operating import critical_mode, participation_factors
 from hpu.io import write_csv
 from hpu.model.equations import STATE_NAMES, jacobian, pack
 from hpu.model.params import build_parameters
@@ -34,8 +35,8 @@ for hp in hps:
     # the same prediction against a shooting orbit at small alpha (peak-to-peak s; ratio 1 + O(alpha))
     chk = amplitude_check(hp, p, solver, hc["amplitude_check_epsilon"], mg_form)
     row.update({f"amp_check_{k}": chk[k] for k in ("alpha", "s_pred", "s_cycle", "ratio", "status")})
-    pf = participation_factors(jacobian(hp.x0, hp.gamma * p.U_nom, hp.mu_0, pack(p)))
-    row.update({f"pf_{n}": pf[n] for n in STATE_NAMES})
+    ev, pf = participation_factors(jacobian(hp.x0, hp.gamma * p.U_nom, hp.mu_0, pack(p)))
+    row.update({f"pf_{n}": float(v) for n, v in zip(STATE_NAMES, pf[:, critical_mode(ev).index], strict=True)})
     rows.append(row)
 cols = (
     list(labels)

@@ -6,28 +6,25 @@ Thin: calls hpu.analysis.linear, hpu.analysis.equilibria, hpu.analysis.readings_
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.equilibria import operating_point
 from hpu.analysis.hopf import boundary_by_bisection, find_hopf_points, unstable_verdicts
-from hpu.io import write_csv
 from hpu.analysis.linear import (
     charpoly_exact,
     compare_printed_jacobian,
-    critical_pair,
     eigenvalue_error_at,
     linearize_control,
     printed_jacobian,
     routh_hurwitz,
     sign_similarity,
 )
-from hpu.model.equations import jacobian, pack
-from hpu.model.params import build_parameters
+from hpu.analysis.operating import critical_mode, operating_point
 from hpu.analysis.readings_map import sign_flip_candidates
+from hpu.io import write_csv
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
 lin = cfg["analysis"]["stability"]["linearization"]
 p = build_parameters(cfg)
-P = pack(p)
 
 
 def grid(spec):
@@ -36,11 +33,11 @@ def grid(spec):
 
 rows = []
 for g in lin["gammas"]:
-    eq = operating_point(float(g), p)
-    if eq is None:
+    eq = operating_point(float(g), p, refined=True)
+    if eq.status != "ok":
         rows.append({"gamma": g, "method": "all", "status": "no_equilibrium"})
         continue
-    A = jacobian(eq.x, eq.U, eq.mu_0, P)
+    A = eq.jacobian()
     S = sign_similarity()
     cand = {
         "control.linearize": linearize_control(p, eq.x, eq.U, eq.mu_0, eps=lin["control_eps"])[0],
@@ -51,22 +48,21 @@ for g in lin["gammas"]:
         rows.append({"gamma": g, "method": name, **eigenvalue_error_at(At, A), "status": "ok"})
 write_csv(pd.DataFrame(rows), snakemake.output.linearization)  # noqa: F821
 
-eq = operating_point(float(lin["jacobian_gamma"]), p)
-A = jacobian(eq.x, eq.U, eq.mu_0, P)
+eq = operating_point(float(lin["jacobian_gamma"]), p, refined=True)
+A = eq.jacobian()
 cmp_rows = compare_printed_jacobian(A, printed_jacobian(eq.x, eq.U, eq.mu_0, p), p)
 write_csv(pd.DataFrame(cmp_rows).assign(gamma=lin["jacobian_gamma"]), snakemake.output.printed_jacobian)  # noqa: F821
 
 rh_rows = []
 for g in grid(lin["routh_grid"]):
-    eq = operating_point(float(g), p)
-    A = jacobian(eq.x, eq.U, eq.mu_0, P)
+    A = operating_point(float(g), p, refined=True).jacobian()
     ev = np.linalg.eigvals(A)
     c_float = list(np.poly(A))
     c_exact = charpoly_exact(A)
     rf = routh_hurwitz(c_float)
     rx = routh_hurwitz(c_exact)
     coeffs = np.abs(np.array([float(c) for c in c_exact]))
-    lam = critical_pair(ev)
+    lam = critical_mode(ev).eigenvalue
     rh_rows.append(
         {
             "gamma": g,

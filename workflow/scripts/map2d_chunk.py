@@ -2,11 +2,14 @@
 
 import pandas as pd
 
-from hpu.io import write_csv
+from hpu.analysis.cycles import Continuation, Solver
 from hpu.analysis.map2d import COLUMNS, map_chunk
+from hpu.io import write_csv
 from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
-rows = map_chunk(cfg, build_parameters(cfg), int(snakemake.wildcards.chunk))  # noqa: F821
+an = cfg["analysis"]
+solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+rows = map_chunk(build_parameters(cfg), an["map2d"], int(snakemake.wildcards.chunk), solver, cont)  # noqa: F821
 write_csv(pd.DataFrame(rows, columns=list(COLUMNS)), snakemake.output[0])  # noqa: F821

@@ -4,12 +4,16 @@ from the operating equilibrium. Thin: calls hpu.analysis.transient."""
 import numpy as np
 import pandas as pd
 
+from hpu.analysis.cycles import Solver
+from hpu.analysis.transient import ScenarioSettings, run_scenario
 from hpu.io import read_table, write_csv, write_parquet
 from hpu.model.equations import STATE_NAMES
-from hpu.analysis.transient import run_scenario
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
+p, solver = build_parameters(config), Solver.from_config(config["analysis"]["solver"])
+settings = ScenarioSettings.from_config(config["analysis"]["transients"])
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period", *STATE_NAMES))  # noqa: F821
 
 
@@ -31,6 +35,6 @@ for start, series_out, summary_out in (
     ("paper", snakemake.output.series, snakemake.output.summary),  # noqa: F821
     ("operating", snakemake.output.series_operating, snakemake.output.summary_operating),  # noqa: F821
 ):
-    series, summary = run_scenario(config, start, cycle_points)
+    series, summary = run_scenario(p, solver, settings, start, cycle_points)
     write_parquet(series, series_out)
     write_csv(pd.DataFrame(summary), summary_out)

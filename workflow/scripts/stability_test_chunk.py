@@ -2,9 +2,13 @@
 
 import pandas as pd
 
+from hpu.analysis.transient import StabilityTest, stability_chunk
 from hpu.io import write_csv
-from hpu.analysis.transient import stability_chunk
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
-write_csv(pd.DataFrame(stability_chunk(config, int(snakemake.wildcards.chunk))), snakemake.output[0])  # noqa: F821
+an = config["analysis"]
+st = StabilityTest.from_config(an["transients"]["stability_test"])
+rows = stability_chunk(build_parameters(config), an["solver"]["state_scale"], st, int(snakemake.wildcards.chunk))  # noqa: F821
+write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821

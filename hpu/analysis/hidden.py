@@ -1,0 +1,191 @@
+"""The search for coexisting (hidden) attractors, the paper's footnote on hidden oscillations.
+
+Long transients from a documented set of starts (:func:`hidden_initial_conditions`) at a few
+gammas and deadband readings, each classified by where it settled
+(:func:`hpu.analysis.transient.classify_end`) and, where it oscillates, confirmed by shooting
+(:func:`hpu.analysis.transient.confirm_cycle`); :func:`classify_hidden` tells self-excited
+oscillations (reached from a neighbourhood of an equilibrium) from hidden ones.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hpu.analysis.cycles import Solver
+from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
+from hpu.analysis.sweeps import chunk_indices
+from hpu.analysis.transient import NO_CYCLE, classify_end, confirm_cycle, equilibria
+from hpu.model.equations import jacobian, pack
+from hpu.model.params import Parameters, build_parameters
+
+
+def hidden_tasks(config: dict) -> list[tuple[str, float]]:
+    hc = config["analysis"]["cycles"]["hidden"]
+    return [(db, float(g)) for db in hc["deadbands"] for g in hc["gammas"]]
+
+
+def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start, cycle_points: list) -> list[tuple]:
+    """The documented set of starts of the search for coexisting attractors.
+
+    (name, near_equilibrium, x0): the paper's initial data; the operating equilibrium with
+    s offset by each of ``s_offsets``, and displaced along its least stable eigenvector by the
+    same amounts in s (the smallest of each counts as a start in the equilibrium's
+    neighbourhood); both directions of the unstable eigenvectors of every unstable
+    equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
+    procedure for self-excited oscillations); and points on computed cycles of the
+    neglected-deadband model (``cycle_points``: (gamma_c, T_c, x_c), from the amplitude branch).
+    """
+    P = pack(p)
+    eqs = equilibria(gamma, p, P)
+    balance = operating_point(gamma, p)
+    U, mu_0 = balance.U, balance.mu_0
+    op = next((e for e in eqs if e["operating"]), None)
+    ics = [("paper_start", False, np.asarray(paper_start, float))]
+    if op is not None:
+        for k, ds in enumerate(sorted(hc["s_offsets"])):
+            x = op["x"].copy()
+            x[1] += ds
+            ics.append((f"operating_s+{ds:g}", k == 0, x))
+        # along the least stable eigenvector of the operating equilibrium, same sizes in s
+        ev, V = np.linalg.eig(jacobian(op["x"], U, mu_0, P))
+        v = V[:, int(np.argmax(ev.real))].real
+        if abs(v[1]) > 0:
+            for k, ds in enumerate(sorted(hc["s_offsets"])):
+                ics.append((f"operating_eigvec_s+{ds:g}", k == 0, op["x"] + ds * v / v[1]))
+    for e in eqs:
+        ev, V = np.linalg.eig(jacobian(e["x"], U, mu_0, P))
+        for j in np.flatnonzero(ev.real > 0):
+            v = V[:, j].real if abs(ev[j].imag) < 1e-12 else V[:, j].real
+            v = v / np.max(np.abs(v / hc["state_scale"]))
+            for sign in (+1, -1):
+                ics.append(
+                    (
+                        f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}",
+                        True,
+                        e["x"] + sign * hc["manifold_offset"] * v * hc["state_scale"],
+                    )
+                )
+            if abs(ev[j].imag) > 1e-12:
+                break  # one of a complex pair is enough
+    for k, (_, _, xc) in enumerate(cycle_points):
+        ics.append((f"on_cycle_{k}", False, np.asarray(xc, float)))
+    return ics
+
+
+def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
+    """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
+
+    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, T_c, x_c).
+    Each run is classified by :func:`classify_end`.
+    """
+    hc = dict(config["analysis"]["cycles"]["hidden"])
+    hc["state_scale"] = np.asarray(config["analysis"]["solver"]["state_scale"], float)
+    tc = config["analysis"]["transients"]
+    tasks = hidden_tasks(config)
+    solver = Solver.from_config(config["analysis"]["solver"])
+    rows = []
+    for i in chunk_indices(len(tasks), hc["n_chunks"], chunk, "analysis.cycles.hidden.n_chunks"):
+        db, g = tasks[i]
+        p = build_parameters(config).replace(deadband=db)
+        P = pack(p)
+        balance = operating_point(g, p)
+        U, mu_0 = balance.U, balance.mu_0
+        eqs = equilibria(g, p, P)
+        op = next((e for e in eqs if e["operating"]), None)
+        pts = cycle_points.get(round(g, 6), [])
+        for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
+            # two 4 s windows, 500 s apart: the second against the first tells decay from a sustained oscillation
+            t1 = hc["t_end"] - 500.0
+            t_out = np.concatenate([np.linspace(t1 - 4.0, t1, 401), np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)])
+            _, X, info = integrate(x0, hc["t_end"], U, mu_0, P, hc["rtol"], hc["rtol"] * hc["state_scale"], t_out=t_out)
+            end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
+            cyc = NO_CYCLE
+            if end["settled"] == "oscillation":
+                cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=pts, ptp_end=end["ptp_s"])
+            rows.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "start": name,
+                    "start_near_equilibrium": near_eq,
+                    "operating_max_re": op["max_re"] if op else np.nan,
+                    "operating_locally_stable": bool(op and op["max_re"] < 0),
+                    "status": "ok" if info["status"] == 0 else "failed",
+                    "reason": info["reason"] if info["status"] else "",
+                    **end,
+                    **cyc,
+                }
+            )
+    return rows
+
+
+def classify_hidden(df):
+    """Per (deadband, gamma): the oscillations found and their class by the paper's footnote.
+
+    An oscillation (peak-to-peak of s above the threshold at the end of a run) is
+    *self-excited* when some start in a small neighbourhood of an equilibrium (the smallest
+    s offset from the operating equilibrium, or the unstable manifolds of the unstable
+    equilibria) reaches it, and *hidden* when only starts away from every equilibrium do.
+    Only oscillations confirmed by shooting (a converged, stable cycle whose peak-to-peak the
+    run's final peak-to-peak matches to 5 %) count as attractors; they are told apart by the
+    cycle's peak-to-peak of s (to 1 %).
+    """
+    import pandas as pd
+
+    out = []
+    for (db, g), grp in df.groupby(["deadband", "gamma"], sort=True):
+        osc = grp[
+            (grp["settled"] == "oscillation") & (grp["cycle_status"] == "stable") & (grp["cycle_ptp_rel_diff"] < 0.05)
+        ].copy()
+        osc["ptp_s"] = osc["cycle_amplitude_s"]
+        unsettled = grp[(grp["settled"] == "oscillation") & ~grp.index.isin(osc.index)]
+        classes = []
+        if len(unsettled):
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": np.nan,
+                    "n_starts": int(len(unsettled)),
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "still oscillating at t_end, not (yet) within 5 % of a computed stable cycle",
+                    "starts": ";".join(unsettled["start"].tolist()),
+                }
+            )
+        amps = sorted(osc["ptp_s"].tolist())
+        groups: list[list[float]] = []
+        for a in amps:
+            if groups and abs(a - groups[-1][-1]) <= 0.01 * a:
+                groups[-1].append(a)
+            else:
+                groups.append([a])
+        for gr in groups:
+            members = osc[(osc["ptp_s"] >= min(gr) * (1 - 1e-12)) & (osc["ptp_s"] <= max(gr) * (1 + 1e-12))]
+            self_exc = bool(members["start_near_equilibrium"].any())
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": float(np.mean(gr)),
+                    "n_starts": int(len(members)),
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "self-excited" if self_exc else "hidden",
+                    "starts": ";".join(members["start"].tolist()),
+                }
+            )
+        if not groups and not len(unsettled):
+            eq_found = sorted({round(t, 4) for t in grp.loc[grp["settled"] == "equilibrium", "equilibrium_theta"]})
+            classes.append(
+                {
+                    "deadband": db,
+                    "gamma": g,
+                    "ptp_s": 0.0,
+                    "n_starts": 0,
+                    "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
+                    "class": "none (equilibria only: theta = " + ", ".join(f"{t:.4f}" for t in eq_found) + ")",
+                    "starts": "",
+                }
+            )
+        out.extend(classes)
+    return pd.DataFrame(out)

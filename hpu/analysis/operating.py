@@ -1,0 +1,308 @@
+"""The operating point of system (model) at one voltage, its critical mode and where it is unstable.
+
+Sec. "Mathematical model of hydropower unit. Operating modes" and Sec. "Local analysis".
+The operating point at U = gamma U_nom has mu_0 from the balance equation (eq. balance,
+:func:`hpu.analysis.balance.solve_balance`) and the state of the equilibrium-point formulas
+(:func:`hpu.model.equations.steady_state`) at the balance angle theta (theta_0 unless mu_0
+saturates); optionally it is refined by Newton's method on the full right-hand side
+(:func:`refine`). Every analysis builds its operating point here.
+
+* :func:`operating_point` and :class:`OperatingPoint`: the point and its Jacobian;
+* :func:`critical_mode`: the rightmost oscillatory eigenvalue (and its eigenvectors);
+* :func:`participation_factors`: which states take part in each mode;
+* :func:`instability_intervals`: the gamma intervals where the point is unstable, from a scan.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import scipy.linalg
+from scipy.optimize import brentq
+
+from hpu.analysis.balance import solve_balance
+from hpu.model.equations import jacobian, pack, rhs, steady_state
+from hpu.model.params import Parameters
+
+
+def sorted_eigenvalues(A: np.ndarray) -> np.ndarray:
+    """Eigenvalues of ``A``, rightmost first."""
+    ev = np.linalg.eigvals(A)
+    return ev[np.lexsort((-np.abs(ev.imag), -ev.real))]
+
+
+# --------------------------------------------------------------------------------------
+# refinement of an equilibrium
+# --------------------------------------------------------------------------------------
+
+
+def relative_residual(x: np.ndarray, U: float, mu_0: float, P: np.ndarray) -> float:
+    """max_i |f_i(x)| / s_i, with s_i = sum_k |J_ik| max(|x_k|, 1) + |f_i(x_fixed)|.
+
+    s_i is the size of the terms that cancel in equation i: the Jacobian row times the state
+    magnitudes (states that vanish at equilibrium, s and mu_D, counted in units of 1, so that
+    a one-term equation such as theta_D' = omega_0 s is not always at relative residual 1),
+    plus the forcing the row carries with the fluxes, s and mu_D set to zero (e.g.
+    omega_0 U sin(theta)).
+    """
+    f = rhs(x, U, mu_0, P)
+    Jm = jacobian(x, U, mu_0, P)
+    scale = np.abs(Jm) @ np.maximum(np.abs(x), 1.0) + np.abs(rhs(np.zeros_like(x) + _zero_state_offset(x), U, mu_0, P))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.where(scale > 0, np.abs(f) / scale, np.where(f == 0, 0.0, np.inf))
+    return float(r.max())
+
+
+def _zero_state_offset(x):
+    # the zero state keeps Q and theta_D (Q = 0 would divide nothing but keeps the turbine terms finite)
+    z = np.zeros_like(x)
+    z[0] = x[0]
+    z[2] = x[2]
+    return z
+
+
+def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float = 1e-10, max_iter: int = 20):
+    """Newton iteration on rhs(x) = 0 in scaled coordinates z = x / max(|x0|, 1).
+
+    Returns (x, relative residual, iterations). theta_D keeps its branch (mod 2 pi).
+    A start already within ``tol`` is returned unchanged.
+    """
+    sc = np.maximum(np.abs(x0), 1.0)
+    x = x0.copy()
+    res = relative_residual(x, U, mu_0, P)
+    it = 0
+    while res > tol and it < max_iter:
+        f = rhs(x, U, mu_0, P)
+        Jz = jacobian(x, U, mu_0, P) * sc[None, :]
+        dz = np.linalg.lstsq(Jz, -f, rcond=None)[0]
+        x_new = x + sc * dz
+        res_new = relative_residual(x_new, U, mu_0, P)
+        it += 1
+        if not res_new < res:
+            break
+        x, res = x_new, res_new
+    return x, res, it
+
+
+# --------------------------------------------------------------------------------------
+# the operating point
+# --------------------------------------------------------------------------------------
+
+
+class Spectrum:
+    """Stability from an ``eigenvalues`` attribute (Sec. "Local analysis": stable iff all Re lambda < 0)."""
+
+    eigenvalues: np.ndarray
+
+    @property
+    def max_real(self) -> float:
+        return float(self.eigenvalues.real.max())
+
+    @property
+    def stable(self) -> bool:
+        return self.max_real < 0.0
+
+
+@dataclass(frozen=True)
+class OperatingPoint(Spectrum):
+    """The operating equilibrium at U = gamma U_nom (Sec. "Operating modes").
+
+    ``status`` is "ok", the balance equation's reason for failure, or "not_converged"
+    (a refined point whose Newton iteration did not reach the tolerance; ``reason`` says why).
+    """
+
+    gamma: float
+    U: float  # network voltage [V]
+    mu_0: float  # guide-vane setting from the balance equation (clamped to [mu_min, mu_max])
+    theta: float  # balance angle theta_0 + theta_D^st (theta_0 unless mu_0 saturates; nan if none)
+    x: np.ndarray = field(repr=False)  # the state (refined if asked)
+    status: str
+    saturated: str = ""  # "", "mu_min" or "mu_max"
+    residual: float = float("nan")  # relative residual after refinement (nan if not refined)
+    iterations: int = 0  # Newton steps of the refinement
+    reason: str = ""
+    p: Parameters | None = field(default=None, repr=False, compare=False)
+    P: np.ndarray | None = field(default=None, repr=False, compare=False)  # pack(p), if the caller had it
+
+    def jacobian(self) -> np.ndarray:
+        """The Jacobian of system (model) at this point (complex step, :func:`hpu.model.equations.jacobian`)."""
+        return jacobian(self.x, self.U, self.mu_0, pack(self.p) if self.P is None else self.P)
+
+    @cached_property
+    def eigenvalues(self) -> np.ndarray:
+        """Eigenvalues of the Jacobian, rightmost first."""
+        return sorted_eigenvalues(self.jacobian())
+
+
+def operating_point(
+    gamma: float,
+    p: Parameters,
+    mg_form: str = "currents",
+    refined: bool = False,
+    tol: float = 1e-10,
+    P: np.ndarray | None = None,
+) -> OperatingPoint:
+    """The operating equilibrium at U = gamma U_nom.
+
+    Parameters
+    ----------
+    gamma : float
+        U / U_nom.
+    p : Parameters
+        Model parameters (readings included).
+    mg_form : {"currents", "printed"}
+        The generator torque of the balance equation (:data:`hpu.analysis.balance.MG_FORMS`).
+    refined : bool
+        Refine the closed-form state by Newton's method (:func:`refine`) to relative residual
+        ``tol``; the closed form is returned unchanged when it already meets ``tol``.
+    P : array, optional
+        ``pack(p)``, if the caller has it.
+
+    Returns
+    -------
+    OperatingPoint
+        mu_0 and the balance angle from :func:`hpu.analysis.balance.solve_balance`, the state
+        :func:`hpu.model.equations.steady_state` at that angle (theta_D = 0 when no angle balances).
+    """
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p, mg_form)
+    theta_D = bal.theta - p.theta_0 if np.isfinite(bal.theta) else 0.0
+    x = steady_state(U, theta_D, bal.mu_0, p)
+    if not refined or bal.status != "ok":
+        return OperatingPoint(gamma, U, bal.mu_0, bal.theta, x, bal.status, bal.saturated, p=p, P=P)
+    P = pack(p) if P is None else P
+    x, res, it = refine(x, U, bal.mu_0, P, tol=tol)
+    ok = res <= tol and bool(np.all(np.isfinite(x)))
+    reason = "" if ok else f"relative residual {res:.3g} > {tol:g} after {it} Newton steps"
+    return OperatingPoint(gamma, U, bal.mu_0, bal.theta, x, "ok" if ok else "not_converged", bal.saturated,
+                          res, it, reason, p=p, P=P)  # fmt: skip
+
+
+# --------------------------------------------------------------------------------------
+# the critical mode
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CriticalMode:
+    """The rightmost eigenvalue with positive imaginary part, and its eigenvectors if asked."""
+
+    eigenvalue: complex  # nan + nan j when there is no oscillatory mode
+    index: int  # its position in ``eigenvalues`` (-1 if none)
+    eigenvalues: np.ndarray = field(repr=False)
+    right: np.ndarray | None = field(default=None, repr=False)  # J v = lambda v
+    left: np.ndarray | None = field(default=None, repr=False)  # w^H J = lambda w^H (scipy's convention)
+
+
+def critical_mode(J: np.ndarray, vectors: str = "none", imag_tol: float = 1e-8) -> CriticalMode:
+    """The critical mode of a Jacobian: its rightmost eigenvalue with Im lambda > 0.
+
+    At a Hopf point (Sec. "Local analysis") this pair crosses the imaginary axis; its real
+    part is the alpha(gamma) whose sign changes bracket the Hopf points.
+
+    Parameters
+    ----------
+    J : array, shape (n, n) or (n,)
+        The Jacobian, or (1-D) its eigenvalues already computed.
+    vectors : {"none", "right", "both"}
+        Also return the right eigenvector (``numpy.linalg.eig``), or the left and right ones
+        (``scipy.linalg.eig(left=True, right=True)``); "none" uses ``numpy.linalg.eigvals``.
+        Needs the matrix.
+    imag_tol : float
+        An eigenvalue counts as oscillatory when Im lambda > imag_tol max(1, max |lambda|).
+
+    Returns
+    -------
+    CriticalMode
+        eigenvalue nan + nan j (index -1) when no eigenvalue is oscillatory.
+    """
+    J = np.asarray(J)
+    right = left = None
+    if J.ndim == 1:
+        if vectors != "none":
+            raise ValueError(f"critical_mode: vectors={vectors!r} needs the matrix, not its eigenvalues")
+        ev = J
+    elif vectors == "none":
+        ev = np.linalg.eigvals(J)
+    elif vectors == "right":
+        ev, right = np.linalg.eig(J)
+    elif vectors == "both":
+        ev, left, right = scipy.linalg.eig(J, left=True, right=True)
+    else:
+        raise ValueError(f"critical_mode: vectors {vectors!r} is not one of 'none', 'right', 'both'")
+    osc = np.flatnonzero(ev.imag > imag_tol * max(1.0, np.abs(ev).max()))
+    if osc.size == 0:
+        return CriticalMode(complex(np.nan, np.nan), -1, ev)
+    i = int(osc[np.argmax(ev.real[osc])])
+    return CriticalMode(
+        complex(ev[i]), i, ev, None if right is None else right[:, i], None if left is None else left[:, i]
+    )
+
+
+def participation_factors(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues and participation factors p_ki = |w_ki v_ki| of every mode (Kundur 1994, Sec. 12.2).
+
+    v and w are the right and left eigenvectors (``scipy.linalg.eig``); column i of the
+    returned (n_states x n_modes) matrix belongs to eigenvalue i and sums to 1.
+    """
+    ev, vl, vr = scipy.linalg.eig(J, left=True, right=True)
+    pf = np.abs(np.conj(vl) * vr)
+    return ev, pf / pf.sum(axis=0, keepdims=True)
+
+
+# --------------------------------------------------------------------------------------
+# instability intervals from a scan over gamma
+# --------------------------------------------------------------------------------------
+
+
+def instability_intervals(gammas, unstable, alpha_of=None, xtol: float = 1e-8) -> list[tuple[float, float]]:
+    """Maximal gamma intervals of a scan where the operating point is unstable.
+
+    Parameters
+    ----------
+    gammas : array
+        Increasing grid of gamma.
+    unstable : array of float or of bool
+        Floats: the largest real part alpha at each gamma (unstable where alpha > 0, nan where
+        unknown). Booleans: a verdict (True = unstable), e.g. from Routh--Hurwitz.
+    alpha_of : callable, optional
+        gamma -> alpha. With floats, each endpoint between two grid points is the root of
+        ``alpha_of`` on that bracket (Brent, ``xtol``) instead of the linear interpolation
+        of alpha. Ignored for booleans, whose endpoints are grid midpoints.
+
+    Returns
+    -------
+    list of (gamma_1, gamma_2)
+        An interval open at the grid's end (or next to an unknown point) ends at that grid point.
+    """
+    g = np.asarray(gammas, dtype=float)
+    v = np.asarray(unstable)
+    boolean = v.dtype == bool
+    pos = v if boolean else (np.isfinite(v) & (v > 0))
+
+    def edge(i, j):  # the crossing between grid points i and j
+        if boolean:
+            return 0.5 * (g[i] + g[j])
+        if alpha_of is not None:
+            return brentq(alpha_of, g[i], g[j], xtol=xtol)
+        return g[i] + (g[j] - g[i]) * (-v[i]) / (v[j] - v[i])
+
+    def known(i):
+        return boolean or bool(np.isfinite(v[i]))
+
+    out = []
+    i = 0
+    while i < len(g):
+        if not pos[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < len(g) and pos[j + 1]:
+            j += 1
+        lo = g[i] if i == 0 or not known(i - 1) else edge(i - 1, i)
+        hi = g[j] if j == len(g) - 1 or not known(j + 1) else edge(j, j + 1)
+        out.append((float(lo), float(hi)))
+        i = j + 1
+    return out
