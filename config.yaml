@@ -68,7 +68,7 @@ parameters:
     z:       {value: 0.0006, unit: p.u., source: "paper Sec. governor: deadband 30 mHz; 30 mHz / 50 Hz = 0.0006", note: "The faithful z = 0.002 (printed) corresponds to 100 mHz. Only used with model.reading.deadband = respected."}
 
 model:
-  variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model (issue 7)
+  variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model
   reading:
     flux: closed_form          # printed | closed_form: psi_rd, psi_rq equations as printed, or as implied by the paper's closed-form inverses (X_d ... P_rq)
     deadband: neglected        # respected | neglected: chi_s with the deadband z, or chi_s(s) = s as in the paper's Jacobian (j_92 = 1/T_c)
@@ -173,7 +173,7 @@ analysis:
       t_end: 6000.0
       rtol: 1.0e-8
       n_chunks: 4
-  auto07p:                     # issue 8: cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
+  auto07p:                     # cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
     in_report: auto            # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)
       default: {}

@@ -1,4 +1,4 @@
-"""Cross-validation against AUTO-07p (issue 8).
+"""Cross-validation against AUTO-07p.
 
 The tests that need AUTO-07p and gfortran are skipped, with the reason from
 :func:`hpu.crosscheck.auto07p.missing_reason`, when either is missing. CI installs them

@@ -143,11 +143,6 @@ def _theta_balancing(U, target, p, mg):
     return None
 
 
-def mu_0_of_U(U_values, p: Parameters, mg_form: str = "currents") -> list[BalanceSolution]:
-    """:func:`solve_balance` over a sequence of voltages."""
-    return [solve_balance(float(U), p, mg_form) for U in U_values]
-
-
 def air_gap_power_check(U, theta, p: Parameters) -> dict:
     """Energy balance at the steady state: which power formula is the generator output.
 

@@ -34,7 +34,7 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     neighbourhood); both directions of the unstable eigenvectors of every unstable
     equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
     procedure for self-excited oscillations); and points on computed cycles of the
-    neglected-deadband model (``cycle_points``: (gamma_c, T_c, x_c), from the amplitude branch).
+    neglected-deadband model (``cycle_points``: (gamma_c, period_c, x_c), from the amplitude branch).
     """
     P = pack(p)
     eqs = equilibria(gamma, p, P)
@@ -76,7 +76,7 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
 def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
     """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
 
-    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, T_c, x_c).
+    ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, period_c, x_c).
     Each run is classified by :func:`classify_end`.
     """
     hc = dict(config["analysis"]["cycles"]["hidden"])

@@ -152,7 +152,7 @@ def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, cand
     """Shooting (:func:`hpu.analysis.cycles.newton_orbit`) from the end state of an oscillating run.
 
     Near a Hopf point the cycle attracts so weakly that Newton from a transient's end state
-    may not converge; then each of ``candidates``, computed cycles ``(gamma_c, T_c, x_c)`` (e.g.
+    may not converge; then each of ``candidates``, computed cycles ``(gamma_c, period_c, x_c)`` (e.g.
     of the continuation at a nearby gamma), is continued to ``gamma``
     (:func:`hpu.analysis.cycles.orbit_at_gamma`); the result says which start converged.
     ``cycle_ptp_rel_diff`` compares the run's final peak-to-peak of s with the cycle's.
@@ -162,7 +162,7 @@ def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, cand
     for name, cand in tried:
         if cand is None:
             o = newton_orbit(x_end, period_guess, gamma, p, solver, P=P)
-        else:  # (gamma_c, T_c, x_c): continue the computed cycle to this gamma
+        else:  # (gamma_c, period_c, x_c): continue the computed cycle to this gamma
             o = orbit_at_gamma(cand[2], cand[1], cand[0], gamma, p, solver, P=P)
         if o.status == "ok" and o.amplitude_s > 1e-6:
             rel = abs(ptp_end - o.amplitude_s) / o.amplitude_s if ptp_end is not None else np.nan
@@ -470,7 +470,7 @@ def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int) -> list
     return rows
 
 
-def _interval(gammas) -> tuple[float, float]:
+def _gamma_range(gammas) -> tuple[float, float]:
     g = sorted(gammas)
     return (g[0], g[-1]) if g else (float("nan"), float("nan"))
 
@@ -523,7 +523,7 @@ def _stability_macros(stab, st: StabilityTest, out: dict) -> None:
         if not len(d):
             continue
         grows = d[d["grows_after_100s"].astype(str) == "True"]["gamma"]
-        lo, hi = _interval(grows)
+        lo, hi = _gamma_range(grows)
         out[f"stab {db} n grows"] = int(len(grows))
         out[f"stab {db} grows lo"] = lo
         out[f"stab {db} grows hi"] = hi
@@ -531,7 +531,7 @@ def _stability_macros(stab, st: StabilityTest, out: dict) -> None:
             col = f"left_{f:g}"
             if col in d:
                 left = d[d[col].astype(str) == "True"]["gamma"]
-                lo, hi = _interval(left)
+                lo, hi = _gamma_range(left)
                 key = f"stab {db} left r{str(f).replace('.', 'p')}"
                 out[key + " n"] = int(len(left))
                 out[key + " lo"] = lo

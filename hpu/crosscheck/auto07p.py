@@ -837,7 +837,7 @@ def crosscheck(
     return CrossCheck(reading, hopf, table, hpu_cycles, diff, cyc.wall_time)
 
 
-#: agreement required by issue 8: Hopf gamma (absolute), period and amplitudes (relative)
+#: agreement required of the cross-check: Hopf gamma (absolute), period and amplitudes (relative)
 TOLERANCES = {"hopf_gamma": 1e-6, "period": 1e-6, "amplitude": 1e-4}
 _SETTING_KEYS = tuple(AutoSettings.__dataclass_fields__)
 

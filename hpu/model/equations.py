@@ -72,13 +72,6 @@ def currents(x, P):
 
 
 @njit(cache=True)
-def generator_torque(x, P):
-    """M_G = psi_d i_q - psi_q i_d in per-unit form (eq. eq_moment)."""
-    i_d, E_q, E_rq, i_q, E_rd = currents(x, P)
-    return x[3] * i_q - x[4] * i_d
-
-
-@njit(cache=True)
 def turbine_torque(Q, s, mu, P):
     """k Q^3 / (C^2 mu^2 omega_0^2 (1 + s)), the turbine term of the s equation of system (model)."""
     return P[K_] * Q**3 / (P[C_] ** 2 * mu**2 * P[OMEGA_0] ** 2 * (1.0 + s))

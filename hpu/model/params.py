@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from hpu.config import parameter_values
+from hpu.model.units import penstock_area
 
 #: The derived quantities in the order of the paper's parameter list, with the
 #: formula as printed (plain text) and the unit.
@@ -269,7 +270,7 @@ def build_parameters(config: dict) -> Parameters:
         The validated configuration (see ``workflow/schemas/config.schema.yaml``).
     """
     variant = config["model"].get("variant", "faithful")
-    if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)
+    if variant == "consistent":  # the dimensionally consistent per-unit model
         from hpu.model.consistent import build_consistent_parameters
 
         return build_consistent_parameters(config)
@@ -308,7 +309,7 @@ def build_parameters(config: dict) -> Parameters:
         U_nom=gen["U_nom"],
         theta_0=math.acos(gen["cos_theta_0"]),
         C=tur["C"],
-        S=math.pi / 4.0 * tur["D"] ** 2,
+        S=penstock_area(tur["D"]),
         l=length,
         rho=tur["rho"],
         p_u=tur["p_u"],

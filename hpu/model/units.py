@@ -1,4 +1,4 @@
-"""Per-unit bases and unit conversions of the consistent model (issue 7), each written once.
+"""Physical constants, per-unit bases and unit conversions, each written once.
 
 The paper mixes physical and per-unit quantities (U in volts beside E_r = 530 "p.u.",
 T_J without a base power, the mechanical omega_0 in the stator equations). The
@@ -22,8 +22,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-#: standard gravity [m/s^2] (for heads quoted in metres of water)
+#: standard gravity g_n [m/s^2], exact by definition (3rd CGPM, 1901; NIST SP 330, 2019),
+#: for heads quoted in metres of water
 G_N = 9.80665
+
+
+def penstock_area(D: float) -> float:
+    """Cross-section S = pi/4 D^2 [m^2] of a penstock of diameter D [m] (the paper's parameter list, Table 2)."""
+    return math.pi / 4.0 * D**2
 
 
 @dataclass(frozen=True)
