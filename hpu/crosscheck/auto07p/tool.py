@@ -1,0 +1,141 @@
+"""Running AUTO-07p: where it is installed, gfortran, the constants file, one run and its output.
+
+AUTO-07p (Doedel et al.) is driven without its interactive shell: :func:`run` writes the
+constants file ``fort.2`` (and ``fort.3`` for a restart), runs the compiled executable
+(:func:`hpu.crosscheck.auto07p.equations.build`) and parses ``fort.7``, ``fort.8`` and ``fort.9``
+(:mod:`hpu.crosscheck.auto07p.parsing`).
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hpu.crosscheck.auto07p.parsing import Solution, parse_fort7, parse_fort8, parse_fort9
+from hpu.model.params import Parameters
+
+#: Debian's location of AUTO-07p (package auto-07p); $AUTO_DIR overrides it.
+DEFAULT_AUTO_DIR = "/usr/lib/auto-07p"
+#: the apt packages the cross-check needs
+APT_PACKAGES = ("auto-07p", "gfortran")
+
+class AutoError(RuntimeError):
+    """AUTO-07p or gfortran is missing, failed, or wrote output that cannot be parsed."""
+
+
+
+def auto_dir() -> Path:
+    """AUTO-07p's installation directory: $AUTO_DIR, else Debian's /usr/lib/auto-07p."""
+    return Path(os.environ.get("AUTO_DIR", DEFAULT_AUTO_DIR))
+
+
+def missing_reason() -> str | None:
+    """Why the cross-check cannot run here (``None`` if AUTO-07p and gfortran are present)."""
+    if shutil.which("gfortran") is None:
+        return "gfortran is not on PATH (apt-get install gfortran)"
+    libs = sorted((auto_dir() / "lib").glob("*.o"))
+    if not libs:
+        return f"AUTO-07p's library objects are not in {auto_dir() / 'lib'} (apt-get install auto-07p, or set AUTO_DIR)"
+    return None
+
+
+def in_report(setting: bool | str) -> bool:
+    """Whether the report includes the cross-check: ``analysis.auto07p.in_report``.
+
+    ``True``/``False`` as given; ``"auto"`` when AUTO-07p and gfortran are installed.
+    """
+    if setting == "auto":
+        return missing_reason() is None
+    return bool(setting)
+
+
+def require_auto() -> None:
+    reason = missing_reason()
+    if reason is not None:
+        raise AutoError(reason)
+
+
+def gfortran(args: list[str], cwd: Path) -> None:
+    res = subprocess.run(["gfortran", *args], cwd=cwd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise AutoError(f"gfortran {' '.join(args)} failed in {cwd}:\n{res.stderr[-4000:]}")
+
+
+def _const_value(v) -> str:
+    if isinstance(v, str):
+        return repr(v)
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k}: {_const_value(x)}" for k, x in v.items()) + "}"
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_const_value(x) for x in v) + "]"
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def constants_file(constants: dict) -> str:
+    """AUTO-07p's constants file (new keyword format, Sec. 10.1 of the AUTO manual)."""
+    return "\n".join(f"{k} = {_const_value(v)}" for k, v in constants.items()) + "\n"
+
+
+@dataclass
+class AutoRun:
+    """The parsed output of one AUTO-07p run."""
+
+    branch: pd.DataFrame  # fort.7: branch, point, type, label, stable, par columns
+    solutions: list[Solution]
+    floquet: dict[tuple[int, int], np.ndarray]  # (branch, |point|) -> complex multipliers
+    eigenvalues: dict[tuple[int, int], np.ndarray]
+    stdout: str
+    fort8: str
+    wall_time: float = 0.0
+
+
+@dataclass
+class AutoModel:
+    """A compiled AUTO-07p executable for one parameter set."""
+
+    p: Parameters
+    workdir: Path
+    exe: Path
+    scaling: object  # hpu.crosscheck.auto07p.equations.Scaling: x = x_eq(gamma) + c y
+    gamma_start: float
+    runs: list = field(default_factory=list)
+
+    def x_of(self, y: np.ndarray, gamma: float) -> np.ndarray:
+        """States x from AUTO's variables y at ``gamma``."""
+        return self.scaling.to_x(y, gamma, self.p)
+
+
+
+def run(am: AutoModel, constants: dict, restart: str | None = None, timeout: float = 600.0) -> AutoRun:
+    """Run AUTO-07p once with ``constants``; ``restart`` is the fort.8 text to restart from."""
+    wd = am.workdir
+    for f in ("fort.2", "fort.3", "fort.7", "fort.8", "fort.9"):
+        (wd / f).unlink(missing_ok=True)
+    (wd / "fort.2").write_text(constants_file(constants))
+    if restart is not None:
+        (wd / "fort.3").write_text(restart)
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    t0 = time.perf_counter()
+    res = subprocess.run([str(am.exe)], cwd=wd, capture_output=True, text=True, timeout=timeout, env=env)
+    wall = time.perf_counter() - t0
+    if res.returncode != 0:
+        raise AutoError(f"AUTO-07p exited with {res.returncode}: {res.stderr[-2000:]}{res.stdout[-2000:]}")
+    try:
+        b = parse_fort7((wd / "fort.7").read_text())
+        fort8 = (wd / "fort.8").read_text() if (wd / "fort.8").exists() else ""
+        sols = parse_fort8(fort8)
+        fl, ev = parse_fort9((wd / "fort.9").read_text())
+    except (OSError, ValueError, IndexError) as exc:
+        raise AutoError(f"AUTO-07p output in {wd} cannot be parsed: {exc}\n{res.stdout[-2000:]}") from exc
+    out = AutoRun(b, sols, fl, ev, res.stdout, fort8, wall)
+    am.runs.append(out)
+    return out

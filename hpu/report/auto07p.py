@@ -1,0 +1,108 @@
+"""The AUTO-07p cross-check in the report: its tables, the differences tabular, macros and figures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from matplotlib.lines import Line2D
+
+from hpu.crosscheck.auto07p import AMPLITUDE_COLUMNS, SHOOTING_RESIDUAL, SHOOTING_RTOL, TOLERANCES
+from hpu.io import read_table, write_csv, write_text
+from hpu.report.plots import figure, save_figure
+from hpu.report.tex import macros, tabular
+
+
+def write_crosscheck(tables: dict[str, pd.DataFrame], output, section: dict | None = None) -> None:
+    """Write the cross-check tables (CSV), the differences tabular and the macros (hpu.io, hpu.report.tex).
+
+    ``section`` is ``config["analysis"]["auto07p"]``; its settings become macros too.
+    """
+    for name in ("hopf_points", "auto_cycles", "hpu_cycles", "differences", "timing"):
+        write_csv(tables[name], output[name], float_format="%.12g")
+    summ = tables["summary"]
+    columns = {"reading": "reading", "gamma_1": r"$\gamma_1$", "d_gamma_1": r"$\Delta\gamma_1$",
+               "gamma_2": r"$\gamma_2$", "d_gamma_2": r"$\Delta\gamma_2$", "period_rel": r"$\delta T$",
+               "amplitude_s_rel": r"$\delta A_s$", "amplitude_theta_rel": r"$\delta A_\theta$",
+               "stability": "stab.", "max_eta_over_limit": r"$\max|\eta|/\rho$",
+               "within_tolerance": "pass"}  # fmt: skip
+    shown = summ.reindex(columns=list(columns)).copy()
+    for col in ("gamma_1", "gamma_2"):  # Hopf gammas with the digits that the 1e-6 comparison needs
+        shown[col] = [f"{g:.7f}" if pd.notna(g) else "--" for g in shown[col]]
+    body = tabular(shown, columns, align="lrrrrrrrlrl", digits=3)
+    write_text(body, output["table"])
+    vals: dict[str, object] = {
+        "auto_tol_hopf": TOLERANCES["hopf_gamma"],
+        "auto_tol_period": TOLERANCES["period"],
+        "auto_tol_amplitude": TOLERANCES["amplitude"],
+        "auto_n_readings": len(summ),
+        "auto_n_pass": int(summ.get("within_tolerance", pd.Series(dtype=bool)).fillna(False).sum()),
+    }
+    for _, row in summ.iterrows():
+        key = f"auto_{row['reading']}"
+        for col in ("gamma_1", "gamma_2"):
+            if col in row and pd.notna(row[col]):
+                vals[f"{key}_{col}"] = f"${float(row[col]):.7f}$"
+        for col in ("max_eta_over_limit", "period_rel", "amplitude_s_rel", "amplitude_theta_rel"):
+            if col in row and pd.notna(row[col]):
+                vals[f"{key}_{col}"] = float(row[col])
+        if "d_gamma_1" in row and pd.notna(row["d_gamma_1"]):
+            vals[f"{key}_hopf_diff"] = float(max(abs(row["d_gamma_1"]), abs(row["d_gamma_2"])))
+    vals["auto_shooting_rtol"] = SHOOTING_RTOL
+    vals["auto_shooting_residual"] = SHOOTING_RESIDUAL
+    for _, row in summ.iterrows():
+        key = f"auto_{row['reading']}"
+        if "all_stable_auto" in row and pd.notna(row["all_stable_auto"]):
+            vals[f"{key}_stability_text"] = (
+                "every cycle of the family is stable, so both Hopf bifurcations are supercritical"
+                if row["all_stable_auto"]
+                else "some cycles of the family are unstable"
+            )
+        if "max_eta_over_limit" in row and pd.notna(row["max_eta_over_limit"]):
+            eta = float(row["max_eta_over_limit"])
+            vals[f"{key}_limiter_text"] = (
+                f"the rate limiter stays inactive (its input reaches at most {eta:.3g} of its limit)"
+                if eta < 1
+                else f"the rate limiter saturates on part of the orbits (its input reaches {eta:.3g} times its limit)"
+            )
+    for key in ("ntst", "ncol", "eps", "epss", "n_gammas", "n_shooting"):
+        if section is not None:
+            vals[f"auto_{key}"] = section[key]
+    t = tables["timing"]
+    for _, row in t.iterrows():
+        vals[f"auto_{row['reading']}_cycle_time"] = float(row["cycle_wall_time_s"])
+    c = tables["auto_cycles"]
+    if len(c):
+        vals["auto_max_amplitude_s"] = float(c["amplitude_s"].max())
+    write_text(macros(vals, digits=3), output["macros"])
+
+
+def plot_crosscheck(inputs, outputs) -> None:
+    """Figures: amplitude of s and period against gamma, AUTO-07p (lines) and hpu (markers), Hopf points."""
+    auto = read_table(inputs["auto"], required=("reading", *AMPLITUDE_COLUMNS))
+    ref = read_table(inputs["hpu"], required=("reading", *AMPLITUDE_COLUMNS))
+    hopf = read_table(inputs["hopf"], required=("reading", "source", "gamma"))
+    for what, ylabel, out in (
+        ("amplitude_s", r"peak-to-peak amplitude of $s$ [p.u.]", outputs["amplitude"]),
+        ("period", r"period $T$ [s]", outputs["period"]),
+    ):
+        fig, ax = figure()
+        handles = []
+        for k, (name, a) in enumerate(auto.groupby("reading", sort=False)):
+            color = f"C{k}"
+            hp = hopf[(hopf["reading"] == name) & (hopf["source"] == "auto07p")].sort_values("gamma")
+            ends = pd.DataFrame({"gamma": hp["gamma"], what: 0.0 if what == "amplitude_s" else 2 * np.pi / hp["omega"]})
+            a = pd.concat([a[["gamma", what]], ends]).sort_values("gamma")
+            ax.plot(a["gamma"], a[what], "-", color=color)
+            r = ref[ref["reading"] == name]
+            ax.plot(r["gamma"], r[what], "o", mfc="none", color=color)
+            ax.plot(ends["gamma"], ends[what], "D", color=color, ms=4)
+            handles.append(Line2D([], [], color=color, label=name.replace("_", " ")))
+        handles += [
+            Line2D([], [], color="k", label="AUTO-07p, user points"),
+            Line2D([], [], color="k", marker="o", mfc="none", ls="none", label="hpu shooting"),
+            Line2D([], [], color="k", marker="D", ms=4, ls="none", label="Hopf points (AUTO-07p)"),
+        ]
+        ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+        ax.set_ylabel(ylabel)
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        save_figure(fig, out[0], out[1])
