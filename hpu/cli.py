@@ -243,7 +243,8 @@ def cmd_simulate(args):
 
 @command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
 def cmd_cycle(args):
-    from hpu.analysis.cycles import Continuation, Solver, cycles_at_gammas
+    from hpu.analysis.cycle_branch import Continuation, cycles_at_gammas
+    from hpu.analysis.cycles import Solver
 
     an = args.cfg["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])

@@ -247,7 +247,8 @@ def test_auto_cycles_agree_with_hpu_continuation():
     """AUTO-07p's cycles against hpu's own pipeline path: the branch continued from the Hopf
     points by hpu.analysis.cycles (as for results/cycles/amplitude.csv) and corrected at AUTO's gammas.
     Periods to 1e-6 and amplitudes to 1e-4 relative, and the same stability (default reading)."""
-    from hpu.analysis.cycles import Continuation, Solver, cycles_at_gammas
+    from hpu.analysis.cycle_branch import Continuation, cycles_at_gammas
+    from hpu.analysis.cycles import Solver
 
     _need_auto()
     config = load_config()

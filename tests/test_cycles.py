@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from hpu.analysis.cycles import Continuation, Solver, continue_branch, cycle_near_hopf, cycles_at_gammas, newton_orbit
+from hpu.analysis.cycle_branch import Continuation, cycles_at_gammas
+from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf, newton_orbit
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import flow_and_monodromy, integrate
 from hpu.analysis.operating import operating_point

@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from hpu.analysis.cycles import Continuation, Solver
+from hpu.analysis.cycle_branch import Continuation
+from hpu.analysis.cycles import Solver
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.map2d import map_row
 

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from hpu.analysis.cycles import Continuation, Solver, branches_from_hopf
+from hpu.analysis.cycle_branch import Continuation, branches_from_hopf
+from hpu.analysis.cycles import Solver
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.operating import operating_point
 from hpu.analysis.sweeps import chunk_indices

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from hpu.analysis.cycles import AMPLITUDE_COLUMNS
+from hpu.analysis.cycle_branch import AMPLITUDE_COLUMNS
 from hpu.io import read_table, write_csv
 from hpu.workflow import script_config
 

@@ -3,7 +3,8 @@
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.cycles import Continuation, Solver, amplitude_branch, convergence_rows, respected_branch
+from hpu.analysis.cycle_branch import Continuation, amplitude_branch, convergence_rows, respected_branch
+from hpu.analysis.cycles import Solver
 from hpu.io import write_csv, write_parquet
 from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters

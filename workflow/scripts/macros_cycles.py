@@ -1,6 +1,6 @@
 """Macros and the hidden-search table of the cycles section. Thin: calls hpu.analysis.cycles."""
 
-from hpu.analysis.cycles import cycle_macros
+from hpu.analysis.cycle_branch import cycle_macros
 from hpu.io import read_table, write_text
 from hpu.report.tex import macros, tabular
 from hpu.workflow import script_config

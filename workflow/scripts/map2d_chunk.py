@@ -2,7 +2,8 @@
 
 import pandas as pd
 
-from hpu.analysis.cycles import Continuation, Solver
+from hpu.analysis.cycle_branch import Continuation
+from hpu.analysis.cycles import Solver
 from hpu.analysis.map2d import COLUMNS, map_chunk
 from hpu.io import write_csv
 from hpu.model.params import build_parameters

@@ -1,0 +1,321 @@
+"""The cycle branch of the operating equilibrium as the pipeline computes it (results/cycles/).
+
+From each Hopf point of the operating equilibrium a branch of periodic orbits is continued
+(:func:`branches_from_hopf`, with :mod:`hpu.analysis.cycles`: the first orbits off the Hopf
+point, then pseudo-arclength continuation in gamma); :func:`amplitude_branch` gives the rows of
+results/cycles/amplitude.csv, :func:`respected_branch` the same family with the deadband
+respected, :func:`convergence_rows` the amplitudes with the integration tolerance halved, and
+:func:`cycle_macros` the numbers of the cycles section of the report.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hpu.analysis.cycles import Orbit, Solver, continue_branch, cycle_near_hopf, newton_orbit
+from hpu.analysis.hopf import find_hopf_points
+from hpu.model.params import Parameters
+
+AMPLITUDE_COLUMNS = [
+    "gamma",
+    "period",
+    "amplitude_s",
+    "amplitude_theta",
+    "max_abs_floquet",
+    "stable",
+    "method",
+    "status",
+    "reason",
+    "deadband",
+    "residual",
+    "trivial_multiplier_error",
+]
+
+
+@dataclass(frozen=True)
+class Continuation:
+    """Settings of the cycle branch (config ``analysis.cycles``).
+
+    ``hopf_search`` is the (start, stop, num) grid on which the Hopf points are bracketed;
+    ``start_amplitudes`` the scaled amplitudes of the first two orbits off each Hopf point
+    (:func:`cycle_near_hopf`); the rest are the arguments of :func:`continue_branch`.
+    """
+
+    hopf_search: tuple[float, float, int] = (0.80, 0.96, 33)
+    start_amplitudes: tuple[float, float] = (0.05, 0.1)
+    ds: float = 0.025
+    max_points: int = 300
+    weight_gamma: float = 0.01
+    gamma_bounds: tuple[float, float] = (0.5, 1.3)
+    amplitude_stop: float = 1e-4
+
+    @classmethod
+    def from_config(cls, cycles_cfg: dict) -> "Continuation":
+        hs = cycles_cfg["hopf_search"]
+        return cls(
+            hopf_search=(float(hs["start"]), float(hs["stop"]), int(hs["num"])),
+            start_amplitudes=tuple(float(e) for e in cycles_cfg["start_amplitudes"]),
+            ds=float(cycles_cfg["ds"]),
+            max_points=int(cycles_cfg["max_points"]),
+            weight_gamma=float(cycles_cfg["weight_gamma"]),
+            gamma_bounds=tuple(float(g) for g in cycles_cfg["gamma_bounds"]),
+            amplitude_stop=float(cycles_cfg["amplitude_stop"]),
+        )
+
+    def hopf_points(self, p: Parameters) -> list:
+        """The Hopf points of the operating equilibrium on ``hopf_search`` (:func:`hpu.analysis.hopf.find_hopf_points`)."""
+        start, stop, num = self.hopf_search
+        return find_hopf_points(p, np.linspace(start, stop, num), xtol=1e-10)
+
+
+def branches_from_hopf(
+    hopf_gammas, p: Parameters, solver: Solver, cont: Continuation, gamma_bounds=None
+) -> list[tuple[Orbit, Orbit, list[Orbit] | None]]:
+    """One branch of cycles continued from each Hopf point (each resolves the steep end near its own start best).
+
+    For each gamma_H: the first two orbits off the Hopf point (:func:`cycle_near_hopf` at the two
+    ``start_amplitudes``) and the branch continued from them (:func:`continue_branch`, within
+    ``gamma_bounds``, by default ``cont.gamma_bounds``); the branch is None when a start failed.
+    """
+    bounds = tuple(cont.gamma_bounds if gamma_bounds is None else gamma_bounds)
+    e1, e2 = cont.start_amplitudes
+    out = []
+    for g_start in hopf_gammas:
+        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
+        if o1.status != "ok" or o2.status != "ok":
+            out.append((o1, o2, None))
+            continue
+        br = continue_branch(o1, o2, p, solver, cont.ds, cont.max_points, bounds, cont.amplitude_stop,
+                             cont.weight_gamma)  # fmt: skip
+        out.append((o1, o2, br))
+    return out
+
+
+def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
+    """One row of results/cycles/amplitude.csv."""
+    ok = o.status == "ok"
+    return {
+        "gamma": o.gamma,
+        "period": o.T if ok else np.nan,
+        "amplitude_s": o.amplitude_s,
+        "amplitude_theta": o.amplitude_theta,
+        "max_abs_floquet": o.max_abs_floquet if ok else np.nan,
+        "stable": o.stable if ok else None,
+        "method": method,
+        "status": o.status,
+        "reason": o.reason,
+        "deadband": deadband,
+        "residual": o.residual,
+        "trivial_multiplier_error": abs(o.trivial_multiplier - 1.0) if ok else np.nan,
+    }
+
+
+def amplitude_branch(p: Parameters, solver: Solver, cont: Continuation) -> tuple[list[dict], list, list[Orbit]]:
+    """The cycle branch of the operating equilibrium, from its Hopf points, by continuation.
+
+    One branch is continued from each Hopf point (column ``branch``, :func:`branches_from_hopf`);
+    both should join the two Hopf points, and each resolves the steep end near its own start best.
+    Returns (rows, Hopf points, orbits).
+    """
+    deadband = p.deadband
+    hopf = cont.hopf_points(p)
+    rows: list[dict] = []
+    orbits: list[Orbit] = []
+    for h in hopf:
+        rows.append(
+            {
+                "gamma": h.gamma,
+                "period": 2 * np.pi / h.omega,
+                "amplitude_s": 0.0,
+                "amplitude_theta": 0.0,
+                "max_abs_floquet": 1.0,
+                "stable": None,
+                "method": "hopf_point",
+                "status": "ok",
+                "reason": "eigenvalues of the equilibrium",
+                "deadband": deadband,
+                "residual": np.nan,
+                "trivial_multiplier_error": np.nan,
+            }
+        )
+    if not hopf:
+        start, stop, _ = cont.hopf_search
+        rows.append(
+            {c: np.nan for c in AMPLITUDE_COLUMNS}
+            | {
+                "method": "continuation",
+                "status": "no branch",
+                "reason": f"no Hopf point of the operating equilibrium on gamma in [{start:g}, {stop:g}]",
+                "deadband": deadband,
+                "stable": None,
+            }
+        )
+        return rows, hopf, orbits
+    for k, (o1, o2, br) in enumerate(branches_from_hopf([h.gamma for h in hopf], p, solver, cont)):
+        if br is None:
+            rows.append(orbit_row(o1 if o1.status != "ok" else o2, "continuation", deadband) | {"branch": k + 1})
+            continue
+        orbits += br
+        rows += [orbit_row(o, "continuation", deadband) | {"branch": k + 1} for o in br]
+    return rows, hopf, orbits
+
+
+def cycles_at_gammas(p: Parameters, solver: Solver, cont: Continuation, gammas) -> list[Orbit | None]:
+    """The periodic orbits of the operating equilibrium's branch at each of ``gammas``.
+
+    Continues the branch from the Hopf points once (:func:`amplitude_branch`), takes the
+    converged orbit nearest each gamma and corrects it by shooting at that gamma
+    (:func:`newton_orbit`). None where the branch has no converged orbit.
+    """
+    _, _, orbits = amplitude_branch(p, solver, cont)
+    ok = [o for o in orbits if o.status == "ok"]
+    if not ok:
+        return [None for _ in gammas]
+    out = []
+    for gamma in gammas:
+        near = min(ok, key=lambda o: abs(o.gamma - gamma))
+        out.append(newton_orbit(near.x0, near.T, float(gamma), p, solver))
+    return out
+
+
+def respected_branch(p: Parameters, solver: Solver, cont: Continuation, start: Orbit) -> list[dict]:
+    """Cycles with the deadband respected, from ``start`` (a cycle of the neglected-deadband model).
+
+    Newton at the gamma of ``start`` with ``p.replace(deadband="respected")``; then continuation
+    both ways (``cont.max_points // 2`` points each).
+    """
+    p = p.replace(deadband="respected")
+    o = newton_orbit(start.x0, start.T, start.gamma, p, solver)
+    if o.status != "ok":
+        return [orbit_row(o, "continuation", "respected")]
+    rows = [orbit_row(o, "continuation", "respected")]
+    for sign in (+1, -1):
+        g2 = o.gamma + sign * 2e-4
+        o2 = newton_orbit(o.x0, o.T, g2, p, solver)
+        if o2.status != "ok":
+            rows.append(orbit_row(o2, "continuation", "respected"))
+            continue
+        br = continue_branch(o, o2, p, solver, cont.ds, cont.max_points // 2, tuple(cont.gamma_bounds),
+                             cont.amplitude_stop, cont.weight_gamma)  # fmt: skip
+        rows += [orbit_row(b, "continuation", "respected") for b in br[1:]]
+    return rows
+
+
+def convergence_rows(p: Parameters, solver: Solver, gammas, orbits: list[Orbit]) -> list[dict]:
+    """Amplitudes at ``gammas`` with the tolerance as set and halved (relative change)."""
+    good = [o for o in orbits if o.status == "ok"]
+    rows = []
+    for g in gammas:
+        if not good:
+            break
+        near = min(good, key=lambda o: abs(o.gamma - g))
+        a = newton_orbit(near.x0, near.T, g, p, solver)
+        b = newton_orbit(a.x0, a.T, g, p, solver.halved()) if a.status == "ok" else a
+        rows.append(
+            {
+                "gamma": g,
+                "rtol": solver.rtol,
+                "amplitude_s": a.amplitude_s,
+                "amplitude_s_halved": b.amplitude_s,
+                "amplitude_theta": a.amplitude_theta,
+                "amplitude_theta_halved": b.amplitude_theta,
+                "rel_change_s": abs(b.amplitude_s - a.amplitude_s) / a.amplitude_s,
+                "rel_change_theta": abs(b.amplitude_theta - a.amplitude_theta) / a.amplitude_theta,
+                "period": a.T,
+                "period_halved": b.T,
+                "status": a.status if a.status != "ok" else b.status,
+            }
+        )
+    return rows
+
+
+def cycle_macros(amp, conv, hidden, runs) -> dict:
+    """Numbers of the cycles section from amplitude.csv, convergence.csv and the hidden search."""
+    nan = float("nan")
+    out: dict[str, object] = {
+        k: nan
+        for k in (
+            "cycles hopf 1 gamma",
+            "cycles hopf 1 period",
+            "cycles hopf 2 gamma",
+            "cycles hopf 2 period",
+            "peak gamma",
+            "peak amp s",
+            "peak amp theta",
+            "peak period",
+            "peak floquet",
+            "cont gamma lo",
+            "cont gamma hi",
+            "max residual",
+            "max trivial err",
+            "max floquet",
+            "min floquet",
+            "resp gamma lo",
+            "resp gamma hi",
+            "resp peak amp s",
+            "brute max rel diff",
+            "brute max t",
+            "brute min t",
+            "conv max rel",
+            "conv rtol",
+        )
+    }
+    out.update({"n stable": 0, "resp n stable": 0, "resp n unstable": 0})
+    hp = amp[amp["method"] == "hopf_point"].sort_values("gamma")
+    for k, (_, r) in enumerate(hp.iterrows(), start=1):
+        out[f"cycles hopf {k} gamma"] = float(r["gamma"])
+        out[f"cycles hopf {k} period"] = float(r["period"])
+    out["n hopf"] = int(len(hp))
+    c = amp[(amp["method"] == "continuation") & (amp["deadband"] == "neglected")]
+    ok = c[c["status"] == "ok"]
+    out["n cont"] = int(len(c))
+    out["n cont ok"] = int(len(ok))
+    out["n cont failed"] = int(len(c) - len(ok))
+    if len(ok):
+        pk = ok.loc[ok["amplitude_s"].idxmax()]
+        out["peak gamma"] = float(pk["gamma"])
+        out["peak amp s"] = float(pk["amplitude_s"])
+        out["peak amp theta"] = float(pk["amplitude_theta"])
+        out["peak period"] = float(pk["period"])
+        out["peak floquet"] = float(pk["max_abs_floquet"])
+        out["cont gamma lo"] = float(ok["gamma"].min())
+        out["cont gamma hi"] = float(ok["gamma"].max())
+        out["max residual"] = float(ok["residual"].max())
+        out["max trivial err"] = float(ok["trivial_multiplier_error"].max())
+        out["n stable"] = int((ok["stable"].astype(str) == "True").sum())
+        out["max floquet"] = float(ok["max_abs_floquet"].max())
+        out["min floquet"] = float(ok["max_abs_floquet"].min())
+    r = amp[(amp["method"] == "continuation") & (amp["deadband"] == "respected") & (amp["status"] == "ok")]
+    out["n respected"] = int(len(r))
+    if len(r):
+        out["resp gamma lo"] = float(r["gamma"].min())
+        out["resp gamma hi"] = float(r["gamma"].max())
+        out["resp peak amp s"] = float(r["amplitude_s"].max())
+        out["resp n stable"] = int((r["stable"].astype(str) == "True").sum())
+        out["resp n unstable"] = int((r["stable"].astype(str) != "True").sum())
+    b = amp[amp["method"] == "brute_force"]
+    out["n brute"] = int(len(b))
+    out["n brute ok"] = int((b["status"] == "ok").sum())
+    if len(b) and len(conv):
+        # shooting at exactly the brute-force gammas (convergence.csv) against the long transients
+        errs = []
+        for _, rb in b[b["status"] == "ok"].iterrows():
+            same = conv[(conv["gamma"] - rb["gamma"]).abs() < 1e-12]
+            if len(same):
+                errs.append(abs(rb["amplitude_s"] - same["amplitude_s"].iloc[0]) / same["amplitude_s"].iloc[0])
+        out["brute max rel diff"] = float(max(errs)) if errs else float("nan")
+        out["brute max t"] = float(b["t_used"].max()) if "t_used" in b else float("nan")
+        out["brute min t"] = float(b["t_used"].min()) if "t_used" in b else float("nan")
+    if len(conv):
+        out["conv max rel"] = float(max(conv["rel_change_s"].max(), conv["rel_change_theta"].max()))
+        out["conv rtol"] = float(conv["rtol"].iloc[0])
+    out["hidden n runs"] = int(len(runs))
+    out["hidden n hidden"] = int((hidden["class"] == "hidden").sum())
+    out["hidden n self"] = int((hidden["class"] == "self-excited").sum())
+    stable_osc = hidden[
+        (hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")
+    ]
+    out["hidden n coexist"] = int(len(stable_osc))
+    return out
