@@ -77,12 +77,12 @@ model:
     omega_0: rpm               # rpm | rad_per_s: omega_0 = 2 pi n_0 / 60 (as used) or omega_0 = n_0 (Table 1 label)
     penstock_length: list      # list | table: l = 192 m (parameter list) or 212 m (Table 2)
     governor_form: derivation  # derivation | printed: mu' = (rho - xi_rho)/T_c, or xi_rho inside chi_rho as in the final printed equation
+    mg_form: currents          # currents | printed: M_G of the balance equation from the steady-state currents, or the paper's closed form
 
 analysis:
   balance:                     # Sec. "Operating modes": Figs. pic_statics, mu_0U, pic_static, PU
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
-    mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
   consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side (issue 7)
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
     spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors

@@ -15,6 +15,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from hpu.model.readings import schema_fragment
+
 REPO_ROOT = Path(__file__).resolve().parents[1]
 SCHEMA_PATH = REPO_ROOT / "workflow" / "schemas" / "config.schema.yaml"
 DEFAULT_CONFIG = REPO_ROOT / "config.yaml"
@@ -25,9 +27,11 @@ class ConfigError(ValueError):
 
 
 def load_schema() -> dict:
-    """The JSON schema of the configuration."""
+    """The JSON schema of the configuration; ``model.reading`` comes from the readings registry (hpu.model.readings)."""
     with open(SCHEMA_PATH) as fh:
-        return yaml.safe_load(fh)
+        schema = yaml.safe_load(fh)
+    schema["properties"]["model"]["properties"]["reading"] = schema_fragment()
+    return schema
 
 
 def _key(path) -> str:

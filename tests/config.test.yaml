@@ -3,7 +3,6 @@ analysis:
   balance:
     statics_gammas: [1.0, 0.9, 0.8, 0.1]
     gamma_grid: {start: 0.1, stop: 1.5, num: 15}
-    mg_form: currents
   consistent:
     gamma_grid: {start: 0.1, stop: 1.5, num: 57}
     spectrum_gammas: [0.4, 1.0]

@@ -12,6 +12,7 @@ from scipy.optimize import brentq
 
 from hpu.model.equations import steady_currents
 from hpu.model.params import Parameters
+from hpu.model.readings import reading
 
 
 def turbine_torque_st(mu_0, p: Parameters):
@@ -97,6 +98,11 @@ def power(U, theta, p: Parameters, form: str = "printed"):
 MG_FORMS = {"currents": generator_torque_st, "printed": generator_torque_printed}
 
 
+def generator_torque_of(p: Parameters, mg_form: str | None = None):
+    """M_G(U, theta, p) of the reading ``mg_form`` (model.reading.mg_form; ``None``: ``p.mg_form``)."""
+    return MG_FORMS[reading("mg_form").check(p.mg_form if mg_form is None else mg_form)]
+
+
 @dataclass(frozen=True)
 class BalanceSolution:
     """Solution of the balance equation at one voltage."""
@@ -108,15 +114,15 @@ class BalanceSolution:
     status: str  # "ok" or the reason for failure
 
 
-def solve_balance(U: float, p: Parameters, mg_form: str = "currents") -> BalanceSolution:
-    """Solve M_T(mu_0) = M_G(U, theta_0) for mu_0 (eq. balance).
+def solve_balance(U: float, p: Parameters, mg_form: str | None = None) -> BalanceSolution:
+    """Solve M_T(mu_0) = M_G(U, theta_0) for mu_0 (eq. balance), M_G of the reading ``mg_form`` (default ``p.mg_form``).
 
     M_T is linear in mu_0, so mu_0 = M_G(U, theta_0) / M_T(1). Where mu_0 falls outside
     [mu_min, mu_max] it is clamped and the balance is attained by theta instead
     (M_T(mu_clamped) = M_G(U, theta)), as the paper describes; the root in theta nearest
     theta_0 on the stable side is taken. If no theta balances, status says so.
     """
-    mg = MG_FORMS[mg_form]
+    mg = generator_torque_of(p, mg_form)
     mu = float(mg(U, p.theta_0, p) / turbine_torque_st(1.0, p))
     if p.mu_min <= mu <= p.mu_max:
         return BalanceSolution(U, mu, p.theta_0, "", "ok")
@@ -159,7 +165,7 @@ def air_gap_power_check(U, theta, p: Parameters) -> dict:
     }
 
 
-def balance_table(gammas, p: Parameters, mg_form: str = "currents"):
+def balance_table(gammas, p: Parameters, mg_form: str | None = None):
     """The balance over a gamma grid (Figs. mu_0U, pic_static, PU and the M_G cross-check).
 
     Columns: gamma, U, mu_0, theta, saturated, status, M_T (at mu_0), M_G_currents and
@@ -189,7 +195,7 @@ def balance_table(gammas, p: Parameters, mg_form: str = "currents"):
     return pd.DataFrame(rows)
 
 
-def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str = "currents"):
+def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str | None = None):
     """Fig. pic_statics: M_G(gamma U_nom, theta) over theta in [0, 2 pi) and the levels M_T(mu_0(gamma)).
 
     Lines i (M_G against theta) and i' (the turbine-torque level at the balance mu_0) for
@@ -198,7 +204,7 @@ def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str = "cu
     """
     import pandas as pd
 
-    mg = MG_FORMS[mg_form]
+    mg = generator_torque_of(p, mg_form)
     theta = np.linspace(0.0, 2 * np.pi, n_theta)
     curves, levels = [], []
     for i, g in enumerate(gammas, start=1):
@@ -210,12 +216,12 @@ def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str = "cu
     return pd.concat(curves, ignore_index=True), pd.DataFrame(levels)
 
 
-def saturation_gammas(p: Parameters, mg_form: str = "currents") -> dict:
+def saturation_gammas(p: Parameters, mg_form: str | None = None) -> dict:
     """The gamma at which mu_0(gamma) reaches mu_max (and mu_min), by bracketing on (0, 3].
 
     mu_0 = M_G(U, theta_0) / M_T(1) rises with U; nan where it never reaches the limit.
     """
-    mg = MG_FORMS[mg_form]
+    mg = generator_torque_of(p, mg_form)
 
     def mu(g):
         return float(mg(g * p.U_nom, p.theta_0, p) / turbine_torque_st(1.0, p))

@@ -289,7 +289,7 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
                  reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
 
 
-def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str = "currents") -> dict:
+def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str | None = None) -> dict:
     """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
 
     The orbit is :func:`cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from hpu.analysis.balance import MG_FORMS, turbine_torque_st
+from hpu.analysis.balance import generator_torque_of, turbine_torque_st
 from hpu.analysis.operating import (
     Spectrum,
     critical_mode,
@@ -100,9 +100,9 @@ class Equilibrium(Spectrum):
     reason: str = ""
 
 
-def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str = "currents", n_grid: int = 4096) -> list[float]:
+def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str | None = None, n_grid: int = 4096) -> list[float]:
     """All theta in [0, 2 pi) with M_G(U, theta) = M_T(mu_0) (eq. balance), by bracketing."""
-    mg = MG_FORMS[mg_form]
+    mg = generator_torque_of(p, mg_form)
     target = turbine_torque_st(mu_0, p)
     grid = np.linspace(0.0, TWO_PI, n_grid + 1)
     g = mg(U, grid, p) - target
@@ -115,7 +115,7 @@ def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str = "currents",
     return roots
 
 
-def find_equilibria(gamma: float, p: Parameters, mg_form: str = "currents", tol: float = 1e-10) -> list[Equilibrium]:
+def find_equilibria(gamma: float, p: Parameters, mg_form: str | None = None, tol: float = 1e-10) -> list[Equilibrium]:
     """Every equilibrium with theta in [0, 2 pi) at U = gamma U_nom, refined and classified.
 
     mu_0 comes from :func:`hpu.analysis.balance.solve_balance` (clamped and balanced by theta where it

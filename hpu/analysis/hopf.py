@@ -65,7 +65,7 @@ class HopfPoint:
         return d
 
 
-def critical_real_part(gamma: float, p: Parameters, mg_form: str = "currents") -> tuple[float, float]:
+def critical_real_part(gamma: float, p: Parameters, mg_form: str | None = None) -> tuple[float, float]:
     """(alpha, omega) of the rightmost complex pair at the operating equilibrium; nan if none."""
     eq = operating_point(gamma, p, mg_form, refined=True)
     if eq.status != "ok":
@@ -74,7 +74,7 @@ def critical_real_part(gamma: float, p: Parameters, mg_form: str = "currents") -
     return lam.real, lam.imag
 
 
-def scan_critical(gammas, p: Parameters, mg_form: str = "currents") -> np.ndarray:
+def scan_critical(gammas, p: Parameters, mg_form: str | None = None) -> np.ndarray:
     """alpha(gamma) of the rightmost complex pair over a grid (array of shape (n, 2): alpha, omega)."""
     return np.array([critical_real_part(float(g), p, mg_form) for g in gammas])
 
@@ -83,7 +83,7 @@ def find_hopf_points(
     p: Parameters,
     gamma_grid,
     xtol: float = 1e-6,
-    mg_form: str = "currents",
+    mg_form: str | None = None,
     h_transversal: float = 1e-5,
     h_forms: float = 1e-4,
 ) -> list[HopfPoint]:
@@ -113,7 +113,7 @@ def find_hopf_points(
 
 
 def hopf_point_at(
-    gamma: float, p: Parameters, mg_form: str = "currents", h_transversal: float = 1e-5, h_forms: float = 1e-4
+    gamma: float, p: Parameters, mg_form: str | None = None, h_transversal: float = 1e-5, h_forms: float = 1e-4
 ) -> HopfPoint:
     """Frequency, transversality and l1 at a crossing gamma (see the module docstring)."""
     eq = operating_point(gamma, p, mg_form, refined=True)
@@ -235,7 +235,7 @@ def predicted_amplitude(hp: HopfPoint, alpha: float) -> dict[str, float]:
     return {n: float(2 * np.sqrt(r2) * abs(qk)) for n, qk in zip(STATE_NAMES, hp.q, strict=True)}
 
 
-def unstable_verdicts(p: Parameters, mg_form: str = "currents") -> dict:
+def unstable_verdicts(p: Parameters, mg_form: str | None = None) -> dict:
     """Stability tests of the operating equilibrium as functions gamma -> bool (True = unstable).
 
     ``eig``: the largest real part of the eigenvalues is positive; ``rh_float``: Routh--Hurwitz on

@@ -139,7 +139,7 @@ class OperatingPoint(Spectrum):
 def operating_point(
     gamma: float,
     p: Parameters,
-    mg_form: str = "currents",
+    mg_form: str | None = None,
     refined: bool = False,
     tol: float = 1e-10,
     P: np.ndarray | None = None,
@@ -152,8 +152,9 @@ def operating_point(
         U / U_nom.
     p : Parameters
         Model parameters (readings included).
-    mg_form : {"currents", "printed"}
-        The generator torque of the balance equation (:data:`hpu.analysis.balance.MG_FORMS`).
+    mg_form : {"currents", "printed"}, optional
+        The generator torque of the balance equation (reading ``model.reading.mg_form``,
+        :func:`hpu.analysis.balance.generator_torque_of`); ``p.mg_form`` by default.
     refined : bool
         Refine the closed-form state by Newton's method (:func:`refine`) to relative residual
         ``tol``; the closed form is returned unchanged when it already meets ``tol``.

@@ -30,6 +30,7 @@ from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian, routh_hurwitz
 from hpu.analysis.operating import instability_intervals, operating_point
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
+from hpu.model.readings import MAP_AXES
 
 #: where the Jacobian is evaluated
 POINTS = {
@@ -108,7 +109,7 @@ def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
     values to those lists (e.g. the configured default T_c and sigma, so that the
     default reading is always a row of the map); numeric lists stay sorted.
     """
-    keys = ("flux", "deadband", "inertia", "T_c", "sigma", "points")
+    keys = (*MAP_AXES, "T_c", "sigma", "points")
     for k in keys:
         if k not in spec or len(spec[k]) == 0:
             raise ValueError(f"analysis.stability.readings_map.{k}: must be a non-empty list, got {spec.get(k)!r}")
@@ -117,10 +118,8 @@ def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
         if v not in spec[k]:
             spec[k] = sorted([*spec[k], v]) if k in ("T_c", "sigma") else [*spec[k], v]
     cases = []
-    for flux, db, inertia, T_c, sigma, point in itertools.product(*(spec[k] for k in keys)):
-        cases.append(
-            {"flux": flux, "deadband": db, "inertia": inertia, "T_c": float(T_c), "sigma": float(sigma), "point": point}
-        )
+    for *readings, T_c, sigma, point in itertools.product(*(spec[k] for k in keys)):
+        cases.append(dict(zip(MAP_AXES, readings, strict=True)) | {"T_c": float(T_c), "sigma": float(sigma), "point": point})
     for i, c in enumerate(cases):
         c["case"] = i
     return cases
@@ -133,13 +132,8 @@ def case_parameters(config: dict, case: dict) -> Parameters:
 
     cfg = apply_overrides(
         config,
-        {
-            "model.reading.flux": case["flux"],
-            "model.reading.deadband": case["deadband"],
-            "model.reading.inertia": case["inertia"],
-            "parameters.governor.T_c": case["T_c"],
-            "parameters.governor.sigma": case["sigma"],
-        },
+        {f"model.reading.{axis}": case[axis] for axis in MAP_AXES}
+        | {"parameters.governor.T_c": case["T_c"], "parameters.governor.sigma": case["sigma"]},
     )
     return build_parameters(cfg)
 

@@ -24,23 +24,21 @@ from __future__ import annotations
 
 import numpy as np
 
-FLUX_READINGS = ("printed", "closed_form")
+from hpu.model.readings import reading
 
 
-def flux_matrices(x_d, x_q, x_ad, x_aq, x_r, x_rd, x_rq, reading: str) -> tuple[np.ndarray, np.ndarray]:
+def flux_matrices(x_d, x_q, x_ad, x_aq, x_r, x_rd, x_rq, flux: str) -> tuple[np.ndarray, np.ndarray]:
     """The matrices D (3x3) and Q (2x2) of (equation_flux) for a reading."""
     a1, a2 = x_d, x_q
     a3, a4 = x_ad**2 / x_r, x_ad / x_r
     a5, a6 = x_ad**2 / x_rd, x_ad / x_rd
     a7 = x_aq**2 / x_rq
-    if reading == "printed":
+    if reading("flux").check(flux) == "printed":
         D = np.array([[a1, 1.0, 1.0], [a3, 1.0, a4], [a5, a6, 1.0 + a6]])
         Q = np.array([[a2, -1.0], [a7, -1.0 - x_aq / x_rq]])
-    elif reading == "closed_form":
+    else:  # closed_form
         D = np.array([[a1, 1.0, 1.0], [a3, 1.0, a4], [a5, a6, 1.0]])
         Q = np.array([[a2, -1.0], [a7, -1.0]])
-    else:
-        raise ValueError(f"model.reading.flux: {reading!r} is not one of {FLUX_READINGS}")
     return D, Q
 
 

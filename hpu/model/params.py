@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from hpu.config import parameter_values
+from hpu.model import readings
 from hpu.model.units import penstock_area
 
 #: The derived quantities in the order of the paper's parameter list, with the
@@ -47,11 +48,9 @@ def omega_0_from(n_0: float, reading: str) -> float:
         and the text ("omega_0 = 14,954 rad/s") use it. ``"rad_per_s"``: the
         Table 1 label taken literally, omega_0 = 142.8 rad/s.
     """
-    if reading == "rpm":
+    if readings.reading("omega_0").check(reading) == "rpm":
         return 2.0 * math.pi * n_0 / 60.0
-    if reading == "rad_per_s":
-        return float(n_0)
-    raise ValueError(f"model.reading.omega_0: {reading!r} is not one of 'rpm', 'rad_per_s'")
+    return float(n_0)
 
 
 def derive_generator_parameters(gen: dict[str, float], omega_0: float, r_rd: float | None = None) -> dict[str, float]:
@@ -220,6 +219,7 @@ class Parameters:
     inertia: str
     D_inv: np.ndarray = field(repr=False, compare=False)  # [i_d, E_q, E_rq] = D_inv @ [psi_d, psi_r, psi_rd]
     Q_inv: np.ndarray = field(repr=False, compare=False)  # [i_q, E_rd] = Q_inv @ [psi_q, psi_rq]
+    mg_form: str = "currents"  # model.reading.mg_form: M_G of the balance equation (hpu.model.readings)
 
     def to_dict(self) -> dict:
         """Scalar parameters and readings as a plain dict (python-control ``params``)."""
@@ -249,13 +249,12 @@ def inertia_constant(J: float, omega_0: float, S_b: float, reading: str) -> floa
         physical J d(omega)/dt = M with s = omega_Delta/omega_0. ``"base_power"``:
         T_J = J omega_0^2 / S_b.
     """
+    reading = readings.reading("inertia").check(reading)
     if reading == "J":
         return J
     if reading == "J_omega_0":
         return J * omega_0
-    if reading == "base_power":
-        return J * omega_0**2 / S_b
-    raise ValueError(f"model.reading.inertia: {reading!r} is not one of 'J', 'J_omega_0', 'base_power'")
+    return J * omega_0**2 / S_b
 
 
 def build_parameters(config: dict) -> Parameters:
@@ -282,15 +281,11 @@ def build_parameters(config: dict) -> Parameters:
     gov = parameter_values(config, "governor")
     base = parameter_values(config, "base")
     omega_0 = omega_0_from(gen["n_0"], reading["omega_0"])
-    if reading["derived"] == "published":
+    if readings.reading("derived").check(reading["derived"]) == "published":
         der = parameter_values(config, "derived")
-    elif reading["derived"] == "recomputed":
-        der = derive_generator_parameters(gen, omega_0)
     else:
-        raise ValueError(f"model.reading.derived: {reading['derived']!r} is not one of 'published', 'recomputed'")
-    length = {"list": tur["l_list"], "table": tur["l_table"]}.get(reading["penstock_length"])
-    if length is None:
-        raise ValueError(f"model.reading.penstock_length: {reading['penstock_length']!r} is not one of 'list', 'table'")
+        der = derive_generator_parameters(gen, omega_0)
+    length = {"list": tur["l_list"], "table": tur["l_table"]}[readings.reading("penstock_length").check(reading["penstock_length"])]
     d = dict(
         omega_0=omega_0,
         r=gen["r"],
@@ -326,6 +321,7 @@ def build_parameters(config: dict) -> Parameters:
         deadband=reading["deadband"],
         governor_form=reading["governor_form"],
         inertia=reading["inertia"],
+        mg_form=readings.reading("mg_form").check(reading["mg_form"]),
     )
     return _with_flux(d)
 

@@ -167,18 +167,8 @@ properties:
     required: [reading]
     properties:
       variant: {enum: [faithful, consistent]}
-      reading:
+      reading:                # generated: hpu.config.load_schema puts hpu.model.readings.schema_fragment() here
         type: object
-        additionalProperties: false
-        required: [flux, deadband, inertia, derived, omega_0, penstock_length, governor_form]
-        properties:
-          flux: {enum: [printed, closed_form]}
-          deadband: {enum: [respected, neglected]}
-          inertia: {enum: [J, J_omega_0, base_power]}
-          derived: {enum: [published, recomputed]}
-          omega_0: {enum: [rpm, rad_per_s]}
-          penstock_length: {enum: [list, table]}
-          governor_form: {enum: [derivation, printed]}
   analysis:
     type: object
     additionalProperties: false
@@ -187,11 +177,10 @@ properties:
       balance:
         type: object
         additionalProperties: false
-        required: [statics_gammas, gamma_grid, mg_form]
+        required: [statics_gammas, gamma_grid]
         properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
-          mg_form: {enum: [currents, printed]}
       consistent:
         description: "comparison of the faithful and consistent variants (hpu.model.consistent.comparison_tables)"
         type: object

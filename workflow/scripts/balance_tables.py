@@ -13,14 +13,14 @@ bal = cfg["analysis"]["balance"]
 p = build_parameters(cfg)
 grid = bal["gamma_grid"]
 gammas = np.linspace(grid["start"], grid["stop"], grid["num"])
-table = balance_table(gammas, p, bal["mg_form"])
-curves, levels = statics_curves(bal["statics_gammas"], p, mg_form=bal["mg_form"])
-sat = saturation_gammas(p, bal["mg_form"])
+table = balance_table(gammas, p)
+curves, levels = statics_curves(bal["statics_gammas"], p)
+sat = saturation_gammas(p)
 write_csv(table, snakemake.output.balance)  # noqa: F821
 write_csv(curves, snakemake.output.curves)  # noqa: F821
 write_csv(levels, snakemake.output.levels)  # noqa: F821
 
-one = balance_table([1.0], p, bal["mg_form"]).iloc[0]
+one = balance_table([1.0], p).iloc[0]
 n_sat = int((table["saturated"].fillna("") != "").sum())
 values = {
     "balance_mu0_gamma_one": one["mu_0"],

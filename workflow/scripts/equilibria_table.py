@@ -16,7 +16,6 @@ from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
 st = cfg["analysis"]["stability"]
-mg_form = cfg["analysis"]["balance"]["mg_form"]
 p = build_parameters(cfg)
 labels = {
     "variant": cfg["model"].get("variant", "faithful"),
@@ -26,7 +25,7 @@ grid = st["gamma_grid"]
 rows = []
 for g in np.linspace(grid["start"], grid["stop"], grid["num"]):
     try:
-        eqs = find_equilibria(float(g), p, mg_form, st["residual_tol"])
+        eqs = find_equilibria(float(g), p, tol=st["residual_tol"])
     except (ValueError, np.linalg.LinAlgError) as exc:  # a per-point failure is a row, not a crash
         rows.append(no_equilibrium_row(float(g), p, labels, f"{type(exc).__name__}: {exc}"))
         continue

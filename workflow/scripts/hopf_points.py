@@ -13,7 +13,6 @@ from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
 hc = cfg["analysis"]["stability"]["hopf"]
-mg_form = cfg["analysis"]["balance"]["mg_form"]
 p = build_parameters(cfg)
 solver = Solver.from_config(cfg["analysis"]["solver"])
 labels = {
@@ -24,7 +23,7 @@ labels = {
 }
 gammas = np.linspace(hc["gamma_grid"]["start"], hc["gamma_grid"]["stop"], hc["gamma_grid"]["num"])
 hps = find_hopf_points(
-    p, gammas, xtol=hc["xtol"], mg_form=mg_form, h_transversal=hc["h_transversal"], h_forms=hc["h_forms"]
+    p, gammas, xtol=hc["xtol"], h_transversal=hc["h_transversal"], h_forms=hc["h_forms"]
 )
 rows = []
 for hp in hps:
@@ -33,7 +32,7 @@ for hp in hps:
     amp = predicted_amplitude(hp, 1e-4)
     row.update({"amp_theta_D_at_alpha_1e-4": amp["theta_D"], "amp_s_at_alpha_1e-4": amp["s"]})
     # the same prediction against a shooting orbit at small alpha (peak-to-peak s; ratio 1 + O(alpha))
-    chk = amplitude_check(hp, p, solver, hc["amplitude_check_epsilon"], mg_form)
+    chk = amplitude_check(hp, p, solver, hc["amplitude_check_epsilon"])
     row.update({f"amp_check_{k}": chk[k] for k in ("alpha", "s_pred", "s_cycle", "ratio", "status")})
     ev, pf = participation_factors(jacobian(hp.x0, hp.gamma * p.U_nom, hp.mu_0, pack(p)))
     row.update({f"pf_{n}": float(v) for n, v in zip(STATE_NAMES, pf[:, critical_mode(ev).index], strict=True)})
@@ -62,5 +61,5 @@ cols = (
     + [f"pf_{n}" for n in STATE_NAMES]
 )
 write_csv(pd.DataFrame(rows, columns=cols), snakemake.output.hopf)  # noqa: F821
-crit = scan_critical(gammas, p, mg_form)
+crit = scan_critical(gammas, p)
 write_csv(pd.DataFrame({"gamma": gammas, "crit_re": crit[:, 0], "crit_im": crit[:, 1]}), snakemake.output.scan)  # noqa: F821
