@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from hpu.analysis.operating import instability_intervals
-from hpu.analysis.readings_map import POINTS, map_cases, run_case, summarize
+from hpu.analysis.readings_map import POINTS, case_overrides, map_cases, run_case, summarize
 from hpu.config import load_config
 
 SPEC = {
@@ -15,6 +15,13 @@ SPEC = {
     "sigma": [1.0],
     "points": list(POINTS),
 }
+
+
+def _parameters_of(cfg):
+    from hpu.config import apply_overrides
+    from hpu.model.params import build_parameters
+
+    return lambda case: build_parameters(apply_overrides(cfg, case_overrides(case)))
 
 
 def test_intervals_from_alpha():
@@ -63,7 +70,7 @@ def test_default_case_matches_hopf_points():
         "T_c": cfg["parameters"]["governor"]["T_c"]["value"],
         "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
     }
-    row = next(r for r in run_case(cfg, case, g) if r["method"] == "eig")
+    row = next(r for r in run_case(case, g, _parameters_of(cfg)) if r["method"] == "eig")
     hps = find_hopf_points(build_parameters(cfg), g)
     # linear interpolation on a grid of step 0.005 against Brent to 1e-6
     assert row["gamma_1"] == pytest.approx(hps[0].gamma, abs=5e-4)
@@ -86,7 +93,7 @@ def test_printed_closed_forms_give_one_wide_interval_by_both_methods():
         "flux": "closed_form", "deadband": "neglected", "inertia": "J", "case": 0, "point": "printed_all",
         "T_c": cfg["parameters"]["governor"]["T_c"]["value"], "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
     }  # fmt: skip
-    rows = run_case(cfg, case, g)
+    rows = run_case(case, g, _parameters_of(cfg))
     step = g[1] - g[0]
     for row in rows:
         assert row["n_intervals"] == 1

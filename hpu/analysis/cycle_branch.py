@@ -16,6 +16,7 @@ import numpy as np
 
 from hpu.analysis.cycles import Orbit, Solver, continue_branch, cycle_near_hopf, newton_orbit
 from hpu.analysis.hopf import find_hopf_points
+from hpu.model.equations import STATE_NAMES
 from hpu.model.params import Parameters
 
 AMPLITUDE_COLUMNS = [
@@ -319,3 +320,25 @@ def cycle_macros(amp, conv, hidden, runs) -> dict:
     ]
     out["hidden n coexist"] = int(len(stable_osc))
     return out
+
+
+def orbits_table(orbits: list[Orbit]):
+    """The converged orbits as a table (results/cycles/orbits.parquet): gamma, period and a point x0 on each."""
+    import pandas as pd
+
+    good = [o for o in orbits if o.status == "ok"]
+    table = pd.DataFrame([o.x0 for o in good], columns=list(STATE_NAMES)) if good else pd.DataFrame(columns=list(STATE_NAMES))
+    table.insert(0, "gamma", [o.gamma for o in good])
+    table.insert(1, "period", np.array([o.T for o in good], float))
+    return table
+
+
+def nearest_cycle(orbits, gamma: float) -> list[tuple[float, float, np.ndarray]]:
+    """The computed cycle nearest ``gamma`` in an orbits table (:func:`orbits_table`), as a start for shooting.
+
+    A list of one (gamma_c, period_c, x_c), or empty when the table is.
+    """
+    if not len(orbits):
+        return []
+    k = int(np.argmin(np.abs(orbits["gamma"].to_numpy() - gamma)))
+    return [(float(orbits.loc[k, "gamma"]), float(orbits.loc[k, "period"]), orbits.loc[k, list(STATE_NAMES)].to_numpy(float))]

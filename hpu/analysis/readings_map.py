@@ -125,23 +125,22 @@ def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
     return cases
 
 
-def case_parameters(config: dict, case: dict) -> Parameters:
-    """The :class:`Parameters` of one case: the config with the case's readings and T_c, sigma."""
-    from hpu.config import apply_overrides
-    from hpu.model.params import build_parameters
-
-    cfg = apply_overrides(
-        config,
-        {f"model.reading.{axis}": case[axis] for axis in MAP_AXES}
-        | {"parameters.governor.T_c": case["T_c"], "parameters.governor.sigma": case["sigma"]},
-    )
-    return build_parameters(cfg)
+def case_overrides(case: dict) -> dict:
+    """The dotted config overrides of one case: its readings (:data:`hpu.model.readings.MAP_AXES`), T_c and sigma."""
+    return {f"model.reading.{axis}": case[axis] for axis in MAP_AXES} | {
+        "parameters.governor.T_c": case["T_c"],
+        "parameters.governor.sigma": case["sigma"],
+    }
 
 
-def run_case(config: dict, case: dict, gammas: np.ndarray) -> list[dict]:
-    """Rows (one per stability method) of one case of the map."""
+def run_case(case: dict, gammas: np.ndarray, parameters_of) -> list[dict]:
+    """Rows (one per stability method) of one case of the map.
+
+    ``parameters_of(case)`` builds the case's :class:`Parameters` (the config with
+    :func:`case_overrides`); a case whose parameters or scan fail gives rows with status "failed".
+    """
     try:
-        p = case_parameters(config, case)
+        p = parameters_of(case)
         scan = stability_scan(gammas, p, case["point"])
     except (ValueError, np.linalg.LinAlgError) as exc:
         return [dict(case, method=m, status="failed", reason=f"{type(exc).__name__}: {exc}") for m in METHODS]
@@ -255,3 +254,32 @@ def vanishing_T_c(p: Parameters, gammas, T_lo: float, T_hi: float, xtol: float =
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if peak(mid) > 0 else (lo, mid)
     return 0.5 * (lo + hi)
+
+
+def calibration_table(p: Parameters, target: tuple[float, float], T_c_grid, gammas):
+    """The calibration of T_c (sigma fixed) to a published interval: the scan, the best T_c and the vanishing T_c.
+
+    Rows of :func:`calibrate_T_c` (kind "scan" and "best") and, where the scan has both unstable and
+    stable T_c, :func:`vanishing_T_c` on a grid four times finer (kind "vanish"); columns sigma,
+    target_1 and target_2 say what was calibrated to what.
+    """
+    import pandas as pd
+
+    res = calibrate_T_c(p, target, T_c_grid, gammas)
+    rows = [dict(r, kind="scan") for r in res["scan"]]
+    rows.append(
+        {"T_c": res["T_c"], "gamma_1": res["gamma_1"], "gamma_2": res["gamma_2"], "error": res["error"], "kind": "best"}
+    )
+    scan = pd.DataFrame(res["scan"])
+    unstable = scan[np.isfinite(scan["gamma_1"])]
+    stable = (
+        scan[~np.isfinite(scan["gamma_1"]) & (scan["T_c"] > unstable["T_c"].max())] if len(unstable) else scan.iloc[0:0]
+    )
+    if len(unstable) and len(stable):
+        fine = np.linspace(gammas[0], gammas[-1], 4 * len(gammas) - 3)
+        T_v = vanishing_T_c(p, fine, unstable["T_c"].max(), stable["T_c"].min())
+        rows.append({"T_c": T_v, "gamma_1": np.nan, "gamma_2": np.nan, "error": np.nan, "kind": "vanish"})
+    df = pd.DataFrame(rows)
+    df["sigma"] = p.sigma
+    df["target_1"], df["target_2"] = target
+    return df

@@ -1,12 +1,10 @@
-"""The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.analysis.cycles."""
+"""The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.analysis.cycle_branch."""
 
-import numpy as np
 import pandas as pd
 
-from hpu.analysis.cycle_branch import Continuation, amplitude_branch, convergence_rows, respected_branch
+from hpu.analysis.cycle_branch import Continuation, amplitude_branch, convergence_rows, orbits_table, respected_branch
 from hpu.analysis.cycles import Solver
 from hpu.io import write_csv, write_parquet
-from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
@@ -18,8 +16,5 @@ good = [o for o in orbits if o.status == "ok"]
 if good and p.deadband != "respected":
     rows += respected_branch(p, solver, cont, max(good, key=lambda o: o.amplitude_s))
 write_csv(pd.DataFrame(rows), snakemake.output.branch)  # noqa: F821
-orb = pd.DataFrame([o.x0 for o in good], columns=list(STATE_NAMES)) if good else pd.DataFrame(columns=list(STATE_NAMES))
-orb.insert(0, "gamma", [o.gamma for o in good])
-orb.insert(1, "period", np.array([o.T for o in good], float))
-write_parquet(orb, snakemake.output.orbits)  # noqa: F821
+write_parquet(orbits_table(orbits), snakemake.output.orbits)  # noqa: F821
 write_csv(pd.DataFrame(convergence_rows(p, solver, an["cycles"]["convergence_gammas"], good)), snakemake.output.convergence)  # noqa: F821

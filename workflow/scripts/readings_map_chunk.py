@@ -3,18 +3,21 @@
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.readings_map import map_cases, run_case
+from hpu.analysis.readings_map import case_overrides, map_cases, run_case
 from hpu.analysis.sweeps import chunk_indices
+from hpu.config import apply_overrides
 from hpu.io import write_csv
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
-rm = cfg["analysis"]["stability"]["readings_map"]
-chunk = int(snakemake.wildcards.chunk)  # noqa: F821
+rm, gov = cfg["analysis"]["stability"]["readings_map"], cfg["parameters"]["governor"]
 gammas = np.linspace(rm["gamma_grid"]["start"], rm["gamma_grid"]["stop"], rm["gamma_grid"]["num"])
-gov = cfg["parameters"]["governor"]
-default = {"T_c": float(gov["T_c"]["value"]), "sigma": float(gov["sigma"]["value"])}  # the default is always a row
-cases = map_cases(rm, include=default)
-chunk_cases = [cases[i] for i in chunk_indices(len(cases), rm["chunks"], chunk, "analysis.stability.readings_map.chunks")]
-rows = [row for case in chunk_cases for row in run_case(cfg, case, gammas)]
+cases = map_cases(rm, include={"T_c": float(gov["T_c"]["value"]), "sigma": float(gov["sigma"]["value"])})  # default a row
+mine = chunk_indices(len(cases), rm["chunks"], int(snakemake.wildcards.chunk), "analysis.stability.readings_map.chunks")  # noqa: F821
+def parameters_of(case):
+    return build_parameters(apply_overrides(cfg, case_overrides(case)))
+
+
+rows = [row for i in mine for row in run_case(cases[i], gammas, parameters_of)]
 write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821
