@@ -16,7 +16,7 @@ from hpu.analysis.cycle_branch import Continuation, branches_from_hopf
 from hpu.analysis.cycles import Solver
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.operating import operating_point
-from hpu.analysis.sweeps import chunk_indices
+from hpu.analysis.sweeps import chunk_indices, gamma_grid
 from hpu.model.params import Parameters
 
 COLUMNS = ("T_c", "gamma", "max_real", "stable", "amplitude_s", "amplitude_theta", "n_hopf", "status", "reason")
@@ -24,8 +24,7 @@ COLUMNS = ("T_c", "gamma", "max_real", "stable", "amplitude_s", "amplitude_theta
 
 def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
     """The gamma and T_c grids of ``analysis.map2d``."""
-    g, t = spec["gamma_grid"], spec["T_c_grid"]
-    return np.linspace(g["start"], g["stop"], g["num"]), np.linspace(t["start"], t["stop"], t["num"])
+    return gamma_grid(spec["gamma_grid"]), gamma_grid(spec["T_c_grid"])
 
 
 def map_row(p: Parameters, T_c: float, gammas: np.ndarray, solver: Solver, cont: Continuation) -> list[dict]:

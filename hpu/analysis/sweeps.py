@@ -1,4 +1,4 @@
-"""Sweeps split into chunks: which tasks a chunk job runs.
+"""Sweeps: their grids, and which tasks a chunk job runs.
 
 A sweep (the readings map, the 2-D map, the transient test of stability, the hidden-oscillation
 search) is a list of independent tasks; Snakemake runs it as ``n_chunks`` jobs (a wildcard per
@@ -7,6 +7,13 @@ cost grows along the list have similar cost.
 """
 
 from __future__ import annotations
+
+import numpy as np
+
+
+def gamma_grid(spec: dict) -> np.ndarray:
+    """A grid {start, stop, num} of the config (e.g. ``analysis.stability.gamma_grid``) as an array."""
+    return np.linspace(spec["start"], spec["stop"], spec["num"])
 
 
 def chunk_indices(n_tasks: int, n_chunks: int, chunk: int, key: str = "chunk") -> list[int]:

@@ -24,7 +24,7 @@ from hpu.analysis.cycles import Solver, newton_orbit, orbit_at_gamma
 from hpu.analysis.equilibria import find_equilibria
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
-from hpu.analysis.sweeps import chunk_indices
+from hpu.analysis.sweeps import chunk_indices, gamma_grid
 from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs
 from hpu.model.params import Parameters
 
@@ -307,6 +307,11 @@ def brute_force_amplitude(
     t = 0.0
     prev = None
     n_steps = 0
+
+    def result(a_s, a_th, status, reason):
+        return {"gamma": gamma, "amplitude_s": a_s, "amplitude_theta": a_th, "t_used": t, "n_steps": n_steps,
+                "status": status, "reason": reason}  # fmt: skip
+
     while t < t_max:
         win = window_periods * period
         tout = np.linspace(chunk - win, chunk, int(400 * window_periods) + 1)
@@ -314,36 +319,12 @@ def brute_force_amplitude(
         n_steps += info["n_steps"]
         t += chunk
         if info["status"] != 0 or not np.all(np.isfinite(X)):
-            return {
-                "gamma": gamma,
-                "amplitude_s": np.nan,
-                "amplitude_theta": np.nan,
-                "t_used": t,
-                "n_steps": n_steps,
-                "status": "failed",
-                "reason": info["reason"],
-            }
+            return result(np.nan, np.nan, "failed", info["reason"])
         a_s, a_th = float(np.ptp(X[:, 1])), float(np.ptp(X[:, 0]))
         if prev is not None and abs(a_s - prev) <= rel_change * max(a_s, 1e-300):
-            return {
-                "gamma": gamma,
-                "amplitude_s": a_s,
-                "amplitude_theta": a_th,
-                "t_used": t,
-                "n_steps": n_steps,
-                "status": "ok",
-                "reason": "",
-            }
+            return result(a_s, a_th, "ok", "")
         prev = a_s
-    return {
-        "gamma": gamma,
-        "amplitude_s": a_s,
-        "amplitude_theta": a_th,
-        "t_used": t,
-        "n_steps": n_steps,
-        "status": "not converged",
-        "reason": f"amplitude still changing by > {rel_change:g} at t_max = {t_max:g} s",
-    }
+    return result(a_s, a_th, "not converged", f"amplitude still changing by > {rel_change:g} at t_max = {t_max:g} s")
 
 
 # --------------------------------------------------------------------------------------
@@ -435,9 +416,8 @@ class StabilityTest:
 
     @classmethod
     def from_config(cls, st: dict) -> "StabilityTest":
-        g = st["gamma_grid"]
         return cls(
-            gammas=tuple(float(x) for x in np.linspace(g["start"], g["stop"], g["num"])),
+            gammas=tuple(float(x) for x in gamma_grid(st["gamma_grid"])),
             deadbands=tuple(st["deadbands"]),
             delta=st["delta"],
             radius_factors=tuple(st["radius_factors"]),

@@ -17,6 +17,7 @@ import numpy as np
 
 from hpu.config import parameter_values
 from hpu.model import readings
+from hpu.model.flux import flux_matrices
 from hpu.model.units import penstock_area
 
 #: The derived quantities in the order of the paper's parameter list, with the
@@ -327,7 +328,5 @@ def build_parameters(config: dict) -> Parameters:
 
 
 def _with_flux(d: dict) -> Parameters:
-    from hpu.model.flux import flux_matrices
-
     D, Q = flux_matrices(d["x_d"], d["x_q"], d["x_ad"], d["x_aq"], d["x_r"], d["x_rd"], d["x_rq"], d["flux"])
     return Parameters(**d, D_inv=np.linalg.inv(D), Q_inv=np.linalg.inv(Q))

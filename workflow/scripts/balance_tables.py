@@ -3,6 +3,7 @@
 import numpy as np
 
 from hpu.analysis.balance import balance_macros, balance_table, statics_curves
+from hpu.analysis.sweeps import gamma_grid
 from hpu.io import write_csv, write_text
 from hpu.model.params import build_parameters
 from hpu.report.tex import macros, tabular
@@ -10,7 +11,7 @@ from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
 bal, p = cfg["analysis"]["balance"], build_parameters(cfg)
-table = balance_table(np.linspace(bal["gamma_grid"]["start"], bal["gamma_grid"]["stop"], bal["gamma_grid"]["num"]), p)
+table = balance_table(gamma_grid(bal["gamma_grid"]), p)
 curves, levels = statics_curves(bal["statics_gammas"], p)
 for df, out in ((table, "balance"), (curves, "curves"), (levels, "levels")):
     write_csv(df, snakemake.output[out])  # noqa: F821

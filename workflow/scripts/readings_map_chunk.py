@@ -1,10 +1,9 @@
 """One chunk of the readings map (results/stability/readings_map/chunk_{i}.csv). Thin: calls hpu.analysis.readings_map."""
 
-import numpy as np
 import pandas as pd
 
 from hpu.analysis.readings_map import case_overrides, map_cases, run_case
-from hpu.analysis.sweeps import chunk_indices
+from hpu.analysis.sweeps import chunk_indices, gamma_grid
 from hpu.config import apply_overrides
 from hpu.io import write_csv
 from hpu.model.params import build_parameters
@@ -12,7 +11,7 @@ from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
 rm, gov = cfg["analysis"]["stability"]["readings_map"], cfg["parameters"]["governor"]
-gammas = np.linspace(rm["gamma_grid"]["start"], rm["gamma_grid"]["stop"], rm["gamma_grid"]["num"])
+gammas = gamma_grid(rm["gamma_grid"])
 cases = map_cases(rm, include={"T_c": float(gov["T_c"]["value"]), "sigma": float(gov["sigma"]["value"])})  # default a row
 mine = chunk_indices(len(cases), rm["chunks"], int(snakemake.wildcards.chunk), "analysis.stability.readings_map.chunks")  # noqa: F821
 def parameters_of(case):
