@@ -24,7 +24,7 @@ def _parameters_of(cfg):
     return lambda case: build_parameters(apply_overrides(cfg, case_overrides(case)))
 
 
-def test_intervals_from_alpha():
+def test_instability_intervals_from_alpha():
     g = np.linspace(0.0, 1.0, 11)
     alpha = -(g - 0.25) * (g - 0.55)  # positive on (0.25, 0.55)
     ((lo, hi),) = instability_intervals(g, alpha)
@@ -36,7 +36,7 @@ def test_intervals_from_alpha():
     assert summarize(instability_intervals(g, np.ones(11)), g)["verdict"] == "all_unstable"
 
 
-def test_intervals_from_flags():
+def test_instability_intervals_from_flags():
     g = np.linspace(0.0, 1.0, 11)
     f = (g > 0.25) & (g < 0.55)
     assert instability_intervals(g, f) == [(pytest.approx(0.25), pytest.approx(0.55))]

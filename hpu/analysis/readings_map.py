@@ -1,7 +1,8 @@
 """The readings map: the instability interval [gamma_1, gamma_2] of the operating
 equilibrium over the choices the paper leaves open.
 
-A *case* is one combination of
+A *case* is one combination of the reading axes of the registry
+(:data:`hpu.model.readings.MAP_AXES`),
 
 * the flux-equation reading (``model.reading.flux``: printed | closed_form),
 * the deadband treatment (``model.reading.deadband``: respected | neglected),

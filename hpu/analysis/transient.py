@@ -11,6 +11,9 @@
   equilibrium, integrate 1000 s, and ask whether the trajectory leaves a neighbourhood.
 * :func:`brute_force_amplitude` waits for the oscillation by a long transient (the
   cross-check of the periodic orbits of :mod:`hpu.analysis.cycles`).
+
+The search for coexisting (hidden) attractors, which builds on :func:`classify_end` and
+:func:`confirm_cycle`, is in :mod:`hpu.analysis.hidden`.
 """
 
 from __future__ import annotations
