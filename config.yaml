@@ -68,7 +68,7 @@ parameters:
     z:       {value: 0.0006, unit: p.u., source: "paper Sec. governor: deadband 30 mHz; 30 mHz / 50 Hz = 0.0006", note: "The faithful z = 0.002 (printed) corresponds to 100 mHz. Only used with model.reading.deadband = respected."}
 
 model:
-  variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model (issue 7)
+  variant: faithful           # faithful | consistent: the paper's model (with the readings below) or the dimensionally consistent per-unit model
   reading:
     flux: closed_form          # printed | closed_form: psi_rd, psi_rq equations as printed, or as implied by the paper's closed-form inverses (X_d ... P_rq)
     deadband: neglected        # respected | neglected: chi_s with the deadband z, or chi_s(s) = s as in the paper's Jacobian (j_92 = 1/T_c)
@@ -77,12 +77,12 @@ model:
     omega_0: rpm               # rpm | rad_per_s: omega_0 = 2 pi n_0 / 60 (as used) or omega_0 = n_0 (Table 1 label)
     penstock_length: list      # list | table: l = 192 m (parameter list) or 212 m (Table 2)
     governor_form: derivation  # derivation | printed: mu' = (rho - xi_rho)/T_c, or xi_rho inside chi_rho as in the final printed equation
+    mg_form: currents          # currents | printed: M_G of the balance equation from the steady-state currents, or the paper's closed form
 
 analysis:
   balance:                     # Sec. "Operating modes": Figs. pic_statics, mu_0U, pic_static, PU
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
-    mg_form: currents          # currents | printed: M_G from the steady-state currents, or the paper's closed form
   consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side (issue 7)
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
     spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors
@@ -173,7 +173,7 @@ analysis:
       t_end: 6000.0
       rtol: 1.0e-8
       n_chunks: 4
-  auto07p:                     # issue 8: cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
+  auto07p:                     # cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
     in_report: auto            # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)
       default: {}

@@ -32,12 +32,14 @@ import numpy as np
 from tqdm import tqdm
 
 from hpu.analysis.balance import power, solve_balance
-from hpu.analysis.cycles import cycle_at_gamma
+from hpu.analysis.cycle_branch import Continuation, cycles_at_gammas
+from hpu.analysis.cycles import Solver
 from hpu.analysis.equilibria import find_equilibria
 from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.operating import operating_point
 from hpu.analysis.transient import simulate
 from hpu.config import LIFT_ENV, ConfigError, load_config_with_overlay, load_schema
-from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_state
+from hpu.model.equations import STATE_NAMES, pack
 from hpu.model.params import build_parameters, derivation_table
 from hpu.report.plots import figure, save_figure
 
@@ -127,10 +129,10 @@ def _parameters(args):
     return build_parameters(args.cfg)
 
 
-def _operating_balance(args, p):
-    """The balance at ``args.gamma``, refused with one line when no operating equilibrium exists."""
+def _operating_point(args, p):
+    """The operating point at ``args.gamma``, refused with one line when no operating equilibrium exists."""
 
-    b = solve_balance(args.gamma * p.U_nom, p)
+    b = operating_point(args.gamma, p)
     if b.status != "ok":
         raise UsageError(f"--gamma {args.gamma}: no operating equilibrium: {b.status}")
     return b
@@ -167,10 +169,8 @@ def cmd_balance(args):
 def cmd_eig(args):
 
     p = _parameters(args)
-    U = args.gamma * p.U_nom
-    b = _operating_balance(args, p)
-    x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
-    J = jacobian(x, U, b.mu_0, pack(p))
+    b = _operating_point(args, p)
+    J = b.jacobian()
     if not np.all(np.isfinite(J)):
         raise UsageError(
             f"--gamma {args.gamma}: the Jacobian at the operating equilibrium is not finite "
@@ -273,13 +273,13 @@ def cmd_simulate(args):
         )
     p = _parameters(args)
     P = pack(p)
-    U = args.gamma * p.U_nom
-    b = _operating_balance(args, p)
+    b = _operating_point(args, p)
+    U = b.U
     tc = args.cfg["analysis"]["transients"]
     if args.paper_start:
         x = np.array(tc["initial_state"], float)
     else:
-        x = steady_state(U, b.theta - p.theta_0, b.mu_0, p)
+        x = b.x.copy()
         x[1] += args.ds
     atol = args.cfg["analysis"]["solver"]["rtol"] * np.array(args.cfg["analysis"]["solver"]["state_scale"])
     n_chunks = max(1, int(np.ceil(args.t_end / 100.0)))
@@ -316,7 +316,9 @@ def cmd_simulate(args):
 @command("cycle", "the periodic orbit of the operating equilibrium's branch at gamma, with Floquet multipliers")
 def cmd_cycle(args):
 
-    o = cycle_at_gamma(args.cfg, args.gamma)
+    an = args.cfg["analysis"]
+    solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+    o = cycles_at_gammas(_parameters(args), solver, cont, [args.gamma])[0]
     if o is None or o.status != "ok":
         reason = "no converged orbit on the branch" if o is None else o.reason
         raise UsageError(f"no periodic orbit at gamma = {args.gamma}: {reason}")

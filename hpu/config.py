@@ -24,6 +24,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from hpu.model.readings import schema_fragment
+
 #: The file the CLI and :func:`load_config` read by default, in the working directory.
 DEFAULT_CONFIG = "config.yaml"
 
@@ -122,8 +124,11 @@ def schema_path() -> Path:
 
 @functools.cache
 def load_schema() -> dict:
-    """The JSON schema of the configuration (the one place it is loaded)."""
-    return load_yaml(schema_path().read_text(encoding="utf-8"), "the schema")
+    """The JSON schema of the configuration (the one place it is loaded); ``model.reading`` comes from
+    the readings registry (:mod:`hpu.model.readings`)."""
+    schema = load_yaml(schema_path().read_text(encoding="utf-8"), "the schema")
+    schema["properties"]["model"]["properties"]["reading"] = schema_fragment()
+    return schema
 
 
 def _is_integer(checker, instance) -> bool:

@@ -26,9 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hpu.analysis.balance import solve_balance
+from hpu.analysis.hopf import HopfPoint, critical_real_part, predicted_amplitude
 from hpu.analysis.integrator import flow_and_monodromy, integrate
-from hpu.model.equations import jacobian, pack, rhs, steady_state
+from hpu.analysis.operating import critical_mode, operating_point
+from hpu.model.equations import pack, rhs
 from hpu.model.params import Parameters
 
 
@@ -72,25 +73,6 @@ class Solver:
             self.fd_gamma,
             self.samples_per_period,
         )
-
-
-@dataclass(frozen=True)
-class OperatingPoint:
-    """The operating equilibrium theta = theta_0 at U = gamma U_nom (Sec. "Operating modes")."""
-
-    gamma: float
-    U: float
-    mu_0: float
-    x_eq: np.ndarray
-    status: str
-
-
-def operating_point(gamma: float, p: Parameters) -> OperatingPoint:
-    """U, mu_0 from the balance equation (eq. balance), and the equilibrium theta_D = 0."""
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p)
-    theta_D = bal.theta - p.theta_0 if np.isfinite(bal.theta) else 0.0
-    return OperatingPoint(gamma, U, bal.mu_0, steady_state(U, theta_D, bal.mu_0, p), bal.status)
 
 
 @dataclass
@@ -148,7 +130,7 @@ def _gamma_column(z, T, gamma, p, P, solver):
     S = solver.scale
     out = []
     for g in (gamma + h, gamma - h):
-        op = operating_point(g, p)
+        op = operating_point(g, p, P=P)
         xT, info = _flow(z * S, T, op.U, op.mu_0, P, solver)
         out.append((xT - z * S) / S)
     return (out[0] - out[1]) / (2 * h)
@@ -247,31 +229,6 @@ def newton_orbit(x0, T, gamma, p: Parameters, solver: Solver, P=None, x_ref=None
     return _finalize(orbit, P, solver) if orbit.status == "ok" else orbit
 
 
-def critical_pair(gamma: float, p: Parameters, P=None):
-    """The eigenvalue of largest real part (Im > 0) at the operating equilibrium, and its eigenvector."""
-    P = pack(p) if P is None else P
-    op = operating_point(gamma, p)
-    ev, V = np.linalg.eig(jacobian(op.x_eq, op.U, op.mu_0, P))
-    mask = ev.imag > 1e-6
-    i = np.flatnonzero(mask)[np.argmax(ev.real[mask])]
-    return ev[i], V[:, i], op
-
-
-def find_hopf_points(p: Parameters, gamma_lo: float, gamma_hi: float, num: int, tol: float = 1e-10):
-    """Hopf points of the operating equilibrium on [gamma_lo, gamma_hi], as branch starts.
-
-    A thin view of :func:`hpu.analysis.hopf.find_hopf_points` (the stability stage owns the Hopf
-    analysis): a list of (gamma_H, omega_H, direction), direction +1 where the equilibrium
-    loses stability as gamma increases.
-    """
-    from hpu.analysis.hopf import find_hopf_points as hopf_points
-
-    return [
-        (h.gamma, h.omega, 1 if h.direction == "gain" else -1)
-        for h in hopf_points(p, np.linspace(gamma_lo, gamma_hi, num), xtol=tol)
-    ]
-
-
 def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: float, P=None) -> Orbit:
     """The first orbit off a Hopf point: gamma free, amplitude ``epsilon`` along the critical eigenvector.
 
@@ -281,7 +238,9 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
     """
     P = pack(p) if P is None else P
     S = solver.scale
-    lam, v, op = critical_pair(gamma_H, p, P)
+    op = operating_point(gamma_H, p, P=P)
+    mode = critical_mode(op.jacobian(), vectors="right")
+    lam, v = mode.eigenvalue, mode.right
     v = v / S
     # rotate v so that Re v is orthogonal to Im v
     a, b = v.real, v.imag
@@ -290,7 +249,7 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
     er, ei = v.real / np.linalg.norm(v.real), v.imag / np.linalg.norm(v.imag)
 
     def z_eq(g):
-        return operating_point(g, p).x_eq / S
+        return operating_point(g, p).x / S
 
     gamma = gamma_H
     z = z_eq(gamma) + epsilon * er
@@ -328,6 +287,33 @@ def cycle_near_hopf(gamma_H: float, p: Parameters, solver: Solver, epsilon: floa
             return _finalize(orbit, P, solver)
     return Orbit(float(gamma), z * S, float(T), op.U, op.mu_0, status="failed",
                  reason="Newton (Hopf start): no convergence", n_newton=it)  # fmt: skip
+
+
+def amplitude_check(hp: HopfPoint, p: Parameters, solver, epsilon: float, mg_form: str | None = None) -> dict:
+    """Normal-form amplitude against a periodic orbit computed by shooting, near ``hp``.
+
+    The orbit is :func:`cycle_near_hopf` (gamma free, amplitude ``epsilon`` in the
+    scaled units of ``solver`` along the critical eigenvector); alpha = Re lambda is evaluated at
+    its gamma and :func:`hpu.analysis.hopf.predicted_amplitude` at that alpha. The ratio predicted / computed
+    peak-to-peak of s is 1 + O(alpha).
+
+    Returns a dict with alpha, the peak-to-peak s of the prediction and of the orbit, their
+    ratio, and status/reason of the orbit (nan values where it failed).
+    """
+    o = cycle_near_hopf(hp.gamma, p, solver, epsilon)
+    if o.status != "ok":
+        nan = float("nan")
+        return {"alpha": nan, "s_pred": nan, "s_cycle": nan, "ratio": nan, "status": o.status, "reason": o.reason}
+    alpha = critical_real_part(o.gamma, p, mg_form)[0]
+    s_pred = 2 * predicted_amplitude(hp, alpha)["s"]
+    return {
+        "alpha": float(alpha),
+        "s_pred": float(s_pred),
+        "s_cycle": float(o.amplitude_s),
+        "ratio": float(s_pred / o.amplitude_s),
+        "status": "ok",
+        "reason": "",
+    }
 
 
 def _unknowns(orbit: Orbit, solver: Solver) -> np.ndarray:
@@ -440,7 +426,7 @@ def continue_branch(
         f_ref_orbit = orbit
         # near a Hopf point the branch turns vertically in (gamma, amplitude): shrink the
         # step with the distance from the equilibrium so the amplitude reaches zero
-        a_dist = np.linalg.norm(z - operating_point(gamma, p).x_eq / S)
+        a_dist = np.linalg.norm(z - operating_point(gamma, p).x / S)
         step = max(min(ds, step * 1.5, 0.25 * a_dist), ds_min)
         prev = branch[-2]
         a_max = max(o.amplitude_s for o in branch if o.status == "ok")
@@ -457,299 +443,6 @@ def continue_branch(
         if orbit.amplitude_s < amplitude_stop:
             break
     return branch
-
-
-# --------------------------------------------------------------------------------------
-# Pipeline entry points (called by workflow/scripts; config in, tables out)
-# --------------------------------------------------------------------------------------
-
-AMPLITUDE_COLUMNS = [
-    "gamma",
-    "period",
-    "amplitude_s",
-    "amplitude_theta",
-    "max_abs_floquet",
-    "stable",
-    "method",
-    "status",
-    "reason",
-    "deadband",
-    "residual",
-    "trivial_multiplier_error",
-]
-
-
-def _params(config: dict, deadband: str | None = None) -> Parameters:
-    from hpu.config import apply_overrides
-    from hpu.model.params import build_parameters
-
-    if deadband is not None:
-        config = apply_overrides(config, {"model.reading.deadband": deadband})
-    return build_parameters(config)
-
-
-def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
-    """One row of results/cycles/amplitude.csv."""
-    ok = o.status == "ok"
-    return {
-        "gamma": o.gamma,
-        "period": o.T if ok else np.nan,
-        "amplitude_s": o.amplitude_s,
-        "amplitude_theta": o.amplitude_theta,
-        "max_abs_floquet": o.max_abs_floquet if ok else np.nan,
-        "stable": o.stable if ok else None,
-        "method": method,
-        "status": o.status,
-        "reason": o.reason,
-        "deadband": deadband,
-        "residual": o.residual,
-        "trivial_multiplier_error": abs(o.trivial_multiplier - 1.0) if ok else np.nan,
-    }
-
-
-def amplitude_branch(config: dict) -> tuple[list[dict], list[tuple], list[Orbit]]:
-    """The cycle branch of the operating equilibrium, from its first Hopf point, by continuation.
-
-    One branch is continued from each Hopf point (column ``branch``); both should join the
-    two Hopf points, and each resolves the steep end near its own start best.
-    Returns (rows, hopf_points, orbits).
-    """
-    cc = config["analysis"]["cycles"]
-    solver = Solver.from_config(config["analysis"]["solver"])
-    deadband = config["model"]["reading"]["deadband"]
-    p = _params(config)
-    hs = cc["hopf_search"]
-    hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
-    rows: list[dict] = []
-    orbits: list[Orbit] = []
-    for g, om, _direction in hopf:
-        rows.append(
-            {
-                "gamma": g,
-                "period": 2 * np.pi / om,
-                "amplitude_s": 0.0,
-                "amplitude_theta": 0.0,
-                "max_abs_floquet": 1.0,
-                "stable": None,
-                "method": "hopf_point",
-                "status": "ok",
-                "reason": "eigenvalues of the equilibrium",
-                "deadband": deadband,
-                "residual": np.nan,
-                "trivial_multiplier_error": np.nan,
-            }
-        )
-    if not hopf:
-        rows.append(
-            {c: np.nan for c in AMPLITUDE_COLUMNS}
-            | {
-                "method": "continuation",
-                "status": "no branch",
-                "reason": f"no Hopf point of the operating equilibrium on gamma in [{hs['start']}, {hs['stop']}]",
-                "deadband": deadband,
-                "stable": None,
-            }
-        )
-        return rows, hopf, orbits
-    # one branch from each Hopf point (each covers the steep end near its own start best)
-    e1, e2 = cc["start_amplitudes"]
-    for k, (g_start, _, _) in enumerate(hopf):
-        o1, o2 = cycle_near_hopf(g_start, p, solver, e1), cycle_near_hopf(g_start, p, solver, e2)
-        if o1.status != "ok" or o2.status != "ok":
-            rows.append(orbit_row(o1 if o1.status != "ok" else o2, "continuation", deadband) | {"branch": k + 1})
-            continue
-        br = continue_branch(
-            o1,
-            o2,
-            p,
-            solver,
-            cc["ds"],
-            cc["max_points"],
-            tuple(cc["gamma_bounds"]),
-            cc["amplitude_stop"],
-            cc["weight_gamma"],
-        )
-        orbits += br
-        rows += [orbit_row(o, "continuation", deadband) | {"branch": k + 1} for o in br]
-    return rows, hopf, orbits
-
-
-def cycles_at_gammas(config: dict, gammas) -> list[Orbit | None]:
-    """The periodic orbits of the operating equilibrium's branch at each of ``gammas``.
-
-    Continues the branch from the Hopf points once (:func:`amplitude_branch`), takes the
-    converged orbit nearest each gamma and corrects it by shooting at that gamma
-    (:func:`newton_orbit`). None where the branch has no converged orbit.
-    """
-    _, _, orbits = amplitude_branch(config)
-    ok = [o for o in orbits if o.status == "ok"]
-    if not ok:
-        return [None for _ in gammas]
-    p = _params(config)
-    solver = Solver.from_config(config["analysis"]["solver"])
-    out = []
-    for gamma in gammas:
-        near = min(ok, key=lambda o: abs(o.gamma - gamma))
-        out.append(newton_orbit(near.x0, near.T, float(gamma), p, solver))
-    return out
-
-
-def cycle_at_gamma(config: dict, gamma: float) -> Orbit | None:
-    """The periodic orbit of the operating equilibrium's branch at ``gamma`` (:func:`cycles_at_gammas`)."""
-    return cycles_at_gammas(config, [gamma])[0]
-
-
-def respected_branch(config: dict, start: Orbit) -> list[dict]:
-    """Cycles with the deadband respected, from ``start`` (a cycle of the neglected-deadband model).
-
-    Newton at the gamma of ``start`` with the deadband model; then continuation both ways.
-    """
-    cc = config["analysis"]["cycles"]
-    solver = Solver.from_config(config["analysis"]["solver"])
-    p = _params(config, "respected")
-    o = newton_orbit(start.x0, start.T, start.gamma, p, solver)
-    if o.status != "ok":
-        return [orbit_row(o, "continuation", "respected")]
-    rows = [orbit_row(o, "continuation", "respected")]
-    for sign in (+1, -1):
-        g2 = o.gamma + sign * 2e-4
-        o2 = newton_orbit(o.x0, o.T, g2, p, solver)
-        if o2.status != "ok":
-            rows.append(orbit_row(o2, "continuation", "respected"))
-            continue
-        br = continue_branch(
-            o,
-            o2,
-            p,
-            solver,
-            cc["ds"],
-            cc["max_points"] // 2,
-            tuple(cc["gamma_bounds"]),
-            cc["amplitude_stop"],
-            cc["weight_gamma"],
-        )
-        rows += [orbit_row(b, "continuation", "respected") for b in br[1:]]
-    return rows
-
-
-def convergence_rows(config: dict, orbits: list[Orbit]) -> list[dict]:
-    """Amplitudes at ``convergence_gammas`` with the tolerance as set and halved (relative change)."""
-    solver = Solver.from_config(config["analysis"]["solver"])
-    p = _params(config)
-    good = [o for o in orbits if o.status == "ok"]
-    rows = []
-    for g in config["analysis"]["cycles"]["convergence_gammas"]:
-        if not good:
-            break
-        near = min(good, key=lambda o: abs(o.gamma - g))
-        a = newton_orbit(near.x0, near.T, g, p, solver)
-        b = newton_orbit(a.x0, a.T, g, p, solver.halved()) if a.status == "ok" else a
-        rows.append(
-            {
-                "gamma": g,
-                "rtol": solver.rtol,
-                "amplitude_s": a.amplitude_s,
-                "amplitude_s_halved": b.amplitude_s,
-                "amplitude_theta": a.amplitude_theta,
-                "amplitude_theta_halved": b.amplitude_theta,
-                "rel_change_s": abs(b.amplitude_s - a.amplitude_s) / a.amplitude_s,
-                "rel_change_theta": abs(b.amplitude_theta - a.amplitude_theta) / a.amplitude_theta,
-                "period": a.T,
-                "period_halved": b.T,
-                "status": a.status if a.status != "ok" else b.status,
-            }
-        )
-    return rows
-
-
-def cycle_macros(amp, conv, hidden, runs) -> dict:
-    """Numbers of the cycles section from amplitude.csv, convergence.csv and the hidden search."""
-    nan = float("nan")
-    out: dict[str, object] = {
-        k: nan
-        for k in (
-            "cycles hopf 1 gamma",
-            "cycles hopf 1 period",
-            "cycles hopf 2 gamma",
-            "cycles hopf 2 period",
-            "peak gamma",
-            "peak amp s",
-            "peak amp theta",
-            "peak period",
-            "peak floquet",
-            "cont gamma lo",
-            "cont gamma hi",
-            "max residual",
-            "max trivial err",
-            "max floquet",
-            "min floquet",
-            "resp gamma lo",
-            "resp gamma hi",
-            "resp peak amp s",
-            "brute max rel diff",
-            "brute max t",
-            "brute min t",
-            "conv max rel",
-            "conv rtol",
-        )
-    }
-    out.update({"n stable": 0, "resp n stable": 0, "resp n unstable": 0})
-    hp = amp[amp["method"] == "hopf_point"].sort_values("gamma")
-    for k, (_, r) in enumerate(hp.iterrows(), start=1):
-        out[f"cycles hopf {k} gamma"] = float(r["gamma"])
-        out[f"cycles hopf {k} period"] = float(r["period"])
-    out["n hopf"] = int(len(hp))
-    c = amp[(amp["method"] == "continuation") & (amp["deadband"] == "neglected")]
-    ok = c[c["status"] == "ok"]
-    out["n cont"] = int(len(c))
-    out["n cont ok"] = int(len(ok))
-    out["n cont failed"] = int(len(c) - len(ok))
-    if len(ok):
-        pk = ok.loc[ok["amplitude_s"].idxmax()]
-        out["peak gamma"] = float(pk["gamma"])
-        out["peak amp s"] = float(pk["amplitude_s"])
-        out["peak amp theta"] = float(pk["amplitude_theta"])
-        out["peak period"] = float(pk["period"])
-        out["peak floquet"] = float(pk["max_abs_floquet"])
-        out["cont gamma lo"] = float(ok["gamma"].min())
-        out["cont gamma hi"] = float(ok["gamma"].max())
-        out["max residual"] = float(ok["residual"].max())
-        out["max trivial err"] = float(ok["trivial_multiplier_error"].max())
-        out["n stable"] = int((ok["stable"].astype(str) == "True").sum())
-        out["max floquet"] = float(ok["max_abs_floquet"].max())
-        out["min floquet"] = float(ok["max_abs_floquet"].min())
-    r = amp[(amp["method"] == "continuation") & (amp["deadband"] == "respected") & (amp["status"] == "ok")]
-    out["n respected"] = int(len(r))
-    if len(r):
-        out["resp gamma lo"] = float(r["gamma"].min())
-        out["resp gamma hi"] = float(r["gamma"].max())
-        out["resp peak amp s"] = float(r["amplitude_s"].max())
-        out["resp n stable"] = int((r["stable"].astype(str) == "True").sum())
-        out["resp n unstable"] = int((r["stable"].astype(str) != "True").sum())
-    b = amp[amp["method"] == "brute_force"]
-    out["n brute"] = int(len(b))
-    out["n brute ok"] = int((b["status"] == "ok").sum())
-    if len(b) and len(conv):
-        # shooting at exactly the brute-force gammas (convergence.csv) against the long transients
-        errs = []
-        for _, rb in b[b["status"] == "ok"].iterrows():
-            same = conv[(conv["gamma"] - rb["gamma"]).abs() < 1e-12]
-            if len(same):
-                errs.append(abs(rb["amplitude_s"] - same["amplitude_s"].iloc[0]) / same["amplitude_s"].iloc[0])
-        out["brute max rel diff"] = float(max(errs)) if errs else float("nan")
-        out["brute max t"] = float(b["t_used"].max()) if "t_used" in b else float("nan")
-        out["brute min t"] = float(b["t_used"].min()) if "t_used" in b else float("nan")
-    if len(conv):
-        out["conv max rel"] = float(max(conv["rel_change_s"].max(), conv["rel_change_theta"].max()))
-        out["conv rtol"] = float(conv["rtol"].iloc[0])
-    out["hidden n runs"] = int(len(runs))
-    out["hidden n hidden"] = int((hidden["class"] == "hidden").sum())
-    out["hidden n self"] = int((hidden["class"] == "self-excited").sum())
-    stable_osc = hidden[
-        (hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")
-    ]
-    out["hidden n coexist"] = int(len(stable_osc))
-    return out
 
 
 def orbit_at_gamma(x0, T, gamma_from: float, gamma_to: float, p: Parameters, solver: Solver, n_sub: int = 8, P=None):
