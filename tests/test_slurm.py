@@ -21,7 +21,7 @@ import pytest
 
 from .e2e import REPO, SNAKEMAKE, TEST_CONFIG, copy_repo, env_for, result_files, snakemake
 
-pytestmark = pytest.mark.slurm
+pytestmark = [pytest.mark.slurm, pytest.mark.e2e]  # e2e too: `-m "not e2e"` leaves it out
 
 _spec = importlib.util.spec_from_file_location("localcluster", REPO / "tools" / "slurm" / "localcluster.py")
 localcluster = sys.modules.setdefault("localcluster", importlib.util.module_from_spec(_spec))

@@ -101,10 +101,16 @@ def _binary(name: str) -> str:
     raise ClusterUnavailable(f"{name} not found: install the Debian packages slurm-wlm and munge")
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def _free_ports(n: int) -> tuple[int, ...]:
+    """``n`` distinct TCP ports free on localhost now (held open together, then released)."""
+    socks = [socket.socket() for _ in range(n)]
+    try:
+        for s in socks:
+            s.bind(("127.0.0.1", 0))
+        return tuple(s.getsockname()[1] for s in socks)
+    finally:
+        for s in socks:
+            s.close()
 
 
 def slurm_conf(root: Path, node: str, cpus: int, real_memory_mb: int, ports: tuple[int, int]) -> str:
@@ -183,7 +189,7 @@ def start(root: Path, cpus: int = 2, real_memory_mb: int = 8000, timeout: float 
     os.chmod(root, 0o755)  # munged refuses a world-writable path to its socket and key
     node = socket.gethostname().split(".")[0]
     cluster = Cluster(root, node, cpus, real_memory_mb)
-    cluster.conf.write_text(slurm_conf(root, node, cpus, real_memory_mb, (_free_port(), _free_port())))
+    cluster.conf.write_text(slurm_conf(root, node, cpus, real_memory_mb, _free_ports(2)))
     _client_wrappers(cluster, binaries)
     key = root / "etc" / "munge.key"
     if not key.exists():
@@ -197,7 +203,7 @@ def start(root: Path, cpus: int = 2, real_memory_mb: int = 8000, timeout: float 
                    f"--log-file={log / 'munged.log'}", f"--seed-file={root / 'state' / 'munged.seed'}"],
         "slurmctld": [binaries["slurmctld"], "-D", "-c", "-f", str(cluster.conf)],
         "slurmd": [binaries["slurmd"], "-D", "-f", str(cluster.conf), "-N", node],
-    }  # fmt: skip
+    }  # fmt: skip  (munged --force: through sudo, the key and dirs belong to the user; only root is tested)
     procs: dict[str, subprocess.Popen] = {}
     try:
         for name in DAEMONS:
