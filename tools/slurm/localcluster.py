@@ -197,13 +197,14 @@ def start(root: Path, cpus: int = 2, real_memory_mb: int = 8000, timeout: float 
     os.chmod(key, 0o400)
 
     run, log = root / "run", root / "log"
+    # munged --force: through sudo, the key and directories belong to the user (only root is tested)
     commands = {
         "munged": [binaries["munged"], "--foreground", "--force", f"--key-file={key}",
                    f"--socket={run / 'munge.socket'}", f"--pid-file={run / 'munged.pid'}",
                    f"--log-file={log / 'munged.log'}", f"--seed-file={root / 'state' / 'munged.seed'}"],
         "slurmctld": [binaries["slurmctld"], "-D", "-c", "-f", str(cluster.conf)],
         "slurmd": [binaries["slurmd"], "-D", "-f", str(cluster.conf), "-N", node],
-    }  # fmt: skip  (munged --force: through sudo, the key and dirs belong to the user; only root is tested)
+    }  # fmt: skip
     procs: dict[str, subprocess.Popen] = {}
     try:
         for name in DAEMONS:
