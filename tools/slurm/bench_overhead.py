@@ -89,10 +89,12 @@ def main(argv=None) -> int:
     ap.add_argument("--target", default="map2d")
     ap.add_argument("--rounds", type=int, default=1)
     ap.add_argument("--configfile", default=None, help="e.g. tests/config.test.yaml for a quick check")
+    ap.add_argument("--set", default=None, help='config overrides for every run, as --config set="..."')
     ap.add_argument("--no-fast-poll", action="store_true", help="skip the run with the first poll after 5 s")
     args = ap.parse_args(argv)
     scratch = Path(tempfile.mkdtemp(prefix="hpu-slurm-bench-"))
     extra = ["--configfile", args.configfile] if args.configfile else []
+    extra += ["--config", f"set={args.set}"] if args.set else []
     cluster = localcluster.start(scratch / "cluster")
     rows = []
     try:
@@ -125,7 +127,7 @@ def main(argv=None) -> int:
                 shutil.rmtree(work, ignore_errors=True)
     finally:
         localcluster.stop(cluster.root)
-    print(f"\nTarget `{args.target}`, {datetime.now():%Y-%m-%d %H:%M}, median seconds per chunk job:\n")
+    print(f"\nTarget `{args.target}` {' '.join(extra)}, {datetime.now():%Y-%m-%d %H:%M}, median s per chunk job:\n")
     print("| run | wall (s) | jobs | queue | start-up | compute | poll |")
     print("|---|---|---|---|---|---|---|")
     for row in rows:
