@@ -18,19 +18,17 @@ import numpy as np
 import pint
 import pytest
 
-from hpu.model import units
 from hpu.analysis.balance import generator_torque_st, solve_balance
-from hpu.config import ConfigError, apply_overrides, load_config, parameter_values, validate_config
-from hpu.model.consistent import (
-    _currents,
+from hpu.analysis.consistent import (
     comparison_tables,
     consistent_summary,
-    electrical_power,
     instability_intervals,
     max_real_part,
     participation,
-    reactive_power,
 )
+from hpu.config import ConfigError, apply_overrides, load_config, parameter_values, validate_config
+from hpu.model import units
+from hpu.model.consistent import _currents, electrical_power, reactive_power
 from hpu.model.equations import jacobian, pack, rhs, steady_state, turbine_torque
 from hpu.model.params import build_parameters, derive_generator_parameters
 
@@ -305,7 +303,7 @@ def test_every_consistent_entry_has_a_source(config):
 def test_interval_crossings_are_roots(config):
     """Each refined crossing is a zero of the rightmost real part, with opposite signs beside it."""
     p_f = build_parameters(load_config())
-    from hpu.model.consistent import equilibrium_scan
+    from hpu.analysis.consistent import equilibrium_scan
 
     rows = equilibrium_scan(p_f, np.linspace(0.8, 0.95, 16))
     ivs = instability_intervals(p_f, rows)
@@ -355,7 +353,7 @@ def test_electromechanical_mode_between_classical_estimates(config, p):
     Lower: K_s = dM_G/dtheta with E_q = E_r constant (synchronous reactances). Upper: the same
     scaled by sqrt(x_d / x_d''), the stiffest coupling (flux behind the subtransient reactance).
     """
-    from hpu.model.consistent import equilibrium_row
+    from hpu.analysis.consistent import equilibrium_row
 
     h = 1e-6
     K_s = (generator_torque_st(1.0, p.theta_0 + h, p) - generator_torque_st(1.0, p.theta_0 - h, p)) / (2 * h)

@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from hpu.config import parameter_values
+from hpu.model.consistent import consistent_parameters
 
 #: The derived quantities in the order of the paper's parameter list, with the
 #: formula as printed (plain text) and the unit.
@@ -261,7 +262,8 @@ def build_parameters(config: dict) -> Parameters:
     """Assemble :class:`Parameters` from a validated config, following ``model.reading``.
 
     With ``model.variant: consistent`` the parameter set is that of the dimensionally
-    consistent per-unit model, :func:`hpu.model.consistent.build_consistent_parameters`.
+    consistent per-unit model: the faithful set (:func:`faithful_parameters`) with every change
+    of :data:`hpu.model.consistent.CHANGES` applied (:func:`hpu.model.consistent.consistent_parameters`).
 
     Parameters
     ----------
@@ -269,12 +271,16 @@ def build_parameters(config: dict) -> Parameters:
         The validated configuration (see ``workflow/schemas/config.schema.yaml``).
     """
     variant = config["model"].get("variant", "faithful")
-    if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)
-        from hpu.model.consistent import build_consistent_parameters
-
-        return build_consistent_parameters(config)
-    if variant != "faithful":
+    if variant not in ("faithful", "consistent"):
         raise ValueError(f"model.variant: {variant!r} is not one of 'faithful', 'consistent'")
+    d = faithful_parameters(config)
+    if variant == "consistent":  # the dimensionally consistent per-unit model (issue 7)
+        d = consistent_parameters(config, d)
+    return _with_flux(d)
+
+
+def faithful_parameters(config: dict) -> dict:
+    """The faithful parameter set as a plain dict (the fields of :class:`Parameters` but the flux inverses)."""
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
     tur = parameter_values(config, "turbine")
@@ -326,7 +332,7 @@ def build_parameters(config: dict) -> Parameters:
         governor_form=reading["governor_form"],
         inertia=reading["inertia"],
     )
-    return _with_flux(d)
+    return d
 
 
 def _with_flux(d: dict) -> Parameters:

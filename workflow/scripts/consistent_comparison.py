@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from hpu.model.consistent import comparison_tables
+from hpu.analysis.consistent import comparison_tables
 from hpu.io import write_csv
 from hpu.workflow import script_config
 

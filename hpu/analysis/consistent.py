@@ -1,0 +1,317 @@
+"""Analyses of the consistent variant beside the faithful one (issue 7): the comparison stage.
+
+Equilibria over gamma with the critical mode and its eigenvector participation, instability
+intervals refined by Brent's method, full spectra and a scan over the governor values
+(sigma, T_c). The parameter mapping itself is :mod:`hpu.model.consistent`; the derived
+numbers of the mapping for the report are :func:`consistent_summary`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hpu.analysis.balance import solve_balance
+from hpu.config import parameter_values
+from hpu.model.consistent import consistent_targets, variant_config
+from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
+from hpu.model.params import build_parameters, derive_generator_parameters
+
+
+def damper_resistances(gen: dict[str, float], omega_b: float) -> dict[str, float]:
+    """r_rd, r_rq [p.u.] and T_rd, T_rq [s] from the paper's formulas with the electrical omega_b."""
+    d = derive_generator_parameters(gen, omega_b)
+    return {k: d[k] for k in ("r_rd", "r_rq", "T_rd", "T_rq")}
+
+
+def consistent_summary(config: dict) -> dict[str, float]:
+    """Every derived number of the consistent mapping (bases, rated point, k, T_J, T_w, ...).
+
+    :func:`hpu.model.consistent.consistent_targets` with the derived reactances and damper
+    time constants of ``model.reading.derived`` (recomputed with the electrical omega_b)
+    and the damper resistances with omega_b; the report tables print them.
+    """
+    reading = config["model"]["reading"]
+    gen = parameter_values(config, "generator")
+    t = consistent_targets(config)
+    if reading["derived"] == "published":
+        der = parameter_values(config, "derived")
+    elif reading["derived"] == "recomputed":
+        der = derive_generator_parameters(gen, t["omega_b"])
+    else:
+        raise ValueError(f"model.reading.derived: {reading['derived']!r} is not one of 'published', 'recomputed'")
+    dr = damper_resistances(gen, t["omega_b"])
+    out = {k: t[k] for k in ("S_b", "U_b", "I_b", "Z_b", "psi_b", "M_b", "omega_b", "omega_m", "n_m_rpm")}
+    out |= {k: der[k] for k in ("x_ad", "x_aq", "x_r", "x_rd", "x_rq", "T_rd", "T_rq")}
+    out |= {"r_rd_omega_b": dr["r_rd"], "r_rq_omega_b": dr["r_rq"]}
+    keys = ("T_J", "H", "E_r", "theta_0", "theta_0_paper", "P_rated_pu", "Q_rated_pu", "i_d_rated", "i_q_rated",
+            "M_T_rated", "k", "eta", "dp", "S", "l", "T_w", "mu_rated", "sigma", "T_c", "rho_o", "rho_c",
+            "sigma_transient")  # fmt: skip
+    return out | {k: t[k] for k in keys}
+
+
+#: electromechanical states (rotor angle and speed)
+ELECTROMECHANICAL = ("theta_D", "s")
+#: stator flux linkages (the network-frequency modes)
+STATOR = ("psi_d", "psi_q")
+#: field and damper flux linkages
+ROTOR = ("psi_r", "psi_rd", "psi_rq")
+#: water column and governor
+HYDRO_GOVERNOR = ("Q", "mu_D")
+
+
+def participation(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues and participation factors p_ki = |v_ki w_ik| (normalised per mode).
+
+    Right eigenvectors v from ``numpy.linalg.eig``; left eigenvectors W = V^-1 (rows).
+    Columns of the returned (n_states x n_modes) matrix sum to 1 (Kundur 1994, Sec. 12.2).
+    """
+    lam, V = np.linalg.eig(J)
+    W = np.linalg.inv(V)
+    Pm = np.abs(V * W.T)
+    Pm /= Pm.sum(axis=0, keepdims=True)
+    return lam, Pm
+
+
+def _mode_row(lam, Pm, j, names, prefix):
+    col = Pm[:, j]
+    order = np.argsort(col)[::-1]
+    return {
+        f"{prefix}_real": float(lam[j].real),
+        f"{prefix}_imag": float(abs(lam[j].imag)),
+        f"{prefix}_freq_Hz": float(abs(lam[j].imag) / (2.0 * math.pi)),
+        f"{prefix}_damping": float(-lam[j].real / abs(lam[j])) if abs(lam[j]) > 0 else float("nan"),
+        f"{prefix}_p_em": float(sum(col[names.index(s)] for s in ELECTROMECHANICAL)),
+        f"{prefix}_p_theta": float(col[names.index("theta_D")]),
+        f"{prefix}_p_s": float(col[names.index("s")]),
+        f"{prefix}_p_stator": float(sum(col[names.index(s)] for s in STATOR)),
+        f"{prefix}_p_rotor": float(sum(col[names.index(s)] for s in ROTOR)),
+        f"{prefix}_p_hydro": float(sum(col[names.index(s)] for s in HYDRO_GOVERNOR)),
+        f"{prefix}_states": ";".join(f"{names[i]}:{col[i]:.3f}" for i in order[:3]),
+    }
+
+
+def equilibrium_row(p, gamma: float, mg_form: str = "currents") -> dict:
+    """Stability of the operating equilibrium theta = theta_0 at U = gamma U_nom.
+
+    Returns a row with the balance (mu_0, theta, saturation), the relative RHS residual,
+    the rightmost eigenvalue (``crit_*``: real part, frequency, participation of theta_D
+    and s, the three most participating states), the electromechanical mode (``em_*``: the
+    oscillatory mode with the largest theta_D + s participation), and a status.
+    """
+    U = gamma * p.U_nom
+    row = {"gamma": gamma, "U": U}
+    bal = solve_balance(U, p, mg_form)
+    row.update(mu_0=bal.mu_0, theta=bal.theta, saturated=bal.saturated)
+    if bal.status != "ok":
+        return row | {"status": "no_balance", "reason": bal.status}
+    P = pack(p)
+    x = steady_state(U, bal.theta - p.theta_0, bal.mu_0, p)
+    f = rhs(x, U, bal.mu_0, P)
+    Jm = jacobian(x, U, bal.mu_0, P)
+    scale = np.abs(Jm) @ np.maximum(np.abs(x), 1e-300) + 1e-300
+    row["residual"] = float(np.max(np.abs(f) / scale))
+    row["Q"] = float(x[2])
+    if not np.all(np.isfinite(Jm)):
+        return row | {"status": "failed", "reason": "non-finite Jacobian"}
+    lam, Pm = participation(Jm)
+    names = list(STATE_NAMES)
+    j_crit = int(np.argmax(lam.real + 1e-12 * np.sign(lam.imag)))  # prefer Im > 0 of a pair
+    row.update(_mode_row(lam, Pm, j_crit, names, "crit"))
+    osc = [j for j in range(len(lam)) if lam[j].imag > 1e-9]
+    if osc:
+        em = max(osc, key=lambda j: Pm[names.index("theta_D"), j] + Pm[names.index("s"), j])
+        row.update(_mode_row(lam, Pm, em, names, "em"))
+    row["stable"] = bool(np.max(lam.real) < 0.0)
+    row["status"] = "ok"
+    row["reason"] = ""
+    return row
+
+
+def max_real_part(p, gamma: float, mg_form: str = "currents") -> float:
+    """The largest real part of the Jacobian's eigenvalues at theta_0, U = gamma U_nom (nan on failure)."""
+    row = equilibrium_row(p, gamma, mg_form)
+    return row.get("crit_real", float("nan")) if row["status"] == "ok" else float("nan")
+
+
+def equilibrium_scan(p, gammas, mg_form: str = "currents") -> list[dict]:
+    """:func:`equilibrium_row` over a grid of gamma."""
+    return [equilibrium_row(p, float(g), mg_form) for g in gammas]
+
+
+def instability_intervals(p, rows: list[dict], mg_form: str = "currents", xtol: float = 1e-8) -> list[dict]:
+    """Intervals of gamma with an unstable equilibrium, crossings refined by bisection.
+
+    Each sign change of the rightmost real part between neighbouring grid points is a
+    crossing, bracketed by the two points and refined with ``brentq`` on
+    :func:`max_real_part` (continuous in gamma). An interval open at the grid's end is
+    reported with ``bracketed = False`` on that side.
+    """
+    ok = [r for r in rows if r["status"] == "ok"]
+    crossings = []
+    for a, b in zip(ok[:-1], ok[1:], strict=True):
+        if a["stable"] != b["stable"]:
+            g = brentq(lambda t: max_real_part(p, t, mg_form), a["gamma"], b["gamma"], xtol=xtol)
+            crossings.append(
+                {"gamma": g, "lo": a["gamma"], "hi": b["gamma"], "kind": "loss" if a["stable"] else "gain"}
+            )
+    out = []
+    start = (
+        None
+        if not ok or ok[0]["stable"]
+        else {"gamma": ok[0]["gamma"], "bracketed": False, "lo": ok[0]["gamma"], "hi": ok[0]["gamma"]}
+    )
+    for c in crossings:
+        if c["kind"] == "loss":
+            start = c | {"bracketed": True}
+        elif start is not None:
+            out.append(_interval(p, start, c | {"bracketed": True}, mg_form))
+            start = None
+    if start is not None:
+        end = {"gamma": ok[-1]["gamma"], "bracketed": False, "lo": ok[-1]["gamma"], "hi": ok[-1]["gamma"]}
+        out.append(_interval(p, start, end, mg_form))
+    return out
+
+
+def _interval(p, start, end, mg_form):
+    mid = 0.5 * (start["gamma"] + end["gamma"])
+    row = equilibrium_row(p, mid, mg_form)
+    return {
+        "gamma_1": start["gamma"],
+        "gamma_1_lo": start["lo"],
+        "gamma_1_hi": start["hi"],
+        "gamma_1_bracketed": start["bracketed"],
+        "gamma_2": end["gamma"],
+        "gamma_2_lo": end["lo"],
+        "gamma_2_hi": end["hi"],
+        "gamma_2_bracketed": end["bracketed"],
+        "width": end["gamma"] - start["gamma"],
+        "mid_crit_real": row.get("crit_real", float("nan")),
+        "mid_crit_freq_Hz": row.get("crit_freq_Hz", float("nan")),
+        "mid_crit_p_em": row.get("crit_p_em", float("nan")),
+        "mid_crit_states": row.get("crit_states", ""),
+    }
+
+
+def governor_scan(p, sigmas, T_cs, gammas, mg_form: str = "currents") -> list[dict]:
+    """Stability over gamma for each (sigma, T_c): the unstable part of the grid and the worst mode.
+
+    One row per (sigma, T_c): the number of unstable grid points, the smallest and largest
+    unstable gamma, the largest rightmost real part over the grid and the frequency and
+    electromechanical participation of that mode. Failures are counted, not dropped.
+    """
+    out = []
+    for sigma in sigmas:
+        for T_c in T_cs:
+            q = p.replace(sigma=float(sigma), T_c=float(T_c))
+            rows = equilibrium_scan(q, gammas, mg_form)
+            ok = [r for r in rows if r["status"] == "ok"]
+            unstable = [r for r in ok if not r["stable"]]
+            worst = max(ok, key=lambda r: r["crit_real"]) if ok else None
+            out.append(
+                {
+                    "sigma": float(sigma),
+                    "T_c": float(T_c),
+                    "n_points": len(rows),
+                    "n_failed": len(rows) - len(ok),
+                    "n_unstable": len(unstable),
+                    "gamma_unstable_min": min((r["gamma"] for r in unstable), default=float("nan")),
+                    "gamma_unstable_max": max((r["gamma"] for r in unstable), default=float("nan")),
+                    "max_crit_real": worst["crit_real"] if worst else float("nan"),
+                    "max_crit_gamma": worst["gamma"] if worst else float("nan"),
+                    "max_crit_freq_Hz": worst["crit_freq_Hz"] if worst else float("nan"),
+                    "max_crit_p_em": worst["crit_p_em"] if worst else float("nan"),
+                    "status": "ok" if ok else "failed",
+                }
+            )
+    return out
+
+
+def spectrum_rows(p, gamma: float, mg_form: str = "currents") -> list[dict]:
+    """Every eigenvalue at theta_0, U = gamma U_nom, with the participation of each state."""
+    U = gamma * p.U_nom
+    bal = solve_balance(U, p, mg_form)
+    if bal.status != "ok":
+        return [{"gamma": gamma, "status": "no_balance", "reason": bal.status}]
+    x = steady_state(U, bal.theta - p.theta_0, bal.mu_0, p)
+    lam, Pm = participation(jacobian(x, U, bal.mu_0, pack(p)))
+    rows = []
+    for j in np.argsort(-lam.real):
+        if lam[j].imag < -1e-9:
+            continue  # one row per conjugate pair
+        row = {"gamma": gamma, "real": float(lam[j].real), "imag": float(lam[j].imag),
+               "freq_Hz": float(lam[j].imag / (2.0 * math.pi))}  # fmt: skip
+        row.update({f"p_{name}": float(Pm[i, j]) for i, name in enumerate(STATE_NAMES)})
+        row["status"] = "ok"
+        row["reason"] = ""
+        rows.append(row)
+    return rows
+
+
+def comparison_tables(config: dict) -> dict[str, list[dict]]:
+    """The results of the comparison stage for both variants, from one config.
+
+    Uses ``config["analysis"]["consistent"]``: ``gamma_grid`` (equilibria and intervals of
+    both variants), ``governor_scan`` (sigma and T_c lists and a coarser gamma grid, for
+    the consistent variant) and ``spectrum_gammas`` (full spectra).
+
+    Returns
+    -------
+    dict
+        ``equilibria``, ``intervals``, ``spectra``, ``governor_scan`` and ``parameters``
+        (the consistent mapping, :func:`consistent_summary`), each a list of rows.
+    """
+    ana = config["analysis"]["consistent"]
+    mg_form = ana["mg_form"]
+    grid = ana["gamma_grid"]
+    gammas = np.linspace(grid["start"], grid["stop"], grid["num"])
+    out: dict[str, list[dict]] = {"equilibria": [], "intervals": [], "spectra": [], "governor_scan": []}
+    params = {}
+    for variant in ("faithful", "consistent"):
+        p = build_parameters(variant_config(config, variant))
+        params[variant] = p
+        rows = equilibrium_scan(p, gammas, mg_form)
+        out["equilibria"] += [{"variant": variant} | r for r in rows]
+        fine = np.linspace(grid["start"], grid["stop"], 2 * grid["num"] - 1)  # half the step: a convergence check
+        for label, rows_g in (("base", rows), ("half_step", equilibrium_scan(p, fine, mg_form))):
+            intervals = instability_intervals(p, rows_g, mg_form)
+            if not intervals:
+                out["intervals"].append(
+                    {"variant": variant, "grid": label, "n_intervals": 0, "status": "stable on the grid"}
+                )
+            for i, iv in enumerate(intervals):
+                out["intervals"].append(
+                    {"variant": variant, "grid": label, "n_intervals": len(intervals), "index": i}
+                    | iv
+                    | {"status": "ok"}
+                )
+        for g in ana["spectrum_gammas"]:
+            out["spectra"] += [{"variant": variant} | r for r in spectrum_rows(p, float(g), mg_form)]
+    scan = ana["governor_scan"]
+    sg = scan["gamma_grid"]
+    out["governor_scan"] = governor_scan(
+        params["consistent"], scan["sigma"], scan["T_c"], np.linspace(sg["start"], sg["stop"], sg["num"]), mg_form
+    )
+    summary = consistent_summary(variant_config(config, "consistent"))
+    out["parameters"] = [{"name": k, "value": v, "unit": SUMMARY_UNITS.get(k, "")} for k, v in summary.items()]
+    f = params["faithful"]
+    out["parameters"] += [
+        {"name": "faithful_omega_0", "value": f.omega_0, "unit": "rad/s"},
+        {"name": "faithful_T_J", "value": f.T_J, "unit": "as in the paper"},
+        {"name": "faithful_theta_0", "value": f.theta_0, "unit": "rad"},
+    ]
+    return out
+
+
+#: units of the entries of :func:`consistent_summary`
+SUMMARY_UNITS = {
+    "S_b": "VA", "U_b": "V", "I_b": "A", "Z_b": "ohm", "psi_b": "Wb", "M_b": "N m", "omega_b": "rad/s",
+    "omega_m": "rad/s", "n_m_rpm": "rpm", "x_ad": "p.u.", "x_aq": "p.u.", "x_r": "p.u.", "x_rd": "p.u.",
+    "x_rq": "p.u.", "T_rd": "s", "T_rq": "s", "r_rd_omega_b": "p.u.", "r_rq_omega_b": "p.u.", "T_J": "s",
+    "H": "s", "E_r": "p.u.", "theta_0": "rad", "theta_0_paper": "rad", "P_rated_pu": "p.u.",
+    "Q_rated_pu": "p.u.", "i_d_rated": "p.u.", "i_q_rated": "p.u.", "M_T_rated": "p.u.", "k": "1/(W s^2)",
+    "eta": "1", "dp": "Pa", "S": "m^2", "l": "m", "T_w": "s", "mu_rated": "p.u.", "sigma": "1", "T_c": "s",
+    "rho_o": "1", "rho_c": "1", "sigma_transient": "1",
+}  # fmt: skip
