@@ -195,3 +195,7 @@ analysis:
     gamma_grid: {start: 0.80, stop: 0.95, num: 121}
     T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
     chunks: 10                 # Snakemake chunk jobs (rows of T_c, round-robin)
+  attribution:                 # issue 13 item 1: each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
+    gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
+    mg_form: currents
+    readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants

@@ -407,3 +407,18 @@ properties:
               stop: {$ref: '#/$defs/positive_number'}
               num: {type: integer, minimum: 1}
           chunks: {type: integer, minimum: 1}
+      attribution:
+        description: "issue 13 item 1: each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, mg_form, readings]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          mg_form: {enum: [currents, printed]}
+          readings:
+            type: object
+            additionalProperties: false
+            properties:
+              flux: {enum: [printed, closed_form]}
+              deadband: {enum: [respected, neglected]}
+              derived: {enum: [published, recomputed]}

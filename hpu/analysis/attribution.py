@@ -1,0 +1,120 @@
+"""Attribution: which difference between the faithful and the consistent model makes the window.
+
+The consistent variant is the faithful parameter set with the named changes of
+:data:`hpu.model.consistent.CHANGES` applied. For each change this module computes the
+stability of the operating equilibrium theta = theta_0 over gamma = U / U_nom, its
+instability intervals (crossings refined by Brent's method on the rightmost real part,
+:func:`hpu.analysis.consistent.instability_intervals`), whether each crossing is a Hopf point
+(a complex pair, with its frequency and first Lyapunov coefficient l1 from
+:func:`hpu.analysis.hopf.hopf_point_at`) and the critical mode with its participation, in two
+directions:
+
+* ``applied``: the change applied alone to the faithful parameter set;
+* ``removed``: every change but this one applied (the change removed alone from the consistent set).
+
+The readings of ``analysis.attribution.readings`` (deadband, flux, derived) are switched
+alone on both variants (``reading_faithful``, ``reading_consistent``).
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from hpu.analysis.consistent import equilibrium_scan, instability_intervals
+from hpu.analysis.hopf import hopf_point_at
+from hpu.model.consistent import CHANGE_NAMES, CHANGES, apply_changes, consistent_targets
+from hpu.model.params import Parameters, build_parameters, faithful_parameters
+
+#: the change of the consistent mapping that replaces a reading (others keep the config's reading)
+READING_CHANGES = {"flux": "flux_park"}
+
+
+def case_parameters(config: dict, changes, reading: dict | None = None) -> Parameters:
+    """The faithful parameter set of ``config`` (with ``reading`` overrides) with ``changes`` applied."""
+    cfg = copy.deepcopy(config)
+    cfg["model"]["variant"] = "faithful"
+    cfg["model"]["reading"].update(reading or {})
+    base = build_parameters(cfg)
+    d = apply_changes(faithful_parameters(cfg), consistent_targets(cfg), changes)
+    return base.replace(**d)
+
+
+def cases(config: dict) -> list[dict]:
+    """The cases of the attribution: label, direction, change and the changes applied."""
+    everything = list(CHANGE_NAMES)
+    out = [
+        {"direction": "base", "change": "faithful", "changes": [], "reading": {}},
+        {"direction": "base", "change": "consistent", "changes": everything, "reading": {}},
+    ]
+    for c in CHANGES:
+        out.append({"direction": "applied", "change": c.name, "changes": [c.name], "reading": {}})
+        rest = [n for n in everything if n != c.name]
+        out.append({"direction": "removed", "change": c.name, "changes": rest, "reading": {}})
+    for key, value in config["analysis"]["attribution"]["readings"].items():
+        reading = {key: value}
+        out.append({"direction": "reading_faithful", "change": f"{key}={value}", "changes": [], "reading": reading})
+        drop = READING_CHANGES.get(key)
+        rest = [n for n in everything if n != drop]
+        out.append({"direction": "reading_consistent", "change": f"{key}={value}", "changes": rest, "reading": reading})
+    return out
+
+
+def _crossing(p: Parameters, gamma: float, bracketed: bool, mg_form: str, side: str) -> dict:
+    """Kind, frequency and l1 of the crossing at one end of an interval."""
+    if not bracketed:
+        return {f"kind_{side}": "grid_end"}
+    hp = hopf_point_at(gamma, p, mg_form)
+    kind = "hopf" if np.isfinite(hp.omega) and hp.omega > 1e-6 else "real"
+    return {
+        f"kind_{side}": kind,
+        f"omega_{side}": hp.omega if kind == "hopf" else float("nan"),
+        f"l1_{side}": hp.l1 if kind == "hopf" else float("nan"),
+        f"criticality_{side}": hp.criticality if kind == "hopf" else "",
+    }
+
+
+def attribution_case(config: dict, case: dict) -> list[dict]:
+    """Rows of one case: one per instability interval, or one row saying there is none."""
+    ana = config["analysis"]["attribution"]
+    mg_form = ana["mg_form"]
+    g = ana["gamma_grid"]
+    gammas = np.linspace(g["start"], g["stop"], g["num"])
+    p = case_parameters(config, case["changes"], case["reading"])
+    rows = equilibrium_scan(p, gammas, mg_form)
+    ok = [r for r in rows if r["status"] == "ok"]
+    worst = max(ok, key=lambda r: r["crit_real"]) if ok else {}
+    at_one = min(ok, key=lambda r: abs(r["gamma"] - 1.0)) if ok else {}
+    head = {
+        "direction": case["direction"],
+        "change": case["change"],
+        "n_changes": len(case["changes"]),
+        "n_points": len(rows),
+        "n_failed": len(rows) - len(ok),
+        "n_unstable_points": sum(not r["stable"] for r in ok),
+        "stable_at_1": bool(at_one.get("stable", False)),
+        "em_freq_Hz_at_1": at_one.get("em_freq_Hz", float("nan")),
+        "max_crit_real": worst.get("crit_real", float("nan")),
+        "max_crit_gamma": worst.get("gamma", float("nan")),
+        "max_crit_freq_Hz": worst.get("crit_freq_Hz", float("nan")),
+        "max_crit_p_em": worst.get("crit_p_em", float("nan")),
+        "max_crit_states": worst.get("crit_states", ""),
+    }
+    intervals = instability_intervals(p, rows, mg_form)
+    if not intervals:
+        return [head | {"n_intervals": 0, "index": -1, "status": "ok" if ok else "failed"}]
+    out = []
+    for i, iv in enumerate(intervals):
+        row = head | {"n_intervals": len(intervals), "index": i}
+        row |= {k: iv[k] for k in ("gamma_1", "gamma_2", "width", "mid_crit_real", "mid_crit_freq_Hz")}
+        row |= {"mid_crit_p_em": iv["mid_crit_p_em"], "mid_crit_states": iv["mid_crit_states"]}
+        row |= _crossing(p, iv["gamma_1"], iv["gamma_1_bracketed"], mg_form, "1")
+        row |= _crossing(p, iv["gamma_2"], iv["gamma_2_bracketed"], mg_form, "2")
+        out.append(row | {"status": "ok"})
+    return out
+
+
+def attribution_table(config: dict) -> list[dict]:
+    """:func:`attribution_case` for every case of :func:`cases`."""
+    return [row for case in cases(config) for row in attribution_case(config, case)]

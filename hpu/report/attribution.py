@@ -1,0 +1,163 @@
+"""Report pieces of the attribution (functions of ``results/attribution/attribution.csv``).
+
+A verdict per case (:func:`verdicts`), the section's macros, its table and the figure of
+the unstable intervals per change in both directions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hpu.model.consistent import CHANGES, change
+from hpu.report.plots import figure
+from hpu.report.tex import fmt
+
+#: tolerance in gamma under which two intervals are the same (the crossings are refined to 1e-8)
+SAME_TOL = 1e-6
+
+DIRECTIONS = {
+    "applied": ("faithful", "applied alone to the faithful model"),
+    "removed": ("consistent", "removed alone from the consistent model"),
+    "reading_faithful": ("faithful", "reading switched on the faithful model"),
+    "reading_consistent": ("consistent", "reading switched on the consistent model"),
+}
+
+
+def _intervals(df: pd.DataFrame, direction: str, name: str) -> list[tuple[float, float, float]]:
+    rows = df[(df["direction"] == direction) & (df["change"] == name) & (df["n_intervals"] > 0)]
+    return [(float(r.gamma_1), float(r.gamma_2), float(r.mid_crit_freq_Hz)) for r in rows.itertuples()]
+
+
+def verdict(case: list, base: list) -> str:
+    """``removes`` (no interval), ``creates`` (an interval where the base has none), ``keeps`` or ``changes``."""
+    if not case:
+        return "none" if not base else "removes"
+    if not base:
+        return "creates"
+    same = len(case) == len(base) and all(
+        abs(a[0] - b[0]) <= SAME_TOL and abs(a[1] - b[1]) <= SAME_TOL for a, b in zip(case, base, strict=True)
+    )
+    return "keeps" if same else "changes"
+
+
+def verdicts(df: pd.DataFrame) -> pd.DataFrame:
+    """One row per (direction, change): the intervals and the verdict against the base variant."""
+    base = {v: _intervals(df, "base", v) for v in ("faithful", "consistent")}
+    rows = []
+    for direction, (variant, _) in DIRECTIONS.items():
+        for name in dict.fromkeys(df[df["direction"] == direction]["change"]):
+            iv = _intervals(df, direction, name)
+            rows.append({"direction": direction, "change": name, "intervals": iv,
+                         "verdict": verdict(iv, base[variant])})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def label_tex(name: str) -> str:
+    """The LaTeX label of a change or of a reading switch (``key=value``)."""
+    if "=" in name:
+        key, value = name.split("=")
+        return rf"$\texttt{{{key}: {value}}}$"  # math-wrapped: macros pass strings starting with $ raw
+    return change(name).tex
+
+
+def interval_tex(iv: list, gamma_min: float, gamma_max: float) -> str:
+    """The intervals as math text: ``[a, b]``, with ``\\gamma\\le b`` for an interval open at the grid's end."""
+    if not iv:
+        return "stable"
+    parts = []
+    for a, b, _ in iv:
+        lo, hi = a <= gamma_min + 1e-12, b >= gamma_max - 1e-12
+        if lo and hi:
+            parts.append("$\\text{all }\\gamma$")
+        elif lo:
+            parts.append(f"$\\gamma\\le {fmt(b)}$")
+        elif hi:
+            parts.append(f"$\\gamma\\ge {fmt(a)}$")
+        else:
+            parts.append(f"$[{fmt(a)}, {fmt(b)}]$")
+    return ", ".join(parts)
+
+
+def _freq_tex(iv: list) -> str:
+    return ", ".join(f"${fmt(f, 3)}$" for *_, f in iv) if iv else "--"
+
+
+def table(df: pd.DataFrame, gamma_min: float, gamma_max: float) -> pd.DataFrame:
+    """The section's table: each change, its interval and mode frequency in both directions."""
+    v = verdicts(df).set_index(["direction", "change"])
+    rows = []
+    for name in [c.name for c in CHANGES] + sorted(df[df["direction"] == "reading_faithful"]["change"].unique()):
+        pair = ("applied", "removed") if "=" not in name else ("reading_faithful", "reading_consistent")
+        a, r = v.loc[(pair[0], name)], v.loc[(pair[1], name)]
+        rows.append({"change": label_tex(name),
+                     "applied": interval_tex(a["intervals"], gamma_min, gamma_max), "f_a": _freq_tex(a["intervals"]),
+                     "v_a": a["verdict"],
+                     "removed": interval_tex(r["intervals"], gamma_min, gamma_max), "f_r": _freq_tex(r["intervals"]),
+                     "v_r": r["verdict"]})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def _names(v: pd.DataFrame, direction: str, verdict_: str) -> str:
+    names = v[(v["direction"] == direction) & (v["verdict"] == verdict_)]["change"]
+    labels = [label_tex(n) for n in names]
+    if not labels:
+        return "none"
+    return labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " and " + labels[-1]
+
+
+def attribution_macros(df: pd.DataFrame, gamma_min: float, gamma_max: float) -> dict[str, object]:
+    """The numbers and the verdict lists of the attribution section (``macros_attribution.tex``)."""
+    v = verdicts(df)
+    m: dict[str, object] = {"att_gamma_min": gamma_min, "att_gamma_max": gamma_max}
+    m["att_n_changes"] = len(CHANGES)
+    for variant in ("faithful", "consistent"):
+        iv = _intervals(df, "base", variant)
+        m[f"att_{variant}_interval"] = interval_tex(iv, gamma_min, gamma_max)
+        m[f"att_{variant}_freq_Hz"] = iv[0][2] if iv else float("nan")
+        rows = df[(df["direction"] == "base") & (df["change"] == variant)]
+        m[f"att_{variant}_failed"] = int(rows["n_failed"].iloc[0])
+    for direction in DIRECTIONS:
+        for verdict_ in ("removes", "keeps", "changes", "creates"):
+            m[f"att_{direction}_{verdict_}"] = _names(v, direction, verdict_)
+    fa = _intervals(df, "base", "faithful")
+    like = 0
+    for name in dict.fromkeys(df[df["direction"] == "removed"]["change"]):
+        for a, b, f in _intervals(df, "removed", name):
+            like += bool(fa) and a <= fa[0][1] and b >= fa[0][0] and abs(f - fa[0][2]) <= 0.1 * fa[0][2]
+    m["att_removed_n_faithful_like"] = int(like)  # removed-alone cases with a window like the faithful one
+    m["att_n_failed"] = int(df.groupby(["direction", "change"])["n_failed"].first().sum())
+    return m
+
+
+def attribution_figure(df: pd.DataFrame, gamma_min: float, gamma_max: float):
+    """Unstable intervals of gamma per change: applied alone to faithful (left), removed alone from consistent (right)."""
+    v = verdicts(df).set_index(["direction", "change"])
+    readings = sorted(df[df["direction"] == "reading_faithful"]["change"].unique())
+    names = ["(none)"] + [c.name for c in CHANGES] + readings
+    fig, axes = figure(ncols=2, sharey=True, figsize=(6.5, 4.6))
+    for ax, (variant, pair) in zip(axes, (("faithful", ("applied", "reading_faithful")),
+                                          ("consistent", ("removed", "reading_consistent"))), strict=True):  # fmt: skip
+        for y, name in enumerate(names):
+            if name == "(none)":
+                iv = _intervals(df, "base", variant)
+            else:
+                iv = v.loc[(pair[1] if "=" in name else pair[0], name)]["intervals"]
+            if not iv:
+                ax.text(gamma_min + 0.02, y, "stable", va="center", fontsize=6.5, color="tab:blue")
+            for a, b, f in iv:
+                ax.plot([a, b], [y, y], color="tab:red" if name != "(none)" else "k", lw=5, solid_capstyle="butt")
+                ax.text(b + 0.01, y, f"{f:.2f} Hz", va="center", fontsize=6.5)
+        ax.axhline(len(CHANGES) + 0.5, color="0.6", lw=0.6)
+        ax.set_xlim(gamma_min, gamma_max)
+        ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+        ax.grid(axis="x", lw=0.3, color="0.85")
+        ax.set_title(f"{variant}: " + ("each change applied alone" if variant == "faithful" else "each change removed alone"),
+                     fontsize=8)  # fmt: skip
+    labels = [f"{variant_label}" for variant_label in
+              ["base variant"] + [change(n).label for n in names[1 : len(CHANGES) + 1]] + readings]  # fmt: skip
+    axes[0].set_yticks(np.arange(len(names)))
+    axes[0].set_yticklabels(labels, fontsize=7)
+    axes[0].invert_yaxis()
+    fig.tight_layout()
+    return fig
