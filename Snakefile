@@ -15,6 +15,7 @@ include: "workflow/rules/transients.smk"
 include: "workflow/rules/cycles.smk"
 include: "workflow/rules/consistent.smk"
 include: "workflow/rules/attribution.smk"
+include: "workflow/rules/codim2.smk"
 include: "workflow/rules/schematics.smk"
 # the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"

@@ -199,3 +199,16 @@ analysis:
     gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
     mg_form: currents
     readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants
+  codim2:                      # issue 13 item 2: Hopf curves in (gamma, T_c) and (gamma, sigma), pseudo-arclength on the extended system (hpu.analysis.codim2)
+    readings:                  # name -> dotted config overrides
+      default: {}
+      derived_recomputed: {model.reading.derived: recomputed}
+      consistent: {model.variant: consistent}
+    parameters: [T_c, sigma]   # the second parameter of each curve (the other governor value stays nominal)
+    gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # where the starting Hopf points are searched (find_hopf_points)
+    mg_form: currents
+    ds: 0.02                   # first arclength step in (z, v, omega, gamma, a); adapted in [1e-6, ds_max]
+    ds_max: 0.2
+    max_points: 2000
+    gamma_bounds: [0.05, 1.5]
+    bounds: {T_c: [0.05, 30.0], sigma: [0.05, 100.0]}   # s and 1; the curve stops where it leaves them

@@ -422,3 +422,23 @@ properties:
               flux: {enum: [printed, closed_form]}
               deadband: {enum: [respected, neglected]}
               derived: {enum: [published, recomputed]}
+      codim2:
+        description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
+        type: object
+        additionalProperties: false
+        required: [readings, parameters, gamma_grid, mg_form, ds, ds_max, max_points, gamma_bounds, bounds]
+        properties:
+          readings: {type: object, additionalProperties: {type: object}}
+          parameters: {type: array, items: {enum: [T_c, sigma]}, minItems: 1}
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          mg_form: {enum: [currents, printed]}
+          ds: {type: number, exclusiveMinimum: 0}
+          ds_max: {type: number, exclusiveMinimum: 0}
+          max_points: {type: integer, minimum: 2}
+          gamma_bounds: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          bounds:
+            type: object
+            additionalProperties: false
+            properties:
+              T_c: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+              sigma: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}

@@ -1,0 +1,337 @@
+"""The Hopf boundary as a continued curve in two parameters (issue 13 item 2).
+
+Pseudo-arclength continuation of the extended (standard) Hopf system, Kuznetsov,
+*Elements of Applied Bifurcation Theory* (3rd ed., 2004), Sec. 10.2.2, in the unknowns
+u = (z, v_re, v_im, omega, gamma, a), with a = T_c or sigma:
+
+    f(x, gamma, a) = 0                      (9 equations: the equilibrium, x = sc * z)
+    J v_re + omega v_im = 0                 (9: J v = i omega v, v = v_re + i v_im)
+    J v_im - omega v_re = 0                 (9)
+    Re <w, v> = 1,  Im <w, v> = 0           (2: normalisation and phase, w = the previous v / <v, v>)
+
+29 equations in 30 unknowns: a curve. J is the complex-step Jacobian of
+:func:`hpu.model.equations.rhs` in the scaled coordinates z = x / sc (sc = max(|x0|, 1) at
+the start; the eigenvalues do not change). mu_0 follows gamma through the balance
+equation (:func:`hpu.analysis.balance.solve_balance`); the equilibrium does not depend on
+sigma and T_c, but it is an unknown of the system all the same. Each step is an Euler
+predictor along the tangent (the null vector of the 29 x 30 Jacobian) and Newton
+correction on the hyperplane orthogonal to it, with step-size control. Both Hopf points of
+a reading at the nominal a lie on one branch, which turns through the fold of the curve
+in a (largest T_c, smallest sigma). Along the branch the first Lyapunov coefficient l1
+(:func:`hpu.analysis.hopf.first_lyapunov`) is evaluated; its sign changes are generalized
+Hopf (Bautin) points. Events (the fold, Bautin points, the nominal a) are refined by
+bisection along the chord between two branch points, each trial point corrected onto the curve.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hpu.analysis.balance import solve_balance
+from hpu.analysis.hopf import find_hopf_points, first_lyapunov
+from hpu.config import apply_overrides
+from hpu.model.equations import SIGMA, T_C, jacobian, pack, rhs
+from hpu.model.params import Parameters, build_parameters
+
+#: the second parameter -> its index in the packed parameter array
+PARAMETERS = {"T_c": T_C, "sigma": SIGMA}
+N = 9
+
+
+@dataclass
+class HopfSystem:
+    """The extended Hopf system of one reading, with ``a`` = ``p.<parameter>`` free."""
+
+    p: Parameters
+    parameter: str
+    sc: np.ndarray
+    mg_form: str = "currents"
+    P: np.ndarray = field(init=False)
+    w: np.ndarray = field(init=False)
+
+    def __post_init__(self):
+        if self.parameter not in PARAMETERS:
+            raise ValueError(f"codim2: parameter {self.parameter!r} is not one of {', '.join(PARAMETERS)}")
+        self.P = pack(self.p)
+        self.w = np.zeros(N, complex)
+
+    def _at(self, gamma: float, a: float):
+        P = self.P.copy()
+        P[PARAMETERS[self.parameter]] = a
+        U = gamma * self.p.U_nom
+        return P, U, solve_balance(U, self.p, self.mg_form).mu_0
+
+    def split(self, u):
+        return u[:N], u[N : 2 * N], u[2 * N : 3 * N], u[3 * N], u[3 * N + 1], u[3 * N + 2]
+
+    def _fJ(self, z, gamma, a):
+        P, U, mu_0 = self._at(gamma, a)
+        x = z * self.sc
+        Jz = jacobian(x, U, mu_0, P) * self.sc[None, :] / self.sc[:, None]
+        return rhs(x, U, mu_0, P) / self.sc, Jz
+
+    def residual(self, u) -> np.ndarray:
+        z, vr, vi, om, gamma, a = self.split(u)
+        f, Jz = self._fJ(z, gamma, a)
+        n = np.vdot(self.w, vr + 1j * vi)
+        return np.concatenate([f, Jz @ vr + om * vi, Jz @ vi - om * vr, [n.real - 1.0, n.imag]])
+
+    def jac(self, u, h: float = 1e-7) -> np.ndarray:
+        """The 29 x 30 Jacobian: exact in (v_re, v_im, omega), forward differences in (z, gamma, a)."""
+        z, vr, vi, om, gamma, a = self.split(u)
+        r0 = self.residual(u)
+        _, Jz = self._fJ(z, gamma, a)
+        D = np.zeros((3 * N + 2, 3 * N + 3))
+        for k in list(range(N)) + [3 * N + 1, 3 * N + 2]:
+            du = h * max(1.0, abs(u[k]))
+            uk = u.copy()
+            uk[k] += du
+            D[:, k] = (self.residual(uk) - r0) / du
+        eye = np.eye(N)
+        D[N : 2 * N, N : 2 * N], D[N : 2 * N, 2 * N : 3 * N] = Jz, om * eye
+        D[2 * N : 3 * N, N : 2 * N], D[2 * N : 3 * N, 2 * N : 3 * N] = -om * eye, Jz
+        D[N : 2 * N, 3 * N], D[2 * N : 3 * N, 3 * N] = vi, -vr
+        wr, wi = self.w.real, self.w.imag  # <w, v> = conj(w) . v
+        D[3 * N, N : 2 * N], D[3 * N, 2 * N : 3 * N] = wr, wi
+        D[3 * N + 1, N : 2 * N], D[3 * N + 1, 2 * N : 3 * N] = -wi, wr
+        return D
+
+    def set_phase(self, u) -> None:
+        _, vr, vi, *_ = self.split(u)
+        v = vr + 1j * vi
+        self.w = v / np.vdot(v, v)
+
+    def state(self, u):
+        """(x, U, mu_0, P) of a point of the curve."""
+        z, _, _, _, gamma, a = self.split(u)
+        P, U, mu_0 = self._at(gamma, a)
+        return z * self.sc, U, mu_0, P
+
+
+def tangent(D: np.ndarray, previous: np.ndarray | None = None) -> np.ndarray:
+    """The unit null vector of the 29 x 30 Jacobian, oriented along ``previous``."""
+    t = np.linalg.svd(D)[2][-1]
+    if previous is not None and t @ previous < 0:
+        t = -t
+    return t
+
+
+def correct(sys: HopfSystem, u_pred, t, tol: float = 1e-11, max_iter: int = 8):
+    """Newton on the system plus the hyperplane t . (u - u_pred) = 0; (u, iterations) or (None, n)."""
+    u = u_pred.copy()
+    for it in range(1, max_iter + 1):
+        r = np.concatenate([sys.residual(u), [t @ (u - u_pred)]])
+        A = np.vstack([sys.jac(u), t])
+        if not (np.all(np.isfinite(A)) and np.all(np.isfinite(r))):
+            return None, it
+        try:
+            du = np.linalg.solve(A, -r)
+        except np.linalg.LinAlgError:
+            return None, it
+        u = u + du
+        if np.max(np.abs(du)) < tol * max(1.0, np.max(np.abs(u))):
+            return u, it
+    return None, max_iter
+
+
+@dataclass(frozen=True)
+class Codim2Settings:
+    """Step control and bounds of the continuation (config ``analysis.codim2``)."""
+
+    ds: float = 0.02
+    ds_min: float = 1e-6
+    ds_max: float = 0.2
+    max_points: int = 600
+    gamma_bounds: tuple = (0.05, 1.5)
+    a_bounds: tuple = (0.05, 30.0)
+
+
+def start_point(p: Parameters, parameter: str, gamma_grid, mg_form: str = "currents", index: int = 0, hps=None):
+    """The Hopf points of ``p`` on ``gamma_grid`` (or ``hps``) and the extended system started at the ``index``-th."""
+    hps = find_hopf_points(p, gamma_grid, xtol=1e-10, mg_form=mg_form) if hps is None else hps
+    if len(hps) <= index:
+        return hps, None, None
+    hp = hps[index]
+    sc = np.maximum(np.abs(hp.x0), 1.0)
+    sys = HopfSystem(p, parameter, sc, mg_form)
+    P, U, mu_0 = sys._at(hp.gamma, getattr(p, parameter))
+    Jz = jacobian(hp.x0, U, mu_0, P) * sc[None, :] / sc[:, None]
+    lam, V = np.linalg.eig(Jz)
+    i = int(np.argmin(np.abs(lam - 1j * hp.omega)))
+    v = V[:, i] / np.linalg.norm(V[:, i])
+    u = np.concatenate([hp.x0 / sc, v.real, v.imag, [lam[i].imag, hp.gamma, getattr(p, parameter)]])
+    sys.set_phase(u)
+    u, _ = correct(sys, u, np.eye(3 * N + 3)[3 * N + 2])  # a fixed: the start on the curve
+    return hps, sys, u
+
+
+def _inside(u, s: Codim2Settings) -> bool:
+    g, a = u[3 * N + 1], u[3 * N + 2]
+    return s.gamma_bounds[0] <= g <= s.gamma_bounds[1] and s.a_bounds[0] <= a <= s.a_bounds[1] and u[3 * N] > 0
+
+
+def continue_direction(sys: HopfSystem, u0, t0, s: Codim2Settings) -> tuple[list, str]:
+    """Points (u, tangent) from u0 along t0 until a bound, a failure or ``max_points``; and why it stopped."""
+    pts = [(u0, t0)]
+    u, t, ds = u0, t0, s.ds
+    while len(pts) < s.max_points:
+        sys.set_phase(u)
+        u_new, it = correct(sys, u + ds * t, t)
+        if u_new is None:
+            ds /= 2
+            if ds < s.ds_min:
+                return pts, f"Newton failed at ds < {s.ds_min:g}"
+            continue
+        t_new = tangent(sys.jac(u_new), t)
+        if t_new @ t < 0.9:  # too sharp a turn: smaller step
+            ds /= 2
+            if ds < s.ds_min:
+                return pts, "tangent turns at ds_min"
+            continue
+        u, t = u_new, t_new
+        pts.append((u, t))
+        if not _inside(u, s):
+            return pts, "bound"
+        ds = min(ds * (1.5 if it <= 3 else 1.0), s.ds_max)
+    return pts, "max_points"
+
+
+def refine_event(sys: HopfSystem, ua, ub, event, tol: float = 1e-12, max_iter: int = 60):
+    """The point between two branch points where ``event(u)`` changes sign, by bisection on the chord."""
+    fa = event(ua)
+    chord = ub - ua
+    t = chord / np.linalg.norm(chord)
+    lo, hi, u_mid = 0.0, 1.0, ua
+    for _ in range(max_iter):
+        mid = 0.5 * (lo + hi)
+        sys.set_phase(ua)
+        u_mid, _ = correct(sys, ua + mid * chord, t)
+        if u_mid is None:
+            return None
+        fm = event(u_mid)
+        if np.sign(fm) == np.sign(fa):
+            lo, fa = mid, fm
+        else:
+            hi = mid
+        if (hi - lo) * np.linalg.norm(chord) < tol:
+            break
+    return u_mid
+
+
+def lyapunov(sys: HopfSystem, u, h: float = 1e-4) -> float:
+    x, U, mu_0, P = sys.state(u)
+    return first_lyapunov(x, U, mu_0, P, h=h)[0]
+
+
+@dataclass
+class HopfCurve:
+    """A continued Hopf curve: points ordered by arclength, events, the start's Hopf points."""
+
+    parameter: str
+    nominal: float
+    points: list  # dict rows: s, gamma, a, omega, l1, kind ("point")
+    events: list  # dict rows: kind ("fold", "bautin", "nominal"), gamma, a, omega, l1
+    hopf_points: list  # (gamma, omega) of find_hopf_points at the nominal a
+    stop: tuple[str, str]  # why each end stopped
+
+
+def hopf_curve(
+    p: Parameters,
+    parameter: str,
+    gamma_grid,
+    settings: Codim2Settings | None = None,
+    mg_form: str = "currents",
+    index: int = 0,
+    hps=None,
+) -> HopfCurve | None:
+    """The Hopf curve through the ``index``-th Hopf point of ``p`` in (gamma, ``parameter``); None if there is none."""
+    s = settings or Codim2Settings()
+    nominal = float(getattr(p, parameter))
+    hps, sys, u0 = start_point(p, parameter, gamma_grid, mg_form, index, hps)
+    if sys is None or u0 is None:
+        return None
+    t0 = tangent(sys.jac(u0))
+    fwd, stop_f = continue_direction(sys, u0, t0, s)
+    bwd, stop_b = continue_direction(sys, u0, -t0, s)
+    branch = [(u, -t) for u, t in bwd[::-1]] + fwd[1:]
+    us = [u for u, _ in branch]
+    ga = np.array([[u[3 * N + 1], u[3 * N + 2]] for u in us])
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(ga, axis=0), axis=1))])
+    l1 = np.array([lyapunov(sys, u) for u in us])
+    points = [
+        {"s": arc[i], "gamma": ga[i, 0], "a": ga[i, 1], "omega": us[i][3 * N], "l1": l1[i]} for i in range(len(us))
+    ]
+    events = []
+    dadt = np.array([t[3 * N + 2] for _, t in branch])
+    checks = {
+        "fold": (dadt, lambda i: lambda v: tangent(sys.jac(v), branch[i][1])[3 * N + 2]),
+        "bautin": (l1, lambda i: lambda v: lyapunov(sys, v)),
+        "nominal": (ga[:, 1] - nominal, lambda i: lambda v: v[3 * N + 2] - nominal),
+    }
+    for kind, (values, event) in checks.items():
+        for i in range(len(us) - 1):
+            if np.isfinite(values[i] * values[i + 1]) and np.sign(values[i]) != np.sign(values[i + 1]):
+                u = refine_event(sys, us[i], us[i + 1], event(i))
+                if u is not None:
+                    events.append({"kind": kind, "s": arc[i], "gamma": u[3 * N + 1], "a": u[3 * N + 2],
+                                   "omega": u[3 * N], "l1": lyapunov(sys, u)})  # fmt: skip
+    return HopfCurve(parameter, nominal, points, events, [(h.gamma, h.omega) for h in hps], (stop_b, stop_f))
+
+
+def hopf_gamma_at(p: Parameters, parameter: str, a: float, gamma_guess: float, mg_form: str = "currents") -> float:
+    """A Hopf gamma of ``p`` with ``parameter`` = ``a``, near ``gamma_guess``, by 1-D root finding (an
+    independent check of the curve: :func:`hpu.analysis.hopf.find_hopf_points` on a fine bracket)."""
+    q = p.replace(**{parameter: a})
+    hps = find_hopf_points(q, np.linspace(gamma_guess - 0.01, gamma_guess + 0.01, 21), xtol=1e-12, mg_form=mg_form)
+    if not hps:
+        return float("nan")
+    return min((h.gamma for h in hps), key=lambda g: abs(g - gamma_guess))
+
+
+def _dedupe(events: list, tol: float = 1e-8) -> list:
+    out = []
+    for e in events:
+        if not any(o["kind"] == e["kind"] and abs(o["gamma"] - e["gamma"]) + abs(o["a"] - e["a"]) < tol for o in out):
+            out.append(e)
+    return out
+
+
+def codim2_tables(config: dict) -> dict[str, list[dict]]:
+    """The Hopf curves of ``analysis.codim2``: every reading, both parameters.
+
+    Returns ``curves`` (one row per branch point, ordered by arclength ``s``) and ``events``
+    (the fold, the Bautin points and the crossings of the nominal value, each with the Hopf
+    point of :func:`hpu.analysis.hopf.find_hopf_points` nearest in gamma for comparison).
+    """
+    ana = config["analysis"]["codim2"]
+    g = ana["gamma_grid"]
+    gammas = np.linspace(g["start"], g["stop"], g["num"])
+    out: dict[str, list[dict]] = {"curves": [], "events": []}
+    for reading, overrides in ana["readings"].items():
+        p = build_parameters(apply_overrides(config, overrides))
+        for parameter in ana["parameters"]:
+            s = Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
+                               gamma_bounds=tuple(ana["gamma_bounds"]),
+                               a_bounds=tuple(ana["bounds"][parameter]))  # fmt: skip
+            tag = {"reading": reading, "parameter": parameter}
+            covered: list[float] = []  # gammas of the nominal Hopf points already on a branch
+            hps = find_hopf_points(p, gammas, xtol=1e-10, mg_form=ana["mg_form"])
+            branch = 0
+            for index, h in enumerate(hps):
+                if any(abs(h.gamma - g0) < 1e-6 for g0 in covered):
+                    continue
+                c = hopf_curve(p, parameter, gammas, s, ana["mg_form"], index, hps)
+                hp = np.array(c.hopf_points)
+                out["curves"] += [tag | {"branch": branch} | r for r in c.points]
+                for e in _dedupe(c.events):
+                    near = hp[np.argmin(np.abs(hp[:, 0] - e["gamma"]))]
+                    covered += [e["gamma"]] if e["kind"] == "nominal" else []
+                    out["events"].append(tag | {"branch": branch} | e | {"nominal": c.nominal,
+                                         "hopf_gamma_grid": near[0], "n_hopf_grid": len(hp),
+                                         "stop_start": c.stop[0], "stop_end": c.stop[1], "status": "ok"})  # fmt: skip
+                branch += 1
+            if not hps:
+                out["events"].append(tag | {"kind": "no_hopf_point", "status": "no Hopf point on the gamma grid"})
+    return out

@@ -1,0 +1,101 @@
+"""Report pieces of the codim-2 continuation (functions of ``results/codim2/*.csv``)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hpu.report.plots import figure
+from hpu.report.tex import fmt
+
+SYMBOL = {"T_c": r"$T_c$ [s]", "sigma": r"$\sigma$"}
+#: the fold that closes the window: the largest T_c, the smallest sigma on the branch
+CLOSING = {"T_c": max, "sigma": min}
+
+
+def _sel(df: pd.DataFrame, reading: str, parameter: str) -> pd.DataFrame:
+    return df[(df["reading"] == reading) & (df["parameter"] == parameter)]
+
+
+def closing_fold(events: pd.DataFrame, reading: str, parameter: str):
+    """The fold event that closes the window (a row), or None."""
+    f = _sel(events, reading, parameter)
+    f = f[f["kind"] == "fold"]
+    if f.empty:
+        return None
+    a = CLOSING[parameter](f["a"])
+    return f[f["a"] == a].iloc[0]
+
+
+def codim2_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) -> dict[str, object]:
+    """Fold, Bautin points, nominal crossings and their agreement with the grid Hopf points, per curve."""
+    m: dict[str, object] = {}
+    worst = 0.0
+    for reading in ana["readings"]:
+        for parameter in ana["parameters"]:
+            tag = f"cd_{reading}_{parameter}"
+            c, e = _sel(curves, reading, parameter), _sel(events, reading, parameter)
+            m[f"{tag}_n_points"] = int(len(c))
+            m[f"{tag}_n_branches"] = int(c["branch"].nunique()) if not c.empty else 0
+            lo, hi = ana["bounds"][parameter]
+            m[f"{tag}_bound"] = float(hi if CLOSING[parameter] is max else lo)
+            fold = closing_fold(events, reading, parameter)
+            m[f"{tag}_has_fold"] = "yes" if fold is not None else "no"
+            m[f"{tag}_fold_a"] = float(fold["a"]) if fold is not None else float("nan")
+            m[f"{tag}_fold_gamma"] = float(fold["gamma"]) if fold is not None else float("nan")
+            b = e[e["kind"] == "bautin"].sort_values("gamma")
+            m[f"{tag}_n_bautin"] = int(len(b))
+            m[f"{tag}_bautin"] = (
+                ", ".join(f"$(\\gamma, {SYMBOL[parameter].split(' ')[0].strip('$')}) = ({fmt(r.gamma)}, {fmt(r.a)})$"
+                          for r in b.itertuples()) or "none"
+            )  # fmt: skip
+            nom = e[e["kind"] == "nominal"].sort_values("gamma")
+            m[f"{tag}_n_nominal"] = int(len(nom))
+            for i, r in enumerate(nom.itertuples(), start=1):
+                m[f"{tag}_hopf_{i}"] = float(r.gamma)
+                m[f"{tag}_l1_{i}"] = float(r.l1)
+            if not nom.empty:
+                d = float((nom["gamma"] - nom["hopf_gamma_grid"]).abs().max())
+                m[f"{tag}_grid_diff"] = d
+                worst = max(worst, d)
+    m["cd_worst_grid_diff"] = worst
+    return m
+
+
+def codim2_figure(curves: pd.DataFrame, events: pd.DataFrame, ana: dict):
+    """The Hopf curves: one column per reading, one row per parameter; solid l1 < 0, dashed l1 > 0."""
+    readings, parameters = list(ana["readings"]), list(ana["parameters"])
+    fig, axes = figure(nrows=len(parameters), ncols=len(readings), figsize=(6.5, 2.2 * len(parameters) + 0.4),
+                       squeeze=False)  # fmt: skip
+    marks = {"nominal": ("*", "k", "nominal value"), "fold": ("v", "tab:green", "fold"),
+             "bautin": ("D", "tab:purple", "Bautin ($l_1 = 0$)")}  # fmt: skip
+    for j, reading in enumerate(readings):
+        for i, parameter in enumerate(parameters):
+            ax = axes[i][j]
+            for _, c in _sel(curves, reading, parameter).groupby("branch"):
+                c = c.sort_values("s")
+                g, a, l1 = c["gamma"].to_numpy(), c["a"].to_numpy(), c["l1"].to_numpy()
+                ax.plot(g, np.where(l1 <= 0, a, np.nan), color="tab:red", lw=1.2, label="Hopf, $l_1<0$")
+                ax.plot(g, np.where(l1 > 0, a, np.nan), color="tab:red", lw=1.2, ls="--", label="Hopf, $l_1>0$")
+            e = _sel(events, reading, parameter)
+            for kind, (mk, col, lab) in marks.items():
+                k = e[e["kind"] == kind]
+                ax.plot(k["gamma"], k["a"], marker=mk, color=col, ls="none", ms=5, label=lab)
+            ax.set_yscale("log")
+            ax.set_xlabel(r"$\gamma$")
+            if j == 0:
+                ax.set_ylabel(SYMBOL[parameter])
+            if i == 0:
+                ax.set_title(reading.replace("_", " "), fontsize=8)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    keep = dict(zip(labels, handles, strict=True))  # one entry per label
+    fig.legend(list(keep.values()), list(keep.keys()), loc="lower center", ncol=5, fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    return fig
+
+
+def overlay_curves(ax, curves: pd.DataFrame, reading: str = "default", parameter: str = "T_c") -> None:
+    """Draw a continued Hopf curve on an axis in (gamma, parameter) (the 2-D map figure)."""
+    for b, c in _sel(curves, reading, parameter).groupby("branch"):
+        c = c.sort_values("s")
+        ax.plot(c["gamma"], c["a"], color="tab:red", lw=1.0, ls="--", label="continued Hopf curve" if b == 0 else None)

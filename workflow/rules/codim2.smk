@@ -1,0 +1,55 @@
+# Issue 13 item 2: the Hopf boundary as a continued curve in (gamma, T_c) and (gamma, sigma),
+# pseudo-arclength on the extended Hopf system (hpu.analysis.codim2), for the readings of
+# analysis.codim2 (~1 min). The AUTO-07p cross-check of the curves is in the optional
+# target codim2_auto07p (workflow/rules/codim2.smk, needs AUTO-07p and gfortran).
+
+CODIM2 = f"{RESULTS}/codim2"
+
+
+rule codim2:
+    output:
+        curves=f"{CODIM2}/curves.csv",
+        events=f"{CODIM2}/events.csv",
+    log:
+        f"{RESULTS}/logs/codim2.log",
+    params:
+        config=stage_config("codim2"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/codim2.py"
+
+
+rule codim2_tex:
+    input:
+        curves=f"{CODIM2}/curves.csv",
+        events=f"{CODIM2}/events.csv",
+    output:
+        f"{TEX}/macros_codim2.tex",
+    log:
+        f"{RESULTS}/logs/codim2_tex.log",
+    params:
+        config=config_subset("analysis.codim2"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/codim2_tex.py"
+
+
+rule fig_codim2:
+    input:
+        curves=f"{CODIM2}/curves.csv",
+        events=f"{CODIM2}/events.csv",
+    output:
+        figure("codim2"),
+    log:
+        f"{RESULTS}/logs/fig_codim2.log",
+    params:
+        config=config_subset("analysis.codim2"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/fig_codim2.py"
+
+
+REPORT_INPUTS.extend([f"{TEX}/macros_codim2.tex", f"{FIG}/codim2.pdf"])
