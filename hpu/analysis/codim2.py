@@ -235,6 +235,25 @@ class HopfCurve:
     events: list  # dict rows: kind ("fold", "bautin", "nominal"), gamma, a, omega, l1
     hopf_points: list  # (gamma, omega) of find_hopf_points at the nominal a
     stop: tuple[str, str]  # why each end stopped
+    system: HopfSystem | None = None  # the extended system and the branch's unknowns (for cross-checks)
+    us: list = field(default_factory=list)
+
+    def gamma_at(self, a: float, gamma_hint: float) -> float:
+        """The Hopf gamma of this branch at parameter value ``a`` nearest ``gamma_hint`` (the curve is
+        double-valued in ``a``): Newton with ``a`` fixed, from the chord of the bracketing branch points."""
+        best = None
+        for ua, ub in zip(self.us[:-1], self.us[1:], strict=True):
+            da, db = ua[3 * N + 2] - a, ub[3 * N + 2] - a
+            if da * db <= 0 and da != db:
+                u = ua + (ub - ua) * (da / (da - db))
+                if best is None or abs(u[3 * N + 1] - gamma_hint) < abs(best[0][3 * N + 1] - gamma_hint):
+                    best = (u, ua)
+        if best is None:
+            return float("nan")
+        u, ua = best
+        self.system.set_phase(ua)
+        v, _ = correct(self.system, u, np.eye(3 * N + 3)[3 * N + 2])
+        return float("nan") if v is None else float(v[3 * N + 1])
 
 
 def hopf_curve(
@@ -277,7 +296,7 @@ def hopf_curve(
                 if u is not None:
                     events.append({"kind": kind, "s": arc[i], "gamma": u[3 * N + 1], "a": u[3 * N + 2],
                                    "omega": u[3 * N], "l1": lyapunov(sys, u)})  # fmt: skip
-    return HopfCurve(parameter, nominal, points, events, [(h.gamma, h.omega) for h in hps], (stop_b, stop_f))
+    return HopfCurve(parameter, nominal, points, events, [(h.gamma, h.omega) for h in hps], (stop_b, stop_f), sys, us)
 
 
 def hopf_gamma_at(p: Parameters, parameter: str, a: float, gamma_guess: float, mg_form: str = "currents") -> float:
