@@ -296,6 +296,7 @@ def hopf_curve(
                 if u is not None:
                     events.append({"kind": kind, "s": arc[i], "gamma": u[3 * N + 1], "a": u[3 * N + 2],
                                    "omega": u[3 * N], "l1": lyapunov(sys, u)})  # fmt: skip
+    events = _dedupe(events)
     return HopfCurve(parameter, nominal, points, events, [(h.gamma, h.omega) for h in hps], (stop_b, stop_f), sys, us)
 
 
@@ -344,7 +345,7 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
                 c = hopf_curve(p, parameter, gammas, s, ana["mg_form"], index, hps)
                 hp = np.array(c.hopf_points)
                 out["curves"] += [tag | {"branch": branch} | r for r in c.points]
-                for e in _dedupe(c.events):
+                for e in c.events:
                     near = hp[np.argmin(np.abs(hp[:, 0] - e["gamma"]))]
                     covered += [e["gamma"]] if e["kind"] == "nominal" else []
                     out["events"].append(tag | {"branch": branch} | e | {"nominal": c.nominal,

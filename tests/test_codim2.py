@@ -1,0 +1,80 @@
+"""Codim-2 Hopf curves (issue 13 item 2) against independent computations.
+
+* grid root finding: :func:`hpu.analysis.hopf.find_hopf_points` (rightmost complex pair of the
+  refined equilibrium on a gamma grid, Brent) at fixed T_c against the continued curve;
+* the fold: Hopf points on either side of the continued fold in T_c (two below, none above);
+* a Bautin point of the consistent variant: l1 of the grid Hopf points changes sign across it;
+* AUTO-07p's HB continuation in (gamma, T_c) (skipped when AUTO-07p or gfortran is missing).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hpu.analysis.codim2 import Codim2Settings, hopf_curve
+from hpu.analysis.hopf import find_hopf_points
+from hpu.config import apply_overrides, load_config
+from hpu.crosscheck import auto07p, auto_codim2
+from hpu.model.params import build_parameters
+
+GRID = np.linspace(0.8, 0.95, 31)
+
+
+@pytest.fixture(scope="module")
+def default():
+    p = build_parameters(load_config())
+    return p, hopf_curve(p, "T_c", GRID, Codim2Settings(a_bounds=(1.0, 15.0)))
+
+
+def _grid_hopf(p, **change):
+    return find_hopf_points(p.replace(**change), np.linspace(0.8, 0.95, 151), xtol=1e-12)
+
+
+def test_both_hopf_points_on_one_branch_through_the_fold(default):
+    p, c = default
+    nominal = sorted(e["gamma"] for e in c.events if e["kind"] == "nominal")
+    assert nominal == pytest.approx([h[0] for h in c.hopf_points], abs=1e-9)
+    folds = [e for e in c.events if e["kind"] == "fold"]
+    assert len(folds) == 1
+    s = [pt["s"] for pt in c.points]
+    assert s == sorted(s)  # arclength-ordered
+
+
+@pytest.mark.parametrize("T_c", [2.0, 8.0, 11.0])
+def test_curve_against_grid_root_finding(default, T_c):
+    p, c = default
+    grid = _grid_hopf(p, T_c=T_c)
+    assert len(grid) == 2
+    for h in grid:
+        assert c.gamma_at(T_c, h.gamma) == pytest.approx(h.gamma, abs=1e-8)
+
+
+def test_fold_against_grid(default):
+    p, c = default
+    fold = next(e for e in c.events if e["kind"] == "fold")
+    assert len(_grid_hopf(p, T_c=fold["a"] - 0.02)) == 2
+    assert len(_grid_hopf(p, T_c=fold["a"] + 0.02)) == 0
+
+
+def test_bautin_point_of_the_consistent_variant():
+    p = build_parameters(apply_overrides(load_config(), {"model.variant": "consistent"}))
+    c = hopf_curve(p, "T_c", np.linspace(0.1, 0.7, 121), Codim2Settings(a_bounds=(0.1, 1.0), max_points=400))
+    b = max((e for e in c.events if e["kind"] == "bautin"), key=lambda e: e["gamma"])  # where T_c(gamma) is monotone
+    l1 = []
+    for dT in (-0.02, 0.02):  # along the curve: T_c below and above the point, Hopf gamma near it
+        hs = find_hopf_points(p.replace(T_c=b["a"] + dT), np.linspace(b["gamma"] - 0.1, b["gamma"] + 0.1, 81))
+        l1.append(min(hs, key=lambda h: abs(h.gamma - b["gamma"])).l1)
+    assert l1[0] * l1[1] < 0
+
+
+@pytest.mark.auto07p
+def test_auto07p_hopf_curve(default, tmp_path):
+    reason = auto07p.missing_reason()
+    if reason is not None:
+        pytest.skip(reason)
+    p, c = default
+    curve, _ = auto_codim2.hopf_curve(p, "T_c", tmp_path, (0.8, 1.0), (0.5, 1.3), (1.0, 15.0))
+    cmp = auto_codim2.compare(curve, c, (1.0, 15.0))
+    assert len(cmp) > 50
+    assert cmp["diff"].max() < 1e-6
