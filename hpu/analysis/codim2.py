@@ -241,19 +241,26 @@ class HopfCurve:
     def gamma_at(self, a: float, gamma_hint: float) -> float:
         """The Hopf gamma of this branch at parameter value ``a`` nearest ``gamma_hint`` (the curve is
         double-valued in ``a``): Newton with ``a`` fixed, from the chord of the bracketing branch points."""
+        return self._solve_at(3 * N + 2, a, 3 * N + 1, gamma_hint)
+
+    def a_at(self, gamma: float, a_hint: float) -> float:
+        """The parameter value of this branch at ``gamma`` nearest ``a_hint`` (Newton with gamma fixed)."""
+        return self._solve_at(3 * N + 1, gamma, 3 * N + 2, a_hint)
+
+    def _solve_at(self, k: int, value: float, other: int, hint: float) -> float:
         best = None
         for ua, ub in zip(self.us[:-1], self.us[1:], strict=True):
-            da, db = ua[3 * N + 2] - a, ub[3 * N + 2] - a
+            da, db = ua[k] - value, ub[k] - value
             if da * db <= 0 and da != db:
                 u = ua + (ub - ua) * (da / (da - db))
-                if best is None or abs(u[3 * N + 1] - gamma_hint) < abs(best[0][3 * N + 1] - gamma_hint):
+                if best is None or abs(u[other] - hint) < abs(best[0][other] - hint):
                     best = (u, ua)
         if best is None:
             return float("nan")
         u, ua = best
         self.system.set_phase(ua)
-        v, _ = correct(self.system, u, np.eye(3 * N + 3)[3 * N + 2])
-        return float("nan") if v is None else float(v[3 * N + 1])
+        v, _ = correct(self.system, u, np.eye(3 * N + 3)[k])
+        return float("nan") if v is None else float(v[other])
 
 
 def hopf_curve(

@@ -19,9 +19,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from hpu.analysis import codim2
+from hpu.config import apply_overrides
 from hpu.crosscheck import auto07p
 from hpu.model.equations import SIGMA, T_C
-from hpu.model.params import Parameters
+from hpu.model.params import Parameters, build_parameters
 
 PACKED_INDEX = {"T_c": T_C, "sigma": SIGMA}
 
@@ -91,13 +93,30 @@ def hopf_curve(
 
 
 def compare(auto_curve: pd.DataFrame, hpu_curve, a_bounds=None) -> pd.DataFrame:
-    """hpu's gamma on the continued curve at each AUTO point's parameter value (Newton with a fixed)."""
+    """Each AUTO point against the continued hpu curve, in the well-conditioned direction.
+
+    Where the hpu curve is steeper in the parameter a than in gamma (relative to a: |da/a| > |dgamma|
+    along the chord), a is fixed at AUTO's value and gamma solved for (``d_gamma``); near a fold in a
+    (or where the sampled hpu curve has no bracket of a near AUTO's gamma), gamma is fixed and a
+    solved for (``d_a_rel`` = |a_hpu - a_AUTO| / a).
+    """
+    us = hpu_curve.us
+    ga = np.array([[u[-2], u[-1]] for u in us])
     out = []
     for r in auto_curve.itertuples():
         if a_bounds is not None and not (a_bounds[0] <= r.a <= a_bounds[1]):
             continue
-        g = hpu_curve.gamma_at(float(r.a), float(r.gamma))
-        out.append({"a": r.a, "gamma_auto": r.gamma, "gamma_hpu": g, "diff": abs(g - r.gamma)})
+        i = int(np.argmin(np.abs(ga[:, 0] - r.gamma) + np.abs(np.log(np.abs(ga[:, 1]) / r.a))))
+        j = min(i + 1, len(us) - 1) if i < len(us) - 1 else i - 1
+        dg, da = abs(ga[j, 0] - ga[i, 0]), abs(ga[j, 1] - ga[i, 1]) / r.a
+        g = hpu_curve.gamma_at(float(r.a), float(r.gamma)) if da > dg else float("nan")
+        if abs(g - r.gamma) < 1e-3:  # else: no bracket of the sampled hpu curve on this side of a fold in a
+            out.append({"a": r.a, "gamma_auto": r.gamma, "fixed": "a", "d_gamma": abs(g - r.gamma), "d_a_rel": 0.0})
+        else:
+            a = hpu_curve.a_at(float(r.gamma), float(r.a))
+            out.append(
+                {"a": r.a, "gamma_auto": r.gamma, "fixed": "gamma", "d_gamma": 0.0, "d_a_rel": abs(a - r.a) / r.a}
+            )
     return pd.DataFrame(out)
 
 
@@ -105,3 +124,46 @@ def nearest_distance(auto_curve: pd.DataFrame, points: np.ndarray) -> np.ndarray
     """Distance in (gamma, a) from each AUTO point to the nearest hpu branch point (a coarse sanity check)."""
     pa = auto_curve[["gamma", "a"]].to_numpy()
     return np.array([np.min(np.linalg.norm(points - q, axis=1)) for q in pa])
+
+
+def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
+    """AUTO-07p against hpu for every curve of ``analysis.codim2`` (first Hopf point of each reading).
+
+    One row per (reading, parameter): the number of AUTO points compared, the largest
+    |gamma_AUTO - gamma_hpu| at AUTO's parameter values, and the wall times of the two curves
+    (AUTO: the two HB runs; hpu: :func:`hpu.analysis.codim2.hopf_curve`, with l1 and the events).
+    """
+    ana = config["analysis"]["codim2"]
+    g = ana["gamma_grid"]
+    gammas = np.linspace(g["start"], g["stop"], g["num"])
+    rows = []
+    for reading, overrides in ana["readings"].items():
+        p = build_parameters(apply_overrides(config, overrides))
+        for parameter in ana["parameters"]:
+            bounds = tuple(ana["bounds"][parameter])
+            s = codim2.Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
+                                      gamma_bounds=tuple(ana["gamma_bounds"]), a_bounds=bounds)  # fmt: skip
+            t0 = time.perf_counter()
+            c = codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"])
+            hpu_wall = time.perf_counter() - t0
+            tag = {"reading": reading, "parameter": parameter}
+            if c is None:
+                rows.append(tag | {"status": "no Hopf point"})
+                continue
+            g1 = c.hopf_points[0][0]
+            try:
+                curve, wall = hopf_curve(p, parameter, Path(workdir) / f"{reading}_{parameter}", (max(g1 - 0.05, ana["gamma_bounds"][0]), g1 + 0.15),
+                                         tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
+            except auto07p.AutoError as exc:
+                rows.append(tag | {"status": f"AUTO-07p failed: {exc}"[:300]})
+                continue
+            cmp = compare(curve, c, bounds)
+            ok = cmp.dropna()
+            rows.append(tag | {"n_auto": len(curve), "n_compared": len(ok), "n_unmatched": len(cmp) - len(ok),
+                               "n_fixed_gamma": int((ok["fixed"] == "gamma").sum()),
+                               "max_diff_gamma": float(ok["d_gamma"].max()) if len(ok) else float("nan"),
+                               "max_diff_a_rel": float(ok["d_a_rel"].max()) if len(ok) else float("nan"),
+                               "auto_a_min": float(curve["a"].min()), "auto_a_max": float(curve["a"].max()),
+                               "auto_wall_s": wall, "hpu_wall_s": hpu_wall, "hpu_points": len(c.points),
+                               "status": "ok"})  # fmt: skip
+    return rows
