@@ -99,3 +99,18 @@ def overlay_curves(ax, curves: pd.DataFrame, reading: str = "default", parameter
     for b, c in _sel(curves, reading, parameter).groupby("branch"):
         c = c.sort_values("s")
         ax.plot(c["gamma"], c["a"], color="tab:red", lw=1.0, ls="--", label="continued Hopf curve" if b == 0 else None)
+
+
+def auto_macros(table: pd.DataFrame) -> dict[str, object]:
+    """The AUTO-07p cross-check of the Hopf curves (``results/codim2/auto07p.csv``)."""
+    ok = table[table["status"] == "ok"]
+    return {
+        "cd_auto_n_curves": int(len(ok)),
+        "cd_auto_n_failed": int(len(table) - len(ok)),
+        "cd_auto_n_points": int(ok["n_compared"].sum()),
+        "cd_auto_n_fixed_gamma": int(ok["n_fixed_gamma"].sum()),
+        "cd_auto_max_d_gamma": float(ok["max_diff_gamma"].max()),
+        "cd_auto_max_d_a_rel": float(ok["max_diff_a_rel"].max()),
+        "cd_auto_wall_s": float(ok["auto_wall_s"].sum()),
+        "cd_hpu_wall_s": float(ok["hpu_wall_s"].sum()),
+    }

@@ -3,6 +3,8 @@
 # analysis.codim2 (~1 min). The AUTO-07p cross-check of the curves is in the optional
 # target codim2_auto07p (workflow/rules/codim2.smk, needs AUTO-07p and gfortran).
 
+from hpu.crosscheck.auto07p import in_report as auto07p_in_report
+
 CODIM2 = f"{RESULTS}/codim2"
 
 
@@ -53,3 +55,37 @@ rule fig_codim2:
 
 
 REPORT_INPUTS.extend([f"{TEX}/macros_codim2.tex", f"{FIG}/codim2.pdf"])
+
+
+# Optional (needs AUTO-07p and gfortran; ~2 min): snakemake --cores 1 codim2_auto07p
+rule codim2_auto07p:
+    output:
+        f"{CODIM2}/auto07p.csv",
+    log:
+        f"{RESULTS}/logs/codim2_auto07p.log",
+    params:
+        config=stage_config("codim2"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/codim2_auto07p.py"
+
+
+rule codim2_auto07p_tex:
+    input:
+        f"{CODIM2}/auto07p.csv",
+    output:
+        f"{TEX}/macros_codim2_auto07p.tex",
+    log:
+        f"{RESULTS}/logs/codim2_auto07p_tex.log",
+    params:
+        config=config_subset("analysis.codim2"),
+    conda:
+        "../envs/hpu.yaml"
+    script:
+        "../scripts/codim2_auto07p_tex.py"
+
+
+# with analysis.auto07p.in_report (as the AUTO-07p section), the report depends on the cross-check
+if auto07p_in_report(config["analysis"]["auto07p"]["in_report"]):
+    REPORT_INPUTS.append(f"{TEX}/macros_codim2_auto07p.tex")

@@ -39,6 +39,7 @@ rule map2d_gather:
 rule fig_map2d:
     input:
         f"{MAP2D}/map.csv",
+        curves=f"{RESULTS}/codim2/curves.csv",  # the continued Hopf curve drawn on the map (issue 13)
     output:
         figure("map2d"),
     log:

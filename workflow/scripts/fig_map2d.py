@@ -3,6 +3,7 @@
 import numpy as np
 
 from hpu.io import read_table
+from hpu.report.codim2 import overlay_curves
 from hpu.report.plots import figure, save_figure
 from hpu.workflow import script_config
 
@@ -18,9 +19,13 @@ fig, ax = figure(figsize=(6.0, 3.8))
 mesh = ax.pcolormesh(gam, tcs, piv.to_numpy(), shading="nearest", cmap="viridis")
 if len(gam) > 1 and len(tcs) > 1:
     ax.contour(gam, tcs, alpha.to_numpy(), levels=[0.0], colors="w", linewidths=1.0)
+overlay_curves(ax, read_table(snakemake.input.curves, ("reading", "parameter", "branch", "s", "gamma", "a")))  # noqa: F821
+ax.set_xlim(gam[0], gam[-1])
+ax.set_ylim(tcs[0], tcs[-1])
+ax.legend(loc="upper right", fontsize=7)
 n_failed = int((df["status"] != "ok").sum())
 ax.set_xlabel(r"$\gamma = U/U_{nom}$")
 ax.set_ylabel(r"$T_c$ [s]")
-ax.set_title(f"{len(df)} points; white: stability boundary (max Re $\\lambda$ = 0); {n_failed} failed", fontsize=8)
+ax.set_title(f"{len(df)} points, {n_failed} failed; white: max Re $\\lambda$ = 0 on the grid;\nred dashed: continued Hopf curve (default reading)", fontsize=8)
 fig.colorbar(mesh, ax=ax, label="peak-to-peak $s$ of the cycle [p.u.]")
 save_figure(fig, snakemake.output[0], snakemake.output[1])  # noqa: F821
