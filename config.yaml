@@ -205,10 +205,13 @@ analysis:
       derived_recomputed: {model.reading.derived: recomputed}
       consistent: {model.variant: consistent}
     parameters: [T_c, sigma]   # the second parameter of each curve (the other governor value stays nominal)
-    gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # where the starting Hopf points are searched (find_hopf_points)
+    gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # where the starting Hopf points are searched (find_hopf_points)
     mg_form: currents
     ds: 0.02                   # first arclength step in (z, v, omega, gamma, a); adapted in [1e-6, ds_max]
-    ds_max: 0.2
+    ds_max: 0.5
     max_points: 2000
     gamma_bounds: [0.05, 1.5]
     bounds: {T_c: [0.05, 30.0], sigma: [0.05, 100.0]}   # s and 1; the curve stops where it leaves them
+    uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
+      T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
+      sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}

@@ -338,13 +338,14 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
     out: dict[str, list[dict]] = {"curves": [], "events": []}
     for reading, overrides in ana["readings"].items():
         p = build_parameters(apply_overrides(config, overrides))
+        hps_reading = find_hopf_points(p, gammas, xtol=1e-10, mg_form=ana["mg_form"])  # the same for every parameter
         for parameter in ana["parameters"]:
             s = Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
                                gamma_bounds=tuple(ana["gamma_bounds"]),
                                a_bounds=tuple(ana["bounds"][parameter]))  # fmt: skip
             tag = {"reading": reading, "parameter": parameter}
             covered: list[float] = []  # gammas of the nominal Hopf points already on a branch
-            hps = find_hopf_points(p, gammas, xtol=1e-10, mg_form=ana["mg_form"])
+            hps = hps_reading
             branch = 0
             for index, h in enumerate(hps):
                 if any(abs(h.gamma - g0) < 1e-6 for g0 in covered):

@@ -8,6 +8,14 @@ additionalProperties: false
 required: [parameters, model, analysis]
 
 $defs:
+  uncertainty_range:
+    type: object
+    additionalProperties: false
+    required: [range, unit, source]
+    properties:
+      range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+      unit: {type: string}
+      source: {type: string}
   entry_common: &entry_common
     unit: {type: string}
     source: {type: string, minLength: 1}
@@ -428,6 +436,12 @@ properties:
         additionalProperties: false
         required: [readings, parameters, gamma_grid, mg_form, ds, ds_max, max_points, gamma_bounds, bounds]
         properties:
+          uncertainty:
+            type: object
+            additionalProperties: false
+            properties:
+              T_c: {$ref: '#/$defs/uncertainty_range'}
+              sigma: {$ref: '#/$defs/uncertainty_range'}
           readings: {type: object, additionalProperties: {type: object}}
           parameters: {type: array, items: {enum: [T_c, sigma]}, minItems: 1}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
