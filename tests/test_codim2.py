@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from hpu.analysis.codim2 import Codim2Settings, hopf_curve
@@ -17,6 +18,7 @@ from hpu.analysis.hopf import find_hopf_points
 from hpu.config import apply_overrides, load_config
 from hpu.crosscheck import auto07p, auto_codim2
 from hpu.model.params import build_parameters
+from hpu.report.codim2 import interval_range
 
 GRID = np.linspace(0.8, 0.95, 31)
 
@@ -66,6 +68,19 @@ def test_bautin_point_of_the_consistent_variant():
         hs = find_hopf_points(p.replace(T_c=b["a"] + dT), np.linspace(b["gamma"] - 0.1, b["gamma"] + 0.1, 81))
         l1.append(min(hs, key=lambda h: abs(h.gamma - b["gamma"])).l1)
     assert l1[0] * l1[1] < 0
+
+
+def test_uncertainty_range_against_grid_root_finding(default):
+    """The interval's extremes over a T_c range from the sampled curve vs grid Hopf points at the range's ends."""
+    p, c = default
+    curves = pd.DataFrame([{"reading": "default", "parameter": "T_c", "branch": 0} | r for r in c.points])
+    r = interval_range(curves, "default", "T_c", 3.0, 8.0)
+    at_lo, at_hi = _grid_hopf(p, T_c=3.0), _grid_hopf(p, T_c=8.0)
+    assert r["gamma_1_min"] == pytest.approx(at_lo[0].gamma, abs=1e-4)  # the widest interval at the smallest T_c
+    assert r["gamma_2_max"] == pytest.approx(at_lo[1].gamma, abs=1e-4)
+    assert r["gamma_1_max"] == pytest.approx(at_hi[0].gamma, abs=1e-4)
+    assert r["gamma_2_min"] == pytest.approx(at_hi[1].gamma, abs=1e-4)
+    assert not r["closes"]
 
 
 @pytest.mark.auto07p

@@ -121,26 +121,32 @@ def interval_range(curves: pd.DataFrame, reading: str, parameter: str, lo: float
 
     From the continued curve (branch 0, through the nominal Hopf points): the points are
     densified by linear interpolation along the arclength, those with a in [lo, hi] kept, and
-    split into the two sides of the window at the gamma of the fold (or of the curve's
-    extreme a when it has no fold in range). Returns the extremes of gamma_1 and gamma_2 and
-    whether the window closes inside the range (a of the fold inside [lo, hi]).
+    split into the two sides of the window at the gamma of the fold (the curve's extreme a).
+    Returns the extremes of gamma_1 and gamma_2 and whether the window closes inside the range
+    (a of the fold inside [lo, hi]).
     """
     c = _sel(curves, reading, parameter)
     c = c[c["branch"] == 0].sort_values("s")
     s = np.linspace(c["s"].min(), c["s"].max(), 20 * len(c))
     g, a = np.interp(s, c["s"], c["gamma"]), np.interp(s, c["s"], c["a"])
-    inside = (a >= lo) & (a <= hi)
     ext = CLOSING[parameter]
     i_fold = int(np.argmax(a) if ext is max else np.argmin(a))
-    # the window's part of the branch: the connected run of points in range around the fold
+    # the window's part of the branch: the connected run around the fold on the window's side of the
+    # range's far end (a >= lo for T_c, a <= hi for sigma), then the points inside the range
+    side = a >= lo if ext is max else a <= hi
     j0 = j1 = i_fold
-    while j0 > 0 and inside[j0 - 1]:
+    while j0 > 0 and side[j0 - 1]:
         j0 -= 1
-    while j1 < len(a) - 1 and inside[j1 + 1]:
+    while j1 < len(a) - 1 and side[j1 + 1]:
         j1 += 1
-    gg = g[j0 : j1 + 1]
+    keep = (a[j0 : j1 + 1] >= lo) & (a[j0 : j1 + 1] <= hi)
+    gg = g[j0 : j1 + 1][keep]
     split = g[i_fold]
     low, high = gg[gg <= split], gg[gg >= split]
+    if low.size == 0 or high.size == 0:  # no window anywhere in the range
+        nan = float("nan")
+        return {"gamma_1_min": nan, "gamma_1_max": nan, "gamma_2_min": nan, "gamma_2_max": nan,
+                "closes": True, "a_close": float(a[i_fold])}  # fmt: skip
     return {"gamma_1_min": float(low.min()), "gamma_1_max": float(low.max()),
             "gamma_2_min": float(high.min()), "gamma_2_max": float(high.max()),
             "closes": bool(lo <= a[i_fold] <= hi), "a_close": float(a[i_fold])}  # fmt: skip
@@ -149,7 +155,9 @@ def interval_range(curves: pd.DataFrame, reading: str, parameter: str, lo: float
 def uncertainty_macros(curves: pd.DataFrame, ana: dict) -> dict[str, object]:
     """The range of the default reading's Hopf interval over the plausible ranges of ``analysis.codim2.uncertainty``."""
     m: dict[str, object] = {}
-    for parameter, spec in ana["uncertainty"].items():
+    for parameter, spec in ana.get("uncertainty", {}).items():
+        if parameter not in ana["parameters"]:
+            continue
         lo, hi = spec["range"]
         r = interval_range(curves, "default", parameter, lo, hi)
         tag = f"unc_{parameter}"
