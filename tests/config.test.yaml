@@ -106,3 +106,23 @@ analysis:
     gamma_grid: {start: 0.84, stop: 0.92, num: 9}
     T_c_grid: {start: 4.0, stop: 8.0, num: 3}
     chunks: 2
+  attribution:
+    gamma_grid: {start: 0.05, stop: 1.5, num: 146}
+    mg_form: currents
+    readings: {deadband: respected, flux: printed, derived: recomputed}
+  codim2:
+    readings:
+      default: {}
+      derived_recomputed: {model.reading.derived: recomputed}
+      consistent: {model.variant: consistent}
+    parameters: [T_c, sigma]
+    gamma_grid: {start: 0.05, stop: 1.5, num: 59}
+    mg_form: currents
+    ds: 0.05
+    ds_max: 1.0
+    max_points: 400
+    gamma_bounds: [0.05, 1.5]
+    bounds: {T_c: [0.1, 20.0], sigma: [0.1, 60.0]}
+    uncertainty:
+      T_c: {range: [3.0, 12.0], unit: s, source: "as config.yaml"}
+      sigma: {range: [0.5, 2.0], unit: "1", source: "as config.yaml"}

@@ -247,20 +247,21 @@ class HopfCurve:
         """The parameter value of this branch at ``gamma`` nearest ``a_hint`` (Newton with gamma fixed)."""
         return self._solve_at(3 * N + 1, gamma, 3 * N + 2, a_hint)
 
-    def _solve_at(self, k: int, value: float, other: int, hint: float) -> float:
-        best = None
+    def _solve_at(self, k: int, value: float, other: int, hint: float, n_try: int = 3) -> float:
+        """Newton from the ``n_try`` chords bracketing ``value`` nearest ``hint``; the converged value nearest it."""
+        cands = []
         for ua, ub in zip(self.us[:-1], self.us[1:], strict=True):
             da, db = ua[k] - value, ub[k] - value
             if da * db <= 0 and da != db:
-                u = ua + (ub - ua) * (da / (da - db))
-                if best is None or abs(u[other] - hint) < abs(best[0][other] - hint):
-                    best = (u, ua)
-        if best is None:
-            return float("nan")
-        u, ua = best
-        self.system.set_phase(ua)
-        v, _ = correct(self.system, u, np.eye(3 * N + 3)[k])
-        return float("nan") if v is None else float(v[other])
+                cands.append((ua + (ub - ua) * (da / (da - db)), ua))
+        cands.sort(key=lambda c: abs(c[0][other] - hint))
+        best = float("nan")
+        for u, ua in cands[:n_try]:
+            self.system.set_phase(ua)
+            v, _ = correct(self.system, u, np.eye(3 * N + 3)[k])
+            if v is not None and not abs(best - hint) <= abs(v[other] - hint):
+                best = float(v[other])
+        return best
 
 
 def hopf_curve(

@@ -152,14 +152,21 @@ def interval_range(curves: pd.DataFrame, reading: str, parameter: str, lo: float
             "closes": bool(lo <= a[i_fold] <= hi), "a_close": float(a[i_fold])}  # fmt: skip
 
 
-def uncertainty_macros(curves: pd.DataFrame, ana: dict) -> dict[str, object]:
-    """The range of the default reading's Hopf interval over the plausible ranges of ``analysis.codim2.uncertainty``."""
+def uncertainty_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) -> dict[str, object]:
+    """The range of the default reading's Hopf interval over the plausible ranges of ``analysis.codim2.uncertainty``.
+
+    Where the window closes, its parameter value is the refined fold (:func:`closing_fold`), not the sampled extreme.
+    """
     m: dict[str, object] = {}
     for parameter, spec in ana.get("uncertainty", {}).items():
         if parameter not in ana["parameters"]:
             continue
         lo, hi = spec["range"]
         r = interval_range(curves, "default", parameter, lo, hi)
+        fold = closing_fold(events, "default", parameter)
+        if fold is not None:
+            r["a_close"] = float(fold["a"])
+            r["closes"] = bool(lo <= r["a_close"] <= hi)
         tag = f"unc_{parameter}"
         m |= {f"{tag}_lo": float(lo), f"{tag}_hi": float(hi)}
         m |= {f"{tag}_{k}": v for k, v in r.items() if k != "closes"}

@@ -9,4 +9,4 @@ config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
 curves = read_table(snakemake.input.curves, ("reading", "parameter", "branch", "s", "gamma", "a", "l1"))  # noqa: F821
 events = read_table(snakemake.input.events, ("reading", "parameter", "kind"))  # noqa: F821
 ana = config["analysis"]["codim2"]
-write_text(macros(codim2_macros(curves, events, ana) | uncertainty_macros(curves, ana)), snakemake.output[0])  # noqa: F821
+write_text(macros(codim2_macros(curves, events, ana) | uncertainty_macros(curves, events, ana)), snakemake.output[0])  # noqa: F821
