@@ -167,6 +167,8 @@ def uncertainty_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) ->
         if fold is not None:
             r["a_close"] = float(fold["a"])
             r["closes"] = bool(lo <= r["a_close"] <= hi)
+            if r["closes"]:  # the window shrinks to the fold's gamma: its refined value, not the sampled one
+                r["gamma_1_max"] = r["gamma_2_min"] = float(fold["gamma"])
         tag = f"unc_{parameter}"
         m |= {f"{tag}_lo": float(lo), f"{tag}_hi": float(hi)}
         m |= {f"{tag}_{k}": v for k, v in r.items() if k != "closes"}
