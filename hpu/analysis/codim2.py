@@ -358,7 +358,7 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
                     near = hp[np.argmin(np.abs(hp[:, 0] - e["gamma"]))]
                     covered += [e["gamma"]] if e["kind"] == "nominal" else []
                     out["events"].append(tag | {"branch": branch} | e | {"nominal": c.nominal,
-                                         "hopf_gamma_grid": near[0], "n_hopf_grid": len(hp),
+                                         "hopf_gamma_grid": near[0], "d_grid": abs(e["gamma"] - near[0]), "n_hopf_grid": len(hp),
                                          "stop_start": c.stop[0], "stop_end": c.stop[1], "status": "ok"})  # fmt: skip
                 branch += 1
             if not hps:

@@ -55,7 +55,7 @@ def codim2_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) -> dict
                 m[f"{tag}_hopf_{i}"] = float(r.gamma)
                 m[f"{tag}_l1_{i}"] = float(r.l1)
             if not nom.empty:
-                d = float((nom["gamma"] - nom["hopf_gamma_grid"]).abs().max())
+                d = float(nom["d_grid"].max())  # at full precision (the CSV keeps 10 digits)
                 m[f"{tag}_grid_diff"] = d
                 worst = max(worst, d)
     m["cd_worst_grid_diff"] = worst
