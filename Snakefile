@@ -16,6 +16,7 @@ include: "workflow/rules/cycles.smk"
 include: "workflow/rules/consistent.smk"
 include: "workflow/rules/attribution.smk"
 include: "workflow/rules/codim2.smk"
+include: "workflow/rules/start_vector.smk"
 include: "workflow/rules/schematics.smk"
 # the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"

@@ -215,3 +215,7 @@ analysis:
     uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
       T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
       sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}
+  start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
+    readings:
+      printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes
+      s_zero: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]    # s = 0: the 1 read as a misprint

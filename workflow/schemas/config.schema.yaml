@@ -430,6 +430,16 @@ properties:
               flux: {enum: [printed, closed_form]}
               deadband: {enum: [respected, neglected]}
               derived: {enum: [published, recomputed]}
+      start_vector:
+        description: "issue 13 item 4: readings of the scenario's start vector (hpu.analysis.start_vector)"
+        type: object
+        additionalProperties: false
+        required: [readings]
+        properties:
+          readings:
+            type: object
+            minProperties: 1
+            additionalProperties: {type: array, items: {type: number}, minItems: 9, maxItems: 9}
       codim2:
         description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
         type: object
