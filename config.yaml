@@ -209,3 +209,27 @@ analysis:
     tds_tol: 1.0e-8            # ANDES TDS Newton tolerance (its default 1e-4)
     crossing_xtol: 1.0e-4      # Brent tolerance of the gammas where the swing damping changes sign
     step: {gamma_0: 1.0, gamma_1: 0.9, t_step: 1.0, t_end: 30.0, dt_out: 0.001, andes_tstep: 0.005, rtol: 1.0e-9, settle_window: 1.0}   # infinite-bus voltage step
+  attribution:                 # issue 13 item 1: each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
+    gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
+    mg_form: currents
+    readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants
+  codim2:                      # issue 13 item 2: Hopf curves in (gamma, T_c) and (gamma, sigma), pseudo-arclength on the extended system (hpu.analysis.codim2)
+    readings:                  # name -> dotted config overrides
+      default: {}
+      derived_recomputed: {model.reading.derived: recomputed}
+      consistent: {model.variant: consistent}
+    parameters: [T_c, sigma]   # the second parameter of each curve (the other governor value stays nominal)
+    gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # where the starting Hopf points are searched (find_hopf_points)
+    mg_form: currents
+    ds: 0.02                   # first arclength step in (z, v, omega, gamma, a); adapted in [1e-6, ds_max]
+    ds_max: 0.5
+    max_points: 2000
+    gamma_bounds: [0.05, 1.5]
+    bounds: {T_c: [0.05, 30.0], sigma: [0.05, 100.0]}   # s and 1; the curve stops where it leaves them
+    uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
+      T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
+      sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}
+  start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
+    readings:
+      printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes
+      s_zero: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]    # s = 0: the 1 read as a misprint

@@ -14,8 +14,8 @@ import argparse
 import tempfile
 import time
 
-from hpu.crosscheck import auto07p
 from hpu.config import load_config
+from hpu.crosscheck import auto07p
 from hpu.model.params import build_parameters
 
 

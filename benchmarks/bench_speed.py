@@ -32,12 +32,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from hpu.analysis.balance import solve_balance  # noqa: E402
-from hpu.config import load_config  # noqa: E402
 from hpu.analysis.cycles import Solver, amplitude_branch, operating_point  # noqa: E402
+from hpu.analysis.transient import brute_force_amplitude  # noqa: E402
+from hpu.config import load_config  # noqa: E402
+from hpu.crosscheck.reference import rhs_reference  # noqa: E402
 from hpu.model.equations import pack, rhs, steady_state  # noqa: E402
 from hpu.model.params import build_parameters  # noqa: E402
-from hpu.crosscheck.reference import rhs_reference  # noqa: E402
-from hpu.analysis.transient import brute_force_amplitude  # noqa: E402
 
 
 def bench_rhs(n: int = 200_000) -> tuple[float, float]:

@@ -16,6 +16,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from hpu.config import load_config
+from hpu.io import write_csv
+from hpu.model.params import derive_generator_parameters, omega_0_from
 from hpu.report.audit import (
     CHECKS,
     STATUSES,
@@ -27,9 +30,6 @@ from hpu.report.audit import (
     tolerance_of,
     within,
 )
-from hpu.config import load_config
-from hpu.io import write_csv
-from hpu.model.params import derive_generator_parameters, omega_0_from
 from hpu.report.tables import derived_parameters
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,9 +5,9 @@ import pytest
 
 from hpu.analysis.balance import solve_balance
 from hpu.config import load_config
+from hpu.crosscheck.reference import flux_system, rhs_reference
 from hpu.model.equations import pack, rhs, steady_state
 from hpu.model.params import build_parameters
-from hpu.crosscheck.reference import flux_system, rhs_reference
 
 READINGS = [
     {},

@@ -11,10 +11,10 @@ from pathlib import Path
 
 import pytest
 
-from hpu.report.audit import figure_index, figure_index_tex, load_manifest
 from hpu.config import load_config
-from hpu.report.inconsistencies import COLUMNS, evidence, evidence_tex
 from hpu.model.params import build_parameters
+from hpu.report.audit import figure_index, figure_index_tex, load_manifest
+from hpu.report.inconsistencies import COLUMNS, evidence, evidence_tex
 from hpu.report.provenance import build_date, collect, config_hash, provenance_tex, solver_settings
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -34,10 +34,8 @@ import numpy as np
 import sympy as sp
 
 from hpu.analysis import balance
-
-from hpu.model import governor
-
 from hpu.model import equations as model
+from hpu.model import governor
 from hpu.model.params import Parameters
 
 #: symbols of the state, in the order of :data:`hpu.model.equations.STATE_NAMES`

@@ -14,6 +14,14 @@ additionalProperties: false
 required: [parameters, model, analysis]
 
 $defs:
+  uncertainty_range:
+    type: object
+    additionalProperties: false
+    required: [range, unit, source]
+    properties:
+      range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+      unit: {type: string}
+      source: {type: string}
   entry_common: &entry_common
     unit: {type: string}
     source: {type: string, minLength: 1}
@@ -450,3 +458,54 @@ properties:
               stop: {$ref: '#/$defs/positive_number'}
               num: {$ref: '#/$defs/grid_num'}
           chunks: {type: integer, minimum: 1, maximum: 1000}
+      attribution:
+        description: "issue 13 item 1: each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, mg_form, readings]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          mg_form: {enum: [currents, printed]}
+          readings:
+            type: object
+            additionalProperties: false
+            properties:
+              flux: {enum: [printed, closed_form]}
+              deadband: {enum: [respected, neglected]}
+              derived: {enum: [published, recomputed]}
+      start_vector:
+        description: "issue 13 item 4: readings of the scenario's start vector (hpu.analysis.start_vector)"
+        type: object
+        additionalProperties: false
+        required: [readings]
+        properties:
+          readings:
+            type: object
+            minProperties: 1
+            additionalProperties: {type: array, items: {type: number}, minItems: 9, maxItems: 9}
+      codim2:
+        description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
+        type: object
+        additionalProperties: false
+        required: [readings, parameters, gamma_grid, mg_form, ds, ds_max, max_points, gamma_bounds, bounds]
+        properties:
+          uncertainty:
+            type: object
+            additionalProperties: false
+            properties:
+              T_c: {$ref: '#/$defs/uncertainty_range'}
+              sigma: {$ref: '#/$defs/uncertainty_range'}
+          readings: {type: object, additionalProperties: {type: object}}
+          parameters: {type: array, items: {enum: [T_c, sigma]}, minItems: 1}
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          mg_form: {enum: [currents, printed]}
+          ds: {type: number, exclusiveMinimum: 0}
+          ds_max: {type: number, exclusiveMinimum: 0}
+          max_points: {type: integer, minimum: 2, maximum: 100000}
+          gamma_bounds: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          bounds:
+            type: object
+            additionalProperties: false
+            properties:
+              T_c: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+              sigma: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}

@@ -17,6 +17,7 @@ import numpy as np
 
 from hpu.config import parameter_values
 from hpu.model import readings
+from hpu.model.consistent import consistent_parameters
 from hpu.model.flux import flux_matrices
 from hpu.model.units import penstock_area
 
@@ -262,7 +263,8 @@ def build_parameters(config: dict) -> Parameters:
     """Assemble :class:`Parameters` from a validated config, following ``model.reading``.
 
     With ``model.variant: consistent`` the parameter set is that of the dimensionally
-    consistent per-unit model, :func:`hpu.model.consistent.build_consistent_parameters`.
+    consistent per-unit model: the faithful set (:func:`faithful_parameters`) with every change
+    of :data:`hpu.model.consistent.CHANGES` applied (:func:`hpu.model.consistent.consistent_parameters`).
 
     Parameters
     ----------
@@ -270,12 +272,16 @@ def build_parameters(config: dict) -> Parameters:
         The validated configuration (see ``hpu/data/config.schema.yaml``).
     """
     variant = config["model"].get("variant", "faithful")
-    if variant == "consistent":  # the dimensionally consistent per-unit model
-        from hpu.model.consistent import build_consistent_parameters
-
-        return build_consistent_parameters(config)
-    if variant != "faithful":
+    if variant not in ("faithful", "consistent"):
         raise ValueError(f"model.variant: {variant!r} is not one of 'faithful', 'consistent'")
+    d = faithful_parameters(config)
+    if variant == "consistent":  # the dimensionally consistent per-unit model
+        d = consistent_parameters(config, d)
+    return _with_flux(d)
+
+
+def faithful_parameters(config: dict) -> dict:
+    """The faithful parameter set as a plain dict (the fields of :class:`Parameters` but the flux inverses)."""
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
     tur = parameter_values(config, "turbine")
@@ -324,7 +330,7 @@ def build_parameters(config: dict) -> Parameters:
         inertia=reading["inertia"],
         mg_form=readings.reading("mg_form").check(reading["mg_form"]),
     )
-    return _with_flux(d)
+    return d
 
 
 def _with_flux(d: dict) -> Parameters:

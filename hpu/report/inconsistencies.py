@@ -16,9 +16,9 @@ import pandas as pd
 
 from hpu.analysis.balance import generator_torque_printed, generator_torque_st, power, solve_balance
 from hpu.config import parameter_values
+from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
 from hpu.model.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
-from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
 from hpu.report.tex import longtable_head
 

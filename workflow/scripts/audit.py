@@ -1,7 +1,7 @@
 """Evaluate the published-values manifest against the results; write the audit CSV, table and macros."""
 
-from hpu.report.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
 from hpu.io import write_csv, write_text
+from hpu.report.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from hpu.report.audit import published_claims
 from hpu.io import read_table
+from hpu.report.audit import published_claims
 from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure, save_figure
 from hpu.workflow import script_config
 

@@ -1,7 +1,7 @@
 """The paper's inconsistencies with evidence from our computations (CSV, table, macros)."""
 
-from hpu.report.inconsistencies import evidence, evidence_macros, evidence_tex
 from hpu.io import write_csv, write_text
+from hpu.report.inconsistencies import evidence, evidence_macros, evidence_tex
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821 (injected by Snakemake)

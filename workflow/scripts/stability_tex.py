@@ -3,9 +3,9 @@
 import numpy as np
 import pandas as pd
 
-from hpu.report.audit import published_claims
-from hpu.io import read_table, write_text
 from hpu.analysis.readings_map import interval_error
+from hpu.io import read_table, write_text
+from hpu.report.audit import published_claims
 from hpu.report.tex import macros, tabular
 
 inp = snakemake.input  # noqa: F821

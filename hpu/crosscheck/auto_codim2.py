@@ -1,0 +1,169 @@
+"""AUTO-07p two-parameter continuation of Hopf points (HB, ISW=2), against :mod:`hpu.analysis.codim2`.
+
+The equations file is that of :mod:`hpu.crosscheck.auto07p` (scaled, shifted variables around
+the operating equilibrium, the right-hand side generated from :func:`hpu.model.equations.rhs`)
+with one change: the packed parameter of the second continuation parameter (T_c or sigma) is
+AUTO's PAR(2). The equilibrium x_eq(gamma) does not depend on sigma or T_c, so the shift is
+unchanged. Run 1 continues the equilibrium in gamma (PAR(1)) and detects the Hopf points;
+run 2 restarts at the first one with ISW=2, ICP=[1, 2] and continues the Hopf curve in both
+directions (JAC=-1: the exact state Jacobian of the generated code, parameter derivatives by
+AUTO's differences).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hpu.analysis import codim2
+from hpu.config import apply_overrides
+from hpu.crosscheck import auto07p
+from hpu.model.equations import SIGMA, T_C
+from hpu.model.params import Parameters, build_parameters
+
+PACKED_INDEX = {"T_c": T_C, "sigma": SIGMA}
+
+
+def equations_file(p: Parameters, parameter: str, scaling, gamma_start: float) -> str:
+    """The equations file of :func:`hpu.crosscheck.auto07p.equations_file` with PAR(2) = ``parameter``."""
+    src = auto07p.equations_file(p, scaling, gamma_start)
+    k = PACKED_INDEX[parameter] + 1  # Fortran index
+    head = "  integer :: i, k\n  gamma = PAR(1)\n"
+    if src.count(head) != 1 or src.count("P_PACKED, fx)") != 1 or src.count("P_PACKED, dfdx") != 1:
+        raise auto07p.AutoError("auto_codim2: the equations file of hpu.crosscheck.auto07p changed shape")
+    src = src.replace(head, f"  integer :: i, k\n  double precision :: PV(size(P_PACKED))\n  gamma = PAR(1)\n"
+                            f"  PV = P_PACKED\n  PV({k}) = PAR(2)\n")  # fmt: skip
+    src = src.replace("P_PACKED, fx)", "PV, fx)").replace("P_PACKED, dfdx", "PV, dfdx")
+    stp = "  PAR(1) = GAMMA_START\n"
+    return src.replace(stp, stp + f"  PAR(2) = {float(getattr(p, parameter))!r}d0\n")
+
+
+def build(p: Parameters, parameter: str, workdir, gamma_start: float) -> auto07p.AutoModel:
+    """Write and compile the two-parameter equations file (as :func:`hpu.crosscheck.auto07p.build`)."""
+    workdir = Path(workdir).resolve()
+    workdir.mkdir(parents=True, exist_ok=True)
+    scaling = auto07p.critical_scaling(p, gamma_start)
+    name = f"hopf2_{parameter}"
+    (workdir / f"{name}.f90").write_text(equations_file(p, parameter, scaling, gamma_start))
+    libs = [str(x) for x in sorted((auto07p.auto_dir() / "lib").glob("*.o"))]
+    auto07p._gfortran(["-O2", "-fopenmp", f"{name}.f90", *libs, "-o", f"{name}.exe"], workdir)
+    return auto07p.AutoModel(p, workdir, workdir / f"{name}.exe", scaling, gamma_start)
+
+
+def hopf_curve(
+    p: Parameters,
+    parameter: str,
+    workdir: str | os.PathLike,
+    gamma_window: tuple[float, float],
+    gamma_bounds: tuple[float, float],
+    a_bounds: tuple[float, float],
+    eps: float = 1e-10,
+    ds: float = 0.01,
+    dsmax: float = 0.1,
+    nmx: int = 2000,
+) -> tuple[pd.DataFrame, float]:
+    """AUTO's Hopf curve through the first Hopf point in ``gamma_window`` (searched from its top down).
+
+    Returns the branch points (gamma, a, direction) and AUTO's wall time of the curve runs.
+    """
+    auto07p._require()
+    am = build(p, parameter, workdir, gamma_window[1])
+    settings = auto07p.AutoSettings(gamma_min=gamma_window[0], gamma_max=gamma_window[1], eps=eps)
+    r1, hopf = auto07p.continue_equilibria(am, settings)
+    if hopf.empty:
+        raise auto07p.AutoError(f"auto_codim2: no Hopf point in gamma {gamma_window}")
+    label = int(hopf.sort_values("gamma")["label"].iloc[0])
+    rows, wall = [], 0.0
+    for sign in (1.0, -1.0):
+        c = dict(auto07p.BASE_CONSTANTS, IPS=1, IRS=label, ISW=2, ICP=[1, 2], JAC=-1, NMX=nmx, ISP=0, ILP=0,
+                 EPSL=eps, EPSU=eps, EPSS=1e-8, DS=sign * ds, DSMIN=1e-8, DSMAX=dsmax, NTST=20, NCOL=4, IAD=0,
+                 RL0=gamma_bounds[0], RL1=gamma_bounds[1], UZSTOP={2: list(a_bounds)})  # fmt: skip
+        t0 = time.perf_counter()
+        r = auto07p.run(am, c, restart=r1.fort8)
+        wall += time.perf_counter() - t0
+        b = r.branch
+        a_col = b.columns[-1]  # the last real column: PAR(2), the other free parameter
+        for _, row in b.iterrows():
+            rows.append({"gamma": row["c0"], "a": row[a_col], "direction": int(sign), "point": int(row["point"])})
+    return pd.DataFrame(rows), wall
+
+
+def compare(auto_curve: pd.DataFrame, hpu_curve, a_bounds=None) -> pd.DataFrame:
+    """Each AUTO point against the continued hpu curve, in the well-conditioned direction.
+
+    Where the hpu curve is steeper in the parameter a than in gamma (relative to a: |da/a| > |dgamma|
+    along the chord), a is fixed at AUTO's value and gamma solved for (``d_gamma``); near a fold in a
+    (or where the sampled hpu curve has no bracket of a near AUTO's gamma), gamma is fixed and a
+    solved for (``d_a_rel`` = |a_hpu - a_AUTO| / a).
+    """
+    us = hpu_curve.us
+    ga = np.array([[u[-2], u[-1]] for u in us])
+    out = []
+    for r in auto_curve.itertuples():
+        if a_bounds is not None and not (a_bounds[0] <= r.a <= a_bounds[1]):
+            continue
+        i = int(np.argmin(np.abs(ga[:, 0] - r.gamma) + np.abs(np.log(np.abs(ga[:, 1]) / r.a))))
+        j = min(i + 1, len(us) - 1) if i < len(us) - 1 else i - 1
+        dg, da = abs(ga[j, 0] - ga[i, 0]), abs(ga[j, 1] - ga[i, 1]) / r.a
+        g = hpu_curve.gamma_at(float(r.a), float(r.gamma)) if da > dg else float("nan")
+        if abs(g - r.gamma) < 1e-3:  # else: no bracket of the sampled hpu curve on this side of a fold in a
+            out.append({"a": r.a, "gamma_auto": r.gamma, "fixed": "a", "d_gamma": abs(g - r.gamma), "d_a_rel": 0.0})
+        else:
+            a = hpu_curve.a_at(float(r.gamma), float(r.a))
+            out.append(
+                {"a": r.a, "gamma_auto": r.gamma, "fixed": "gamma", "d_gamma": 0.0, "d_a_rel": abs(a - r.a) / r.a}
+            )
+    return pd.DataFrame(out)
+
+
+def nearest_distance(auto_curve: pd.DataFrame, points: np.ndarray) -> np.ndarray:
+    """Distance in (gamma, a) from each AUTO point to the nearest hpu branch point (a coarse sanity check)."""
+    pa = auto_curve[["gamma", "a"]].to_numpy()
+    return np.array([np.min(np.linalg.norm(points - q, axis=1)) for q in pa])
+
+
+def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
+    """AUTO-07p against hpu for every curve of ``analysis.codim2`` (first Hopf point of each reading).
+
+    One row per (reading, parameter): the number of AUTO points compared, the largest
+    |gamma_AUTO - gamma_hpu| at AUTO's parameter values, and the wall times of the two curves
+    (AUTO: the two HB runs; hpu: :func:`hpu.analysis.codim2.hopf_curve`, with l1 and the events).
+    """
+    ana = config["analysis"]["codim2"]
+    g = ana["gamma_grid"]
+    gammas = np.linspace(g["start"], g["stop"], g["num"])
+    rows = []
+    for reading, overrides in ana["readings"].items():
+        p = build_parameters(apply_overrides(config, overrides))
+        for parameter in ana["parameters"]:
+            bounds = tuple(ana["bounds"][parameter])
+            s = codim2.Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
+                                      gamma_bounds=tuple(ana["gamma_bounds"]), a_bounds=bounds)  # fmt: skip
+            t0 = time.perf_counter()
+            c = codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"])
+            hpu_wall = time.perf_counter() - t0
+            tag = {"reading": reading, "parameter": parameter}
+            if c is None:
+                rows.append(tag | {"status": "no Hopf point"})
+                continue
+            g1 = c.hopf_points[0][0]
+            try:
+                curve, wall = hopf_curve(p, parameter, Path(workdir) / f"{reading}_{parameter}", (max(g1 - 0.05, ana["gamma_bounds"][0]), g1 + 0.15),
+                                         tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
+            except auto07p.AutoError as exc:
+                rows.append(tag | {"status": f"AUTO-07p failed: {exc}"[:300]})
+                continue
+            cmp = compare(curve, c, bounds)
+            ok = cmp.dropna()
+            rows.append(tag | {"n_auto": len(curve), "n_compared": len(ok), "n_unmatched": len(cmp) - len(ok),
+                               "n_fixed_gamma": int((ok["fixed"] == "gamma").sum()),
+                               "max_diff_gamma": float(ok["d_gamma"].max()) if len(ok) else float("nan"),
+                               "max_diff_a_rel": float(ok["d_a_rel"].max()) if len(ok) else float("nan"),
+                               "auto_a_min": float(curve["a"].min()), "auto_a_max": float(curve["a"].max()),
+                               "auto_wall_s": wall, "hpu_wall_s": hpu_wall, "hpu_points": len(c.points),
+                               "status": "ok"})  # fmt: skip
+    return rows
