@@ -34,10 +34,8 @@ import numpy as np
 import sympy as sp
 
 from hpu.analysis import balance
-
-from hpu.model import governor
-
 from hpu.model import equations as model
+from hpu.model import governor
 from hpu.model.params import Parameters
 
 #: symbols of the state, in the order of :data:`hpu.model.equations.STATE_NAMES`
@@ -128,15 +126,17 @@ def _symbolic_numpy() -> types.SimpleNamespace:
     )  # fmt: skip
 
 
-def _symbolic_module_function(module, name: str, overrides: dict):
+def _symbolic_module_function(module, name: str, overrides: dict, numpy=None):
     """``module.name`` re-bound so that it, and every numba function of ``module`` it calls, runs on SymPy.
 
     All compiled functions of the module share one globals dict in which numpy/math are
     :func:`_symbolic_numpy` and each dispatcher is replaced by its re-bound ``py_func``, so
-    helpers calling helpers trace too; ``overrides`` (the governor) take precedence.
+    helpers calling helpers trace too; ``overrides`` (the governor) take precedence. ``numpy``
+    replaces :func:`_symbolic_numpy` (the C emitter's order-preserving expressions).
     """
     glb = dict(vars(module))
-    glb.update(np=_symbolic_numpy(), math=_symbolic_numpy())
+    numpy = _symbolic_numpy() if numpy is None else numpy
+    glb.update(np=numpy, math=numpy)
     for key, obj in vars(module).items():
         py = getattr(obj, "py_func", None)
         if py is not None:
@@ -346,3 +346,137 @@ def fortran_real(x: float) -> str:
     if not np.isfinite(x):
         raise ValueError(f"fortran_real: value {x!r} is not finite")
     return repr(float(x)).replace("e", "d") if "e" in repr(float(x)) else repr(float(x)) + "d0"
+
+
+# ---------------------------------------------------------------------------
+# C, in the evaluation order of the Python source (the benchmark harness)
+# ---------------------------------------------------------------------------
+class _CExpr:
+    """A C expression built by running the Python source on it: every operation is printed
+    fully parenthesised, in Python's evaluation order, so a C compiler without -ffast-math and
+    without contraction (-ffp-contract=off) computes what numba computes, bit for bit.
+    Constant integer powers are unrolled as numba unrolls them (square and multiply)."""
+
+    def __init__(self, code: str) -> None:
+        self.code = code
+
+    def __str__(self) -> str:
+        return self.code
+
+    @staticmethod
+    def lit(v) -> "_CExpr":
+        return v if isinstance(v, _CExpr) else _CExpr(repr(float(v)))
+
+    def _bin(self, op: str, other, right: bool = False) -> "_CExpr":
+        a, b = (self.lit(other), self) if right else (self, self.lit(other))
+        return _CExpr(f"({a} {op} {b})")
+
+    def __add__(self, o):
+        return self._bin("+", o)
+
+    def __radd__(self, o):
+        return self._bin("+", o, True)
+
+    def __sub__(self, o):
+        return self._bin("-", o)
+
+    def __rsub__(self, o):
+        return self._bin("-", o, True)
+
+    def __mul__(self, o):
+        return self._bin("*", o)
+
+    def __rmul__(self, o):
+        return self._bin("*", o, True)
+
+    def __truediv__(self, o):
+        return self._bin("/", o)
+
+    def __rtruediv__(self, o):
+        return self._bin("/", o, True)
+
+    def __neg__(self):
+        return _CExpr(f"(-{self})")
+
+    def __pow__(self, n):
+        if not isinstance(n, int) or n < 1:
+            raise ValueError(f"C emission: power {n!r} (only positive integer constants are unrolled)")
+        res, val = None, self
+        while n:
+            if n & 1:
+                res = val if res is None else res * val
+            n >>= 1
+            if n:
+                val = val * val
+        return res
+
+
+def _c_numpy() -> types.SimpleNamespace:
+    fn = lambda name: lambda a: _CExpr(f"{name}({a})")  # noqa: E731
+    return types.SimpleNamespace(
+        sin=fn("sin"), cos=fn("cos"), tan=fn("tan"), exp=fn("exp"), log=fn("log"), sqrt=fn("sqrt"),
+        empty_like=lambda a: [None] * len(a), zeros_like=lambda a: [None] * len(a),
+        empty=lambda n, *args, **kw: [None] * int(n), zeros=lambda n, *args, **kw: [None] * int(n),
+    )  # fmt: skip
+
+
+#: :func:`hpu.model.governor.servo_rate` and its saturations restated in C, statement for statement
+_C_GOVERNOR = f"""static double hpu_chi_s(double s, double z, int deadband) {{
+    if (deadband == {governor.DEADBAND_NEGLECTED}) return s;
+    if (s >= 0.5 * z) return s - 0.5 * z;
+    if (s <= -0.5 * z) return s + 0.5 * z;
+    return 0.0 * s;
+}}
+static double hpu_chi_rho(double eta, double rho_o, double rho_c) {{
+    if (eta < rho_o) return 0.0 * eta + rho_o;
+    if (eta > rho_c) return 0.0 * eta + rho_c;
+    return eta;
+}}
+static double hpu_chi_mu(double mu_D, double mu_0, double mu_min, double mu_max) {{
+    if (mu_0 + mu_D < mu_min) return 0.0 * mu_D + (mu_min - mu_0);
+    if (mu_0 + mu_D > mu_max) return 0.0 * mu_D + (mu_max - mu_0);
+    return mu_D;
+}}
+static double hpu_xi_rho(double mu_D, double mu_0, double rho, double mu_min, double mu_max) {{
+    if (mu_D + mu_0 < mu_min && rho < 0.0) return rho;
+    if (mu_D + mu_0 > mu_max && rho > 0.0) return rho;
+    return 0.0 * rho;
+}}
+static double hpu_servo_rate(double s, double mu_D, double mu_0, double sigma, double T_c, double z, double rho_o,
+                             double rho_c, double mu_min, double mu_max, int deadband, int form) {{
+    double eta = -sigma * hpu_chi_s(s, z, deadband) - hpu_chi_mu(mu_D, mu_0, mu_min, mu_max);
+    double rho = hpu_chi_rho(eta, rho_o, rho_c);
+    double stop = hpu_xi_rho(mu_D, mu_0, rho, mu_min, mu_max);
+    if (form == {governor.FORM_DERIVATION}) return (rho - stop) / T_c;
+    return hpu_chi_rho(eta - stop, rho_o, rho_c) / T_c;
+}}
+"""
+
+
+def generate_c(p: Parameters) -> str:
+    """C99 source of ``hpu_rhs(x, U, mu_0, P, f)``, traced from :func:`hpu.model.equations.rhs`.
+
+    Same signature as the Fortran ``hpu_rhs`` of :func:`generate_fortran`; unlike that one
+    (SymPy reorders sums), every operation is in the order of the Python source, so that
+    compiled without -ffast-math and with -ffp-contract=off it equals numba's RHS bit for bit.
+    The governor is the C restatement ``_C_GOVERNOR`` of :func:`hpu.model.governor.servo_rate`.
+    """
+
+    def servo(*args):
+        return _CExpr(f"hpu_servo_rate({', '.join(str(a) for a in args)})")
+
+    P = [_CExpr(f"P[{i}]") for i in range(model.N_PACKED)]
+    packed = model.pack(p)
+    P[model.DEADBAND] = int(packed[model.DEADBAND])
+    P[model.FORM] = int(packed[model.FORM])
+    rhs = _symbolic_module_function(model, "rhs", {"servo_rate": servo}, numpy=_c_numpy())
+    f = rhs([_CExpr(f"x[{i}]") for i in range(9)], _CExpr("U"), _CExpr("mu_0"), P)
+    body = "\n".join(f"    f[{i}] = {e};" for i, e in enumerate(f))
+    return (
+        "/* generated by hpu.crosscheck.codegen.generate_c from hpu.model.equations.rhs; do not edit */\n"
+        f"/* code paths for deadband={p.deadband}, governor_form={p.governor_form} */\n"
+        "#include <math.h>\n"
+        f"{_C_GOVERNOR}"
+        "void hpu_rhs(const double *x, double U, double mu_0, const double *P, double *f) {\n"
+        f"{body}\n}}\n"
+    )
