@@ -16,6 +16,13 @@ fast choice. Where it is stiff (the paper's start transient, when the guide vane
 close, mu -> 0 makes the Q equation fast), :mod:`hpu.analysis.transient` uses the stiff
 LSODA/Radau of SciPy with the compiled RHS and Jacobian. Every result records
 its status: 0 ok, 1 step budget exhausted, 2 step size underflow, 3 non-finite state.
+
+Speed (issue 15). The kernel takes the right-hand side as a compiled function argument
+(:func:`hpu.model.equations.rhs_into` or :func:`rhs_aug_into`), so numba specialises and inlines it
+per system; the stage vectors are allocated once per call and the stage sums are explicit loops
+that do the operations of the array form in the same order, so the results are bit for bit
+those of the array form (and of the C harness in ``benchmarks/harness``, which takes the same
+steps). No ``fastmath``: it would let LLVM reassociate the sums.
 """
 
 from __future__ import annotations
@@ -23,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from hpu.model.equations import N_STATES, jacobian, rhs
+from hpu.model.equations import N_STATES, jacobian, rhs_into
 
 STATUS_TEXT = {0: "ok", 1: "step budget exhausted", 2: "step size underflow", 3: "non-finite state"}
 
@@ -54,12 +61,11 @@ _D1, _D3, _D4, _D5, _D6, _D7 = (
 
 
 @njit(cache=True)
-def rhs_aug(y, U, mu_0, P):
-    """System (model) with its variational equations: y = (x, vec(Phi)), Phi' = J(x) Phi."""
+def rhs_aug_into(y, U, mu_0, P, out):
+    """System (model) with its variational equations, written into ``out``: y = (x, vec(Phi)), Phi' = J(x) Phi."""
     n = N_STATES
     x = y[:n]
-    out = np.empty_like(y)
-    out[:n] = rhs(x, U, mu_0, P)
+    rhs_into(x, U, mu_0, P, out[:n])
     Jm = jacobian(x, U, mu_0, P)
     Phi = y[n:].reshape((n, n))
     out[n:] = (Jm @ Phi).ravel()
@@ -67,18 +73,31 @@ def rhs_aug(y, U, mu_0, P):
 
 
 @njit(cache=True)
-def _f(y, U, mu_0, P, aug):
-    """The right-hand side the kernel integrates: system (model), or with its variational equations."""
-    if aug:
-        return rhs_aug(y, U, mu_0, P)
-    return rhs(y, U, mu_0, P)
+def rhs_aug(y, U, mu_0, P):
+    """System (model) with its variational equations: y = (x, vec(Phi)), Phi' = J(x) Phi."""
+    return rhs_aug_into(y, U, mu_0, P, np.empty_like(y))
 
 
 @njit(cache=True)
-def _dopri(aug, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
-    """Integrate y' = f(y) on [0, t_end]; output at the sorted times ``t_out`` (dense)."""
+def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
+    """Integrate y' = f(y) on [0, t_end]; output at the sorted times ``t_out`` (dense).
+
+    All stage vectors are allocated once per call; each stage sum is an explicit loop with
+    the same operations, in the same order, as the array expressions of the textbook form
+    (so the results are those of that form bit for bit). Returns (y_end, Y, n_steps,
+    n_rejected, status, h_next), ``h_next`` the step size proposed for a continuation.
+    """
     n = y0.shape[0]
     y = y0.copy()
+    y_new = np.empty(n)
+    ytmp = np.empty(n)
+    k1 = np.empty(n)
+    k2 = np.empty(n)
+    k3 = np.empty(n)
+    k4 = np.empty(n)
+    k5 = np.empty(n)
+    k6 = np.empty(n)
+    k7 = np.empty(n)
     n_out = t_out.shape[0]
     Y = np.full((n_out, n), np.nan)
     j_out = 0
@@ -87,12 +106,13 @@ def _dopri(aug, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
         j_out += 1
     t = 0.0
     h = min(h0, t_end) if h0 > 0.0 else min(1e-3, t_end)
-    k1 = _f(y, U, mu_0, P, aug)
+    f(y, U, mu_0, P, k1)
     n_steps = 0
     n_rejected = 0
     status = 0
     if t_end <= 0.0:
-        return y, Y, n_steps, n_rejected, status
+        return y, Y, n_steps, n_rejected, status, h
+    h_next = h
     while t < t_end:
         if n_steps + n_rejected >= max_steps:
             status = 1
@@ -102,43 +122,57 @@ def _dopri(aug, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
             break
         last = False
         if t + h >= t_end:
+            h_next = h
             h = t_end - t
             last = True
-        k2 = _f(y + h * (_A21 * k1), U, mu_0, P, aug)
-        k3 = _f(y + h * (_A31 * k1 + _A32 * k2), U, mu_0, P, aug)
-        k4 = _f(y + h * (_A41 * k1 + _A42 * k2 + _A43 * k3), U, mu_0, P, aug)
-        k5 = _f(y + h * (_A51 * k1 + _A52 * k2 + _A53 * k3 + _A54 * k4), U, mu_0, P, aug)
-        k6 = _f(y + h * (_A61 * k1 + _A62 * k2 + _A63 * k3 + _A64 * k4 + _A65 * k5), U, mu_0, P, aug)
-        y_new = y + h * (_A71 * k1 + _A73 * k3 + _A74 * k4 + _A75 * k5 + _A76 * k6)
-        k7 = _f(y_new, U, mu_0, P, aug)
-        err_vec = h * (_E1 * k1 + _E3 * k3 + _E4 * k4 + _E5 * k5 + _E6 * k6 + _E7 * k7)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A21 * k1[i])
+        f(ytmp, U, mu_0, P, k2)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A31 * k1[i] + _A32 * k2[i])
+        f(ytmp, U, mu_0, P, k3)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i])
+        f(ytmp, U, mu_0, P, k4)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i])
+        f(ytmp, U, mu_0, P, k5)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A61 * k1[i] + _A62 * k2[i] + _A63 * k3[i] + _A64 * k4[i] + _A65 * k5[i])
+        f(ytmp, U, mu_0, P, k6)
+        for i in range(n):
+            y_new[i] = y[i] + h * (_A71 * k1[i] + _A73 * k3[i] + _A74 * k4[i] + _A75 * k5[i] + _A76 * k6[i])
+        f(y_new, U, mu_0, P, k7)
         acc = 0.0
         finite = True
         for i in range(n):
             if not np.isfinite(y_new[i]):
                 finite = False
+            e_i = h * (_E1 * k1[i] + _E3 * k3[i] + _E4 * k4[i] + _E5 * k5[i] + _E6 * k6[i] + _E7 * k7[i])
             sc = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
-            acc += (err_vec[i] / sc) ** 2
+            acc += (e_i / sc) ** 2
         err = np.sqrt(acc / n) if finite else np.inf
         if err <= 1.0:
             t_new = t_end if last else t + h
-            # dense output on (t, t_new]
-            if j_out < n_out and t_out[j_out] <= t_new:
-                ydiff = y_new - y
-                bspl = h * k1 - ydiff
-                r4 = ydiff - h * k7 - bspl
-                r5 = h * (_D1 * k1 + _D3 * k3 + _D4 * k4 + _D5 * k5 + _D6 * k6 + _D7 * k7)
-                while j_out < n_out and t_out[j_out] <= t_new:
-                    th = (t_out[j_out] - t) / h
-                    th1 = 1.0 - th
-                    Y[j_out] = y + th * (ydiff + th1 * (bspl + th * (r4 + th1 * r5)))
-                    j_out += 1
+            # dense output on (t, t_new], only when an output time falls in the step
+            while j_out < n_out and t_out[j_out] <= t_new:
+                th = (t_out[j_out] - t) / h
+                th1 = 1.0 - th
+                for i in range(n):
+                    ydiff = y_new[i] - y[i]
+                    bspl = h * k1[i] - ydiff
+                    r4 = ydiff - h * k7[i] - bspl
+                    r5 = h * (_D1 * k1[i] + _D3 * k3[i] + _D4 * k4[i] + _D5 * k5[i] + _D6 * k6[i] + _D7 * k7[i])
+                    Y[j_out, i] = y[i] + th * (ydiff + th1 * (bspl + th * (r4 + th1 * r5)))
+                j_out += 1
             t = t_new
-            y = y_new
-            k1 = k7
+            y, y_new = y_new, y
+            k1, k7 = k7, k1
             n_steps += 1
             fac = 10.0 if err == 0.0 else min(10.0, max(0.2, 0.9 * err**-0.2))
             h = min(h * fac, hmax)
+            if not last:
+                h_next = h
         else:
             if not finite:
                 if h < 1e-12:
@@ -148,7 +182,14 @@ def _dopri(aug, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
             else:
                 h *= max(0.2, 0.9 * err**-0.2)
             n_rejected += 1
-    return y, Y, n_steps, n_rejected, status
+    return y, Y, n_steps, n_rejected, status, h_next
+
+
+@njit(cache=True)
+def _dopri(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
+    """:func:`_dopri_core` without the proposed next step (y_end, Y, n_steps, n_rejected, status)."""
+    y, Y, ns, nr, st, _ = _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps)
+    return y, Y, ns, nr, st
 
 
 def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf, max_steps=50_000_000):
@@ -181,7 +222,7 @@ def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf
     """
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
     y, Y, ns, nr, st = _dopri(
-        False,
+        rhs_into,
         np.asarray(x0, float),
         float(t_end),
         float(U),
@@ -211,7 +252,7 @@ def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_00
     atol_aug = np.concatenate([atol, (atol[:, None] / atol[None, :]).ravel() * 1.0])
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
     y, Y, ns, nr, st = _dopri(
-        True, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
+        rhs_aug_into, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
     )
     info = {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
     return y[:n], y[n:].reshape(n, n), Y[:, :n], info

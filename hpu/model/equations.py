@@ -85,15 +85,14 @@ def turbine_torque(Q, s, mu, P):
 
 
 @njit(cache=True)
-def rhs(x, U, mu_0, P):
-    """Right-hand side of system (model) for state ``x``, voltage ``U`` and setting ``mu_0``."""
+def rhs_into(x, U, mu_0, P, out):
+    """Right-hand side of system (model) written into ``out`` (no allocation; the integrators' inner loop)."""
     th, s, Q, pd, pq = x[0], x[1], x[2], x[3], x[4]
     mu_D = x[8]
     w0 = P[OMEGA_0]
     mu = mu_0 + mu_D
     i_d, E_q, E_rq, i_q, E_rd = currents(x, P)
     theta = P[THETA_0] + th
-    out = np.empty_like(x)
     out[0] = w0 * s
     out[1] = (turbine_torque(Q, s, mu, P) - (pd * i_q - pq * i_d)) / P[T_J]
     out[2] = P[S_] / (P[L_] * P[RHO]) * (P[P_U] - P[P_L] - Q**2 / (P[C_] ** 2 * mu**2))
@@ -107,6 +106,12 @@ def rhs(x, U, mu_0, P):
         int(P[DEADBAND]), int(P[FORM]),
     )  # fmt: skip
     return out
+
+
+@njit(cache=True)
+def rhs(x, U, mu_0, P):
+    """Right-hand side of system (model) for state ``x``, voltage ``U`` and setting ``mu_0``."""
+    return rhs_into(x, U, mu_0, P, np.empty_like(x))
 
 
 @njit(cache=True)
