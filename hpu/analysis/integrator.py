@@ -17,15 +17,16 @@ close, mu -> 0 makes the Q equation fast), :mod:`hpu.analysis.transient` uses th
 LSODA/Radau of SciPy with the compiled RHS and Jacobian. Every result records
 its status: 0 ok, 1 step budget exhausted, 2 step size underflow, 3 non-finite state.
 
-Speed (issue 15). The kernel takes the right-hand side as a compiled function argument
-(:func:`hpu.model.equations.rhs_into` or :func:`rhs_aug_into`), so numba specialises and inlines it
-per system; the stage vectors are allocated once per call and the stage sums are explicit loops
+Speed (issue 15). The kernel is compiled once per right-hand side
+(:func:`hpu.model.equations.rhs_into`, :func:`rhs_aug_into`), which numba inlines into the loop; the stage vectors are allocated once per call and the stage sums are explicit loops
 that do the operations of the array form in the same order, so the results are bit for bit
 those of the array form (and of the C harness in ``benchmarks/harness``, which takes the same
 steps). No ``fastmath``: it would let LLVM reassociate the sums.
 """
 
 from __future__ import annotations
+
+import types
 
 import numpy as np
 from numba import njit
@@ -78,14 +79,19 @@ def rhs_aug(y, U, mu_0, P):
     return rhs_aug_into(y, U, mu_0, P, np.empty_like(y))
 
 
-@njit(cache=True)
-def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
-    """Integrate y' = f(y) on [0, t_end]; output at the sorted times ``t_out`` (dense).
+#: the right-hand side of :func:`_dopri_template`, bound per compiled kernel by :func:`_specialise`
+_RHS = None
+
+
+def _dopri_template(y0, t0, t_stop, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
+    """Integrate y' = f(y) from t0 towards t_end; output at the sorted times ``t_out`` (dense).
 
     All stage vectors are allocated once per call; each stage sum is an explicit loop with
     the same operations, in the same order, as the array expressions of the textbook form
-    (so the results are those of that form bit for bit). Returns (y_end, Y, n_steps,
-    n_rejected, status, h_next), ``h_next`` the step size proposed for a continuation.
+    (so the results are those of that form bit for bit). The run pauses after the first
+    accepted step that reaches ``t_stop`` (no step is shortened for it): resumed from the
+    returned (t, y, h_next) it continues exactly as an uninterrupted run (k1 = f(y) is
+    recomputed, FSAL, to the same bits). Returns (y, Y, n_steps, n_rejected, status, h_next, t).
     """
     n = y0.shape[0]
     y = y0.copy()
@@ -101,17 +107,22 @@ def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps
     n_out = t_out.shape[0]
     Y = np.full((n_out, n), np.nan)
     j_out = 0
-    while j_out < n_out and t_out[j_out] <= 0.0:
+    while j_out < n_out and t_out[j_out] <= t0:
         Y[j_out] = y
         j_out += 1
-    t = 0.0
-    h = min(h0, t_end) if h0 > 0.0 else min(1e-3, t_end)
-    f(y, U, mu_0, P, k1)
+    t = t0
+    if h0 <= 0.0:
+        h = min(1e-3, t_end - t0)
+    elif t0 == 0.0:
+        h = min(h0, t_end)
+    else:  # a resumed run: the step proposed when it paused
+        h = h0
+    _RHS(y, U, mu_0, P, k1)
     n_steps = 0
     n_rejected = 0
     status = 0
-    if t_end <= 0.0:
-        return y, Y, n_steps, n_rejected, status, h
+    if t_end <= t0:
+        return y, Y, n_steps, n_rejected, status, h, t
     h_next = h
     while t < t_end:
         if n_steps + n_rejected >= max_steps:
@@ -127,22 +138,22 @@ def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps
             last = True
         for i in range(n):
             ytmp[i] = y[i] + h * (_A21 * k1[i])
-        f(ytmp, U, mu_0, P, k2)
+        _RHS(ytmp, U, mu_0, P, k2)
         for i in range(n):
             ytmp[i] = y[i] + h * (_A31 * k1[i] + _A32 * k2[i])
-        f(ytmp, U, mu_0, P, k3)
+        _RHS(ytmp, U, mu_0, P, k3)
         for i in range(n):
             ytmp[i] = y[i] + h * (_A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i])
-        f(ytmp, U, mu_0, P, k4)
+        _RHS(ytmp, U, mu_0, P, k4)
         for i in range(n):
             ytmp[i] = y[i] + h * (_A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i])
-        f(ytmp, U, mu_0, P, k5)
+        _RHS(ytmp, U, mu_0, P, k5)
         for i in range(n):
             ytmp[i] = y[i] + h * (_A61 * k1[i] + _A62 * k2[i] + _A63 * k3[i] + _A64 * k4[i] + _A65 * k5[i])
-        f(ytmp, U, mu_0, P, k6)
+        _RHS(ytmp, U, mu_0, P, k6)
         for i in range(n):
             y_new[i] = y[i] + h * (_A71 * k1[i] + _A73 * k3[i] + _A74 * k4[i] + _A75 * k5[i] + _A76 * k6[i])
-        f(y_new, U, mu_0, P, k7)
+        _RHS(y_new, U, mu_0, P, k7)
         acc = 0.0
         finite = True
         for i in range(n):
@@ -173,6 +184,8 @@ def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps
             h = min(h * fac, hmax)
             if not last:
                 h_next = h
+            if t >= t_stop:
+                break
         else:
             if not finite:
                 if h < 1e-12:
@@ -182,14 +195,25 @@ def _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps
             else:
                 h *= max(0.2, 0.9 * err**-0.2)
             n_rejected += 1
-    return y, Y, n_steps, n_rejected, status, h_next
+    return y, Y, n_steps, n_rejected, status, h_next, t
 
 
-@njit(cache=True)
-def _dopri(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps):
-    """:func:`_dopri_core` without the proposed next step (y_end, Y, n_steps, n_rejected, status)."""
-    y, Y, ns, nr, st, _ = _dopri_core(f, y0, t_end, U, mu_0, P, rtol, atol, h0, hmax, t_out, max_steps)
-    return y, Y, ns, nr, st
+def _specialise(rhs_func, name: str):
+    """The kernel :func:`_dopri_template` compiled with ``_RHS`` bound to ``rhs_func``.
+
+    The right-hand side is a compile-time global, so numba inlines it into the stepping loop
+    (a dispatcher passed as an argument would not be cached across processes). Each
+    specialisation has its own qualified name, hence its own on-disk cache.
+    """
+    fn = types.FunctionType(_dopri_template.__code__, dict(globals(), _RHS=rhs_func), name)
+    fn.__qualname__ = name
+    fn.__doc__ = _dopri_template.__doc__
+    return njit(cache=True)(fn)
+
+
+#: the kernel for system (model) and for system (model) with its variational equations
+_dopri_model = _specialise(rhs_into, "_dopri_model")
+_dopri_aug = _specialise(rhs_aug_into, "_dopri_aug")
 
 
 def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf, max_steps=50_000_000):
@@ -221,9 +245,10 @@ def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf
         n_steps, n_rejected, status (code), reason.
     """
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
-    y, Y, ns, nr, st = _dopri(
-        rhs_into,
+    y, Y, ns, nr, st, _, _ = _dopri_model(
         np.asarray(x0, float),
+        0.0,
+        float(t_end),
         float(t_end),
         float(U),
         float(mu_0),
@@ -251,8 +276,8 @@ def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_00
     y0 = np.concatenate([np.asarray(x0, float), np.eye(n).ravel()])
     atol_aug = np.concatenate([atol, (atol[:, None] / atol[None, :]).ravel() * 1.0])
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
-    y, Y, ns, nr, st = _dopri(
-        rhs_aug_into, y0, float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
+    y, Y, ns, nr, st, _, _ = _dopri_aug(
+        y0, 0.0, float(T), float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
     )
     info = {"n_steps": ns, "n_rejected": nr, "status": st, "reason": STATUS_TEXT[st]}
     return y[:n], y[n:].reshape(n, n), Y[:, :n], info
