@@ -173,6 +173,7 @@ analysis:
       t_end: 6000.0
       rtol: 1.0e-8
       n_chunks: 4
+      events: {check: 100.0, settle_margin: 0.1, rel_change: 3.0e-5}   # stop a run when its answer is known (hpu.analysis.ensemble.run_to_answer): checks every `check` s; settled within settle_margin * eq_tol of a stable equilibrium; section peak-to-peak changing < rel_change; omit for the fixed t_end
   auto07p:                     # issue 8: cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
     in_report: auto            # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)

@@ -19,6 +19,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from hpu.analysis.balance import solve_balance
+from hpu.analysis.ensemble import integrate_batch, run_to_answer
 from hpu.analysis.integrator import integrate
 from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
 from hpu.model.params import Parameters
@@ -261,13 +262,18 @@ def transient_stability(
     x0[1] += delta
     S = np.asarray(scale, float)
     t, X, info = simulate(x0, t_end, U, bal.mu_0, P, "dopri5", rtol, rtol * S, dt_out)
+    return _stability_row(gamma, bal.mu_0, delta, x_eq, t, X, info, radius_factors, S, t_end)
+
+
+def _stability_row(gamma, mu_0, delta, x_eq, t, X, info, radius_factors, S, t_end) -> dict:
+    """The row of :func:`transient_stability` from its run (t, X) and the run's status."""
     d = np.max(np.abs((X - x_eq) / S), axis=1)
     d0 = float(d[0])
     d_end = float(np.max(d[t >= t_end - 10.0]))
     d_100 = float(np.max(d[(t >= 90.0) & (t <= 100.0)])) if t_end > 100.0 else np.nan
     row = {
         "gamma": gamma,
-        "mu_0": bal.mu_0,
+        "mu_0": mu_0,
         "delta": delta,
         "d_0": d0,
         "d_end": d_end,
@@ -415,21 +421,43 @@ def stability_tasks(config: dict) -> list[tuple[str, float]]:
     return [(db, float(x)) for db in st["deadbands"] for x in gammas]
 
 
-def stability_chunk(config: dict, chunk: int) -> list[dict]:
-    """Rows of the transient test of stability for one chunk of (deadband, gamma) tasks."""
+def stability_chunk(config: dict, chunk: int, threads: int = 1) -> list[dict]:
+    """Rows of the transient test of stability for one chunk of (deadband, gamma) tasks.
+
+    The chunk's runs are one ensemble (:func:`hpu.analysis.ensemble.integrate_batch` on
+    ``threads`` cores); each equals the serial :func:`transient_stability` run bit for bit.
+    """
     st = config["analysis"]["transients"]["stability_test"]
-    scale = config["analysis"]["solver"]["state_scale"]
+    S = np.asarray(config["analysis"]["solver"]["state_scale"], float)
     tasks = stability_tasks(config)
-    rows = []
-    params = {}
+    rows, runs, params = [], [], {}
     for i in task_chunks(len(tasks), st["n_chunks"], chunk):
         db, g = tasks[i]
         p = params.setdefault(db, _params(config, db))
         try:
-            row = transient_stability(g, p, st["delta"], st["radius_factors"], st["t_end"], st["rtol"], scale)
+            U = g * p.U_nom
+            bal = solve_balance(U, p)
+            x_eq = steady_state(U, 0.0, bal.mu_0, p)
         except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
-            row = {"gamma": g, "status": "failed", "reason": f"{type(exc).__name__}: {exc}"}
-        rows.append({"deadband": db, **row})
+            rows.append({"deadband": db, "gamma": g, "status": "failed", "reason": f"{type(exc).__name__}: {exc}"})
+            continue
+        x0 = x_eq.copy()
+        x0[1] += st["delta"]
+        runs.append((len(rows), db, g, U, bal.mu_0, pack(p), x_eq, x0))
+        rows.append(None)
+    if runs:
+        n = int(round(st["t_end"] / 0.05))
+        t = np.linspace(0.0, st["t_end"], n + 1)
+        _, Y, infos = integrate_batch(
+            np.array([r[7] for r in runs]), st["t_end"], np.array([r[3] for r in runs]),
+            np.array([r[4] for r in runs]), np.array([r[5] for r in runs]), st["rtol"], st["rtol"] * S, t,
+            threads=threads,
+        )  # fmt: skip
+        for (j, db, g, _, mu_0, _, x_eq, _), X, info in zip(runs, Y, infos, strict=True):
+            ok = info["status"] == 0 and np.all(np.isfinite(X))
+            status = {"status": "ok" if ok else "failed", "reason": "" if ok else info["reason"]}
+            row = _stability_row(g, mu_0, st["delta"], x_eq, t, X, status, st["radius_factors"], S, st["t_end"])
+            rows[j] = {"deadband": db, **row}
     return rows
 
 
@@ -486,20 +514,23 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     return ics
 
 
-def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
+def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1) -> list[dict]:
     """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
 
     ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, T_c, x_c).
+    All runs of the chunk are one ensemble (:func:`hpu.analysis.ensemble.run_to_answer`, on
+    ``threads`` cores); with ``analysis.cycles.hidden.events`` each stops when its answer is
+    known (the criterion and time are recorded: ``end_criterion``, ``t_stop``), else at t_end.
     Each run is classified by :func:`classify_end`.
     """
+    from hpu.analysis.cycles import Solver
+
     hc = dict(config["analysis"]["cycles"]["hidden"])
     hc["state_scale"] = np.asarray(config["analysis"]["solver"]["state_scale"], float)
     tc = config["analysis"]["transients"]
     tasks = hidden_tasks(config)
-    from hpu.analysis.cycles import Solver
-
     solver = Solver.from_config(config["analysis"]["solver"])
-    rows = []
+    runs = []  # (task data, start name, near_eq, x0)
     for i in task_chunks(len(tasks), hc["n_chunks"], chunk):
         db, g = tasks[i]
         p = _params(config, db)
@@ -509,29 +540,51 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
         eqs = equilibria(g, p, P)
         op = next((e for e in eqs if e["operating"]), None)
         pts = cycle_points.get(round(g, 6), [])
+        task = {"db": db, "g": g, "p": p, "P": P, "U": U, "mu_0": mu_0, "eqs": eqs, "op": op, "pts": pts}
         for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
-            # two 4 s windows, 500 s apart: the second against the first tells decay from a sustained oscillation
-            t1 = hc["t_end"] - 500.0
-            t_out = np.concatenate([np.linspace(t1 - 4.0, t1, 401), np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)])
-            _, X, info = integrate(x0, hc["t_end"], U, mu_0, P, hc["rtol"], hc["rtol"] * hc["state_scale"], t_out=t_out)
-            end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
-            cyc = _NO_CYCLE
-            if end["settled"] == "oscillation":
-                cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=pts, ptp_end=end["ptp_s"])
-            rows.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "start": name,
-                    "start_near_equilibrium": near_eq,
-                    "operating_max_re": op["max_re"] if op else np.nan,
-                    "operating_locally_stable": bool(op and op["max_re"] < 0),
-                    "status": "ok" if info["status"] == 0 else "failed",
-                    "reason": info["reason"] if info["status"] else "",
-                    **end,
-                    **cyc,
-                }
-            )
+            runs.append((task, name, near_eq, np.asarray(x0, float)))
+    if not runs:
+        return []
+    results = run_to_answer(
+        np.array([r[3] for r in runs]),
+        hc["t_end"],
+        np.array([r[0]["U"] for r in runs]),
+        np.array([r[0]["mu_0"] for r in runs]),
+        np.array([r[0]["P"] for r in runs]),
+        hc["rtol"],
+        hc["rtol"] * hc["state_scale"],
+        [[(e["x"], e["max_re"]) for e in r[0]["eqs"]] for r in runs],
+        hc["state_scale"],
+        runs[0][0]["p"].theta_0,
+        tc["classify"]["osc_tol"],
+        tc["classify"]["eq_tol"],
+        events=hc.get("events"),
+        threads=threads,
+    )
+    rows = []
+    for (task, name, near_eq, _), res in zip(runs, results, strict=True):
+        g, p, P, op, X = task["g"], task["p"], task["P"], task["op"], res["X"]
+        end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
+        cyc = _NO_CYCLE
+        if end["settled"] == "oscillation":
+            cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=task["pts"], ptp_end=end["ptp_s"])
+        rows.append(
+            {
+                "deadband": task["db"],
+                "gamma": g,
+                "start": name,
+                "start_near_equilibrium": near_eq,
+                "operating_max_re": op["max_re"] if op else np.nan,
+                "operating_locally_stable": bool(op and op["max_re"] < 0),
+                "status": "ok" if res["status"] == 0 else "failed",
+                "reason": res["reason"] if res["status"] else "",
+                "end_criterion": res["criterion"],
+                "t_stop": res["t_stop"],
+                "pole_slip_t": res["pole_slip_t"],
+                **end,
+                **cyc,
+            }
+        )
     return rows
 
 

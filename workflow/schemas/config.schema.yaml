@@ -365,6 +365,7 @@ properties:
               t_end: {$ref: '#/$defs/positive_number'}
               rtol: {$ref: '#/$defs/tolerance'}
               n_chunks: {type: integer, minimum: 1, maximum: 1000}
+              events: {type: object, additionalProperties: false, required: [check, settle_margin, rel_change], properties: {check: {$ref: '#/$defs/positive_number'}, settle_margin: {type: number, exclusiveMinimum: 0, maximum: 1}, rel_change: {$ref: '#/$defs/tolerance'}}}
       auto07p:
         type: object
         additionalProperties: false

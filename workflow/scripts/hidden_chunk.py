@@ -21,4 +21,4 @@ for _, g in hidden_tasks(config):
                 orbits.loc[k, list(STATE_NAMES)].to_numpy(float),
             )
         ]
-write_csv(pd.DataFrame(hidden_chunk(config, int(snakemake.wildcards.chunk), points)), snakemake.output[0])  # noqa: F821
+write_csv(pd.DataFrame(hidden_chunk(config, int(snakemake.wildcards.chunk), points, threads=snakemake.threads)), snakemake.output[0])  # noqa: F821

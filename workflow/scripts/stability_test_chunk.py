@@ -7,4 +7,4 @@ from hpu.analysis.transient import stability_chunk
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
-write_csv(pd.DataFrame(stability_chunk(config, int(snakemake.wildcards.chunk))), snakemake.output[0])  # noqa: F821
+write_csv(pd.DataFrame(stability_chunk(config, int(snakemake.wildcards.chunk), threads=snakemake.threads)), snakemake.output[0])  # noqa: F821

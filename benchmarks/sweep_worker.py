@@ -1,0 +1,107 @@
+"""One timed workload of ``bench_sweeps.py`` in the checkout on PYTHONPATH (prints one JSON line).
+
+Works with the hpu of ``main`` before issue 15 too: where a function has no ``threads`` argument,
+or the config no ``events`` block, it runs as that checkout runs it.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import sys
+import time
+
+import numpy as np
+
+
+def _kw(func, threads: int) -> dict:
+    return {"threads": threads} if "threads" in inspect.signature(func).parameters else {}
+
+
+def hidden(config, threads: int) -> dict:
+    import pandas as pd
+
+    from hpu.analysis.transient import classify_hidden, hidden_chunk, hidden_tasks
+    from hpu.io import read_table
+    from hpu.model.equations import STATE_NAMES
+
+    orbits = read_table("/work/baseline/results/cycles/orbits.parquet")
+    points = {}
+    for _, g in hidden_tasks(config):
+        k = int(np.argmin(np.abs(orbits["gamma"].to_numpy() - g)))
+        row = orbits.loc[k]
+        points[round(g, 6)] = [(float(row["gamma"]), float(row["period"]), row[list(STATE_NAMES)].to_numpy(float))]
+    t0 = time.perf_counter()
+    rows = []
+    for ch in range(config["analysis"]["cycles"]["hidden"]["n_chunks"]):
+        rows += hidden_chunk(config, ch, points, **_kw(hidden_chunk, threads))
+    dt = time.perf_counter() - t0
+    df = pd.DataFrame(rows).sort_values(["deadband", "gamma", "start"], kind="stable")
+    cl = classify_hidden(df)
+    out = {"seconds": dt, "classes": cl[["deadband", "gamma", "class", "starts"]].astype(str).values.tolist()}
+    if "t_stop" in df:
+        out["mean_t_stop"] = round(float(df["t_stop"].mean()), 1)
+    return out
+
+
+def brute(config, threads: int) -> dict:
+    from hpu.analysis.cycles import Solver, operating_point
+    from hpu.analysis.transient import brute_force_amplitude
+    from hpu.model.params import build_parameters
+
+    p = build_parameters(config)
+    bf = config["analysis"]["cycles"]["brute_force"]
+    solver = Solver.from_config(config["analysis"]["solver"])
+    t0 = time.perf_counter()
+    amps = []
+    for g in bf["gammas"]:
+        x0 = operating_point(g, p).x_eq.copy()
+        x0[1] += 0.01
+        r = brute_force_amplitude(g, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], solver.scale, bf["rel_change"])
+        amps.append(r["amplitude_s"])
+    return {"seconds": time.perf_counter() - t0, "amplitudes": [round(a, 9) for a in amps]}
+
+
+def stability(config, threads: int) -> dict:
+    from hpu.analysis.transient import stability_chunk
+
+    t0 = time.perf_counter()
+    rows = []
+    for ch in range(config["analysis"]["transients"]["stability_test"]["n_chunks"]):
+        rows += stability_chunk(config, ch, **_kw(stability_chunk, threads))
+    return {"seconds": time.perf_counter() - t0, "sum_growth": float(sum(r.get("growth", 0.0) for r in rows))}
+
+
+def map2d(config, threads: int, n_rows: int) -> dict:
+    from hpu.analysis import map2d as m
+    from hpu.model.params import build_parameters
+
+    p = build_parameters(config)
+    spec = config["analysis"]["map2d"]
+    gammas, T_cs = m.grid(spec)
+    idx = np.linspace(0, len(T_cs) - 1, n_rows + 2)[1:-1].round().astype(int)
+    t0 = time.perf_counter()
+    rows = []
+    if hasattr(m, "map_rows"):
+        rows = m.map_rows(config, p, T_cs[idx], gammas)
+    else:
+        for i in idx:
+            rows += m.map_row(config, p, T_cs[i], gammas)
+    amp = np.array([r["amplitude_s"] for r in rows], float)
+    return {"seconds": time.perf_counter() - t0, "rows": int(n_rows), "sum_amplitude": float(np.nansum(amp))}
+
+
+def main() -> None:
+    from hpu.config import load_config
+
+    workload, threads, n_rows = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+    config = load_config()
+    if workload == "map2d":
+        out = map2d(config, threads, n_rows)
+    else:
+        out = {"hidden": hidden, "brute": brute, "stability": stability}[workload](config, threads)
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
