@@ -2,15 +2,15 @@
 
 Prints, in one run on the same machine:
 
-(a) RHS evaluations per second: compiled ``hpu.model.equations.rhs`` against the plain-numpy
-    reference ``hpu.crosscheck.reference.rhs_reference`` (target >= 20x);
+(The per-call RHS ratio of issue 4 is gone: it measured Python's call overhead, not the model;
+the in-loop speed against a C harness is ``bench_integrator.py``.)
 (b) wall time of the amplitude curve by continuation against brute-force long transients
     at the same gammas to the same accuracy (target >= 50x). Brute force is measured at
     ``--brute-gammas`` of the curve's gammas and extrapolated to all of them (stated);
 (c) wall time of a clean ``snakemake --cores 2`` rebuild in a scratch copy of the
     repository (target <= 3 min with >= 60 gamma points on the curve); skip with --no-rebuild.
 
-Usage: ``PYTHONPATH=. python benchmarks/bench_speed.py [--no-rebuild] [--brute-gammas 3]``.
+Usage: ``PYTHONPATH=. python benchmarks/bench_speed.py [--no-rebuild] [--brute-gammas 3]`` (prints (b), (c)).
 Timings are for a quiet machine; unset OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE only in
 this command if they are set.
 """
@@ -31,33 +31,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hpu.analysis.balance import solve_balance  # noqa: E402
-from hpu.config import load_config  # noqa: E402
 from hpu.analysis.cycles import Solver, amplitude_branch, operating_point  # noqa: E402
-from hpu.model.equations import pack, rhs, steady_state  # noqa: E402
-from hpu.model.params import build_parameters  # noqa: E402
-from hpu.crosscheck.reference import rhs_reference  # noqa: E402
 from hpu.analysis.transient import brute_force_amplitude  # noqa: E402
-
-
-def bench_rhs(n: int = 200_000) -> tuple[float, float]:
-    p = build_parameters(load_config())
-    P = pack(p)
-    U = 0.89 * p.U_nom
-    mu_0 = solve_balance(U, p).mu_0
-    x = steady_state(U, 0.0, mu_0, p)
-    x[1] += 1e-3
-    rhs(x, U, mu_0, P)  # compile / load cache
-    t0 = time.perf_counter()
-    for _ in range(n):
-        rhs(x, U, mu_0, P)
-    fast = n / (time.perf_counter() - t0)
-    m = max(n // 20, 1000)
-    t0 = time.perf_counter()
-    for _ in range(m):
-        rhs_reference(x, U, mu_0, p)
-    ref = m / (time.perf_counter() - t0)
-    return fast, ref
+from hpu.config import load_config  # noqa: E402
+from hpu.model.params import build_parameters  # noqa: E402
 
 
 def bench_amplitude(n_brute: int) -> dict:
@@ -123,10 +100,6 @@ def main() -> None:
     ap.add_argument("--no-rebuild", action="store_true", help="skip (c), the clean snakemake rebuild")
     ap.add_argument("--brute-gammas", type=int, default=3, help="gammas at which brute force is timed in (b)")
     args = ap.parse_args()
-    fast, ref = bench_rhs()
-    print(
-        f"(a) RHS evaluations/s: compiled {fast:,.0f}, plain numpy {ref:,.0f}, ratio {fast / ref:.1f}x (target >= 20x)"
-    )
     a = bench_amplitude(args.brute_gammas)
     per_point_cont = a["t_cont"] / a["n_points"]
     print(

@@ -1,8 +1,8 @@
 """The sweeps before and after issue 15, side by side in one run (issue 15, item 5).
 
 "Before" is another checkout of hpu (``--before``, e.g. a worktree of ``main``), "after" this
-one. Each workload runs in a fresh process of each checkout (numba caches warmed by a first
-untimed run), the two alternating ``--repeats`` times, so that both see the same load; the
+one. Each workload runs in a fresh process of each checkout (numba caches warmed by a short
+untimed run first), the two alternating ``--repeats`` times, so that both see the same load; the
 script prints the median wall times and their ratio. Workloads:
 
 * ``hidden``: the whole hidden-oscillation search (all chunks of ``analysis.cycles.hidden``,
@@ -33,9 +33,9 @@ WORKER = Path(__file__).resolve().with_name("sweep_worker.py")
 WORKLOADS = ("hidden", "brute", "stability", "map2d")
 
 
-def run(root: Path, workload: str, threads: int, map_rows: int, out: Path | None = None) -> dict:
+def run(root: Path, workload: str, threads: int, map_rows: int, warm: bool = False) -> dict:
     env = dict(os.environ, PYTHONPATH=str(root))
-    cmd = [sys.executable, str(WORKER), workload, str(threads), str(map_rows)] + ([str(out)] if out else [])
+    cmd = [sys.executable, str(WORKER), workload, str(threads), str(map_rows)] + (["warm"] if warm else [])
     res = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
     if res.returncode != 0:
         raise SystemExit(f"bench_sweeps: {workload} in {root} failed:\n{res.stderr[-3000:]}")
@@ -53,7 +53,7 @@ def main() -> None:
     roots = {"before": args.before.resolve(), "after": ROOT}
     for w in args.workloads:
         for root in roots.values():  # warm the numba caches of both checkouts
-            run(root, w, args.threads, 1 if w == "map2d" else args.map_rows)
+            run(root, w, args.threads, 1, warm=True)
         times = {"before": [], "after": []}
         results = {}
         for _ in range(args.repeats):

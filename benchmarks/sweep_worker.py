@@ -96,6 +96,12 @@ def main() -> None:
 
     workload, threads, n_rows = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
     config = load_config()
+    if len(sys.argv) > 4 and sys.argv[4] == "warm":  # a short run that compiles / loads the numba caches
+        a = config["analysis"]
+        a["cycles"]["hidden"].update(t_end=1000.0, n_chunks=8, gammas=a["cycles"]["hidden"]["gammas"][:1])
+        a["cycles"]["brute_force"].update(t_max=1000.0, gammas=a["cycles"]["brute_force"]["gammas"][:1])
+        a["transients"]["stability_test"].update(t_end=200.0, n_chunks=8)
+        n_rows = 1
     if workload == "map2d":
         out = map2d(config, threads, n_rows)
     else:
