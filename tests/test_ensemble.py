@@ -9,7 +9,7 @@ from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import integrate
 from hpu.analysis.transient import classify_end, equilibria
 from hpu.config import load_config
-from hpu.model.equations import pack
+from hpu.model.equations import jacobian, pack
 from hpu.model.params import build_parameters
 
 CONFIG = load_config()
@@ -72,7 +72,7 @@ def _classes(p, gamma, X0, t_end, events):
     res = run_to_answer(X0, t_end, op.U, op.mu_0, P, RTOL, RTOL * SCALE, [eqs] * len(X0), SCALE, p.theta_0,
                         CLASSIFY["osc_tol"], CLASSIFY["eq_tol"], events=events, threads=2)  # fmt: skip
     rows = [classify_end(r["X"], gamma, p, SCALE, 401, CLASSIFY["osc_tol"], CLASSIFY["eq_tol"]) for r in res]
-    return [(r["settled"], round(float(r["equilibrium_theta"]), 6)) for r in rows], res
+    return [(r["settled"], round(float(np.nan_to_num(r["equilibrium_theta"], nan=-1.0)), 6)) for r in rows], res
 
 
 def _near_hopf_gammas(p):
@@ -89,17 +89,21 @@ def test_event_termination_keeps_the_classification(p, case):
     """Stopping when the answer is known gives the class of the fixed-length run (t_end = 3000 s):
     starts from the present case set (settling at gamma = 0.85, the cycle at 0.8775), and small
     offsets near both Hopf points, where real parts ~1e-3 decay or grow over the whole run."""
-    if case == "present":
-        cases = [(0.85, [0.01, 0.1]), (0.8775, [0.05, 0.1])]
+    if case == "present":  # starts of the hidden search: s offsets, and along the least stable eigenvector
+        cases = [(0.92, [1e-3, 5e-2], False), (0.8775, [5e-2], True)]
     else:
-        cases = [(g, [1e-3, 1e-2]) for g in _near_hopf_gammas(p)]
+        cases = [(g, [1e-3, 1e-2], False) for g in _near_hopf_gammas(p)]
         assert len(cases) == 4
     stopped_early = 0
-    for gamma, offsets in cases:
-        _, X0 = _starts(p, gamma, offsets)
+    for gamma, offsets, along_eigvec in cases:
+        op, X0 = _starts(p, gamma, offsets)
+        if along_eigvec:
+            ev, V = np.linalg.eig(jacobian(op.x_eq, op.U, op.mu_0, pack(p)))
+            v = V[:, int(np.argmax(ev.real))].real
+            X0 = op.x_eq + np.outer(offsets, v / v[1])
         fixed, _ = _classes(p, gamma, X0, 3000.0, None)
         events, res = _classes(p, gamma, X0, 3000.0, EVENTS)
         assert events == fixed, (gamma, [r["criterion"] for r in res])
         stopped_early += sum(r["t_stop"] < 3000.0 for r in res)
     if case == "present":
-        assert stopped_early == 4  # all four answers are known well before t_end
+        assert stopped_early == 3  # these answers are known well before t_end
