@@ -63,7 +63,9 @@ def main() -> None:
                 results[name] = r
         med = {k: float(np.median(v)) for k, v in times.items()}
         pair = np.array(times["before"]) / np.array(times["after"])
-        extra = {k: v for k, v in results["after"].items() if k != "seconds"}
+        extra = {k: v for k, v in results["after"].items() if k not in ("seconds", "classes")}
+        if "classes" in results["after"]:
+            extra["n_classes"] = len(results["after"]["classes"])
         same = results["before"].get("classes") == results["after"].get("classes")
         print(f"{w}: before {med['before']:.1f} s, after {med['after']:.1f} s, speed-up "
               f"{med['before'] / med['after']:.2f}x (per pair {pair.min():.2f} .. {pair.max():.2f}); "

@@ -31,7 +31,7 @@ import types
 import numpy as np
 from numba import njit
 
-from hpu.model.equations import N_STATES, jacobian, rhs_into
+from hpu.model.equations import N_STATES, jacobian, jacobian_into, rhs_into
 
 STATUS_TEXT = {0: "ok", 1: "step budget exhausted", 2: "step size underflow", 3: "non-finite state"}
 
@@ -67,9 +67,9 @@ def rhs_aug_into(y, U, mu_0, P, out):
     n = N_STATES
     x = y[:n]
     rhs_into(x, U, mu_0, P, out[:n])
-    Jm = jacobian(x, U, mu_0, P)
+    Jm = jacobian_into(x, U, mu_0, P, np.empty((n, n)), np.empty(n, np.complex128), np.empty(n, np.complex128))
     Phi = y[n:].reshape((n, n))
-    out[n:] = (Jm @ Phi).ravel()
+    np.dot(Jm, Phi, out[n:].reshape((n, n)))
     return out
 
 

@@ -115,6 +115,22 @@ def rhs(x, U, mu_0, P):
 
 
 @njit(cache=True)
+def jacobian_into(x, U, mu_0, P, Jm, xc, fc):
+    """:func:`jacobian` into ``Jm`` with complex work vectors ``xc``, ``fc`` (the variational system's loop)."""
+    n = x.shape[0]
+    for k in range(n):
+        xc[k] = x[k]
+    for k in range(n):
+        h = 1e-30 * max(abs(x[k]), 1.0)
+        xc[k] = x[k] + 1j * h
+        rhs_into(xc, U, mu_0, P, fc)
+        for i in range(n):
+            Jm[i, k] = fc[i].imag / h
+        xc[k] = x[k]
+    return Jm
+
+
+@njit(cache=True)
 def jacobian(x, U, mu_0, P):
     """Jacobian d rhs / d x by complex-step differentiation (exact to round-off).
 
@@ -122,16 +138,7 @@ def jacobian(x, U, mu_0, P):
     subtractive cancellation, so the step can be tiny and scale-free.
     """
     n = x.shape[0]
-    Jm = np.empty((n, n))
-    xc = x.astype(np.complex128)
-    for k in range(n):
-        h = 1e-30 * max(abs(x[k]), 1.0)
-        xc[k] = x[k] + 1j * h
-        f = rhs(xc, U, mu_0, P)
-        for i in range(n):
-            Jm[i, k] = f[i].imag / h
-        xc[k] = x[k]
-    return Jm
+    return jacobian_into(x, U, mu_0, P, np.empty((n, n)), np.empty(n, np.complex128), np.empty(n, np.complex128))
 
 
 @njit(cache=True)
