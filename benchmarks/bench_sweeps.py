@@ -12,7 +12,8 @@ script prints the median wall times and their ratio. Workloads:
 * ``stability``: the paper's 1000 s transient test of stability (all chunks), batched after;
 * ``map2d``: ``--map-rows`` rows of the 2-D map (``analysis.map2d``), evenly spread over T_c.
 
-Usage: ``PYTHONPATH=. python benchmarks/bench_sweeps.py --before /work/main [--repeats 3]``.
+Usage: ``PYTHONPATH=. python benchmarks/bench_sweeps.py --before <checkout> [--repeats 3] [--orbits
+results/cycles/orbits.parquet]`` (the measurements of ``README.md`` used the orbits of the baseline build).
 On a loaded machine only the ratios mean something; unset OPENBLAS_CORETYPE /
 OPENBLAS_L2_SIZE only in this command.
 """
@@ -33,8 +34,8 @@ WORKER = Path(__file__).resolve().with_name("sweep_worker.py")
 WORKLOADS = ("hidden", "brute", "stability", "map2d")
 
 
-def run(root: Path, workload: str, threads: int, map_rows: int, warm: bool = False) -> dict:
-    env = dict(os.environ, PYTHONPATH=str(root))
+def run(root: Path, workload: str, threads: int, map_rows: int, warm: bool = False, orbits: Path = Path()) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(root), HPU_BENCH_ORBITS=str(orbits))
     cmd = [sys.executable, str(WORKER), workload, str(threads), str(map_rows)] + (["warm"] if warm else [])
     res = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
     if res.returncode != 0:
@@ -48,17 +49,19 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--map-rows", type=int, default=3)
+    ap.add_argument("--orbits", type=Path, default=ROOT / "results" / "cycles" / "orbits.parquet",
+                    help="orbits.parquet of a build (the computed cycles the hidden search starts on)")  # fmt: skip
     ap.add_argument("--workloads", nargs="+", default=list(WORKLOADS), choices=WORKLOADS)
     args = ap.parse_args()
     roots = {"before": args.before.resolve(), "after": ROOT}
     for w in args.workloads:
         for root in roots.values():  # warm the numba caches of both checkouts
-            run(root, w, args.threads, 1, warm=True)
+            run(root, w, args.threads, 1, warm=True, orbits=args.orbits)
         times = {"before": [], "after": []}
         results = {}
         for _ in range(args.repeats):
             for name, root in roots.items():
-                r = run(root, w, args.threads, args.map_rows)
+                r = run(root, w, args.threads, args.map_rows, orbits=args.orbits)
                 times[name].append(r["seconds"])
                 results[name] = r
         med = {k: float(np.median(v)) for k, v in times.items()}

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import os
 import sys
 import time
 
@@ -25,7 +26,7 @@ def hidden(config, threads: int) -> dict:
     from hpu.io import read_table
     from hpu.model.equations import STATE_NAMES
 
-    orbits = read_table("/work/baseline/results/cycles/orbits.parquet")
+    orbits = read_table(os.environ["HPU_BENCH_ORBITS"])
     points = {}
     for _, g in hidden_tasks(config):
         k = int(np.argmin(np.abs(orbits["gamma"].to_numpy() - g)))
