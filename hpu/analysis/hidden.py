@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from hpu.analysis.cycles import Solver
-from hpu.analysis.integrator import integrate
+from hpu.analysis.ensemble import run_to_answer
 from hpu.analysis.operating import operating_point
 from hpu.analysis.sweeps import chunk_indices
 from hpu.analysis.transient import NO_CYCLE, classify_end, confirm_cycle, equilibria
@@ -73,10 +73,13 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     return ics
 
 
-def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
+def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1) -> list[dict]:
     """Brute-force runs of the hidden-oscillation search for one chunk of (deadband, gamma) tasks.
 
     ``cycle_points`` maps gamma (rounded to 1e-6) to a list of computed cycles (gamma_c, period_c, x_c).
+    All runs of the chunk are one ensemble (:func:`hpu.analysis.ensemble.run_to_answer`, on
+    ``threads`` cores); with ``analysis.cycles.hidden.events`` each stops when its answer is
+    known (the criterion and time are recorded: ``end_criterion``, ``t_stop``), else at t_end.
     Each run is classified by :func:`classify_end`.
     """
     hc = dict(config["analysis"]["cycles"]["hidden"])
@@ -84,39 +87,60 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
     tc = config["analysis"]["transients"]
     tasks = hidden_tasks(config)
     solver = Solver.from_config(config["analysis"]["solver"])
-    rows = []
+    runs = []  # (task data, start name, near_eq, x0)
     for i in chunk_indices(len(tasks), hc["n_chunks"], chunk, "analysis.cycles.hidden.n_chunks"):
         db, g = tasks[i]
         p = build_parameters(config).replace(deadband=db)
         P = pack(p)
         balance = operating_point(g, p)
-        U, mu_0 = balance.U, balance.mu_0
         eqs = equilibria(g, p, P)
         op = next((e for e in eqs if e["operating"]), None)
         pts = cycle_points.get(round(g, 6), [])
+        task = {"db": db, "g": g, "p": p, "P": P, "U": balance.U, "mu_0": balance.mu_0, "eqs": eqs, "op": op, "pts": pts}
         for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
-            # two 4 s windows, 500 s apart: the second against the first tells decay from a sustained oscillation
-            t1 = hc["t_end"] - 500.0
-            t_out = np.concatenate([np.linspace(t1 - 4.0, t1, 401), np.linspace(hc["t_end"] - 4.0, hc["t_end"], 401)])
-            _, X, info = integrate(x0, hc["t_end"], U, mu_0, P, hc["rtol"], hc["rtol"] * hc["state_scale"], t_out=t_out)
-            end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
-            cyc = NO_CYCLE
-            if end["settled"] == "oscillation":
-                cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=pts, ptp_end=end["ptp_s"])
-            rows.append(
-                {
-                    "deadband": db,
-                    "gamma": g,
-                    "start": name,
-                    "start_near_equilibrium": near_eq,
-                    "operating_max_re": op["max_re"] if op else np.nan,
-                    "operating_locally_stable": bool(op and op["max_re"] < 0),
-                    "status": "ok" if info["status"] == 0 else "failed",
-                    "reason": info["reason"] if info["status"] else "",
-                    **end,
-                    **cyc,
-                }
-            )
+            runs.append((task, name, near_eq, np.asarray(x0, float)))
+    if not runs:
+        return []
+    results = run_to_answer(
+        np.array([r[3] for r in runs]),
+        hc["t_end"],
+        np.array([r[0]["U"] for r in runs]),
+        np.array([r[0]["mu_0"] for r in runs]),
+        np.array([r[0]["P"] for r in runs]),
+        hc["rtol"],
+        hc["rtol"] * hc["state_scale"],
+        [[(e["x"], e["max_re"]) for e in r[0]["eqs"]] for r in runs],
+        hc["state_scale"],
+        runs[0][0]["p"].theta_0,
+        tc["classify"]["osc_tol"],
+        tc["classify"]["eq_tol"],
+        events=hc.get("events"),
+        threads=threads,
+    )
+    rows = []
+    for (task, name, near_eq, _), res in zip(runs, results, strict=True):
+        g, p, P, op, X = task["g"], task["p"], task["P"], task["op"], res["X"]
+        end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
+        cyc = NO_CYCLE
+        if end["settled"] == "oscillation":
+            cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=task["pts"], ptp_end=end["ptp_s"])
+        rows.append(
+            {
+                "deadband": task["db"],
+                "gamma": g,
+                "start": name,
+                "start_near_equilibrium": near_eq,
+                "operating_max_re": op["max_re"] if op else np.nan,
+                "operating_locally_stable": bool(op and op["max_re"] < 0),
+                "status": "ok" if res["status"] == 0 else "failed",
+                "reason": res["reason"] if res["status"] else "",
+                "end_criterion": res["criterion"],
+                "t_stop": res["t_stop"],
+                "pole_slip_t": res["pole_slip_t"],
+                **end,
+                **cyc,
+            }
+        )
     return rows
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from hpu.analysis.cycles import Solver, newton_orbit, orbit_at_gamma
+from hpu.analysis.ensemble import integrate_batch
 from hpu.analysis.equilibria import find_equilibria
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
@@ -262,6 +263,11 @@ def transient_stability(
     x0[1] += delta
     S = np.asarray(scale, float)
     t, X, info = simulate(x0, t_end, U, mu_0, P, "dopri5", rtol, rtol * S, dt_out)
+    return _stability_row(gamma, mu_0, delta, x_eq, t, X, info, radius_factors, S, t_end)
+
+
+def _stability_row(gamma, mu_0, delta, x_eq, t, X, info, radius_factors, S, t_end) -> dict:
+    """The row of :func:`transient_stability` from its run (t, X) and the run's status."""
     d = np.max(np.abs((X - x_eq) / S), axis=1)
     d0 = float(d[0])
     d_end = float(np.max(d[t >= t_end - 10.0]))
@@ -434,22 +440,41 @@ class StabilityTest:
         return [(db, g) for db in self.deadbands for g in self.gammas]
 
 
-def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int) -> list[dict]:
+def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int, threads: int = 1) -> list[dict]:
     """Rows of the transient test of stability for chunk ``chunk`` of the (deadband, gamma) tasks.
 
-    Each task runs :func:`transient_stability` with ``p.replace(deadband=...)``.
+    Each task is :func:`transient_stability` with ``p.replace(deadband=...)``; the chunk's runs
+    are one ensemble (:func:`hpu.analysis.ensemble.integrate_batch` on ``threads`` cores), each
+    equal to the serial run bit for bit.
     """
+    S = np.asarray(scale, float)
     tasks = st.tasks()
-    rows = []
-    params = {}
+    rows, runs, params = [], [], {}
     for i in chunk_indices(len(tasks), st.n_chunks, chunk, "analysis.transients.stability_test.n_chunks"):
         db, g = tasks[i]
         q = params.setdefault(db, p.replace(deadband=db))
         try:
-            row = transient_stability(g, q, st.delta, st.radius_factors, st.t_end, st.rtol, scale)
+            op = operating_point(g, q)
         except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
-            row = {"gamma": g, "status": "failed", "reason": f"{type(exc).__name__}: {exc}"}
-        rows.append({"deadband": db, **row})
+            rows.append({"deadband": db, "gamma": g, "status": "failed", "reason": f"{type(exc).__name__}: {exc}"})
+            continue
+        x0 = op.x.copy()
+        x0[1] += st.delta
+        runs.append((len(rows), db, g, op.U, op.mu_0, pack(q), op.x, x0))
+        rows.append(None)
+    if runs:
+        n = int(round(st.t_end / 0.05))
+        t = np.linspace(0.0, st.t_end, n + 1)
+        _, Y, infos = integrate_batch(
+            np.array([r[7] for r in runs]), st.t_end, np.array([r[3] for r in runs]),
+            np.array([r[4] for r in runs]), np.array([r[5] for r in runs]), st.rtol, st.rtol * S, t,
+            threads=threads,
+        )  # fmt: skip
+        for (j, db, g, _, mu_0, _, x_eq, _), X, info in zip(runs, Y, infos, strict=True):
+            ok = info["status"] == 0 and np.all(np.isfinite(X))
+            status = {"status": "ok" if ok else "failed", "reason": "" if ok else info["reason"]}
+            row = _stability_row(g, mu_0, st.delta, x_eq, t, X, status, st.radius_factors, S, st.t_end)
+            rows[j] = {"deadband": db, **row}
     return rows
 
 

@@ -78,15 +78,14 @@ def turbine_torque(Q, s, mu, P):
 
 
 @njit(cache=True)
-def rhs(x, U, mu_0, P):
-    """Right-hand side of system (model) for state ``x``, voltage ``U`` and setting ``mu_0``."""
+def rhs_into(x, U, mu_0, P, out):
+    """Right-hand side of system (model) written into ``out`` (no allocation; the integrators' inner loop)."""
     th, s, Q, pd, pq = x[0], x[1], x[2], x[3], x[4]
     mu_D = x[8]
     w0 = P[OMEGA_0]
     mu = mu_0 + mu_D
     i_d, E_q, E_rq, i_q, E_rd = currents(x, P)
     theta = P[THETA_0] + th
-    out = np.empty_like(x)
     out[0] = w0 * s
     out[1] = (turbine_torque(Q, s, mu, P) - (pd * i_q - pq * i_d)) / P[T_J]
     out[2] = P[S_] / (P[L_] * P[RHO]) * (P[P_U] - P[P_L] - Q**2 / (P[C_] ** 2 * mu**2))
@@ -103,6 +102,28 @@ def rhs(x, U, mu_0, P):
 
 
 @njit(cache=True)
+def rhs(x, U, mu_0, P):
+    """Right-hand side of system (model) for state ``x``, voltage ``U`` and setting ``mu_0``."""
+    return rhs_into(x, U, mu_0, P, np.empty_like(x))
+
+
+@njit(cache=True)
+def jacobian_into(x, U, mu_0, P, Jm, xc, fc):
+    """:func:`jacobian` into ``Jm`` with complex work vectors ``xc``, ``fc`` (the variational system's loop)."""
+    n = x.shape[0]
+    for k in range(n):
+        xc[k] = x[k]
+    for k in range(n):
+        h = 1e-30 * max(abs(x[k]), 1.0)
+        xc[k] = x[k] + 1j * h
+        rhs_into(xc, U, mu_0, P, fc)
+        for i in range(n):
+            Jm[i, k] = fc[i].imag / h
+        xc[k] = x[k]
+    return Jm
+
+
+@njit(cache=True)
 def jacobian(x, U, mu_0, P):
     """Jacobian d rhs / d x by complex-step differentiation (exact to round-off).
 
@@ -110,16 +131,7 @@ def jacobian(x, U, mu_0, P):
     subtractive cancellation, so the step can be tiny and scale-free.
     """
     n = x.shape[0]
-    Jm = np.empty((n, n))
-    xc = x.astype(np.complex128)
-    for k in range(n):
-        h = 1e-30 * max(abs(x[k]), 1.0)
-        xc[k] = x[k] + 1j * h
-        f = rhs(xc, U, mu_0, P)
-        for i in range(n):
-            Jm[i, k] = f[i].imag / h
-        xc[k] = x[k]
-    return Jm
+    return jacobian_into(x, U, mu_0, P, np.empty((n, n)), np.empty(n, np.complex128), np.empty(n, np.complex128))
 
 
 @njit(cache=True)

@@ -11,4 +11,5 @@ from hpu.workflow import script_config
 config = script_config(snakemake)  # noqa: F821
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period", *STATE_NAMES))  # noqa: F821
 points = {round(g, 6): nearest_cycle(orbits, g) for _, g in hidden_tasks(config) if len(orbits)}
-write_csv(pd.DataFrame(hidden_chunk(config, int(snakemake.wildcards.chunk), points)), snakemake.output[0])  # noqa: F821
+rows = hidden_chunk(config, int(snakemake.wildcards.chunk), points, threads=snakemake.threads)  # noqa: F821
+write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821

@@ -10,5 +10,6 @@ from hpu.workflow import script_config
 config = script_config(snakemake)  # noqa: F821
 an = config["analysis"]
 st = StabilityTest.from_config(an["transients"]["stability_test"])
-rows = stability_chunk(build_parameters(config), an["solver"]["state_scale"], st, int(snakemake.wildcards.chunk))  # noqa: F821
+chunk, threads = int(snakemake.wildcards.chunk), snakemake.threads  # noqa: F821
+rows = stability_chunk(build_parameters(config), an["solver"]["state_scale"], st, chunk, threads)
 write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821
