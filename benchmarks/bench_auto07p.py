@@ -62,14 +62,14 @@ def _hpu_branch(config: dict, gamma_from: float, repeat: int):
     """Wall time of hpu's continuation of the same branch, from the Hopf point at ``gamma_from``."""
     import numpy as np
 
-    from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf, find_hopf_points
+    from hpu.analysis.cycle_branch import Continuation
+    from hpu.analysis.cycles import Solver, continue_branch, cycle_near_hopf
 
     p = build_parameters(config)
     cc = config["analysis"]["cycles"]
     solver = Solver.from_config(config["analysis"]["solver"])
-    hs = cc["hopf_search"]
-    hopf = find_hopf_points(p, hs["start"], hs["stop"], hs["num"])
-    g_start = min((g for g, _, _ in hopf), key=lambda g: abs(g - gamma_from))
+    hopf = Continuation.from_config(cc).hopf_points(p)
+    g_start = min((h.gamma for h in hopf), key=lambda g: abs(g - gamma_from))
     e1, e2 = cc["start_amplitudes"]
     times, br = [], []
     for k in range(repeat + 1):  # the first run compiles (numba cache) and is not counted

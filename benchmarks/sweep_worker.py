@@ -22,7 +22,10 @@ def _kw(func, threads: int) -> dict:
 def hidden(config, threads: int) -> dict:
     import pandas as pd
 
-    from hpu.analysis.transient import classify_hidden, hidden_chunk, hidden_tasks
+    try:  # the hidden search has its own module since the architecture re-cut
+        from hpu.analysis.hidden import classify_hidden, hidden_chunk, hidden_tasks
+    except ImportError:
+        from hpu.analysis.transient import classify_hidden, hidden_chunk, hidden_tasks
     from hpu.io import read_table
     from hpu.model.equations import STATE_NAMES
 
@@ -46,9 +49,20 @@ def hidden(config, threads: int) -> dict:
 
 
 def brute(config, threads: int) -> dict:
-    from hpu.analysis.cycles import Solver, operating_point
+    from hpu.analysis.cycles import Solver
     from hpu.analysis.transient import brute_force_amplitude
     from hpu.model.params import build_parameters
+
+    try:
+        from hpu.analysis.operating import operating_point
+
+        def x_eq(g, p):
+            return operating_point(g, p).x
+    except ImportError:
+        from hpu.analysis.cycles import operating_point
+
+        def x_eq(g, p):
+            return operating_point(g, p).x_eq
 
     p = build_parameters(config)
     bf = config["analysis"]["cycles"]["brute_force"]
@@ -56,7 +70,7 @@ def brute(config, threads: int) -> dict:
     t0 = time.perf_counter()
     amps = []
     for g in bf["gammas"]:
-        x0 = operating_point(g, p).x_eq.copy()
+        x0 = x_eq(g, p).copy()
         x0[1] += 0.01
         r = brute_force_amplitude(g, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], solver.scale, bf["rel_change"])
         amps.append(r["amplitude_s"])
@@ -64,12 +78,19 @@ def brute(config, threads: int) -> dict:
 
 
 def stability(config, threads: int) -> dict:
-    from hpu.analysis.transient import stability_chunk
+    from hpu.analysis import transient
 
     t0 = time.perf_counter()
     rows = []
     for ch in range(config["analysis"]["transients"]["stability_test"]["n_chunks"]):
-        rows += stability_chunk(config, ch, **_kw(stability_chunk, threads))
+        if hasattr(transient, "StabilityTest"):  # typed settings since the architecture re-cut
+            from hpu.model.params import build_parameters
+
+            st = transient.StabilityTest.from_config(config["analysis"]["transients"]["stability_test"])
+            scale = config["analysis"]["solver"]["state_scale"]
+            rows += transient.stability_chunk(build_parameters(config), scale, st, ch, threads)
+        else:
+            rows += transient.stability_chunk(config, ch, **_kw(transient.stability_chunk, threads))
     return {"seconds": time.perf_counter() - t0, "sum_growth": float(sum(r.get("growth", 0.0) for r in rows))}
 
 
