@@ -50,7 +50,7 @@ def build(p: Parameters, parameter: str, workdir, gamma_start: float) -> auto07p
     name = f"hopf2_{parameter}"
     (workdir / f"{name}.f90").write_text(equations_file(p, parameter, scaling, gamma_start))
     libs = [str(x) for x in sorted((auto07p.auto_dir() / "lib").glob("*.o"))]
-    auto07p._gfortran(["-O2", "-fopenmp", f"{name}.f90", *libs, "-o", f"{name}.exe"], workdir)
+    auto07p.tool.gfortran(["-O2", "-fopenmp", f"{name}.f90", *libs, "-o", f"{name}.exe"], workdir)
     return auto07p.AutoModel(p, workdir, workdir / f"{name}.exe", scaling, gamma_start)
 
 
@@ -70,7 +70,7 @@ def hopf_curve(
 
     Returns the branch points (gamma, a, direction) and AUTO's wall time of the curve runs.
     """
-    auto07p._require()
+    auto07p.tool.require_auto()
     am = build(p, parameter, workdir, gamma_window[1])
     settings = auto07p.AutoSettings(gamma_min=gamma_window[0], gamma_max=gamma_window[1], eps=eps)
     r1, hopf = auto07p.continue_equilibria(am, settings)
