@@ -27,7 +27,7 @@ rule audit:
     log:
         f"{RESULTS}/logs/audit.log",
     params:
-        config=stage_config("audit"),
+        config=view("parameters", "model", "analysis.audit"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -43,7 +43,6 @@ rule figure_index:
     log:
         f"{RESULTS}/logs/figure_index.log",
     params:
-        config=stage_config("audit"),
         # labels of the paper's figures this build's report includes (results/figures/<label>.pdf)
         available=lambda wc: sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS),
     conda:
@@ -60,7 +59,7 @@ rule inconsistencies:
     log:
         f"{RESULTS}/logs/inconsistencies.log",
     params:
-        config=stage_config(),
+        config=view("parameters", "model"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -74,7 +73,7 @@ rule provenance:
     log:
         f"{RESULTS}/logs/provenance.log",
     params:
-        config=stage_config(*config["analysis"]),
+        config=view("parameters", "model", "analysis", notes=True),
         git=git_state(),
     conda:
         "../envs/hpu.yaml"

@@ -21,7 +21,8 @@ rule auto07p_crosscheck:
     log:
         f"{RESULTS}/logs/auto07p_crosscheck.log",
     params:
-        config=stage_config("auto07p"),
+        config=view("analysis.auto07p", "model"),
+        parameters=built_cases(config["analysis"]["auto07p"]["readings"]),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -38,8 +39,6 @@ rule fig_auto07p:
         period=figure("auto07p_period"),
     log:
         f"{RESULTS}/logs/fig_auto07p.log",
-    params:
-        config=stage_config("auto07p"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -15,7 +15,8 @@ rule balance:
     log:
         f"{RESULTS}/logs/balance.log",
     params:
-        config=stage_config("balance"),
+        config=view("analysis.balance", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:

@@ -30,28 +30,42 @@ REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
 # Every generated file the report \inputs; each stage's rule file appends to it.
 REPORT_INPUTS = []
 
+# What a rule depends on, passed as its params (Snakemake re-runs a rule when one changes):
+#   config=view("analysis.stability", "model", ...)   the keys its script reads (parameter
+#                                                      entries as values; notes=True: with source/note)
+#   parameters=PARAMETERS or built(...)                digests of the Parameters it builds
+# Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
+from hpu.workflow import config_view, parameters_digest
 
-def config_subset(*paths):
-    """The config restricted to the given dotted paths, e.g. ``"parameters.generator"``."""
-    out = {}
-    for path in paths:
-        src, dst = config, out
-        keys = path.split(".")
-        for k in keys[:-1]:
-            src = src[k]
-            dst = dst.setdefault(k, {})
-        dst[keys[-1]] = src[keys[-1]]
-    return out
+PARAMETERS = parameters_digest(config)  # the active readings
+
+
+def view(*paths, notes=False):
+    """The config restricted to the dotted ``paths`` (see hpu.workflow.config_view)."""
+    return config_view(config, paths, notes=notes)
+
+
+def built(**sweep):
+    """Digests of the Parameters of the active readings and of each case of ``sweep``.
+
+    Keys are dotted config keys with '.' written as '__' (model__reading__deadband=[...]).
+    """
+    return parameters_digest(config, {k.replace("__", "."): v for k, v in sweep.items()})
+
+
+def built_cases(cases):
+    """Digests of the Parameters of each named set of dotted overrides (``{name: {key: value}}``)."""
+    return parameters_digest(config, cases=cases)
 
 
 def stage_config(*stages):
-    """The parts of the config that an analysis step depends on (the model and its stages).
+    """The model, the parameter values and the named analysis stages (a broad view; prefer view())."""
+    return view("parameters", "model", *(f"analysis.{s}" for s in stages))
 
-    Rules pass this (or a narrower :func:`config_subset`) as ``params: config=...``
-    and scripts read ``snakemake.params.config`` (never ``snakemake.config``), so
-    that a changed value re-runs exactly the rules that depend on it.
-    """
-    return config_subset("parameters", "model", *(f"analysis.{s}" for s in stages))
+
+def config_subset(*paths):
+    """The config restricted to the given dotted paths (kept for rules written before view())."""
+    return view(*paths)
 
 
 def figure(label):

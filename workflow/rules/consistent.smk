@@ -11,7 +11,7 @@ rule consistent_comparison:
     log:
         f"{RESULTS}/logs/consistent_comparison.log",
     params:
-        config=stage_config("consistent"),
+        config=view("parameters", "analysis.consistent", "model"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -27,7 +27,7 @@ rule consistent_tex:
     log:
         f"{RESULTS}/logs/consistent_tex.log",
     params:
-        config=stage_config("consistent"),
+        config=view("parameters", "analysis.consistent", "model"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -45,7 +45,7 @@ rule consistent_figure:
     log:
         f"{RESULTS}/logs/consistent_figure.log",
     params:
-        config=stage_config("consistent"),
+        config=view("analysis.consistent"),
     conda:
         "../envs/hpu.yaml"
     script:

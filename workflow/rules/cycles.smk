@@ -14,7 +14,8 @@ rule cycle_branch:
     log:
         f"{RESULTS}/logs/cycle_branch.log",
     params:
-        config=stage_config("solver", "cycles"),
+        config=view("analysis.solver", "analysis.cycles", "model"),
+        parameters=built(model__reading__deadband=["respected"]),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -29,7 +30,8 @@ rule brute_force_point:
     log:
         f"{RESULTS}/logs/brute_force_{{i}}.log",
     params:
-        config=stage_config("solver", "cycles"),
+        config=view("analysis.cycles.brute_force", "analysis.solver.state_scale", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -45,7 +47,7 @@ rule amplitude:
     log:
         f"{RESULTS}/logs/amplitude.log",
     params:
-        config=stage_config("cycles"),
+        config=view("model.reading.deadband"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -60,7 +62,8 @@ rule hidden_chunk:
     log:
         f"{RESULTS}/logs/hidden_{{chunk}}.log",
     params:
-        config=stage_config("solver", "transients", "cycles"),
+        config=view("analysis.solver", "analysis.transients", "analysis.cycles.hidden", "model"),
+        parameters=built(model__reading__deadband=config["analysis"]["cycles"]["hidden"]["deadbands"]),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -75,8 +78,6 @@ rule hidden_search:
         classes=f"{RESULTS}/cycles/hidden_search.csv",
     log:
         f"{RESULTS}/logs/hidden_search.log",
-    params:
-        config=stage_config("cycles"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -90,8 +91,6 @@ rule fig_amplituda:
         figure("amplituda"),
     log:
         f"{RESULTS}/logs/fig_amplituda.log",
-    params:
-        config=stage_config(),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -109,8 +108,6 @@ rule macros_cycles:
         hidden_table=f"{TEX}/hidden_search.tex",
     log:
         f"{RESULTS}/logs/macros_cycles.log",
-    params:
-        config=stage_config("cycles"),
     conda:
         "../envs/hpu.yaml"
     script:

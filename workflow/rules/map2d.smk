@@ -13,7 +13,8 @@ rule map2d_chunk:
     log:
         f"{RESULTS}/logs/map2d_chunk_{{chunk}}.log",
     params:
-        config=stage_config("map2d", "cycles", "solver"),
+        config=view("analysis.map2d", "analysis.cycles", "analysis.solver", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -29,7 +30,6 @@ rule map2d_gather:
         f"{RESULTS}/logs/map2d_gather.log",
     params:
         sort=["T_c", "gamma"],
-        config=config_subset("analysis.map2d"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -44,7 +44,7 @@ rule fig_map2d:
     log:
         f"{RESULTS}/logs/fig_map2d.log",
     params:
-        config=config_subset("analysis.map2d"),
+        config=view("analysis.map2d"),
     conda:
         "../envs/hpu.yaml"
     script:

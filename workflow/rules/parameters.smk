@@ -12,7 +12,7 @@ rule derived_parameters:
         f"{RESULTS}/logs/derived_parameters.log",
     params:
         which="derived_parameters",
-        config=config_subset("parameters.generator", "parameters.derived", "model.reading.omega_0"),
+        config=view("parameters.generator", "parameters.derived", "model.reading.omega_0"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -27,7 +27,7 @@ rule table1:
         f"{RESULTS}/logs/table1.log",
     params:
         which="table1",
-        config=config_subset("parameters.generator"),
+        config=view("parameters.generator", notes=True),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -42,7 +42,7 @@ rule table2:
         f"{RESULTS}/logs/table2.log",
     params:
         which="table2",
-        config=config_subset("parameters.turbine", "parameters.governor"),
+        config=view("parameters.turbine", "parameters.governor", notes=True),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -57,7 +57,7 @@ rule assumptions:
         f"{RESULTS}/logs/assumptions.log",
     params:
         which="assumptions",
-        config=config_subset("parameters"),
+        config=view("parameters", notes=True),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -18,8 +18,6 @@ for _label in SCHEMATICS:
             png=f"{FIG}/{_label}.png",
         log:
             f"{RESULTS}/logs/fig_{_label}.log",
-        params:
-            config=stage_config(),
         conda:
             "../envs/hpu.yaml"
         script:

@@ -15,7 +15,8 @@ rule equilibria:
     log:
         f"{RESULTS}/logs/equilibria.log",
     params:
-        config=stage_config("balance", "stability"),
+        config=view("analysis.stability.gamma_grid", "analysis.stability.residual_tol", "analysis.balance.mg_form", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -32,7 +33,8 @@ rule linearization:
     log:
         f"{RESULTS}/logs/linearization.log",
     params:
-        config=stage_config("stability"),
+        config=view("analysis.stability.linearization", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -46,7 +48,8 @@ rule hopf_points:
     log:
         f"{RESULTS}/logs/hopf_points.log",
     params:
-        config=stage_config("balance", "stability", "solver"),
+        config=view("analysis.stability.hopf", "analysis.balance.mg_form", "analysis.solver", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -61,7 +64,12 @@ rule readings_map_chunk:
     log:
         f"{RESULTS}/logs/readings_map/chunk_{{chunk}}.log",
     params:
-        config=stage_config("stability"),
+        config=view("analysis.stability.readings_map", "parameters.governor.T_c", "parameters.governor.sigma", "model"),
+        parameters=built(
+            model__reading__flux=config["analysis"]["stability"]["readings_map"]["flux"],
+            model__reading__deadband=config["analysis"]["stability"]["readings_map"]["deadband"],
+            model__reading__inertia=config["analysis"]["stability"]["readings_map"]["inertia"],
+        ),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -89,7 +97,8 @@ rule calibrate_T_c:
     log:
         f"{RESULTS}/logs/calibrate_T_c.log",
     params:
-        config=stage_config("stability"),
+        config=view("analysis.stability.readings_map.gamma_grid", "analysis.stability.calibration", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -110,7 +119,7 @@ rule fig_stability:
     log:
         f"{RESULTS}/logs/fig_stability.log",
     params:
-        config=config_subset("parameters.governor"),
+        config=view("parameters.governor.T_c", "parameters.governor.sigma"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -138,7 +147,13 @@ rule stability_tex:
     log:
         f"{RESULTS}/logs/stability_tex.log",
     params:
-        config=stage_config("stability"),
+        config=view(
+            "analysis.stability",
+            "parameters.governor.T_c",
+            "parameters.governor.sigma",
+            "parameters.generator.f",
+            "parameters.generator.p",
+        ),
     conda:
         "../envs/hpu.yaml"
     script:

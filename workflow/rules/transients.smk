@@ -23,7 +23,8 @@ rule scenario:
     log:
         f"{RESULTS}/logs/scenario.log",
     params:
-        config=stage_config("solver", "transients", "cycles"),
+        config=view("analysis.solver", "analysis.transients", "model"),
+        parameters=PARAMETERS,
     conda:
         "../envs/hpu.yaml"
     script:
@@ -45,7 +46,6 @@ for _label, (_phase, _kind) in SCENARIO_FIGURES.items():
         params:
             phase=_phase,
             kind=_kind,
-            config=stage_config(),
         conda:
             "../envs/hpu.yaml"
         script:
@@ -59,8 +59,6 @@ rule fig_scenario_operating:
         figure("scenario_operating"),
     log:
         f"{RESULTS}/logs/fig_scenario_operating.log",
-    params:
-        config=stage_config(),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -73,7 +71,8 @@ rule stability_test_chunk:
     log:
         f"{RESULTS}/logs/stability_test_{{chunk}}.log",
     params:
-        config=stage_config("solver", "transients"),
+        config=view("analysis.solver", "analysis.transients.stability_test", "model"),
+        parameters=built(model__reading__deadband=config["analysis"]["transients"]["stability_test"]["deadbands"]),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -89,7 +88,6 @@ rule stability_test:
         f"{RESULTS}/logs/stability_test.log",
     params:
         sort=["deadband", "gamma"],
-        config=stage_config("transients"),
     conda:
         "../envs/hpu.yaml"
     script:
@@ -106,7 +104,7 @@ rule macros_transients:
     log:
         f"{RESULTS}/logs/macros_transients.log",
     params:
-        config=stage_config("transients"),
+        config=view("analysis.transients.stability_test"),
     conda:
         "../envs/hpu.yaml"
     script:

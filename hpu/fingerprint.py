@@ -1,0 +1,166 @@
+"""Code fingerprints: a hash of the hpu source a script (or a set of modules) runs.
+
+Snakemake re-runs a rule when its script, inputs or params change, but it does not see
+the hpu modules the script imports. Each rule therefore carries, as a param, the
+fingerprint of the hpu modules its script imports, *transitively*: the import graph of
+the package is read with :mod:`ast` (module-level and function-level imports alike), and
+the fingerprint is the SHA-256 of the sorted (module, SHA-256 of its source) pairs. The
+package data a module names (``hpu/data/hpu.mplstyle``, the schema) is hashed with it.
+Editing ``hpu/model/governor.py`` thus changes the fingerprint of every script that
+reaches it, and of no other.
+
+The hash is of the source text: the same tree gives the same fingerprint on any machine
+and in any order of file listing; a whitespace- or comment-only edit changes it (and re-runs
+its dependants), which is safe.
+"""
+
+from __future__ import annotations
+
+import ast
+import hashlib
+import importlib.util
+import os
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+
+PACKAGE = "hpu"
+#: Environment variable holding the fingerprint of the running rule (set by hpu.workflow.script_config).
+RULE_FINGERPRINT_ENV = "HPU_CODE_FINGERPRINT"
+
+
+def package_root() -> Path:
+    """The directory of the installed (or checked-out) hpu package."""
+    spec = importlib.util.find_spec(PACKAGE)
+    if spec is None or spec.origin is None:
+        raise ModuleNotFoundError("hpu is not importable")
+    return Path(spec.origin).parent
+
+
+def _sha(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _resolve(node: ast.ImportFrom, module: str, is_package: bool) -> str | None:
+    """The absolute module name of a ``from ... import`` (relative imports resolved)."""
+    if node.level == 0:
+        return node.module
+    parts = module.split(".")
+    base = parts if is_package else parts[:-1]
+    base = base[: len(base) - (node.level - 1)] if node.level > 1 else base
+    return ".".join([*base, node.module] if node.module else base)
+
+
+def imported_names(source: str, module: str = "__main__", is_package: bool = False) -> set[str]:
+    """Every module name (and ``from X import name`` candidate ``X.name``) imported anywhere in ``source``.
+
+    Walks the whole tree, so imports inside functions count as well as module-level ones.
+    """
+    names: set[str] = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = _resolve(node, module, is_package)
+            if base:
+                names.add(base)
+                names.update(f"{base}.{alias.name}" for alias in node.names)
+    return names
+
+
+class CodeIndex:
+    """The hpu package's modules, their sources and import graph, read once.
+
+    Parameters
+    ----------
+    root : path, optional
+        The package directory (default: the importable hpu).
+    """
+
+    def __init__(self, root: str | os.PathLike | None = None):
+        self.root = Path(root) if root is not None else package_root()
+        self.files: dict[str, Path] = {}
+        for path in sorted(self.root.rglob("*.py")):
+            rel = path.relative_to(self.root).with_suffix("")
+            parts = [PACKAGE, *rel.parts]
+            if parts[-1] == "__init__":
+                parts = parts[:-1]
+            self.files[".".join(parts)] = path
+        self.data = sorted(
+            p for p in self.root.rglob("*") if p.is_file() and p.suffix not in (".py", ".pyc") and "__pycache__" not in p.parts
+        )
+        self.source_sha: dict[str, str] = {}
+        self.edges: dict[str, set[str]] = {}
+        for name, path in self.files.items():
+            raw = path.read_bytes()
+            text = raw.decode()
+            is_pkg = path.name == "__init__.py"
+            self.source_sha[name] = _sha(raw)
+            deps = {m for m in imported_names(text, name, is_pkg) if m in self.files}
+            deps |= {f"data:{d.relative_to(self.root).as_posix()}" for d in self.data if d.name in text}
+            self.edges[name] = deps
+        for d in self.data:
+            self.source_sha[f"data:{d.relative_to(self.root).as_posix()}"] = _sha(d.read_bytes())
+
+    def _with_parents(self, name: str) -> set[str]:
+        """A module and the packages above it (importing hpu.a.b runs hpu/__init__ and hpu/a/__init__)."""
+        parts = name.split(".")
+        return {".".join(parts[:i]) for i in range(1, len(parts) + 1)} & set(self.files)
+
+    def closure(self, names: Iterable[str]) -> set[str]:
+        """The hpu modules (and package data) reached from ``names``, transitively."""
+        todo = [m for n in names if n in self.files for m in self._with_parents(n)]
+        seen: set[str] = set()
+        while todo:
+            name = todo.pop()
+            if name in seen:
+                continue
+            seen.add(name)
+            for dep in self.edges.get(name, ()):
+                todo.extend(self._with_parents(dep) if not dep.startswith("data:") else [dep])
+        return seen
+
+    def digest(self, names: Iterable[str]) -> str:
+        """The fingerprint of exactly these modules (sorted, so listing order does not matter)."""
+        lines = "".join(f"{n}\0{self.source_sha[n]}\n" for n in sorted(names))
+        return _sha(lines.encode())[:16]
+
+    def modules_of_script(self, script: str | os.PathLike) -> set[str]:
+        """The hpu modules a script reaches through its imports."""
+        text = Path(script).read_text()
+        return self.closure(m for m in imported_names(text) if m.split(".")[0] == PACKAGE)
+
+    def of_script(self, script: str | os.PathLike) -> str:
+        """The fingerprint of the hpu code a workflow script runs."""
+        return self.digest(self.modules_of_script(script))
+
+    def of_modules(self, modules: Iterable[str]) -> str:
+        """The fingerprint of the closure of some modules (e.g. the numba-compiled ones)."""
+        return self.digest(self.closure(modules))
+
+    def current(self, names: Iterable[str]) -> str | None:
+        """The fingerprint of a recorded module list with today's sources (None if a module is gone)."""
+        names = list(names)
+        if any(n not in self.source_sha for n in names):
+            return None
+        return self.digest(names)
+
+
+def numba_modules(index: CodeIndex) -> list[str]:
+    """The modules that define numba-compiled functions with an on-disk cache (``cache=True``)."""
+    return sorted(n for n, p in index.files.items() if "cache=True" in p.read_text())
+
+
+def numba_cache_dir(index: CodeIndex, base: str | os.PathLike) -> Path:
+    """A NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and everything it calls.
+
+    numba's ``cache=True`` checks only the timestamp of the file that defines a function, not
+    of the modules it calls (the integrator calls the RHS, which calls the governor), so the
+    cache directory itself changes with any of them.
+    """
+    return Path(base) / index.of_modules(numba_modules(index))
+
+
+def loaded_modules() -> list[str]:
+    """The hpu modules imported in this process (what a results file was computed with)."""
+    return sorted(n for n in sys.modules if n == PACKAGE or n.startswith(PACKAGE + "."))
