@@ -26,3 +26,7 @@ rule all:
     default_target: True
     input:
         REPORT_PDF,
+
+
+# every rule that runs a script depends on the hpu code it imports (common.smk); keep this last
+add_code_fingerprints(workflow.rules)

@@ -263,6 +263,21 @@ def cmd_cycle(args):
     return "\n".join(f"{k:28s} {v}" for k, v in out.items())
 
 
+@command("check-fresh", "results files whose recorded code fingerprint differs from the current hpu code")
+@_arguments((("--results",), {"metavar": "DIR", "default": "results", "help": "results directory (default: results)"}))
+def cmd_check_fresh(args):
+    from hpu.io import stale_results
+
+    stale = stale_results(args.results)
+    if args.json:
+        return stale
+    if not stale:
+        return f"all results under {args.results} were built with the current hpu code"
+    lines = [f"{s['path']}: built with code {s['recorded']}, the code is now {s['current'] or 'gone'}" for s in stale]
+    print("\n".join(lines))
+    raise SystemExit(f"hpu check-fresh: {len(stale)} stale results file(s); rebuild them with snakemake")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="hpu", description=__doc__.split("\n\n")[0])
     common = argparse.ArgumentParser(add_help=False)

@@ -5,7 +5,7 @@ the hpu modules the script imports. Each rule therefore carries, as a param, the
 fingerprint of the hpu modules its script imports, *transitively*: the import graph of
 the package is read with :mod:`ast` (module-level and function-level imports alike), and
 the fingerprint is the SHA-256 of the sorted (module, SHA-256 of its source) pairs. The
-package data a module names (``hpu/data/hpu.mplstyle``, the schema) is hashed with it.
+package data a module names by file name (the matplotlib style, the schema) is hashed with it.
 Editing ``hpu/model/governor.py`` thus changes the fingerprint of every script that
 reaches it, and of no other.
 

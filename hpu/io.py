@@ -2,16 +2,32 @@
 
 Every output is written to a temporary file in the target directory and renamed
 into place, so an interrupted run never leaves a half-written file behind.
+
+Beside each file the writers put a sidecar ``<file>.meta.json``: its row count, its
+SHA-256 and the code fingerprint it was computed with (the hpu modules loaded in the
+writing process, :mod:`hpu.fingerprint`). The data file itself is unchanged.
+:func:`read_table` checks a file against its sidecar, so a file truncated or edited after
+it was written fails naming the file; :func:`stale_results` lists files whose code has
+changed since (``hpu check-fresh``).
 """
 
 from __future__ import annotations
 
 import contextlib
+import csv
+import functools
+import hashlib
+import json
 import os
 import tempfile
 from pathlib import Path
 
 import pandas as pd
+
+from hpu.fingerprint import RULE_FINGERPRINT_ENV, CodeIndex, loaded_modules
+
+#: Suffix of the sidecar of a results file (``hopf_points.csv.meta.json``).
+SIDECAR_SUFFIX = ".meta.json"
 
 
 class ResultsFileError(ValueError):
@@ -44,16 +60,57 @@ def atomic_path(path: str | os.PathLike, suffix: str | None = None):
         raise
 
 
+def sidecar_path(path: str | os.PathLike) -> Path:
+    """The sidecar of a results file."""
+    return Path(f"{path}{SIDECAR_SUFFIX}")
+
+
+@functools.lru_cache(maxsize=1)
+def _code_index() -> CodeIndex | None:
+    try:
+        return CodeIndex()
+    except (ModuleNotFoundError, OSError, UnicodeDecodeError, SyntaxError):
+        return None
+
+
+def code_record() -> dict | None:
+    """The code fingerprint of this process: the hpu modules loaded now and the package data they name."""
+    index = _code_index()
+    if index is None:
+        return None
+    mods = [m for m in loaded_modules() if m in index.files]
+    names = sorted(set(mods) | {d for m in mods for d in index.edges[m] if d.startswith("data:")})
+    return {"fingerprint": index.digest(names), "modules": names, "rule": os.environ.get(RULE_FINGERPRINT_ENV)}
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_sidecar(path: str | os.PathLike, rows: int) -> None:
+    """Write the sidecar of a results file that has just been written (rows, checksum, code)."""
+    path = Path(path)
+    meta = {"file": path.name, "rows": int(rows), "sha256": _sha256(path), "code": code_record()}
+    with atomic_path(sidecar_path(path)) as tmp:
+        tmp.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n")
+
+
 def write_text(text: str, path: str | os.PathLike) -> None:
-    """Write ``text`` atomically."""
+    """Write ``text`` atomically (with its sidecar; rows = lines)."""
     with atomic_path(path) as tmp:
         tmp.write_text(text)
+    write_sidecar(path, text.count("\n"))
 
 
 def write_csv(df: pd.DataFrame, path: str | os.PathLike, float_format: str = "%.10g") -> None:
     """Write a table as CSV atomically, with a fixed float format (byte-identical re-runs)."""
     with atomic_path(path) as tmp:
         df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
+    write_sidecar(path, len(df))
 
 
 def write_parquet(df: pd.DataFrame, path: str | os.PathLike) -> None:
@@ -64,21 +121,87 @@ def write_parquet(df: pd.DataFrame, path: str | os.PathLike) -> None:
     table = pa.Table.from_pandas(df, preserve_index=False).replace_schema_metadata(None)
     with atomic_path(path) as tmp:
         pq.write_table(table, tmp, compression="zstd")
+    write_sidecar(path, table.num_rows)
+
+
+def _read_sidecar(path: Path) -> dict | None:
+    side = sidecar_path(path)
+    if not side.exists():
+        return None
+    try:
+        meta = json.loads(side.read_text())
+        return {"rows": int(meta["rows"]), "sha256": str(meta["sha256"])}
+    except (ValueError, KeyError, TypeError, OSError) as exc:
+        raise ResultsFileError(f"results file {str(path)!r}: its sidecar {side.name} is unreadable ({exc})") from None
+
+
+def _check_csv_rows(path: Path) -> None:
+    """Every CSV row has as many fields as the header (a row cut short fails)."""
+    with open(path, newline="") as fh:
+        reader = csv.reader(fh)
+        header = next(reader, None)
+        if header is None:
+            return
+        for row in reader:
+            if len(row) != len(header):
+                raise ResultsFileError(
+                    f"results file {str(path)!r}: line {reader.line_num} has {len(row)} field(s), "
+                    f"the header {len(header)} (a short or truncated row)"
+                )
 
 
 def read_table(path: str | os.PathLike, required: tuple[str, ...] = ()) -> pd.DataFrame:
-    """Read a CSV or Parquet results file and check that ``required`` columns exist.
+    """Read a CSV or Parquet results file and check it: against its sidecar (checksum, row count),
+    every CSV row complete, the ``required`` columns present.
 
     Raises :class:`ResultsFileError` naming the file and what is wrong.
     """
     path = Path(path)
     if not path.exists():
         raise ResultsFileError(f"results file {str(path)!r} does not exist")
+    meta = _read_sidecar(path)
+    if meta is not None and _sha256(path) != meta["sha256"]:
+        raise ResultsFileError(
+            f"results file {str(path)!r} does not match its sidecar {sidecar_path(path).name} (SHA-256): "
+            "it was changed or truncated after it was written; rebuild it"
+        )
     try:
+        if path.suffix != ".parquet":
+            _check_csv_rows(path)
         df = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    except ResultsFileError:
+        raise
     except Exception as exc:  # pandas/pyarrow raise many types for corrupt input
         raise ResultsFileError(f"results file {str(path)!r} is unreadable: {type(exc).__name__}: {exc}") from None
+    if meta is not None and len(df) != meta["rows"]:
+        raise ResultsFileError(f"results file {str(path)!r} has {len(df)} rows, its sidecar says {meta['rows']}")
     missing = [c for c in required if c not in df.columns]
     if missing:
         raise ResultsFileError(f"results file {str(path)!r} lacks column(s) {missing}; it has {list(df.columns)}")
     return df
+
+
+def stale_results(results: str | os.PathLike, index: CodeIndex | None = None) -> list[dict]:
+    """Results files whose sidecar's code fingerprint differs from the current code.
+
+    Reads every sidecar under ``results`` and recomputes the fingerprint of the modules it
+    lists from today's sources.
+
+    Returns
+    -------
+    list of dict
+        ``path``, ``recorded``, ``current`` (None when a recorded module no longer exists).
+    """
+    index = index or CodeIndex()
+    out = []
+    for side in sorted(Path(results).rglob(f"*{SIDECAR_SUFFIX}")):
+        try:
+            code = json.loads(side.read_text()).get("code") or {}
+        except ValueError:
+            code = {"modules": ["(unreadable sidecar)"]}
+        if not code.get("modules"):
+            continue
+        now = index.current(code["modules"])
+        if now != code.get("fingerprint"):
+            out.append({"path": str(side)[: -len(SIDECAR_SUFFIX)], "recorded": code.get("fingerprint"), "current": now})
+    return out

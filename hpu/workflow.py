@@ -1,37 +1,21 @@
-"""Glue between ``workflow/`` and hpu: what each rule depends on, and the script's config.
+"""Glue for ``workflow/scripts``: the script's config and its log file.
 
-A rule's ``params`` are what Snakemake compares to decide a re-run, so they hold exactly
-what the rule's script reads, and nothing else (``workflow/rules/common.smk``):
-
-- ``config``: a *view* of the config with the script's keys only (:func:`config_view`),
-  parameter entries reduced to their ``value`` unless the rule prints sources and notes;
-- ``parameters``: digests of the built :class:`~hpu.model.params.Parameters`
-  (:func:`parameters_digest`), for rules that call ``build_parameters``; a value the
-  active readings do not use (``T_q_pp`` under ``derived: published``) does not change it;
-- ``code``: the fingerprint of the hpu code the script runs (:mod:`hpu.fingerprint`).
-
-Scripts stay thin: they call :func:`script_config`, then hpu functions, then the writers
-of :mod:`hpu.io`.
+A rule's params hold what its script reads (:mod:`hpu.rule_params` builds them in
+``workflow/rules/common.smk``). Scripts stay thin: they call :func:`script_config`, then
+hpu functions, then the writers of :mod:`hpu.io`. This module imports no science, so that
+it adds nothing to the code fingerprint of a script (:mod:`hpu.fingerprint`).
 """
 
 from __future__ import annotations
 
 import contextlib
 import copy
-import hashlib
-import itertools
-import json
 import logging
 import os
 import sys
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 
-from hpu.config import apply_overrides
 from hpu.fingerprint import RULE_FINGERPRINT_ENV
-from hpu.model.params import build_parameters
-
-#: Keys of a parameter entry that are text for the reader, not numbers for the model.
-TEXT_KEYS = ("source", "note", "unit")
 
 
 class UndeclaredConfigKey(KeyError):
@@ -57,72 +41,14 @@ class _Declared(dict):
         return {k: copy.deepcopy(v, memo) for k, v in self.items()}
 
 
-def _values_only(node):
-    """A parameters subtree with each entry reduced to ``{"value": ...}``."""
-    if isinstance(node, dict) and "value" in node:
-        return {"value": node["value"]}
-    if isinstance(node, dict):
-        return {k: _values_only(v) for k, v in node.items()}
-    return node
-
-
-def config_view(config: Mapping, paths: Iterable[str], notes: bool = False) -> dict:
-    """The config restricted to the dotted ``paths`` (``"analysis.stability"``, ``"parameters.governor.T_c"``).
-
-    Parameter entries keep only their ``value`` unless ``notes`` is true (the rules that
-    print sources and notes). The result has the shape of the config, so scripts index it
-    as before.
-    """
-    out: dict = {}
-    for path in paths:
-        src, dst = config, out
-        keys = path.split(".")
-        for k in keys[:-1]:
-            src = src[k]
-            dst = dst.setdefault(k, {})
-        node = copy.deepcopy(src[keys[-1]])
-        if keys[0] == "parameters" and not notes:
-            node = _values_only(node)
-        dst[keys[-1]] = node
-    return out
-
-
-def _digest(obj) -> str:
-    blob = json.dumps(obj, sort_keys=True, separators=(",", ":"), default=repr).encode()
-    return hashlib.sha256(blob).hexdigest()[:16]
-
-
-def parameters_digest(
-    config: dict, sweep: Mapping[str, Iterable] | None = None, cases: Mapping[str, Mapping] | None = None
-) -> dict[str, str]:
-    """Digests of the :class:`Parameters` a rule builds: the active readings, and each case of ``sweep``.
-
-    ``sweep`` maps dotted config keys to the values a rule runs through (e.g. the readings
-    map's ``{"model.reading.flux": [...], ...}``); every combination is built. ``cases``
-    names sets of dotted overrides (the AUTO-07p readings). Only the
-    built numbers and readings enter a digest, so a change that ``build_parameters`` does
-    not see (a ``note``, an unused value) leaves it unchanged.
-    """
-    out = {"active": _digest(build_parameters(config).to_dict())}
-    if sweep:
-        keys = list(sweep)
-        for combo in itertools.product(*(list(sweep[k]) for k in keys)):
-            case = dict(zip(keys, combo, strict=True))
-            label = ";".join(f"{k}={v}" for k, v in case.items())
-            out[label] = _digest(build_parameters(apply_overrides(config, case)).to_dict())
-    for name, overrides in (cases or {}).items():
-        out[f"case {name}"] = _digest(build_parameters(apply_overrides(config, dict(overrides))).to_dict())
-    return out
-
-
 def script_config(snakemake) -> dict:
     """The config a script may read: its rule's ``params.config`` view, plus the parameter values if the
-    rule declares ``params.parameters`` (the digest of what the values build).
+    rule declares ``params.parameters`` (the digest of the Parameters those values build, computed
+    from the same config in common.smk).
 
-    Checks that the parameters built from the values are the ones whose digest the rule
-    recorded, so a script can only use what its rule depends on. Keys outside the view raise
-    :class:`UndeclaredConfigKey`. Also sends Python warnings and logging of the script to
-    the rule's log file, and exports the rule's code fingerprint for :mod:`hpu.io`.
+    Keys outside the view raise :class:`UndeclaredConfigKey`, so a script can only use what its
+    rule depends on. Also sends Python warnings and logging of the script to the rule's log
+    file, and exports the rule's code fingerprint for the sidecars of :mod:`hpu.io`.
     """
     if snakemake.log:
         handler = logging.FileHandler(snakemake.log[0], mode="w")
@@ -135,18 +61,21 @@ def script_config(snakemake) -> dict:
     cfg = copy.deepcopy(dict(_param(params, "config") or {}))
     digest = _param(params, "parameters")
     if digest:
-        values = _values_only(snakemake.config["parameters"])
+        values = values_only(snakemake.config["parameters"])
         for group, entries in values.items():
             cfg.setdefault("parameters", {}).setdefault(group, {})
             for name, entry in entries.items():
                 cfg["parameters"][group].setdefault(name, entry)
-        built = _digest(build_parameters(cfg).to_dict())
-        if built != digest["active"]:
-            raise RuntimeError(
-                f"rule {snakemake.rule}: the parameters built from the config ({built}) differ from the "
-                f"ones its params recorded ({digest['active']}); re-run snakemake"
-            )
     return _Declared(cfg)
+
+
+def values_only(node):
+    """A parameters subtree with each entry reduced to ``{"value": ...}``."""
+    if isinstance(node, dict) and "value" in node:
+        return {"value": node["value"]}
+    if isinstance(node, dict):
+        return {k: values_only(v) for k, v in node.items()}
+    return node
 
 
 def _param(params, name: str):

@@ -63,9 +63,11 @@ def git_state(cwd: str = ".") -> dict[str, str]:
     if not commit:
         return {"commit": "unknown (not a git checkout)", "dirty": "unknown", "commit_epoch": ""}
     status = _git("status", "--porcelain", "--untracked-files=no", cwd=cwd)
+    # untracked files under hpu/ and workflow/ change the build as much as edited ones
+    untracked = _git("ls-files", "--others", "--exclude-standard", "--", "hpu", "workflow", cwd=cwd)
     return {
         "commit": commit,
-        "dirty": "yes" if status else "no",
+        "dirty": "yes" if status or untracked else "no",
         "commit_epoch": _git("log", "-1", "--format=%ct", cwd=cwd),
     }
 

@@ -34,10 +34,31 @@ REPORT_INPUTS = []
 #   config=view("analysis.stability", "model", ...)   the keys its script reads (parameter
 #                                                      entries as values; notes=True: with source/note)
 #   parameters=PARAMETERS or built(...)                digests of the Parameters it builds
+#   code=...                                           fingerprint of the hpu code the script imports,
+#                                                      added to every script rule by add_code_fingerprints
 # Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
-from hpu.workflow import config_view, parameters_digest
+import os
+
+from hpu.fingerprint import CodeIndex, numba_cache_dir
+from hpu.rule_params import config_view, parameters_digest
 
 PARAMETERS = parameters_digest(config)  # the active readings
+CODE = CodeIndex()  # the hpu package's sources and import graph, read once per invocation
+# numba's on-disk cache, keyed by the fingerprint of the compiled code and all it calls
+os.environ["NUMBA_CACHE_DIR"] = str(
+    numba_cache_dir(CODE, os.path.abspath(os.environ.get("HPU_NUMBA_CACHE_ROOT", ".snakemake/numba")))
+)
+
+
+def add_code_fingerprints(rules):
+    """Give every rule that runs a script ``params.code``: the fingerprint of the hpu code it imports.
+
+    Called at the end of the Snakefile, so that every rule of every stage has one.
+    """
+    for r in rules:
+        if r.script and "code" not in r.params.keys():
+            script = r.basedir.join(r.script).get_path_or_uri(secret_free=True)
+            r.set_params(code=CODE.of_script(script))
 
 
 def view(*paths, notes=False):

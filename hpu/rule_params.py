@@ -1,0 +1,75 @@
+"""What a workflow rule depends on: the params that make Snakemake re-run exactly what changed.
+
+A rule's ``params`` are what Snakemake compares to decide a re-run, so they hold what the
+rule's script reads, and nothing else (``workflow/rules/common.smk`` calls these):
+
+- ``config``: a *view* of the config with the script's keys only (:func:`config_view`),
+  parameter entries reduced to their ``value`` unless the rule prints sources and notes;
+- ``parameters``: digests of the built :class:`~hpu.model.params.Parameters`
+  (:func:`parameters_digest`), for rules that call ``build_parameters``: a value the active
+  readings do not use (``T_q_pp`` under ``derived: published``) does not change them;
+- ``code``: the fingerprint of the hpu code the script runs (:mod:`hpu.fingerprint`).
+
+The scripts read them back through :func:`hpu.workflow.script_config`.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import json
+from collections.abc import Iterable, Mapping
+
+from hpu.config import apply_overrides
+from hpu.model.params import build_parameters
+from hpu.workflow import values_only
+
+
+def config_view(config: Mapping, paths: Iterable[str], notes: bool = False) -> dict:
+    """The config restricted to the dotted ``paths`` (``"analysis.stability"``, ``"parameters.governor.T_c"``).
+
+    Parameter entries keep only their ``value`` unless ``notes`` is true (the rules that
+    print sources and notes). The result has the shape of the config, so scripts index it
+    as before.
+    """
+    out: dict = {}
+    for path in paths:
+        src, dst = config, out
+        keys = path.split(".")
+        for k in keys[:-1]:
+            src = src[k]
+            dst = dst.setdefault(k, {})
+        node = copy.deepcopy(src[keys[-1]])
+        if keys[0] == "parameters" and not notes:
+            node = values_only(node)
+        dst[keys[-1]] = node
+    return out
+
+
+def _digest(obj) -> str:
+    blob = json.dumps(obj, sort_keys=True, separators=(",", ":"), default=repr).encode()
+    return hashlib.sha256(blob).hexdigest()[:16]
+
+
+def parameters_digest(
+    config: dict, sweep: Mapping[str, Iterable] | None = None, cases: Mapping[str, Mapping] | None = None
+) -> dict[str, str]:
+    """Digests of the :class:`Parameters` a rule builds: the active readings, and each case of ``sweep``.
+
+    ``sweep`` maps dotted config keys to the values a rule runs through (e.g. the readings
+    map's ``{"model.reading.flux": [...], ...}``); every combination is built. ``cases``
+    names sets of dotted overrides (the AUTO-07p readings). Only the
+    built numbers and readings enter a digest, so a change that ``build_parameters`` does
+    not see (a ``note``, an unused value) leaves it unchanged.
+    """
+    out = {"active": _digest(build_parameters(config).to_dict())}
+    if sweep:
+        keys = list(sweep)
+        for combo in itertools.product(*(list(sweep[k]) for k in keys)):
+            case = dict(zip(keys, combo, strict=True))
+            label = ";".join(f"{k}={v}" for k, v in case.items())
+            out[label] = _digest(build_parameters(apply_overrides(config, case)).to_dict())
+    for name, overrides in (cases or {}).items():
+        out[f"case {name}"] = _digest(build_parameters(apply_overrides(config, dict(overrides))).to_dict())
+    return out

@@ -1,0 +1,91 @@
+"""Code fingerprints (hpu.fingerprint): the hpu code a script reaches, through any import."""
+
+import textwrap
+
+from hpu.fingerprint import CodeIndex, imported_names, numba_cache_dir
+
+
+def _package(root, files):
+    for rel, text in files.items():
+        f = root / rel
+        f.parent.mkdir(parents=True, exist_ok=True)
+        f.write_text(textwrap.dedent(text))
+    return root
+
+
+FILES = {
+    "hpu/__init__.py": "",
+    "hpu/sub/__init__.py": "",
+    "hpu/sub/a.py": """
+        def f():
+            from hpu.sub import b  # a function-level import counts
+
+            return b.g()
+    """,
+    "hpu/sub/b.py": """
+        from .c import h  # relative import
+
+        STYLE = "style.txt"
+
+        def g():
+            return h()
+    """,
+    "hpu/sub/c.py": "def h():\n    return 1\n",
+    "hpu/other.py": "X = 1\n",
+    "hpu/jit.py": "from numba import njit\nfrom hpu.sub.c import h\n\n@njit(cache=True)\ndef k():\n    return 1\n",
+    "hpu/data/style.txt": "lines.linewidth: 1\n",
+    "script.py": "from hpu.sub.a import f\n",
+}
+
+
+def test_closure_follows_function_level_and_relative_imports_and_named_data(tmp_path):
+    _package(tmp_path, FILES)
+    index = CodeIndex(tmp_path / "hpu")
+    assert index.modules_of_script(tmp_path / "script.py") == {
+        "hpu", "hpu.sub", "hpu.sub.a", "hpu.sub.b", "hpu.sub.c", "data:data/style.txt",
+    }  # fmt: skip
+
+
+def test_fingerprint_changes_with_reached_code_only(tmp_path):
+    _package(tmp_path, FILES)
+    before = CodeIndex(tmp_path / "hpu").of_script(tmp_path / "script.py")
+    (tmp_path / "hpu/other.py").write_text("X = 2\n")  # not reached
+    assert CodeIndex(tmp_path / "hpu").of_script(tmp_path / "script.py") == before
+    (tmp_path / "hpu/sub/c.py").write_text("def h():\n    return 2\n")  # reached through a, b
+    after_code = CodeIndex(tmp_path / "hpu").of_script(tmp_path / "script.py")
+    assert after_code != before
+    (tmp_path / "hpu/data/style.txt").write_text("lines.linewidth: 2\n")
+    assert CodeIndex(tmp_path / "hpu").of_script(tmp_path / "script.py") not in (before, after_code)
+
+
+def test_fingerprint_is_independent_of_location_and_listing_order(tmp_path):
+    one = _package(tmp_path / "one", FILES)
+    # the same files created in the opposite order, in another directory
+    two = _package(tmp_path / "two", dict(reversed(list(FILES.items()))))
+    a = CodeIndex(one / "hpu").of_script(one / "script.py")
+    b = CodeIndex(two / "hpu").of_script(two / "script.py")
+    assert a == b
+
+
+def test_numba_cache_is_keyed_by_the_callees(tmp_path):
+    """cache=True sees only the defining file; the cache directory changes with its callees too."""
+    _package(tmp_path, FILES)
+    first = numba_cache_dir(CodeIndex(tmp_path / "hpu"), tmp_path / "cache")
+    (tmp_path / "hpu/sub/c.py").write_text("def h():\n    return 3\n")
+    second = numba_cache_dir(CodeIndex(tmp_path / "hpu"), tmp_path / "cache")
+    assert first.parent == second.parent == tmp_path / "cache" and first != second
+
+
+def test_imported_names_of_a_real_script():
+    names = imported_names("from hpu.crosscheck import auto07p\nimport hpu.io as io\n")
+    assert {"hpu.crosscheck", "hpu.crosscheck.auto07p", "hpu.io"} <= names
+
+
+def test_the_governor_reaches_the_integrating_scripts_not_the_schematics():
+    """On the real package: the transient scripts reach hpu.model.governor; the TikZ compile does not."""
+    from pathlib import Path
+
+    scripts = Path(__file__).resolve().parents[1] / "workflow" / "scripts"
+    index = CodeIndex()
+    assert "hpu.model.governor" in index.modules_of_script(scripts / "scenario.py")
+    assert "hpu.model.governor" not in index.modules_of_script(scripts / "compile_schematic.py")
