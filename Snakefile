@@ -7,6 +7,11 @@
 configfile: "config.yaml"
 
 
+wildcard_constraints:  # every wildcard of the workflow: chunk and point indices
+    chunk=r"\d+",
+    i=r"\d+",
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
 include: "workflow/rules/balance.smk"
@@ -15,7 +20,6 @@ include: "workflow/rules/transients.smk"
 include: "workflow/rules/cycles.smk"
 include: "workflow/rules/consistent.smk"
 include: "workflow/rules/schematics.smk"
-# the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/auto07p.smk"
 include: "workflow/rules/map2d.smk"

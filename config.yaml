@@ -149,7 +149,7 @@ analysis:
       radius_factors: [0.1, 0.5, 1.0]   # neighbourhood radius as a multiple of the initial scaled distance
       t_end: 1000.0
       rtol: 1.0e-8
-      n_chunks: 4
+      chunks: 4
   cycles:                      # periodic orbits by shooting and pseudo-arclength continuation
     hopf_search: {start: 0.80, stop: 0.96, num: 33}
     start_amplitudes: [0.05, 0.1]   # scaled amplitude along the critical eigenvector of the first two orbits (too small is ill-conditioned in gamma)
@@ -172,7 +172,7 @@ analysis:
       manifold_offset: 1.0e-3  # scaled offset along the unstable eigenvector of each unstable equilibrium
       t_end: 6000.0
       rtol: 1.0e-8
-      n_chunks: 4
+      chunks: 4
   auto07p:                     # issue 8: cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
     in_report: auto            # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)

@@ -161,6 +161,17 @@ def numba_cache_dir(index: CodeIndex, base: str | os.PathLike) -> Path:
     return Path(base) / index.of_modules(numba_modules(index))
 
 
+def use_keyed_numba_cache(index: CodeIndex, default_root: str | os.PathLike = ".snakemake/numba") -> Path:
+    """Set ``NUMBA_CACHE_DIR`` (for this process and the jobs it starts) to :func:`numba_cache_dir`.
+
+    The root is ``$HPU_NUMBA_CACHE_ROOT`` if set, else ``default_root`` (made absolute).
+    """
+    root = os.path.abspath(os.environ.get("HPU_NUMBA_CACHE_ROOT", default_root))
+    path = numba_cache_dir(index, root)
+    os.environ["NUMBA_CACHE_DIR"] = str(path)
+    return path
+
+
 def loaded_modules() -> list[str]:
     """The hpu modules imported in this process (what a results file was computed with)."""
     return sorted(n for n in sys.modules if n == PACKAGE or n.startswith(PACKAGE + "."))

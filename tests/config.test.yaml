@@ -67,7 +67,7 @@ analysis:
       radius_factors: [0.1, 1.0]
       t_end: 500.0
       rtol: 1.0e-7
-      n_chunks: 2
+      chunks: 2
   cycles:
     hopf_search: {start: 0.80, stop: 0.96, num: 17}
     start_amplitudes: [0.05, 0.1]   # scaled amplitude along the critical eigenvector of the first two orbits (too small is ill-conditioned in gamma)
@@ -85,7 +85,7 @@ analysis:
       manifold_offset: 1.0e-3
       t_end: 1000.0
       rtol: 1.0e-8
-      n_chunks: 2
+      chunks: 2
   auto07p:
     in_report: false
     readings:

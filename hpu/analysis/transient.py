@@ -422,7 +422,7 @@ def stability_chunk(config: dict, chunk: int) -> list[dict]:
     tasks = stability_tasks(config)
     rows = []
     params = {}
-    for i in task_chunks(len(tasks), st["n_chunks"], chunk):
+    for i in task_chunks(len(tasks), st["chunks"], chunk):
         db, g = tasks[i]
         p = params.setdefault(db, _params(config, db))
         try:
@@ -500,7 +500,7 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict) -> list[dict]:
 
     solver = Solver.from_config(config["analysis"]["solver"])
     rows = []
-    for i in task_chunks(len(tasks), hc["n_chunks"], chunk):
+    for i in task_chunks(len(tasks), hc["chunks"], chunk):
         db, g = tasks[i]
         p = _params(config, db)
         P = pack(p)

@@ -26,10 +26,10 @@ rule audit:
         findings=f"{TEX}/findings.tex",
     log:
         f"{RESULTS}/logs/audit.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/audit.tsv",
     params:
         config=view("parameters", "model", "analysis.audit"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/audit.py"
 
@@ -45,8 +45,6 @@ rule figure_index:
     params:
         # labels of the paper's figures this build's report includes (results/figures/<label>.pdf)
         available=lambda wc: sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/figure_index.py"
 
@@ -60,8 +58,6 @@ rule inconsistencies:
         f"{RESULTS}/logs/inconsistencies.log",
     params:
         config=view("parameters", "model"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/inconsistencies.py"
 
@@ -75,8 +71,6 @@ rule provenance:
     params:
         config=view("parameters", "model", "analysis", notes=True),
         git=git_state(),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/provenance.py"
 

@@ -20,11 +20,11 @@ rule auto07p_crosscheck:
         work=directory(f"{AUTO07P}/work"),
     log:
         f"{RESULTS}/logs/auto07p_crosscheck.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/auto07p_crosscheck.tsv",
     params:
         config=view("analysis.auto07p", "model"),
         parameters=built_cases(config["analysis"]["auto07p"]["readings"]),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/auto07p_crosscheck.py"
 
@@ -39,8 +39,6 @@ rule fig_auto07p:
         period=figure("auto07p_period"),
     log:
         f"{RESULTS}/logs/fig_auto07p.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_auto07p.py"
 

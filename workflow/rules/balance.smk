@@ -17,8 +17,6 @@ rule balance:
     params:
         config=view("analysis.balance", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/balance_tables.py"
 
@@ -35,8 +33,6 @@ rule fig_balance:
         PU=figure("PU"),
     log:
         f"{RESULTS}/logs/fig_balance.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_balance.py"
 

@@ -27,31 +27,27 @@ RESULTS = "results"
 TEX = f"{RESULTS}/tex"
 FIG = f"{RESULTS}/figures"
 REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
-# Every generated file the report \inputs; each stage's rule file appends to it.
+# Every generated file the report \inputs; each stage's rule file appends to it (the report rule
+# reads it through an input function, once every rule file is included, so their order does not matter).
 REPORT_INPUTS = []
 
-# What a rule depends on, passed as its params (Snakemake re-runs a rule when one changes):
+# What each rule depends on, passed as its params (Snakemake re-runs a job when one changes).
 #   config=view("analysis.stability", "model", ...)   the keys its script reads (parameter
 #                                                      entries as values; notes=True: with source/note)
 #   parameters=PARAMETERS or built(...)                digests of the Parameters it builds
 #   code=...                                           fingerprint of the hpu code the script imports,
 #                                                      added to every script rule by add_code_fingerprints
 # Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
-import os
-
-from hpu.fingerprint import CodeIndex, numba_cache_dir
+from hpu.fingerprint import CodeIndex, use_keyed_numba_cache
 from hpu.rule_params import config_view, parameters_digest
 
 PARAMETERS = parameters_digest(config)  # the active readings
 CODE = CodeIndex()  # the hpu package's sources and import graph, read once per invocation
-# numba's on-disk cache, keyed by the fingerprint of the compiled code and all it calls
-os.environ["NUMBA_CACHE_DIR"] = str(
-    numba_cache_dir(CODE, os.path.abspath(os.environ.get("HPU_NUMBA_CACHE_ROOT", ".snakemake/numba")))
-)
+use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and all it calls
 
 
 def add_code_fingerprints(rules):
-    """Give every rule that runs a script ``params.code``: the fingerprint of the hpu code it imports.
+    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule.
 
     Called at the end of the Snakefile, so that every rule of every stage has one.
     """

@@ -10,10 +10,10 @@ rule consistent_comparison:
         **{name: f"{RESULTS}/comparison/{name}.csv" for name in CONSISTENT_TABLES},
     log:
         f"{RESULTS}/logs/consistent_comparison.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/consistent_comparison.tsv",
     params:
         config=view("parameters", "analysis.consistent", "model"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/consistent_comparison.py"
 
@@ -28,8 +28,6 @@ rule consistent_tex:
         f"{RESULTS}/logs/consistent_tex.log",
     params:
         config=view("parameters", "analysis.consistent", "model"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/consistent_tex.py"
 
@@ -46,8 +44,6 @@ rule consistent_figure:
         f"{RESULTS}/logs/consistent_figure.log",
     params:
         config=view("analysis.consistent"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_consistent_comparison.py"
 

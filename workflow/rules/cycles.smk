@@ -3,7 +3,7 @@
 # hidden oscillations (in chunks), Fig. amplituda.
 
 BRUTE_POINTS = range(len(config["analysis"]["cycles"]["brute_force"]["gammas"]))
-HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["n_chunks"])
+HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["chunks"])
 
 
 rule cycle_branch:
@@ -13,11 +13,11 @@ rule cycle_branch:
         convergence=f"{RESULTS}/cycles/convergence.csv",
     log:
         f"{RESULTS}/logs/cycle_branch.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/cycle_branch.tsv",
     params:
         config=view("analysis.solver", "analysis.cycles", "model"),
         parameters=built(model__reading__deadband=["respected"]),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/cycle_branch.py"
 
@@ -29,11 +29,11 @@ rule brute_force_point:
         f"{RESULTS}/cycles/brute_force/point_{{i}}.csv",
     log:
         f"{RESULTS}/logs/brute_force_{{i}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/brute_force_point_{{i}}.tsv",
     params:
         config=view("analysis.cycles.brute_force", "analysis.solver.state_scale", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/brute_force_point.py"
 
@@ -48,8 +48,6 @@ rule amplitude:
         f"{RESULTS}/logs/amplitude.log",
     params:
         config=view("model.reading.deadband"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/amplitude.py"
 
@@ -61,11 +59,11 @@ rule hidden_chunk:
         f"{RESULTS}/cycles/hidden/chunk_{{chunk}}.csv",
     log:
         f"{RESULTS}/logs/hidden_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/hidden_chunk_{{chunk}}.tsv",
     params:
         config=view("analysis.solver", "analysis.transients", "analysis.cycles.hidden", "model"),
         parameters=built(model__reading__deadband=config["analysis"]["cycles"]["hidden"]["deadbands"]),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/hidden_chunk.py"
 
@@ -78,8 +76,6 @@ rule hidden_search:
         classes=f"{RESULTS}/cycles/hidden_search.csv",
     log:
         f"{RESULTS}/logs/hidden_search.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/hidden_search.py"
 
@@ -91,8 +87,6 @@ rule fig_amplituda:
         figure("amplituda"),
     log:
         f"{RESULTS}/logs/fig_amplituda.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_amplituda.py"
 
@@ -108,8 +102,6 @@ rule macros_cycles:
         hidden_table=f"{TEX}/hidden_search.tex",
     log:
         f"{RESULTS}/logs/macros_cycles.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/macros_cycles.py"
 

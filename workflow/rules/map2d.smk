@@ -12,11 +12,11 @@ rule map2d_chunk:
         f"{MAP2D}/chunks/chunk_{{chunk}}.csv",
     log:
         f"{RESULTS}/logs/map2d_chunk_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/map2d_chunk_{{chunk}}.tsv",
     params:
         config=view("analysis.map2d", "analysis.cycles", "analysis.solver", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/map2d_chunk.py"
 
@@ -30,8 +30,6 @@ rule map2d_gather:
         f"{RESULTS}/logs/map2d_gather.log",
     params:
         sort=["T_c", "gamma"],
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/gather_csv.py"
 
@@ -45,8 +43,6 @@ rule fig_map2d:
         f"{RESULTS}/logs/fig_map2d.log",
     params:
         config=view("analysis.map2d"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_map2d.py"
 

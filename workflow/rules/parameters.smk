@@ -13,8 +13,6 @@ rule derived_parameters:
     params:
         which="derived_parameters",
         config=view("parameters.generator", "parameters.derived", "model.reading.omega_0"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -28,8 +26,6 @@ rule table1:
     params:
         which="table1",
         config=view("parameters.generator", notes=True),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -43,8 +39,6 @@ rule table2:
     params:
         which="table2",
         config=view("parameters.turbine", "parameters.governor", notes=True),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 
@@ -58,8 +52,6 @@ rule assumptions:
     params:
         which="assumptions",
         config=view("parameters", notes=True),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/parameter_tables.py"
 

@@ -6,12 +6,12 @@ rule report:
     input:
         main="paper/hpu-report.tex",
         sections=sorted(glob.glob("paper/sections/*.tex")),
-        generated=REPORT_INPUTS,
+        generated=lambda wc: REPORT_INPUTS,  # complete once every rule file is included
     output:
         REPORT_PDF,
     log:
         f"{RESULTS}/logs/report.log",
-    conda:
-        "../envs/hpu.yaml"
+    benchmark:
+        f"{RESULTS}/benchmarks/report.tsv",
     script:
         "../scripts/build_report.py"

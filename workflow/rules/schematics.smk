@@ -18,8 +18,6 @@ for _label in SCHEMATICS:
             png=f"{FIG}/{_label}.png",
         log:
             f"{RESULTS}/logs/fig_{_label}.log",
-        conda:
-            "../envs/hpu.yaml"
         script:
             "../scripts/compile_schematic.py"
 

@@ -14,11 +14,11 @@ rule equilibria:
         f"{STAB}/equilibria.csv",
     log:
         f"{RESULTS}/logs/equilibria.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/equilibria.tsv",
     params:
         config=view("analysis.stability.gamma_grid", "analysis.stability.residual_tol", "analysis.balance.mg_form", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/equilibria_table.py"
 
@@ -32,11 +32,11 @@ rule linearization:
         candidates=f"{STAB}/sign_flip_candidates.csv",
     log:
         f"{RESULTS}/logs/linearization.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/linearization.tsv",
     params:
         config=view("analysis.stability.linearization", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/linearization.py"
 
@@ -47,11 +47,11 @@ rule hopf_points:
         scan=f"{STAB}/critical_scan.csv",
     log:
         f"{RESULTS}/logs/hopf_points.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/hopf_points.tsv",
     params:
         config=view("analysis.stability.hopf", "analysis.balance.mg_form", "analysis.solver", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/hopf_points.py"
 
@@ -59,10 +59,10 @@ rule hopf_points:
 rule readings_map_chunk:
     output:
         f"{STAB}/readings_map/chunk_{{chunk}}.csv",
-    wildcard_constraints:
-        chunk=r"\d+",
     log:
         f"{RESULTS}/logs/readings_map/chunk_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/readings_map_chunk_{{chunk}}.tsv",
     params:
         config=view("analysis.stability.readings_map", "parameters.governor.T_c", "parameters.governor.sigma", "model"),
         parameters=built(
@@ -70,8 +70,6 @@ rule readings_map_chunk:
             model__reading__deadband=config["analysis"]["stability"]["readings_map"]["deadband"],
             model__reading__inertia=config["analysis"]["stability"]["readings_map"]["inertia"],
         ),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/readings_map_chunk.py"
 
@@ -83,8 +81,6 @@ rule readings_map:
         f"{STAB}/readings_map.csv",
     log:
         f"{RESULTS}/logs/readings_map.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/readings_map_gather.py"
 
@@ -96,11 +92,11 @@ rule calibrate_T_c:
         f"{STAB}/calibration.csv",
     log:
         f"{RESULTS}/logs/calibrate_T_c.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calibrate_T_c.tsv",
     params:
         config=view("analysis.stability.readings_map.gamma_grid", "analysis.stability.calibration", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/calibrate_T_c.py"
 
@@ -120,8 +116,6 @@ rule fig_stability:
         f"{RESULTS}/logs/fig_stability.log",
     params:
         config=view("parameters.governor.T_c", "parameters.governor.sigma"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_stability.py"
 
@@ -154,8 +148,6 @@ rule stability_tex:
             "parameters.generator.f",
             "parameters.generator.p",
         ),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/stability_tex.py"
 

@@ -9,7 +9,7 @@ SCENARIO_FIGURES = {  # paper label -> (phase, kind)
     "0.9U3": ("B", "projection"),
     "0.8U3": ("C", "projection"),
 }
-STABILITY_CHUNKS = range(config["analysis"]["transients"]["stability_test"]["n_chunks"])
+STABILITY_CHUNKS = range(config["analysis"]["transients"]["stability_test"]["chunks"])
 
 
 rule scenario:
@@ -22,11 +22,11 @@ rule scenario:
         summary_operating=f"{RESULTS}/transients/scenario_operating_summary.csv",
     log:
         f"{RESULTS}/logs/scenario.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/scenario.tsv",
     params:
         config=view("analysis.solver", "analysis.transients", "model"),
         parameters=PARAMETERS,
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/scenario.py"
 
@@ -46,8 +46,6 @@ for _label, (_phase, _kind) in SCENARIO_FIGURES.items():
         params:
             phase=_phase,
             kind=_kind,
-        conda:
-            "../envs/hpu.yaml"
         script:
             "../scripts/fig_scenario.py"
 
@@ -59,8 +57,6 @@ rule fig_scenario_operating:
         figure("scenario_operating"),
     log:
         f"{RESULTS}/logs/fig_scenario_operating.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_scenario_operating.py"
 
@@ -70,11 +66,11 @@ rule stability_test_chunk:
         f"{RESULTS}/transients/stability_test/chunk_{{chunk}}.csv",
     log:
         f"{RESULTS}/logs/stability_test_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/stability_test_chunk_{{chunk}}.tsv",
     params:
         config=view("analysis.solver", "analysis.transients.stability_test", "model"),
         parameters=built(model__reading__deadband=config["analysis"]["transients"]["stability_test"]["deadbands"]),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/stability_test_chunk.py"
 
@@ -88,8 +84,6 @@ rule stability_test:
         f"{RESULTS}/logs/stability_test.log",
     params:
         sort=["deadband", "gamma"],
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/gather_csv.py"
 
@@ -105,8 +99,6 @@ rule macros_transients:
         f"{RESULTS}/logs/macros_transients.log",
     params:
         config=view("analysis.transients.stability_test"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/macros_transients.py"
 

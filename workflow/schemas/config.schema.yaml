@@ -321,7 +321,7 @@ properties:
           stability_test:
             type: object
             additionalProperties: false
-            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, n_chunks]
+            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, chunks]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
@@ -329,7 +329,7 @@ properties:
               radius_factors: {type: array, minItems: 1, items: {$ref: '#/$defs/positive_number'}}
               t_end: {$ref: '#/$defs/positive_number'}
               rtol: {$ref: '#/$defs/tolerance'}
-              n_chunks: {type: integer, minimum: 1, maximum: 1000}
+              chunks: {type: integer, minimum: 1, maximum: 1000}
       cycles:
         type: object
         additionalProperties: false
@@ -356,7 +356,7 @@ properties:
           hidden:
             type: object
             additionalProperties: false
-            required: [gammas, deadbands, s_offsets, manifold_offset, t_end, rtol, n_chunks]
+            required: [gammas, deadbands, s_offsets, manifold_offset, t_end, rtol, chunks]
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
@@ -364,7 +364,7 @@ properties:
               manifold_offset: {$ref: '#/$defs/positive_number'}
               t_end: {$ref: '#/$defs/positive_number'}
               rtol: {$ref: '#/$defs/tolerance'}
-              n_chunks: {type: integer, minimum: 1, maximum: 1000}
+              chunks: {type: integer, minimum: 1, maximum: 1000}
       auto07p:
         type: object
         additionalProperties: false
