@@ -1,13 +1,27 @@
-"""Shared fixtures: the default config and its parameters."""
+"""Shared fixtures: the default config and its parameters, the paper's source, the one e2e build."""
 
 from __future__ import annotations
 
 import copy
+import os
+from pathlib import Path
 
 import pytest
 
-from hpu.config import load_config
-from hpu.model.params import build_parameters
+from hpu.fingerprint import CodeIndex, numba_cache_dir
+
+ROOT = Path(__file__).resolve().parents[1]
+# numba's on-disk cache outside the checkout (tests never write into it), keyed by the compiled
+# code and its callees, so a cache from another version of the code is never used
+if "NUMBA_CACHE_DIR" not in os.environ:
+    _cache_home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    os.environ["NUMBA_CACHE_DIR"] = str(numba_cache_dir(CodeIndex(), _cache_home / "hpu" / "numba"))
+
+from hpu.config import load_config  # noqa: E402  (after NUMBA_CACHE_DIR)
+from hpu.model.params import build_parameters  # noqa: E402
+
+#: the paper's LaTeX source (the seed); HPU_SEED_PAPER names it, else */shared/seed/ above the checkout
+SEED_NAME = "000_b13cb6c54317f30a.txt"
 
 
 @pytest.fixture(scope="session")
@@ -42,3 +56,42 @@ def cli_run(capsys, *argv):
     code = main(list(argv))
     out, err = capsys.readouterr()
     return code, out, err
+
+
+@pytest.fixture(scope="session")
+def seed_paper() -> Path:
+    """The paper's LaTeX source: $HPU_SEED_PAPER, else shared/seed/ beside an ancestor of the checkout.
+
+    Skips (with the reason) only when it is truly absent; a wrong HPU_SEED_PAPER fails.
+    """
+    env = os.environ.get("HPU_SEED_PAPER")
+    if env:
+        if not Path(env).is_file():
+            pytest.fail(f"HPU_SEED_PAPER={env!r} is not a file")
+        return Path(env)
+    for base in ROOT.parents:
+        candidate = base / "shared" / "seed" / SEED_NAME
+        if candidate.is_file():
+            return candidate
+    pytest.skip(f"the paper's source is absent: set HPU_SEED_PAPER to {SEED_NAME} (not in */shared/seed/ above {ROOT})")
+
+
+@pytest.fixture(scope="session")
+def repo_copy(tmp_path_factory) -> Path:
+    """A scratch copy of the repository (tracked and new files), for runs that must not write into the checkout."""
+    from .e2e import copy_repo
+
+    return copy_repo(tmp_path_factory.mktemp("repo"))
+
+
+@pytest.fixture(scope="session")
+def e2e_build(tmp_path_factory) -> Path:
+    """The ONE clean build of ``tests/config.test.yaml`` that the end-to-end tests share (a scratch copy).
+
+    Tests that change files work on a copy of it (:func:`tests.e2e.copy_build`).
+    """
+    from .e2e import copy_repo, snakemake
+
+    work = copy_repo(tmp_path_factory.mktemp("e2e-build"))
+    snakemake(work)
+    return work

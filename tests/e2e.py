@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
+from collections import Counter
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -27,13 +29,23 @@ def copy_repo(dest: Path) -> Path:
     return dest
 
 
+def copy_build(build: Path, dest: Path) -> Path:
+    """A copy of a built tree (results, Snakemake's metadata, timestamps kept) to change and re-run."""
+    shutil.copytree(build, dest, symlinks=True)
+    return dest
+
+
 def env_for(workdir: Path) -> dict:
-    """Environment of a run: the copy's hpu first on the path, fixed dates, no user matplotlib config."""
+    """Environment of a run: the copy's hpu first on the path, fixed dates, no user matplotlib config.
+
+    numba's cache is the workflow's own (``.snakemake/numba/<fingerprint>`` of the copy).
+    """
     env = dict(os.environ)
     env["PYTHONPATH"] = str(workdir) + os.pathsep + env.get("PYTHONPATH", "")
     env["SOURCE_DATE_EPOCH"] = "0"
     env["MPLBACKEND"] = "Agg"
-    env["NUMBA_CACHE_DIR"] = str(workdir / ".numba-cache")
+    for var in ("NUMBA_CACHE_DIR", "HPU_NUMBA_CACHE_ROOT"):
+        env.pop(var, None)
     return env
 
 
@@ -54,3 +66,16 @@ def result_files(workdir: Path, suffixes=(".csv", ".parquet", ".tex", ".pdf", ".
         if f.is_file() and f.suffix in suffixes and "/logs/" not in rel and "/build/" not in rel:
             out[rel] = f.read_bytes()
     return out
+
+
+def planned(proc: subprocess.CompletedProcess) -> Counter:
+    """Jobs per rule that a ``snakemake -n`` run plans (empty when there is nothing to be done)."""
+    text = proc.stdout + proc.stderr
+    return Counter(re.findall(r"^(?:local)?rule (\w+):$", text, flags=re.M))
+
+
+def rebuild_plan(workdir: Path, *args: str) -> Counter:
+    """The plan of a plain ``snakemake`` (no -F) in ``workdir``: jobs per rule, without ``all``."""
+    jobs = planned(snakemake(workdir, "-n", *args))
+    jobs.pop("all", None)
+    return jobs

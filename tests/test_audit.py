@@ -117,12 +117,9 @@ def test_manifest_lists_all_18_figures(manifest):
             assert (ROOT / f["source"]).exists(), f["label"]
 
 
-def test_manifest_values_match_the_paper_text(manifest):
-    """Spot-check manifest values against the paper's source text (the seed)."""
-    seed = ROOT.parent / "shared" / "seed" / "000_b13cb6c54317f30a.txt"
-    if not seed.exists():
-        pytest.skip(f"paper source {seed} not present")
-    text = seed.read_text(errors="replace")
+def test_manifest_values_match_the_paper_text(manifest, seed_paper):
+    """Spot-check manifest values against the paper's source text (the seed; fixture in conftest.py)."""
+    text = seed_paper.read_text(errors="replace")
     for needle in (
         "0.86; \\gamma_2 \\approx 0.9",
         "0.85; \\gamma_2 \\approx 0.91",

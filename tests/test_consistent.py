@@ -340,11 +340,11 @@ def test_comparison_tables_small_grid():
 @pytest.mark.skipif(
     shutil.which("snakemake") is None and not Path(sys.prefix, "bin", "snakemake").exists(), reason="snakemake missing"
 )
-def test_override_selects_variant_dry_run():
+def test_override_selects_variant_dry_run(repo_copy):
     exe = shutil.which("snakemake") or str(Path(sys.prefix, "bin", "snakemake"))
     proc = subprocess.run(
         [exe, "-n", "--cores", "1", "--config", "set=model.variant=consistent"],
-        cwd=REPO, capture_output=True, text=True, check=False,
+        cwd=repo_copy, capture_output=True, text=True, check=False,
     )  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-2000:]
 

@@ -1,118 +1,238 @@
-"""End-to-end: the whole DAG on the small test config, determinism, interruption and re-runs.
+"""End-to-end: the DAG on the small test config; what a change re-runs; code changes without -F.
 
-These run real ``snakemake`` processes in scratch copies of the repository.
+All tests share ONE clean build (the session fixture ``e2e_build``, a scratch copy of the
+repository); a test that changes files works on a copy of it. The plans are measured with
+``snakemake -n``; the one real rebuild is the governor edit (issue: rebuilds follow code changes).
 """
 
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
+import sys
 import time
+from pathlib import Path
 
 import pytest
 
-from .e2e import SNAKEMAKE, TEST_CONFIG, copy_repo, env_for, result_files, snakemake
+from .e2e import SNAKEMAKE, TEST_CONFIG, copy_build, copy_repo, env_for, rebuild_plan, result_files, snakemake
 
 pytestmark = pytest.mark.e2e
 
+REPO = Path(__file__).resolve().parents[1]
+#: the TikZ schematics: drawings, functions of paper/figures/<label>.tex only (labels and rule names)
+SCHEMATIC_LABELS = re.findall(
+    r'"([\w-]+)"', re.search(r"SCHEMATICS = \[(.*?)\]", (REPO / "workflow/rules/schematics.smk").read_text()).group(1)
+)
+SCHEMATICS = {f"fig_{label.replace('-', '_')}" for label in SCHEMATIC_LABELS}
+#: rules that print parameter sources and notes, or hash the whole config (provenance), and the report
+NOTE_RULES = {"table1", "table2", "assumptions", "provenance", "report"}
+#: rules that read raw parameter values (not only through build_parameters), and their dependants
+RAW_VALUE_RULES = NOTE_RULES | {"derived_parameters", "inconsistencies", "audit"} | {
+    "consistent_comparison", "consistent_tex", "consistent_figure",
+}  # fmt: skip
+#: analyses that integrate the model (reach hpu.model.governor through their imports)
+MODEL_STAGES = {"hopf_points", "cycle_branch", "scenario", "stability_test_chunk", "hidden_chunk"}
+#: the rules of the report layer (audit.smk, report.smk)
+REPORT_RULES = {"audit", "figure_index", "inconsistencies", "provenance", "report"}
 
-@pytest.fixture(scope="module")
-def build(tmp_path_factory):
-    """One clean build of the test config; returns its directory."""
-    work = copy_repo(tmp_path_factory.mktemp("build"))
-    snakemake(work)
-    return work
+
+def _macros(path: Path) -> dict[str, str]:
+    return dict(re.findall(r"\\newcommand\{\\(\w+)\}\{(.*)\}", path.read_text()))
 
 
-def test_report_pdf_is_built(build):
-    pdf = build / "results" / "report" / "hpu-report.pdf"
+def _log(work: Path, rule: str, proc: subprocess.CompletedProcess) -> str:
+    log = work / "results" / "logs" / f"{rule}.log"
+    return (log.read_text() if log.exists() else "") + proc.stdout + proc.stderr
+
+
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, f"{path}: {old!r} not found (update this test to the current source)"
+    path.write_text(text.replace(old, new, 1))
+
+
+# ----------------------------------------------------------------- the build
+
+
+def test_report_pdf_is_built(e2e_build):
+    pdf = e2e_build / "results" / "report" / "hpu-report.pdf"
     assert pdf.exists() and pdf.read_bytes().startswith(b"%PDF")
 
 
-def test_derived_parameters_table(build):
+def test_derived_parameters_table(e2e_build):
     import pandas as pd
 
-    df = pd.read_csv(build / "results" / "tables" / "derived_parameters.csv")
+    df = pd.read_csv(e2e_build / "results" / "tables" / "derived_parameters.csv")
     assert list(df.columns) == ["name", "unit", "formula", "published", "computed", "rel_error", "status"]
     assert set(df["status"]) <= {"reproduced", "deviates"}
     assert df.set_index("name").loc["r_rd", "status"] == "deviates"
 
 
-def test_dry_run_after_build_is_empty(build):
-    out = snakemake(build, "-n").stdout
+def test_dry_run_after_build_is_empty(e2e_build):
+    out = snakemake(e2e_build, "-n").stdout
     assert "Nothing to be done" in out
 
 
-def test_parameter_change_reruns_only_dependants(build):
-    """k (turbine) changes Table 2 and the assumptions-free tables stay; Table 1 and derived stay."""
-    out = snakemake(build, "-n", "--config", "set=parameters.turbine.k=41").stdout
-    planned = {line.split()[1].rstrip(":") for line in out.splitlines() if line.startswith("rule ")}
-    assert "table2" in planned
-    assert "table1" not in planned and "derived_parameters" not in planned
+def test_check_fresh_after_build(e2e_build):
+    """Every results file records the code it was written with, and that is today's code."""
+    proc = subprocess.run([sys.executable, "-m", "hpu.cli", "check-fresh"], cwd=e2e_build, env=env_for(e2e_build),
+                          capture_output=True, text=True)  # fmt: skip
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert len(list((e2e_build / "results").rglob("*.meta.json"))) > 50
 
 
-def test_bad_config_fails_with_one_line(build):
-    proc = snakemake(build, "-n", "--config", "set=parameters.governor.T_c=-1", check=False)
+def test_bad_config_fails_with_one_line(e2e_build):
+    proc = snakemake(e2e_build, "-n", "--config", "set=parameters.governor.T_c=-1", check=False)
     assert proc.returncode != 0
     msg = [line for line in (proc.stdout + proc.stderr).splitlines() if "invalid configuration" in line]
     expected = "config key parameters.governor.T_c.value: value -1 is invalid; allowed: a number > 0"
     assert msg == [f"hpu: invalid configuration: {expected}"]
 
 
-def test_two_clean_builds_are_byte_identical(build, tmp_path):
-    other = copy_repo(tmp_path)
-    snakemake(other)
-    a, b = result_files(build), result_files(other)
-    assert a.keys() == b.keys()
-    differing = [k for k in a if a[k] != b[k]]
-    assert not differing, f"non-deterministic outputs: {differing}"
-
-
-def test_interrupted_run_resumes_to_the_same_outputs(build, tmp_path):
-    """Kill snakemake part-way, re-run it, compare with the uninterrupted build."""
-    work = copy_repo(tmp_path)
-    cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG]
-    proc = subprocess.Popen(cmd, cwd=work, env=env_for(work), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)  # fmt: skip
-    deadline = time.time() + 120
-    while time.time() < deadline and not any((work / "results" / "tables").glob("*.csv")):
-        time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    snakemake(work, "--unlock")  # a killed run leaves its lock, as after a power loss
-    snakemake(work, "--rerun-incomplete")
-    a, b = result_files(build), result_files(work)
-    assert a.keys() == b.keys()
-    assert [k for k in a if a[k] != b[k]] == []
-
-
-def test_slurm_profile_dry_run(build):
-    """The SLURM profile plans the whole DAG (no cluster needed for a dry run)."""
-    out = snakemake(build, "-n", "-F", "--profile", "profiles/slurm").stdout
-    assert "rule report:" in out and "rule derived_parameters:" in out
-
-
-def test_macro_names_unique_across_stages(build):
+def test_macro_names_unique_across_stages(e2e_build):
     """Each stage writes its own macro file; a name defined twice would stop LaTeX."""
-    import re
-
     seen = {}
-    for f in sorted((build / "results" / "tex").glob("macros_*.tex")):
+    for f in sorted((e2e_build / "results" / "tex").glob("macros_*.tex")):
         for name in re.findall(r"\\newcommand\{\\([A-Za-z]+)\}", f.read_text()):
             assert name not in seen, f"\\{name} defined in {seen.get(name)} and {f.name}"
             seen[name] = f.name
     assert len(seen) > 50
 
 
-def test_corrupt_results_file_given_to_a_figure_rule(build, tmp_path):
-    """A garbled amplitude.csv makes the figure rule fail with a message naming the file."""
-    import shutil
+def test_slurm_profile_dry_run(e2e_build):
+    """The SLURM profile plans the whole DAG (no cluster needed for a dry run)."""
+    out = snakemake(e2e_build, "-n", "-F", "--profile", "profiles/slurm").stdout
+    assert "rule report:" in out and "rule derived_parameters:" in out
 
-    work = tmp_path / "copy"
-    shutil.copytree(build, work, symlinks=True)
+
+# ----------------------------------------------------------------- what a change plans (dry runs)
+
+
+def test_note_or_source_edit_plans_no_analysis(e2e_build, tmp_path):
+    """Editing a note: or source: re-runs only the rules that print notes and sources."""
+    work = copy_build(e2e_build, tmp_path / "w")
+    cfg = work / "config.yaml"
+    _edit(cfg, 'note: "Not printed in the paper, but r_rq needs it."', 'note: "Not printed in the paper; r_rq needs it."')
+    _edit(cfg, 'source: "Table 2; S = pi/4 D^2 in the parameter list"', 'source: "Table 2; S = pi D^2/4 (parameter list)"')
+    jobs = rebuild_plan(work)
+    assert "assumptions" in jobs and "table2" in jobs
+    assert set(jobs) <= NOTE_RULES, sorted(set(jobs) - NOTE_RULES)
+
+
+def test_parameter_unused_by_the_readings_plans_no_analysis(e2e_build):
+    """T_q_pp is unused under derived: published: only the rules that print or recompute raw values re-run."""
+    jobs = rebuild_plan(e2e_build, "--config", "set=parameters.generator.T_q_pp=0.25")
+    assert "derived_parameters" in jobs  # it recomputes r_rq from T_q_pp
+    assert set(jobs) <= RAW_VALUE_RULES, sorted(set(jobs) - RAW_VALUE_RULES)
+    assert not set(jobs) & (MODEL_STAGES | SCHEMATICS | {"balance", "equilibria", "linearization"})
+
+
+def test_T_c_change_plans_its_stages_never_the_schematics(e2e_build):
+    jobs = rebuild_plan(e2e_build, "--config", "set=parameters.governor.T_c=6.5")
+    assert MODEL_STAGES <= set(jobs)
+    assert not set(jobs) & (SCHEMATICS | {"table1", "derived_parameters"})
+
+
+def test_turbine_parameter_reruns_only_dependants(e2e_build):
+    """k (turbine) changes Table 2; Table 1 and the derived-parameter table stay."""
+    jobs = rebuild_plan(e2e_build, "--config", "set=parameters.turbine.k=41")
+    assert "table2" in jobs
+    assert not set(jobs) & ({"table1", "derived_parameters"} | SCHEMATICS)
+
+
+def test_model_edit_plans_model_stages_not_the_schematics(e2e_build, tmp_path):
+    work = copy_build(e2e_build, tmp_path / "w")
+    gov = work / "hpu" / "model" / "governor.py"
+    gov.write_text(gov.read_text() + "\n\ndef _unused_helper():\n    return None\n")
+    jobs = rebuild_plan(work)
+    assert MODEL_STAGES <= set(jobs)
+    assert not set(jobs) & SCHEMATICS
+
+
+def test_report_module_edit_plans_only_report_rules(e2e_build, tmp_path):
+    work = copy_build(e2e_build, tmp_path / "w")
+    mod = work / "hpu" / "report" / "inconsistencies.py"
+    mod.write_text(mod.read_text() + "\n# edited\n")
+    jobs = rebuild_plan(work)
+    assert "inconsistencies" in jobs
+    assert set(jobs) <= REPORT_RULES, sorted(set(jobs) - REPORT_RULES)
+
+
+# ----------------------------------------------------------------- code changes rebuild without -F
+
+
+def _servo_factor(tree: Path) -> None:
+    """The edit of the researcher: a factor 1.25 in the governor's servo rate (hpu/model/governor.py)."""
+    _edit(tree / "hpu" / "model" / "governor.py", "return (rho - stop) / T_c", "return 1.25 * (rho - stop) / T_c")
+
+
+def _interrupted_build(work: Path) -> None:
+    """A clean build killed part-way (SIGKILL), unlocked and resumed with --rerun-incomplete."""
+    cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG]
+    proc = subprocess.Popen(cmd, cwd=work, env=env_for(work), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)  # fmt: skip
+    deadline = time.time() + 300
+    while time.time() < deadline and not any((work / "results" / "tables").glob("*.csv")):
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    snakemake(work, "--unlock")  # a killed run leaves its lock, as after a power loss
+    snakemake(work, "--rerun-incomplete")
+
+
+def test_governor_edit_rebuilds_without_F(e2e_build, tmp_path):
+    """Edit the servo rate in a copy of the build, run plain snakemake: the cycle amplitude follows.
+
+    The incremental rebuild must give exactly what a clean build of the edited tree gives
+    (here built with an interruption and a resume), file by file; the outputs that do not
+    depend on the edit keep their timestamps; afterwards nothing is planned.
+    """
+    work = copy_build(e2e_build, tmp_path / "incremental")
+    _servo_factor(work)
+    kept = {f: f.stat().st_mtime_ns for lab in SCHEMATIC_LABELS for f in (work / "results" / "figures").glob(f"{lab}.p*")}
+    plan = rebuild_plan(work)
+    snakemake(work)  # no -F
+    assert "Nothing to be done" in snakemake(work, "-n").stdout
+
+    clean = copy_repo(tmp_path / "clean")
+    _servo_factor(clean)
+    _interrupted_build(clean)
+
+    before = _macros(e2e_build / "results" / "tex" / "macros_cycles.tex")
+    after = _macros(work / "results" / "tex" / "macros_cycles.tex")
+    fresh = _macros(clean / "results" / "tex" / "macros_cycles.tex")
+    peak = next(k for k in after if k.endswith("PeakAmpS"))
+    assert after[peak] == fresh[peak] != before[peak]
+    a, b = result_files(work), result_files(clean)
+    assert a.keys() == b.keys()
+    assert [k for k in a if a[k] != b[k]] == [], "incremental and clean builds of the edited tree differ"
+    assert kept and all(f.stat().st_mtime_ns == t for f, t in kept.items())
+    assert not set(plan) & SCHEMATICS and MODEL_STAGES <= set(plan)
+
+
+# ----------------------------------------------------------------- damaged results files
+
+
+def test_truncated_results_file_fails_naming_it(e2e_build, tmp_path):
+    """hopf_points.csv cut in the middle of row 2: the macros rule fails naming the file (was: '--')."""
+    work = copy_build(e2e_build, tmp_path / "w")
+    f = work / "results" / "stability" / "hopf_points.csv"
+    lines = f.read_text().splitlines(keepends=True)
+    f.write_text("".join(lines[:2]) + lines[2][: len(lines[2]) // 2])
+    proc = snakemake(work, "results/tex/macros_stability.tex", check=False)
+    assert proc.returncode != 0
+    log = _log(work, "stability_tex", proc)
+    assert "results/stability/hopf_points.csv" in log and "does not match its sidecar" in log
+
+
+def test_corrupt_results_file_given_to_a_figure_rule(e2e_build, tmp_path):
+    """A garbled amplitude.csv makes the figure rule fail with a message naming the file."""
+    work = copy_build(e2e_build, tmp_path / "w")
     (work / "results" / "cycles" / "amplitude.csv").write_text("gamma;period\n\x00garbage\n")
     proc = snakemake(work, "--forcerun", "fig_amplituda", "results/figures/amplituda.pdf", check=False)
     assert proc.returncode != 0
-    log = (work / "results" / "logs" / "fig_amplituda.log").read_text() + proc.stderr
-    assert "results/cycles/amplitude.csv" in log and "lacks column(s)" in log
+    log = _log(work, "fig_amplituda", proc)
+    assert "results/cycles/amplitude.csv" in log and "does not match its sidecar" in log

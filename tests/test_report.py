@@ -182,12 +182,12 @@ def test_no_hand_typed_numbers_in_report_sections():
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="posix only")
-def test_dag_has_every_figure_target_and_lint_is_clean():
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+def test_dag_has_every_figure_target_and_lint_is_clean(repo_copy):
+    env = dict(os.environ, PYTHONPATH=str(repo_copy))
     snakemake = str(Path(sys.executable).with_name("snakemake"))
     out = subprocess.run(
         [snakemake, "-n", "--forceall", "--quiet", "rules"],
-        cwd=ROOT,
+        cwd=repo_copy,
         env=env,
         capture_output=True,
         text=True,
@@ -197,7 +197,7 @@ def test_dag_has_every_figure_target_and_lint_is_clean():
         assert f"fig_{label.replace('-', '_')}" in out
     for rule in ("audit", "figure_index", "inconsistencies", "provenance", "report"):
         assert re.search(rf"\b{rule}\b", out), rule
-    lint = subprocess.run([snakemake, "--lint"], cwd=ROOT, env=env, capture_output=True, text=True)
+    lint = subprocess.run([snakemake, "--lint"], cwd=repo_copy, env=env, capture_output=True, text=True)
     text = lint.stdout + lint.stderr
     # the one lint we accept: no conda env per rule (conda cannot be reached here; README, "Two commands")
     kinds = set(re.findall(r"^\s*\* (.+?):$", text, flags=re.M))
@@ -227,20 +227,11 @@ def _recompute(c: dict, root: Path, config: dict) -> float | None:
 
 
 @pytest.mark.e2e
-def test_clean_build_audit_recomputed(tmp_path, config):
-    """A clean build of a copy of the repository on the test config; every reproduced claim recomputed."""
+def test_clean_build_audit_recomputed(e2e_build, config):
+    """The shared clean build of the test config (tests/conftest.py); every reproduced claim recomputed."""
     import pandas as pd
 
-    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
-    for f in files:
-        dst = tmp_path / f
-        dst.parent.mkdir(parents=True, exist_ok=True)
-        dst.write_bytes((ROOT / f).read_bytes())
-    env = dict(os.environ, PYTHONPATH=str(tmp_path), SOURCE_DATE_EPOCH="0")
-    snakemake = str(Path(sys.executable).with_name("snakemake"))
-    proc = subprocess.run([snakemake, "--cores", "2", "--configfile", "tests/config.test.yaml"], cwd=tmp_path, env=env,
-                          capture_output=True, text=True)  # fmt: skip
-    assert proc.returncode == 0, proc.stderr[-3000:]
+    tmp_path = e2e_build
     assert (tmp_path / "results" / "report" / "hpu-report.pdf").exists()
     for label in SCHEMATICS:
         assert (tmp_path / "results" / "figures" / f"{label}.png").exists()
