@@ -166,18 +166,16 @@ def read_table(path: str | os.PathLike, required: tuple[str, ...] = ()) -> pd.Da
             "it was changed or truncated after it was written; rebuild it"
         )
     try:
-        if path.suffix != ".parquet":
-            _check_csv_rows(path)
         df = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
-    except ResultsFileError:
-        raise
     except Exception as exc:  # pandas/pyarrow raise many types for corrupt input
         raise ResultsFileError(f"results file {str(path)!r} is unreadable: {type(exc).__name__}: {exc}") from None
-    if meta is not None and len(df) != meta["rows"]:
-        raise ResultsFileError(f"results file {str(path)!r} has {len(df)} rows, its sidecar says {meta['rows']}")
     missing = [c for c in required if c not in df.columns]
     if missing:
         raise ResultsFileError(f"results file {str(path)!r} lacks column(s) {missing}; it has {list(df.columns)}")
+    if path.suffix != ".parquet":
+        _check_csv_rows(path)
+    if meta is not None and len(df) != meta["rows"]:
+        raise ResultsFileError(f"results file {str(path)!r} has {len(df)} rows, its sidecar says {meta['rows']}")
     return df
 
 
