@@ -92,6 +92,9 @@ def e2e_build(tmp_path_factory) -> Path:
     """
     from .e2e import copy_repo, snakemake
 
+    reuse = os.environ.get("HPU_E2E_BUILD")  # a developer's shortcut to re-run one e2e test; CI never sets it
+    if reuse:
+        return Path(reuse)
     work = copy_repo(tmp_path_factory.mktemp("e2e-build"))
     snakemake(work)
     return work

@@ -51,7 +51,7 @@ def env_for(workdir: Path) -> dict:
 
 def snakemake(workdir: Path, *args: str, check: bool = True, **kw) -> subprocess.CompletedProcess:
     """Run snakemake in ``workdir`` with the test config."""
-    cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG, *args]
+    cmd = [*SNAKEMAKE, *args, "--cores", "2", "--configfile", TEST_CONFIG]  # targets before --configfile
     proc = subprocess.run(cmd, cwd=workdir, env=env_for(workdir), capture_output=True, text=True, **kw)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed ({proc.returncode}):\n{proc.stderr[-4000:]}")

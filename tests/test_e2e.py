@@ -204,7 +204,7 @@ def test_governor_edit_rebuilds_without_F(e2e_build, tmp_path):
     before = _macros(e2e_build / "results" / "tex" / "macros_cycles.tex")
     after = _macros(work / "results" / "tex" / "macros_cycles.tex")
     fresh = _macros(clean / "results" / "tex" / "macros_cycles.tex")
-    peak = next(k for k in after if k.endswith("PeakAmpS"))
+    peak = "hpuPeakAmpS"  # peak-to-peak s at the amplitude peak of the cycle branch
     assert after[peak] == fresh[peak] != before[peak]
     a, b = result_files(work), result_files(clean)
     assert a.keys() == b.keys()
