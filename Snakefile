@@ -7,6 +7,11 @@
 configfile: "config.yaml"
 
 
+wildcard_constraints:  # every wildcard of the workflow: chunk and point indices
+    chunk=r"\d+",
+    i=r"\d+",
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/parameters.smk"
 include: "workflow/rules/balance.smk"
@@ -18,7 +23,6 @@ include: "workflow/rules/attribution.smk"
 include: "workflow/rules/codim2.smk"
 include: "workflow/rules/start_vector.smk"
 include: "workflow/rules/schematics.smk"
-# the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/auto07p.smk"
 include: "workflow/rules/andes.smk"
@@ -30,3 +34,7 @@ rule all:
     default_target: True
     input:
         REPORT_PDF,
+
+
+# every rule that runs a script depends on the hpu code it imports (common.smk); keep this last
+add_code_fingerprints(workflow.rules)

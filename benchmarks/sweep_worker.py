@@ -15,6 +15,10 @@ import time
 import numpy as np
 
 
+def _chunks(section: dict) -> int:
+    return section["chunks"] if "chunks" in section else section["n_chunks"]  # renamed in the re-cut
+
+
 def _kw(func, threads: int) -> dict:
     return {"threads": threads} if "threads" in inspect.signature(func).parameters else {}
 
@@ -37,7 +41,7 @@ def hidden(config, threads: int) -> dict:
         points[round(g, 6)] = [(float(row["gamma"]), float(row["period"]), row[list(STATE_NAMES)].to_numpy(float))]
     t0 = time.perf_counter()
     rows = []
-    for ch in range(config["analysis"]["cycles"]["hidden"]["n_chunks"]):
+    for ch in range(_chunks(config["analysis"]["cycles"]["hidden"])):
         rows += hidden_chunk(config, ch, points, **_kw(hidden_chunk, threads))
     dt = time.perf_counter() - t0
     df = pd.DataFrame(rows).sort_values(["deadband", "gamma", "start"], kind="stable")
@@ -82,7 +86,7 @@ def stability(config, threads: int) -> dict:
 
     t0 = time.perf_counter()
     rows = []
-    for ch in range(config["analysis"]["transients"]["stability_test"]["n_chunks"]):
+    for ch in range(_chunks(config["analysis"]["transients"]["stability_test"])):
         if hasattr(transient, "StabilityTest"):  # typed settings since the architecture re-cut
             from hpu.model.params import build_parameters
 

@@ -88,7 +88,7 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1)
     tasks = hidden_tasks(config)
     solver = Solver.from_config(config["analysis"]["solver"])
     runs = []  # (task data, start name, near_eq, x0)
-    for i in chunk_indices(len(tasks), hc["n_chunks"], chunk, "analysis.cycles.hidden.n_chunks"):
+    for i in chunk_indices(len(tasks), hc["chunks"], chunk, "analysis.cycles.hidden.chunks"):
         db, g = tasks[i]
         p = build_parameters(config).replace(deadband=db)
         P = pack(p)

@@ -421,7 +421,7 @@ class StabilityTest:
     radius_factors: tuple[float, ...]
     t_end: float
     rtol: float
-    n_chunks: int
+    chunks: int
 
     @classmethod
     def from_config(cls, st: dict) -> "StabilityTest":
@@ -432,7 +432,7 @@ class StabilityTest:
             radius_factors=tuple(st["radius_factors"]),
             t_end=st["t_end"],
             rtol=st["rtol"],
-            n_chunks=int(st["n_chunks"]),
+            chunks=int(st["chunks"]),
         )
 
     def tasks(self) -> list[tuple[str, float]]:
@@ -450,7 +450,7 @@ def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int, threads
     S = np.asarray(scale, float)
     tasks = st.tasks()
     rows, runs, params = [], [], {}
-    for i in chunk_indices(len(tasks), st.n_chunks, chunk, "analysis.transients.stability_test.n_chunks"):
+    for i in chunk_indices(len(tasks), st.chunks, chunk, "analysis.transients.stability_test.chunks"):
         db, g = tasks[i]
         q = params.setdefault(db, p.replace(deadband=db))
         try:

@@ -335,7 +335,7 @@ properties:
           stability_test:
             type: object
             additionalProperties: false
-            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, n_chunks]
+            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, chunks]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
@@ -343,7 +343,7 @@ properties:
               radius_factors: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               t_end: {$ref: '#/$defs/duration'}
               rtol: {$ref: '#/$defs/tolerance'}
-              n_chunks: {type: integer, minimum: 1, maximum: 1000}
+              chunks: {type: integer, minimum: 1, maximum: 1000}
       cycles:
         type: object
         additionalProperties: false
@@ -370,7 +370,7 @@ properties:
           hidden:
             type: object
             additionalProperties: false
-            required: [gammas, deadbands, s_offsets, manifold_offset, t_end, rtol, n_chunks]
+            required: [gammas, deadbands, s_offsets, manifold_offset, t_end, rtol, chunks]
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
@@ -378,7 +378,7 @@ properties:
               manifold_offset: {$ref: '#/$defs/positive_number'}
               t_end: {$ref: '#/$defs/duration'}
               rtol: {$ref: '#/$defs/tolerance'}
-              n_chunks: {type: integer, minimum: 1, maximum: 1000}
+              chunks: {type: integer, minimum: 1, maximum: 1000}
               events: {type: object, additionalProperties: false, required: [check, settle_margin, rel_change], properties: {check: {$ref: '#/$defs/positive_number'}, settle_margin: {type: number, exclusiveMinimum: 0, maximum: 1}, rel_change: {$ref: '#/$defs/tolerance'}}}
       auto07p:
         type: object

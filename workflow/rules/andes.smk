@@ -24,8 +24,6 @@ rule andes_crosscheck:
         f"{RESULTS}/logs/andes_crosscheck.log",
     params:
         config=stage_config("andes"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/andes_crosscheck.py"
 
@@ -38,8 +36,6 @@ rule andes_step:
         f"{RESULTS}/logs/andes_step.log",
     params:
         config=stage_config("andes"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/andes_step.py"
 
@@ -61,8 +57,6 @@ rule andes_tex:
         f"{RESULTS}/logs/andes_tex.log",
     params:
         config=stage_config("andes"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/andes_tex.py"
 
@@ -79,8 +73,6 @@ rule fig_andes:
         f"{RESULTS}/logs/fig_andes.log",
     params:
         config=stage_config("andes"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/andes_figures.py"
 

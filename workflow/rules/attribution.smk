@@ -12,8 +12,6 @@ rule attribution:
         f"{RESULTS}/logs/attribution.log",
     params:
         config=stage_config("attribution"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/attribution.py"
 
@@ -28,8 +26,6 @@ rule attribution_tex:
         f"{RESULTS}/logs/attribution_tex.log",
     params:
         config=config_subset("analysis.attribution"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/attribution_tex.py"
 
@@ -43,8 +39,6 @@ rule fig_attribution:
         f"{RESULTS}/logs/fig_attribution.log",
     params:
         config=config_subset("analysis.attribution"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_attribution.py"
 

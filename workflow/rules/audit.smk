@@ -26,10 +26,10 @@ rule audit:
         findings=f"{TEX}/findings.tex",
     log:
         f"{RESULTS}/logs/audit.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/audit.tsv",
     params:
-        config=stage_config("audit"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters", "model", "analysis.audit"),
     script:
         "../scripts/audit.py"
 
@@ -43,11 +43,8 @@ rule figure_index:
     log:
         f"{RESULTS}/logs/figure_index.log",
     params:
-        config=stage_config("audit"),
         # labels of the paper's figures this build's report includes (results/figures/<label>.pdf)
         available=lambda wc: sorted(f["label"] for f in _MANIFEST["figures"] if f"{FIG}/{f['label']}.pdf" in REPORT_INPUTS),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/figure_index.py"
 
@@ -60,9 +57,7 @@ rule inconsistencies:
     log:
         f"{RESULTS}/logs/inconsistencies.log",
     params:
-        config=stage_config(),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters", "model"),
     script:
         "../scripts/inconsistencies.py"
 
@@ -74,10 +69,8 @@ rule provenance:
     log:
         f"{RESULTS}/logs/provenance.log",
     params:
-        config=stage_config(*config["analysis"]),
+        config=view("parameters", "model", "analysis", notes=True),
         git=git_state(),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/provenance.py"
 

@@ -15,9 +15,8 @@ rule balance:
     log:
         f"{RESULTS}/logs/balance.log",
     params:
-        config=stage_config("balance"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.balance", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/balance_tables.py"
 
@@ -34,8 +33,6 @@ rule fig_balance:
         PU=figure("PU"),
     log:
         f"{RESULTS}/logs/fig_balance.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_balance.py"
 

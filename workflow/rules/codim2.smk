@@ -16,8 +16,6 @@ rule codim2:
         f"{RESULTS}/logs/codim2.log",
     params:
         config=stage_config("codim2"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/codim2.py"
 
@@ -32,8 +30,6 @@ rule codim2_tex:
         f"{RESULTS}/logs/codim2_tex.log",
     params:
         config=config_subset("analysis.codim2"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/codim2_tex.py"
 
@@ -48,8 +44,6 @@ rule fig_codim2:
         f"{RESULTS}/logs/fig_codim2.log",
     params:
         config=config_subset("analysis.codim2"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_codim2.py"
 
@@ -65,8 +59,6 @@ rule codim2_auto07p:
         f"{RESULTS}/logs/codim2_auto07p.log",
     params:
         config=stage_config("codim2"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/codim2_auto07p.py"
 
@@ -80,8 +72,6 @@ rule codim2_auto07p_tex:
         f"{RESULTS}/logs/codim2_auto07p_tex.log",
     params:
         config=config_subset("analysis.codim2"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/codim2_auto07p_tex.py"
 

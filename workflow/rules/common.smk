@@ -33,31 +33,62 @@ RESULTS = "results"
 TEX = f"{RESULTS}/tex"
 FIG = f"{RESULTS}/figures"
 REPORT_PDF = f"{RESULTS}/report/hpu-report.pdf"
-# Every generated file the report \inputs; each stage's rule file appends to it.
+# Every generated file the report \inputs; each stage's rule file appends to it (the report rule
+# reads it through an input function, once every rule file is included, so their order does not matter).
 REPORT_INPUTS = []
 
+# What each rule depends on, passed as its params (Snakemake re-runs a job when one changes).
+#   config=view("analysis.stability", "model", ...)   the keys its script reads (parameter
+#                                                      entries as values; notes=True: with source/note)
+#   parameters=PARAMETERS or built(...)                digests of the Parameters it builds
+#   code=...                                           fingerprint of the hpu code the script imports,
+#                                                      added to every script rule by add_code_fingerprints
+# Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
+from hpu.fingerprint import CodeIndex, use_keyed_numba_cache
+from hpu.rule_params import config_view, parameters_digest
 
-def config_subset(*paths):
-    """The config restricted to the given dotted paths, e.g. ``"parameters.generator"``."""
-    out = {}
-    for path in paths:
-        src, dst = config, out
-        keys = path.split(".")
-        for k in keys[:-1]:
-            src = src[k]
-            dst = dst.setdefault(k, {})
-        dst[keys[-1]] = src[keys[-1]]
-    return out
+PARAMETERS = parameters_digest(config)  # the active readings
+CODE = CodeIndex()  # the hpu package's sources and import graph, read once per invocation
+use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and all it calls
+
+
+def add_code_fingerprints(rules):
+    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule.
+
+    Called at the end of the Snakefile, so that every rule of every stage has one.
+    """
+    for r in rules:
+        if r.script and "code" not in r.params.keys():
+            script = r.basedir.join(r.script).get_path_or_uri(secret_free=True)
+            r.set_params(code=CODE.of_script(script))
+
+
+def view(*paths, notes=False):
+    """The config restricted to the dotted ``paths`` (see hpu.workflow.config_view)."""
+    return config_view(config, paths, notes=notes)
+
+
+def built(**sweep):
+    """Digests of the Parameters of the active readings and of each case of ``sweep``.
+
+    Keys are dotted config keys with '.' written as '__' (model__reading__deadband=[...]).
+    """
+    return parameters_digest(config, {k.replace("__", "."): v for k, v in sweep.items()})
+
+
+def built_cases(cases):
+    """Digests of the Parameters of each named set of dotted overrides (``{name: {key: value}}``)."""
+    return parameters_digest(config, cases=cases)
 
 
 def stage_config(*stages):
-    """The parts of the config that an analysis step depends on (the model and its stages).
+    """The model, the parameter values and the named analysis stages (a broad view; prefer view())."""
+    return view("parameters", "model", *(f"analysis.{s}" for s in stages))
 
-    Rules pass this (or a narrower :func:`config_subset`) as ``params: config=...``
-    and scripts read ``snakemake.params.config`` (never ``snakemake.config``), so
-    that a changed value re-runs exactly the rules that depend on it.
-    """
-    return config_subset("parameters", "model", *(f"analysis.{s}" for s in stages))
+
+def config_subset(*paths):
+    """The config restricted to the given dotted paths (kept for rules written before view())."""
+    return view(*paths)
 
 
 def figure(label):

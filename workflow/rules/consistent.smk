@@ -10,10 +10,10 @@ rule consistent_comparison:
         **{name: f"{RESULTS}/comparison/{name}.csv" for name in CONSISTENT_TABLES},
     log:
         f"{RESULTS}/logs/consistent_comparison.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/consistent_comparison.tsv",
     params:
-        config=stage_config("consistent"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters", "analysis.consistent", "model"),
     script:
         "../scripts/consistent_comparison.py"
 
@@ -27,9 +27,7 @@ rule consistent_tex:
     log:
         f"{RESULTS}/logs/consistent_tex.log",
     params:
-        config=stage_config("consistent"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters", "analysis.consistent", "model"),
     script:
         "../scripts/consistent_tex.py"
 
@@ -45,9 +43,7 @@ rule consistent_figure:
     log:
         f"{RESULTS}/logs/consistent_figure.log",
     params:
-        config=stage_config("consistent"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.consistent"),
     script:
         "../scripts/fig_consistent_comparison.py"
 

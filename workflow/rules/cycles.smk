@@ -3,7 +3,7 @@
 # hidden oscillations (in chunks), Fig. amplituda.
 
 BRUTE_POINTS = range(len(config["analysis"]["cycles"]["brute_force"]["gammas"]))
-HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["n_chunks"])
+HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["chunks"])
 
 
 rule cycle_branch:
@@ -13,10 +13,11 @@ rule cycle_branch:
         convergence=f"{RESULTS}/cycles/convergence.csv",
     log:
         f"{RESULTS}/logs/cycle_branch.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/cycle_branch.tsv",
     params:
-        config=stage_config("solver", "cycles"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.solver", "analysis.cycles", "model"),
+        parameters=built(model__reading__deadband=["respected"]),
     script:
         "../scripts/cycle_branch.py"
 
@@ -28,10 +29,11 @@ rule brute_force_point:
         f"{RESULTS}/cycles/brute_force/point_{{i}}.csv",
     log:
         f"{RESULTS}/logs/brute_force_{{i}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/brute_force_point_{{i}}.tsv",
     params:
-        config=stage_config("solver", "cycles"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.cycles.brute_force", "analysis.solver.state_scale", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/brute_force_point.py"
 
@@ -45,9 +47,7 @@ rule amplitude:
     log:
         f"{RESULTS}/logs/amplitude.log",
     params:
-        config=stage_config("cycles"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("model.reading.deadband"),
     script:
         "../scripts/amplitude.py"
 
@@ -59,10 +59,11 @@ rule hidden_chunk:
         f"{RESULTS}/cycles/hidden/chunk_{{chunk}}.csv",
     log:
         f"{RESULTS}/logs/hidden_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/hidden_chunk_{{chunk}}.tsv",
     params:
-        config=stage_config("solver", "transients", "cycles"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.solver", "analysis.transients", "analysis.cycles.hidden", "model"),
+        parameters=built(model__reading__deadband=config["analysis"]["cycles"]["hidden"]["deadbands"]),
     script:
         "../scripts/hidden_chunk.py"
 
@@ -75,10 +76,6 @@ rule hidden_search:
         classes=f"{RESULTS}/cycles/hidden_search.csv",
     log:
         f"{RESULTS}/logs/hidden_search.log",
-    params:
-        config=stage_config("cycles"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/hidden_search.py"
 
@@ -90,10 +87,6 @@ rule fig_amplituda:
         figure("amplituda"),
     log:
         f"{RESULTS}/logs/fig_amplituda.log",
-    params:
-        config=stage_config(),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_amplituda.py"
 
@@ -109,10 +102,6 @@ rule macros_cycles:
         hidden_table=f"{TEX}/hidden_search.tex",
     log:
         f"{RESULTS}/logs/macros_cycles.log",
-    params:
-        config=stage_config("cycles"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/macros_cycles.py"
 

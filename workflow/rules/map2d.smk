@@ -12,10 +12,11 @@ rule map2d_chunk:
         f"{MAP2D}/chunks/chunk_{{chunk}}.csv",
     log:
         f"{RESULTS}/logs/map2d_chunk_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/map2d_chunk_{{chunk}}.tsv",
     params:
-        config=stage_config("map2d", "cycles", "solver"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.map2d", "analysis.cycles", "analysis.solver", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/map2d_chunk.py"
 
@@ -29,9 +30,6 @@ rule map2d_gather:
         f"{RESULTS}/logs/map2d_gather.log",
     params:
         sort=["T_c", "gamma"],
-        config=config_subset("analysis.map2d"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/gather_csv.py"
 
@@ -45,9 +43,7 @@ rule fig_map2d:
     log:
         f"{RESULTS}/logs/fig_map2d.log",
     params:
-        config=config_subset("analysis.map2d"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.map2d"),
     script:
         "../scripts/fig_map2d.py"
 

@@ -12,9 +12,7 @@ rule derived_parameters:
         f"{RESULTS}/logs/derived_parameters.log",
     params:
         which="derived_parameters",
-        config=config_subset("parameters.generator", "parameters.derived", "model.reading.omega_0"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters.generator", "parameters.derived", "model.reading.omega_0"),
     script:
         "../scripts/parameter_tables.py"
 
@@ -27,9 +25,7 @@ rule table1:
         f"{RESULTS}/logs/table1.log",
     params:
         which="table1",
-        config=config_subset("parameters.generator"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters.generator", notes=True),
     script:
         "../scripts/parameter_tables.py"
 
@@ -42,9 +38,7 @@ rule table2:
         f"{RESULTS}/logs/table2.log",
     params:
         which="table2",
-        config=config_subset("parameters.turbine", "parameters.governor"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters.turbine", "parameters.governor", notes=True),
     script:
         "../scripts/parameter_tables.py"
 
@@ -57,9 +51,7 @@ rule assumptions:
         f"{RESULTS}/logs/assumptions.log",
     params:
         which="assumptions",
-        config=config_subset("parameters"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters", notes=True),
     script:
         "../scripts/parameter_tables.py"
 

@@ -14,10 +14,11 @@ rule equilibria:
         f"{STAB}/equilibria.csv",
     log:
         f"{RESULTS}/logs/equilibria.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/equilibria.tsv",
     params:
-        config=stage_config("balance", "stability"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.stability.gamma_grid", "analysis.stability.residual_tol", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/equilibria_table.py"
 
@@ -31,10 +32,11 @@ rule linearization:
         candidates=f"{STAB}/sign_flip_candidates.csv",
     log:
         f"{RESULTS}/logs/linearization.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/linearization.tsv",
     params:
-        config=stage_config("stability"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.stability.linearization", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/linearization.py"
 
@@ -45,10 +47,11 @@ rule hopf_points:
         scan=f"{STAB}/critical_scan.csv",
     log:
         f"{RESULTS}/logs/hopf_points.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/hopf_points.tsv",
     params:
-        config=stage_config("balance", "stability", "solver"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.stability.hopf", "analysis.solver", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/hopf_points.py"
 
@@ -56,14 +59,17 @@ rule hopf_points:
 rule readings_map_chunk:
     output:
         f"{STAB}/readings_map/chunk_{{chunk}}.csv",
-    wildcard_constraints:
-        chunk=r"\d+",
     log:
         f"{RESULTS}/logs/readings_map/chunk_{{chunk}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/readings_map_chunk_{{chunk}}.tsv",
     params:
-        config=stage_config("stability"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.stability.readings_map", "parameters.governor.T_c", "parameters.governor.sigma", "model"),
+        parameters=built(
+            model__reading__flux=config["analysis"]["stability"]["readings_map"]["flux"],
+            model__reading__deadband=config["analysis"]["stability"]["readings_map"]["deadband"],
+            model__reading__inertia=config["analysis"]["stability"]["readings_map"]["inertia"],
+        ),
     script:
         "../scripts/readings_map_chunk.py"
 
@@ -75,8 +81,6 @@ rule readings_map:
         f"{STAB}/readings_map.csv",
     log:
         f"{RESULTS}/logs/readings_map.log",
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/readings_map_gather.py"
 
@@ -88,10 +92,11 @@ rule calibrate_T_c:
         f"{STAB}/calibration.csv",
     log:
         f"{RESULTS}/logs/calibrate_T_c.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calibrate_T_c.tsv",
     params:
-        config=stage_config("stability"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("analysis.stability.readings_map.gamma_grid", "analysis.stability.calibration", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/calibrate_T_c.py"
 
@@ -110,9 +115,7 @@ rule fig_stability:
     log:
         f"{RESULTS}/logs/fig_stability.log",
     params:
-        config=config_subset("parameters.governor"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view("parameters.governor.T_c", "parameters.governor.sigma"),
     script:
         "../scripts/fig_stability.py"
 
@@ -138,9 +141,13 @@ rule stability_tex:
     log:
         f"{RESULTS}/logs/stability_tex.log",
     params:
-        config=stage_config("stability"),
-    conda:
-        "../envs/hpu.yaml"
+        config=view(
+            "analysis.stability",
+            "parameters.governor.T_c",
+            "parameters.governor.sigma",
+            "parameters.generator.f",
+            "parameters.generator.p",
+        ),
     script:
         "../scripts/stability_tex.py"
 

@@ -10,8 +10,6 @@ rule start_vector_outcomes:
         f"{RESULTS}/logs/start_vector.log",
     params:
         config=stage_config("start_vector", "transients", "solver"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/start_vector.py"
 
@@ -25,8 +23,6 @@ rule start_vector_tex:
         f"{RESULTS}/logs/start_vector_tex.log",
     params:
         config=config_subset("analysis.start_vector"),
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/start_vector_tex.py"
 
