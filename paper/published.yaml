@@ -1,6 +1,6 @@
 # Published-values manifest: every number the paper states, with its location in the paper,
 # value, unit, tolerance and how we compute it. One source of truth for the audit
-# (hpu/audit.py, rule `audit`), the tests and the report.
+# (hpu.report.audit, rule `audit`), the tests and the report.
 #
 # Paper: Leonov, Kuznetsov, Solovyeva, "A dynamical model of Sayano-Shushenskaya hydropower
 # plant: stability, oscillations, and accident" (../shared/seed/000_b13cb6c54317f30a.txt).
@@ -12,9 +12,13 @@
 # Claim keys:
 #   id, group, claim (short text), location, value (number | [a, b] | list | word | bool),
 #   unit, tolerance (absolute; a list gives one per interval end), check: {function: a name
-#   in hpu.report.audit.CHECKS, inputs: {name: results file}, args: {...}}; optional calibrated:
+#   in hpu.report.manifest.CHECKS, inputs: {name: results file}, args: {...}}; optional calibrated:
 #   true when an unpublished value (T_c, sigma) was calibrated to this very claim, and
 #   kind: set when the value is a set of admissible values.
+#   claim_kind: result | derivation | input | context (hpu.report.manifest.CLAIM_KINDS): only
+#   results and derivations make the score; slip: the id of the paper's inconsistency
+#   (hpu.report.inconsistencies) that explains the claim, shown there once and out of the score;
+#   conditions (LaTeX) and evidence (report labels) of a result, for the table of claims.
 # Tolerances: half a unit in the last printed digit unless the entry says otherwise.
 
 figures:
@@ -79,6 +83,7 @@ claims:
   # ---------------------------------------------------------------- rated speed, angle
   - id: omega_0
     group: parameters
+    claim_kind: derivation
     claim: "rated angular speed omega_0"
     location: "Sec. 6, text (omega_0 = 14,954 rad/s); Sec. 7 (2 pi 142.8/60)"
     value: 14.954
@@ -87,6 +92,7 @@ claims:
     check: {function: omega_0, args: {form: rpm_rad_s}}
   - id: omega_0_poles
     group: parameters
+    claim_kind: derivation
     claim: "omega_0 = 2 pi 50/21 = 2 pi 2.38 rad/s"
     location: "Sec. 3, text"
     value: 2.38
@@ -95,6 +101,8 @@ claims:
     check: {function: omega_0, args: {form: f_over_p}}
   - id: omega_0_rev_per_min
     group: parameters
+    claim_kind: derivation
+    slip: omega
     claim: "omega_0 = 2 pi 3000/21 = 2 pi 142.85 rad/min"
     location: "Sec. 3, text"
     value: 142.85
@@ -103,6 +111,8 @@ claims:
     check: {function: omega_0, args: {form: rev_per_min}}
   - id: omega_0_table1
     group: parameters
+    claim_kind: input
+    slip: omega
     claim: "omega_0 = 142.8 rad/s (Table 1 label)"
     location: "Table 1"
     value: 142.8
@@ -111,6 +121,7 @@ claims:
     check: {function: omega_0, args: {form: table1}}
   - id: theta_0
     group: parameters
+    claim_kind: derivation
     claim: "operating angle theta_0 = arccos(0.9)"
     location: "Sec. 3 and Sec. 6, text"
     value: 0.4510
@@ -119,6 +130,8 @@ claims:
     check: {function: theta_0}
   - id: deadband_mHz
     group: parameters
+    claim_kind: derivation
+    slip: deadband
     claim: "deadband z = 0.002 is 30 mHz"
     location: "Sec. 5, text"
     value: 30.0
@@ -127,6 +140,7 @@ claims:
     check: {function: deadband_frequency}
   - id: penstock_area
     group: parameters
+    claim_kind: derivation
     claim: "penstock section S = pi/4 7.5^2"
     location: "Sec. 7, parameter list"
     value: 44.18
@@ -135,6 +149,8 @@ claims:
     check: {function: penstock_area}
   - id: C_equals_S_over_sqrt_rho
     group: parameters
+    claim_kind: derivation
+    slip: C
     claim: "C = S/sqrt(rho), printed C = 0.27"
     location: "Sec. 4 (definition); Sec. 7 (value)"
     value: 0.27
@@ -143,6 +159,7 @@ claims:
     check: {function: C_from_S}
   - id: penstock_length_table2
     group: parameters
+    claim_kind: input
     claim: "length of penstock l = 212 m"
     location: "Table 2"
     value: 212.0
@@ -151,6 +168,7 @@ claims:
     check: {function: penstock_length}
   - id: penstock_length_list
     group: parameters
+    claim_kind: input
     claim: "length of penstock l = 192 m"
     location: "Sec. 7, parameter list"
     value: 192.0
@@ -159,6 +177,8 @@ claims:
     check: {function: penstock_length}
   - id: head_212
     group: parameters
+    claim_kind: context
+    slip: head
     claim: "head of 212 m (before the accident)"
     location: "Sec. 1 and Sec. 9, text (from the Rostechnadzor act)"
     value: 212.0
@@ -167,6 +187,7 @@ claims:
     check: {function: head_from_pressures}
   - id: power_475
     group: operating point
+    claim_kind: context
     claim: "power of 475 MW at a 212 m head (before the accident)"
     location: "Sec. 1 and Sec. 9, text (from the Rostechnadzor act)"
     value: 475.0
@@ -176,6 +197,7 @@ claims:
   # ---------------------------------------------------------------- derived parameters
   - id: derived_x_ad
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_ad (printed formula)"
     location: "Sec. 7, parameter list"
     value: 1.396
@@ -184,6 +206,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_ad}}
   - id: derived_x_aq
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_aq (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.786
@@ -192,6 +215,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_aq}}
   - id: derived_x_r
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_r (printed formula)"
     location: "Sec. 7, parameter list"
     value: 1.6946
@@ -200,6 +224,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_r}}
   - id: derived_x_sr
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_sr (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.2986
@@ -208,6 +233,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_sr}}
   - id: derived_x_rd
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_rd (printed formula)"
     location: "Sec. 7, parameter list"
     value: 1.6155
@@ -216,6 +242,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_rd}}
   - id: derived_x_rq
     group: derived parameters
+    claim_kind: derivation
     claim: "derived x_rq (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.9361
@@ -224,6 +251,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: x_rq}}
   - id: derived_r_rd
     group: derived parameters
+    claim_kind: derivation
     claim: "derived r_rd (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.1246
@@ -232,6 +260,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: r_rd, variants: ["r_rd | x_d'' variant"]}}
   - id: derived_r_rq
     group: derived parameters
+    claim_kind: derivation
     claim: "derived r_rq (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.0823
@@ -240,6 +269,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: r_rq, assumes: "T_q'' = 0.243 s"}}
   - id: derived_T_rd
     group: derived parameters
+    claim_kind: derivation
     claim: "derived T_rd (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.8666
@@ -248,6 +278,7 @@ claims:
     check: {function: derived_parameter, inputs: {derived: results/tables/derived_parameters.csv}, args: {name: T_rd, variants: ["T_rd | printed r_rd", "T_rd | x_d'' variant"]}}
   - id: derived_T_rq
     group: derived parameters
+    claim_kind: derivation
     claim: "derived T_rq (printed formula)"
     location: "Sec. 7, parameter list"
     value: 0.7604
@@ -257,6 +288,9 @@ claims:
   # ---------------------------------------------------------------- equilibria and stability
   - id: n_equilibria
     group: stability
+    claim_kind: result
+    conditions: 'default reading, every $\gamma$ of the grid'
+    evidence: [sec:local, fig:eq_lsqnonlin]
     claim: "0, 1, 2, 3 or 4 equilibria on [0, 2 pi)"
     location: "Sec. 8, text"
     value: [0, 1, 2, 3, 4]
@@ -266,6 +300,9 @@ claims:
     check: {function: equilibria_count, inputs: {equilibria: results/stability/equilibria.csv}}
   - id: other_equilibria_unstable
     group: stability
+    claim_kind: result
+    conditions: 'fails at the refined equilibria (a stable one near $\theta_0+\pi$); holds only at the unrefined points built from the printed closed forms'
+    evidence: [sec:local]
     claim: "the other three equilibria are always unstable"
     location: "Sec. 8, text"
     value: 0
@@ -274,6 +311,9 @@ claims:
     check: {function: other_equilibria_unstable, inputs: {equilibria: results/stability/equilibria.csv}}
   - id: mu0_not_saturated
     group: stability
+    claim_kind: result
+    conditions: '$\gamma\in[0.7,1]$, with our assumed $\mu_{max}$'
+    evidence: [sec:balance]
     claim: "mu_0(U) does not saturate for the allowed U (taken as gamma in [0.7, 1], the simulated range)"
     location: "Sec. 6, text"
     value: 0
@@ -282,6 +322,9 @@ claims:
     check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/balance.csv}, args: {gamma_min: 0.7, gamma_max: 1.0}}
   - id: interval_lsq_rh
     group: stability
+    claim_kind: result
+    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; gone with the deadband kept, with $T_J=J\omega_0$ or $J\omega_0^2/S_b$, or for larger $T_c/\sigma$'
+    evidence: [tab:hopf, sec:local]
     claim: "theta_0 unstable for gamma in [0.86, 0.90] (least squares, then Routh-Hurwitz)"
     location: "Sec. 8, text and Fig. eq_lsqnonlin"
     value: [0.86, 0.9]
@@ -291,6 +334,9 @@ claims:
     check: {function: hopf_interval, inputs: {hopf: results/stability/hopf_points.csv}}
   - id: interval_lsq_rh_readings
     group: stability
+    claim_kind: result
+    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; the other readings of the map are stable'
+    evidence: [tab:readings, fig:readings]
     claim: "[0.86, 0.90] under the readings map (least squares + Routh-Hurwitz)"
     location: "Sec. 8, text"
     value: [0.86, 0.9]
@@ -300,6 +346,9 @@ claims:
     check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {where: {point: refined, method: routh_hurwitz}}}
   - id: interval_rh_raw
     group: stability
+    claim_kind: result
+    conditions: 'approached, not within tolerance, only at an unrefined putative equilibrium built from every printed closed form'
+    evidence: [tab:readings]
     claim: "theta_0 unstable for gamma in [0.84, 1.17] (Routh-Hurwitz, raw Jacobian)"
     location: "Sec. 8, footnote"
     value: [0.84, 1.17]
@@ -309,6 +358,9 @@ claims:
              args: {where: {point: [printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all], method: routh_hurwitz}}}
   - id: eig_all_unstable
     group: stability
+    claim_kind: result
+    conditions: 'no reading; some single sign slips in the printed Jacobian produce it'
+    evidence: [sec:local]
     claim: "plain eig: all equilibria unstable for all gamma"
     location: "Sec. 8, footnote"
     value: true
@@ -317,6 +369,9 @@ claims:
     check: {function: readings_all_unstable, inputs: {readings: results/stability/readings_map.csv}, args: {where: {method: eig}}}
   - id: hopf_supercritical
     group: stability
+    claim_kind: result
+    conditions: 'both Hopf points of the default reading ($l_1<0$)'
+    evidence: [tab:hopf]
     claim: "a small stable limit cycle is born (Andronov-Hopf analogue)"
     location: "Sec. 9, text"
     value: true
@@ -326,6 +381,9 @@ claims:
   # ---------------------------------------------------------------- transients and cycles
   - id: interval_transient
     group: transients
+    claim_kind: result
+    conditions: 'default reading; the verdict of a 1000\,s test depends on the radius of the neighbourhood'
+    evidence: [sec:transients]
     claim: "theta_0 unstable for gamma in [0.85, 0.91] (1000 s transients)"
     location: "Sec. 9, text"
     value: [0.85, 0.91]
@@ -335,6 +393,9 @@ claims:
     check: {function: transient_interval, inputs: {scan: results/transients/stability_test.csv}, args: {column: grows_after_100s}}
   - id: scenario_A
     group: transients
+    claim_kind: result
+    conditions: 'from the paper\''s initial data the rotor slips to the equilibrium near $\theta_0+\pi$; holds when started at $\theta_0$'
+    evidence: [sec:transients, fig:scenop]
     claim: "point A (U = U_nom): stable equilibrium"
     location: "Sec. 9, Figs. U2, U3"
     value: equilibrium
@@ -343,6 +404,9 @@ claims:
     check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: A, column: settled}}
   - id: scenario_B
     group: transients
+    claim_kind: result
+    conditions: 'from the paper\''s initial data (near $\theta_0+\pi$, stable at B); holds when started at $\theta_0$'
+    evidence: [sec:transients, fig:scenop]
     claim: "point B (U = 0.89 U_nom): stable limit cycle"
     location: "Sec. 9, Figs. 0.9U2, 0.9U3"
     value: cycle
@@ -351,6 +415,9 @@ claims:
     check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: B, column: settled}}
   - id: scenario_C
     group: transients
+    claim_kind: result
+    conditions: 'as for A'
+    evidence: [sec:transients]
     claim: "point C (U = 0.7 U_nom): stable equilibrium"
     location: "Sec. 9, Figs. 0.8U2, 0.8U3"
     value: equilibrium
@@ -359,22 +426,31 @@ claims:
     check: {function: scenario_outcome, inputs: {scenario: results/transients/scenario_summary.csv}, args: {phase: C, column: settled}}
   - id: cycle_B_stable
     group: transients
+    claim_kind: result
+    conditions: 'default reading, the cycle computed by shooting'
+    evidence: [fig:amplituda]
     claim: "the limit cycle at U = 0.89 U_nom is stable"
     location: "Sec. 9, text"
     value: true
     unit: "-"
     tolerance: exact
-    check: {function: cycle_stable, inputs: {amplitude: results/cycles/amplitude.csv}, args: {gamma: 0.89}}
+    check: {function: cycle_stable, inputs: {amplitude: results/cycles/amplitude.csv}, args: {gamma: 0.89, where: {method: continuation}}}
   - id: amplitude_peak
     group: transients
+    claim_kind: result
+    conditions: 'default reading; the peak is inside the Hopf interval'
+    evidence: [fig:amplituda]
     claim: "maximum oscillation amplitude at U = 0.89 U_nom"
     location: "Sec. 9, Fig. amplituda"
     value: 0.89
     unit: gamma
     tolerance: 0.005
-    check: {function: amplitude_peak, inputs: {amplitude: results/cycles/amplitude.csv}, args: {column: amplitude_s}}
+    check: {function: amplitude_peak, inputs: {amplitude: results/cycles/amplitude.csv}, args: {column: amplitude_s, where: {method: continuation}}}
   - id: no_hidden
     group: transients
+    claim_kind: result
+    conditions: 'deadband neglected (the paper\''s model); with the deadband kept a stable cycle coexists with the stable equilibrium, and it is self-excited'
+    evidence: [tab:hidden]
     claim: "hidden oscillations are not found numerically"
     location: "Sec. 9, text and footnote"
     value: 0
@@ -384,6 +460,7 @@ claims:
   # ---------------------------------------------------------------- input parameters (config must hold them)
   - id: param_r
     group: parameters
+    claim_kind: input
     claim: "input parameter r"
     location: "Table 1; parameter list"
     value: 0.0034
@@ -392,6 +469,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: r}}
   - id: param_x_s
     group: parameters
+    claim_kind: input
     claim: "input parameter x_s"
     location: "Table 1"
     value: 0.184
@@ -400,6 +478,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_s}}
   - id: param_x_d
     group: parameters
+    claim_kind: input
     claim: "input parameter x_d"
     location: "Table 1; parameter list"
     value: 1.58
@@ -408,6 +487,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_d}}
   - id: param_x_q
     group: parameters
+    claim_kind: input
     claim: "input parameter x_q"
     location: "Table 1; parameter list"
     value: 0.97
@@ -416,6 +496,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_q}}
   - id: param_x_d_p
     group: parameters
+    claim_kind: input
     claim: "input parameter x_d_p"
     location: "Table 1 (x_d')"
     value: 0.43
@@ -424,6 +505,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_d_p}}
   - id: param_x_d_pp
     group: parameters
+    claim_kind: input
     claim: "input parameter x_d_pp"
     location: "Table 1 (x_d'')"
     value: 0.3
@@ -432,6 +514,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_d_pp}}
   - id: param_x_q_pp
     group: parameters
+    claim_kind: input
     claim: "input parameter x_q_pp"
     location: "Table 1 (x_q'')"
     value: 0.31
@@ -440,6 +523,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: x_q_pp}}
   - id: param_T_r
     group: parameters
+    claim_kind: input
     claim: "input parameter T_r"
     location: "Table 1; parameter list"
     value: 8.21
@@ -448,6 +532,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: T_r}}
   - id: param_T_d_pp
     group: parameters
+    claim_kind: input
     claim: "input parameter T_d_pp"
     location: "Table 1 (T_d'')"
     value: 0.143
@@ -456,6 +541,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: T_d_pp}}
   - id: param_J
     group: parameters
+    claim_kind: input
     claim: "input parameter J"
     location: "Table 1; parameter list"
     value: 25500000.0
@@ -464,6 +550,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: J}}
   - id: param_E_r
     group: parameters
+    claim_kind: input
     claim: "input parameter E_r"
     location: "Table 1 (V); parameter list (p.u.)"
     value: 530.0
@@ -472,6 +559,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: E_r}}
   - id: param_U_nom
     group: parameters
+    claim_kind: input
     claim: "input parameter U_nom"
     location: "Table 1 (15.75 kV); captions of Figs. U2-0.8U3"
     value: 15750.0
@@ -480,6 +568,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: U_nom}}
   - id: param_f
     group: parameters
+    claim_kind: input
     claim: "input parameter f"
     location: "Sec. 3 (generator), text"
     value: 50.0
@@ -488,6 +577,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: f}}
   - id: param_p
     group: parameters
+    claim_kind: input
     claim: "input parameter p"
     location: "Sec. 3 (generator), text: 21 pole pairs"
     value: 21
@@ -496,6 +586,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: p}}
   - id: param_cos_theta_0
     group: parameters
+    claim_kind: input
     claim: "input parameter cos_theta_0"
     location: "Sec. 3 (generator), text: theta_0 = arccos(0.9)"
     value: 0.9
@@ -504,6 +595,7 @@ claims:
     check: {function: config_value, args: {group: generator, name: cos_theta_0}}
   - id: param_l_list
     group: parameters
+    claim_kind: input
     claim: "input parameter l_list"
     location: "parameter list (Sec. 7)"
     value: 192.0
@@ -512,6 +604,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: l_list}}
   - id: param_D
     group: parameters
+    claim_kind: input
     claim: "input parameter D"
     location: "Table 2"
     value: 7.5
@@ -520,6 +613,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: D}}
   - id: param_Q_nom
     group: parameters
+    claim_kind: input
     claim: "input parameter Q_nom"
     location: "Table 2 (Q_nom); parameter list (Q_max)"
     value: 358.0
@@ -528,6 +622,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: Q_nom}}
   - id: param_C
     group: parameters
+    claim_kind: input
     claim: "input parameter C"
     location: "parameter list (Sec. 7)"
     value: 0.27
@@ -536,6 +631,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: C}}
   - id: param_rho
     group: parameters
+    claim_kind: input
     claim: "input parameter rho"
     location: "parameter list (Sec. 7)"
     value: 980.0
@@ -544,6 +640,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: rho}}
   - id: param_p_u
     group: parameters
+    claim_kind: input
     claim: "input parameter p_u"
     location: "parameter list (Sec. 7)"
     value: 2700000.0
@@ -552,6 +649,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: p_u}}
   - id: param_p_l
     group: parameters
+    claim_kind: input
     claim: "input parameter p_l"
     location: "parameter list (Sec. 7)"
     value: 350000.0
@@ -560,6 +658,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: p_l}}
   - id: param_k
     group: parameters
+    claim_kind: input
     claim: "input parameter k"
     location: "parameter list (Sec. 7); caption of Fig. mu_0U"
     value: 40.0
@@ -568,6 +667,7 @@ claims:
     check: {function: config_value, args: {group: turbine, name: k}}
   - id: param_z
     group: parameters
+    claim_kind: input
     claim: "input parameter z"
     location: "Sec. 5 (governor), text"
     value: 0.002

@@ -16,6 +16,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from hpu.config import load_config
+from hpu.io import write_csv
+from hpu.model.params import derive_generator_parameters, omega_0_from
 from hpu.report.audit import (
     CHECKS,
     STATUSES,
@@ -27,9 +30,6 @@ from hpu.report.audit import (
     tolerance_of,
     within,
 )
-from hpu.config import load_config
-from hpu.io import write_csv
-from hpu.model.params import derive_generator_parameters, omega_0_from
 from hpu.report.tables import derived_parameters
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -140,12 +140,19 @@ def test_manifest_values_match_the_paper_text(manifest):
 def test_manifest_errors_name_the_claim(tmp_path):
     bad = tmp_path / "m.yaml"
     bad.write_text(
-        "claims:\n  - {id: x, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, check: {function: nope}}\n"
+        "claims:\n  - {id: x, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, claim_kind: result,"
+        " check: {function: nope}}\n"
     )
     with pytest.raises(ManifestError, match="claim x: check.function 'nope'"):
         load_manifest(bad)
     bad.write_text("claims:\n  - {id: y, claim: c, value: 1}\n")
     with pytest.raises(ManifestError, match="claim y: missing key 'location'"):
+        load_manifest(bad)
+    bad.write_text(
+        "claims:\n  - {id: z, claim: c, location: l, value: 1, unit: u, tolerance: 0.1, claim_kind: fact,"
+        " check: {function: theta_0}}\n"
+    )
+    with pytest.raises(ManifestError, match="claim z: claim_kind 'fact'"):
         load_manifest(bad)
 
 
@@ -426,8 +433,9 @@ def amplitude(peak: float):
             "amplitude_theta": 10 * amp,
             "max_abs_floquet": 0.9,
             "stable": True,
-            "method": "collocation",
+            "method": "continuation",
             "status": "ok",
+            "deadband": "neglected",
         }
     )
 
@@ -442,6 +450,12 @@ def test_amplitude_peak(manifest, config, tmp_path):
     df.loc[df["gamma"] > 0.88, "status"] = "no convergence"  # failed points are not used
     c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=df)
     assert evaluate(c, config).value <= 0.88
+    # cycles of another reading (deadband respected) or of another method do not make the peak
+    other = amplitude(0.875).assign(amplitude_s=lambda d: d["amplitude_s"] + 1, deadband="respected")
+    brute = amplitude(0.875).assign(amplitude_s=lambda d: d["amplitude_s"] + 1, method="brute_force")
+    c = at(claim(manifest, "amplitude_peak"), tmp_path, amplitude=pd.concat([amplitude(0.888), other, brute]))
+    out = evaluate(c, config)
+    assert out.status == "reproduced" and "24 cycles" in out.reason
 
 
 def test_cycle_stable(manifest, config, tmp_path):
@@ -484,10 +498,56 @@ def test_contract_violation_is_reported_not_fatal(manifest, config, tmp_path):
     assert out.status == "not computed" and "amplitude_s" in out.reason
 
 
-def test_findings_list_only_non_reproduced(real_audit):
-    from hpu.report.audit import findings_tex
+def test_claim_kinds_follow_what_the_check_can_show(manifest):
+    """A check that only reads config.yaml cannot confirm a result of the paper: it is never a result;
+    the claims of the stability and transient analyses are all results."""
+    for c in manifest["claims"]:
+        if c["check"]["function"] == "config_value":
+            assert c["claim_kind"] == "input", c["id"]
+        if c.get("group") in ("stability", "transients"):
+            assert c["claim_kind"] == "result", c["id"]
+        if c["claim_kind"] == "result":
+            assert c["check"].get("inputs"), f"{c['id']}: a result is checked against results files"
 
-    tex = findings_tex(real_audit)
-    assert "30 mHz" in tex  # deviates
-    assert "arccos 0.9 = 25.84" not in tex  # reproduced rows are not findings
-    assert "not computed in this build" in tex
+
+def test_every_slip_is_an_inconsistency_row(manifest, config):
+    """Each slip of the paper named in the manifest is a row of the inconsistencies section."""
+    from hpu.report.inconsistencies import evidence
+
+    rows = set(evidence(config)[0]["id"])
+    slips = {c["slip"] for c in manifest["claims"] if c.get("slip")}
+    assert slips and slips <= rows
+
+
+def test_slips_appear_once_and_out_of_the_score(real_audit, config):
+    """The paper's slips (142.85 truncated, the 142.8 rad/s label, 30 mHz, C, the head) are shown in the
+    inconsistencies table only: not in the score table, not in the transcription table."""
+    from hpu.report.audit import score
+    from hpu.report.audit_tex import audit_tex, transcription_tex
+    from hpu.report.inconsistencies import evidence, evidence_tex
+
+    slips = real_audit[real_audit["slip"].astype(str) != ""]
+    assert set(slips["id"]) >= {"omega_0_rev_per_min", "omega_0_table1", "deadband_mHz", "head_212"}
+    inc = evidence_tex(evidence(config)[0])
+    for needle in ("142.85", "30 mHz", "244.5"):
+        assert needle in inc, needle
+        assert needle not in audit_tex(real_audit) and needle not in transcription_tex(real_audit), needle
+    n_scored = sum(v["total"] for v in score(real_audit).values())
+    kinds = real_audit.loc[real_audit["slip"].astype(str) == "", "claim_kind"]
+    assert n_scored == int(kinds.isin(["result", "derivation"]).sum()) < len(real_audit)
+
+
+@pytest.mark.parametrize(
+    "counts, sentence",
+    [
+        ({"reproduced": 3}, "All three results are reproduced."),
+        ({"reproduced": 1}, "The one result is reproduced."),
+        ({"reproduced": 5, "deviates": 1}, "Of the six results, five are reproduced and one deviates."),
+        ({}, ""),
+    ],
+)
+def test_score_sentence_reads_well_with_zero_counts(counts, sentence):
+    from hpu.report.audit_tex import count_sentence
+
+    full = {s: counts.get(s, 0) for s in STATUSES}
+    assert count_sentence(full, ("result", "results")) == sentence

@@ -11,10 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from hpu.report.audit import figure_index, figure_index_tex, load_manifest
 from hpu.config import load_config
-from hpu.report.inconsistencies import COLUMNS, evidence, evidence_tex
 from hpu.model.params import build_parameters
+from hpu.report.audit import load_manifest
+from hpu.report.audit_tex import figure_index, figure_index_tex
+from hpu.report.inconsistencies import COLUMNS, evidence, evidence_tex
 from hpu.report.provenance import build_date, collect, config_hash, provenance_tex, solver_settings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -171,7 +172,7 @@ def test_provenance_block(config, monkeypatch):
 
 def test_no_hand_typed_numbers_in_report_sections():
     """My sections quote no decimal numbers: they come from macros and generated tables."""
-    for name in ("introduction", "model", "figures_schematic", "findings", "audit", "inconsistencies", "provenance"):
+    for name in ("introduction", "model", "figures_schematic", "audit", "inconsistencies", "provenance"):
         text = (ROOT / "paper" / "sections" / f"{name}.tex").read_text()
         text = re.sub(r"%.*", "", text)
         text = re.sub(r"\\(label|ref|texttt|generated|paperfigure\[[^]]*\]|input)\{[^}]*\}", "", text)

@@ -15,35 +15,21 @@ import numpy as np
 import pandas as pd
 
 from hpu.analysis.balance import generator_torque_printed, generator_torque_st, power, solve_balance
+from hpu.analysis.linear import printed_jacobian
 from hpu.config import parameter_values
+from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
 from hpu.model.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
-from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
-from hpu.report.tex import longtable_head
+from hpu.report.tables import texify
+from hpu.report.tex import longtable_head, macros, num
 
 COLUMNS = ["id", "topic", "location", "paper", "evidence", "numbers"]
 G = 9.80665  # standard gravity [m/s^2]
 
 
 def _g(x: float, digits: int = 4) -> str:
-    from hpu.report.audit import num
-
     return num(x, digits)
-
-
-def jacobian_printed_entries(p, x_st, mu_0: float) -> dict[str, float]:
-    """The paper's j_29, j_39, j_92 evaluated at an equilibrium (Sec. 8).
-
-    j_29 = 2 k Q^3 / (T_J C^2 mu_0^3 omega_0^2), j_39 = -2 S Q^2 / (l rho C^2 mu_0^3),
-    j_92 = 1/T_c.
-    """
-    Q = x_st[2]
-    return {
-        "j_29": 2 * p.k * Q**3 / (p.T_J * p.C**2 * mu_0**3 * p.omega_0**2),
-        "j_39": -2 * p.S * Q**2 / (p.l * p.rho * p.C**2 * mu_0**3),
-        "j_92": 1.0 / p.T_c,
-    }
 
 
 def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
@@ -85,12 +71,14 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     # 2 omega_0 unit
     w_rpm = 2 * math.pi * gen["n_0"] / 60
     n["omega.table"], n["omega.rpm"], n["omega.poles"] = gen["n_0"], w_rpm, 2 * math.pi * gen["f"] / gen["p"]
+    n["omega.rev_per_min"] = 60 * gen["f"] / gen["p"]
     add(
         "omega",
-        "unit of omega_0",
+        "unit and digits of omega_0",
         "Table 1; Secs. 3, 6, 7",
-        "omega_0 = 142.8 rad/s (Table 1); 14.954 rad/s (Sec. 6)",
-        f"2 pi 142.8/60 = {_g(w_rpm, 5)} rad/s = 2 pi f/p = {_g(n['omega.poles'], 5)} rad/s: 142.8 is in rpm",
+        "omega_0 = 142.8 rad/s (Table 1); 14.954 rad/s (Sec. 6); 2 pi 3000/21 = 2 pi 142.85 rad/min (Sec. 3)",
+        f"2 pi 142.8/60 = {_g(w_rpm, 5)} rad/s = 2 pi f/p = {_g(n['omega.poles'], 5)} rad/s: 142.8 is in rpm; "
+        f"3000/21 = {_g(n['omega.rev_per_min'], 6)}, so 142.85 is truncated, not rounded",
     )
 
     # 3 E_r unit
@@ -137,8 +125,10 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     # 6 Jacobian sign conventions
     x_st = steady_state(U, 0.0, sol.mu_0, p)
     J = jacobian(x_st, U, sol.mu_0, pack(p))
-    jp = jacobian_printed_entries(p, x_st, sol.mu_0)
-    ours = {"j_29": J[1, 8], "j_39": J[2, 8], "j_92": J[8, 1]}
+    Jp = printed_jacobian(x_st, U, sol.mu_0, p)
+    entries = {"j_29": (1, 8), "j_39": (2, 8), "j_92": (8, 1)}  # 0-based rows/columns of the printed j_ik
+    jp = {k: Jp[ij] for k, ij in entries.items()}
+    ours = {k: J[ij] for k, ij in entries.items()}
     for k in ours:
         n[f"jac.{k}.paper"], n[f"jac.{k}.ours"] = jp[k], ours[k]
     ratios = ", ".join(f"{k}: {_g(ours[k] / jp[k], 4)}" for k in ours)
@@ -300,7 +290,6 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
 
 def evidence_tex(df: pd.DataFrame) -> str:
     """The evidence table as a ``longtable``: inconsistency, where, the paper says, evidence."""
-    from hpu.report.audit import _esc
 
     head = r"\textbf{\#} & \textbf{inconsistency} & \textbf{the paper says} & \textbf{evidence (our computation)} \\"
     lines = longtable_head(
@@ -311,14 +300,13 @@ def evidence_tex(df: pd.DataFrame) -> str:
         head,
     )
     for i, (_, r) in enumerate(df.iterrows(), start=1):
-        topic = rf"{_esc(r['topic'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
-        lines.append(f"{i} & {topic} & {_esc(r['paper'])} & {_esc(r['evidence'])}" + r" \\")
+        topic = rf"{texify(r['topic'])} {{\scriptsize\color{{black!60}}({texify(r['location'])})}}"
+        lines.append(f"{i} & {topic} & {texify(r['paper'])} & {texify(r['evidence'])}" + r" \\")
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"
 
 
 def evidence_macros(numbers: dict[str, float]) -> str:
     """``\\hpuIncPenstockTable`` ... for every number behind the evidence table."""
-    from hpu.report.tex import macros
 
     return macros({f"inc_{k}": v for k, v in numbers.items()})

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
 import pandas as pd
 
 _TEX_SPECIAL = {
@@ -45,9 +46,36 @@ def fmt(x, digits: int = 4) -> str:
         return "0"
     exp = int(math.floor(math.log10(abs(x))))
     if -3 <= exp < 6:
-        return f"{x:.{max(digits - 1 - exp, 0)}f}"
+        return _unpad(f"{x:.{max(digits - 1 - exp, 0)}f}", x)
     mant = x / 10**exp
-    return f"{mant:.{digits - 1}f}\\times 10^{{{exp}}}"
+    text = _unpad(f"{mant:.{digits - 1}f}", mant)
+    return f"{text}\\times 10^{{{exp}}}" if text != "1" else f"10^{{{exp}}}"
+
+
+def _unpad(text: str, x: float) -> str:
+    """Drop trailing zeros that carry no information: only where the number is exactly what the
+    shorter text says (a setting such as 1e-4 or 0.05; a rounded 0.99996 stays 1.0000)."""
+    if "." not in text:
+        return text
+    short = text.rstrip("0").rstrip(".")
+    return short if math.isclose(float(short), x, rel_tol=1e-12, abs_tol=0.0) else text
+
+
+def num(x: float, digits: int = 4) -> str:
+    """A number for the audit table: ``digits`` significant digits, trailing zeros dropped."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "--"
+    if isinstance(x, (bool, np.bool_)):
+        return "yes" if x else "no"
+    x = float(x)
+    if x == 0:
+        return "0"
+    exp = int(math.floor(math.log10(abs(x))))
+    if -3 <= exp < 6:
+        text = f"{x:.{max(digits - 1 - exp, 0)}f}"
+        return text.rstrip("0").rstrip(".") if "." in text else text
+    mant = f"{x / 10**exp:.{digits - 1}f}".rstrip("0").rstrip(".")
+    return f"{mant}e{exp}"
 
 
 def macro_name(name: str) -> str:

@@ -23,7 +23,8 @@ rule audit:
         csv=f"{RESULTS}/reproduction.csv",
         tex=f"{TEX}/audit_table.tex",
         macros=f"{TEX}/macros_audit.tex",
-        findings=f"{TEX}/findings.tex",
+        transcription=f"{TEX}/transcription_table.tex",
+        claims=f"{TEX}/claims_table.tex",
     log:
         f"{RESULTS}/logs/audit.log",
     params:
@@ -87,7 +88,8 @@ REPORT_INPUTS.extend(
     for name in (
         "audit_table",
         "macros_audit",
-        "findings",
+        "transcription_table",
+        "claims_table",
         "figure_index",
         "inconsistencies_table",
         "macros_inconsistencies",

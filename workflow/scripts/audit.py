@@ -1,16 +1,15 @@
-"""Evaluate the published-values manifest against the results; write the audit CSV, table and macros."""
+"""Evaluate the published-values manifest against the results; write the audit CSV, tables and macros."""
 
-from hpu.report.audit import audit_macros, audit_tex, findings_tex, load_manifest, run_audit
 from hpu.io import write_csv, write_text
+from hpu.report.audit import load_manifest, require_all, run_audit
+from hpu.report.audit_tex import audit_macros, audit_tex, claims_tex, transcription_tex
 from hpu.workflow import script_config
 
-cfg = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
+cfg, out = script_config(snakemake), snakemake.output  # noqa: F821 (injected by Snakemake)
 manifest = load_manifest(snakemake.input.manifest)  # noqa: F821
-df = run_audit(manifest, cfg)
-missing = df[df["status"] == "not computed"]
-if cfg["analysis"]["audit"]["require_all"] and len(missing):
-    raise SystemExit(f"analysis.audit.require_all: {len(missing)} claim(s) not computed: {', '.join(missing['id'])}")
-write_csv(df, snakemake.output.csv)  # noqa: F821
-write_text(audit_tex(df), snakemake.output.tex)  # noqa: F821
-write_text(audit_macros(df, manifest), snakemake.output.macros)  # noqa: F821
-write_text(findings_tex(df), snakemake.output.findings)  # noqa: F821
+df = require_all(run_audit(manifest, cfg), cfg["analysis"]["audit"]["require_all"])
+write_csv(df, out.csv)
+write_text(audit_tex(df), out.tex)
+write_text(transcription_tex(df), out.transcription)
+write_text(claims_tex(df, manifest), out.claims)
+write_text(audit_macros(df, manifest), out.macros)

@@ -1,7 +1,8 @@
 """The index of the paper's 18 figures (manifest `figures`), with the status of each in this build."""
 
-from hpu.report.audit import figure_index, figure_index_tex, load_manifest
 from hpu.io import write_csv, write_text
+from hpu.report.audit import load_manifest
+from hpu.report.audit_tex import figure_index, figure_index_tex
 from hpu.workflow import script_config
 
 script_config(snakemake)  # noqa: F821 (injected by Snakemake)

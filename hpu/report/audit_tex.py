@@ -1,0 +1,239 @@
+"""The reproduction audit as LaTeX: the score, the table of scientific claims, the audit table of
+results and derivations, the transcription checks (inputs and context), the figure index.
+
+Every count reaches the report through a macro, and a count of zero gives no phrase
+(:func:`count_sentence`), so that the text never says "0 claims deviate".
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from hpu.report.audit import STATUSES, score, scored, summary
+from hpu.report.tables import SYMBOLS, texify
+from hpu.report.tex import longtable_head, macro_name, macros
+
+STATUS_TEX = {
+    "reproduced": r"\textcolor{green!45!black}{reproduced}",
+    "depends on reading": r"\textcolor{orange!85!black}{depends on reading}",
+    "deviates": r"\textcolor{red!70!black}{deviates}",
+    "not computed": r"\textcolor{black!55}{not computed}",
+}
+#: the status as a predicate of a sentence, singular and plural
+_PREDICATE = {
+    "reproduced": ("is reproduced", "are reproduced"),
+    "depends on reading": ("holds only under a particular reading", "hold only under a particular reading"),
+    "deviates": ("deviates", "deviate"),
+    "not computed": ("is not computed in this build", "are not computed in this build"),
+}
+_NUMBER_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+                 "eleven", "twelve")  # fmt: skip
+
+
+def _esc(text: str) -> str:
+    """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.report.tables.texify`)."""
+    return texify(str(text))
+
+
+def count_word(n: int) -> str:
+    """A count in words up to twelve (as a journal prints it), in digits above."""
+    return _NUMBER_WORDS[n] if 0 <= n < len(_NUMBER_WORDS) else str(n)
+
+
+def count_sentence(counts: dict[str, int], noun: tuple[str, str]) -> str:
+    """``Of the 14 results, 5 are reproduced, 3 hold only under a particular reading and 6 deviate.``
+
+    ``noun`` is (singular, plural). Statuses with a count of zero are left out; with no claim
+    at all the sentence is empty.
+    """
+    total = sum(counts.get(s, 0) for s in STATUSES)
+    if total == 0:
+        return ""
+    parts = [f"{count_word(counts[s])} {_PREDICATE[s][counts[s] != 1]}" for s in STATUSES if counts.get(s, 0)]
+    if len(parts) == 1 and total == 1:
+        return f"The one {noun[0]} {_PREDICATE[next(s for s in STATUSES if counts.get(s))][0]}."
+    if len(parts) == 1:
+        return f"All {count_word(total)} {noun[1]} {parts[0].split(' ', 1)[1]}."
+    body = ", ".join(parts[:-1]) + " and " + parts[-1]
+    return f"Of the {count_word(total)} {noun[1]}, {body}."
+
+
+def _row(cells: list[str]) -> str:
+    return "{}" + " & ".join(cells) + r" \\"
+
+
+def _audit_longtable(rows: pd.DataFrame, caption: str, label: str) -> list[str]:
+    head = (
+        r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
+        r"\textbf{reason} \\"
+    )
+    lines = longtable_head((0.235, 0.105, 0.10, 0.075, 0.11, 0.275), caption, label, head)
+    group = None
+    for _, r in rows.iterrows():
+        if r["group"] != group:
+            group = r["group"]
+            lines.append(rf"\multicolumn{{6}}{{@{{}}l}}{{\emph{{{_esc(group)}}}}} \\")
+        claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
+        unit = "" if r["unit"] in ("-", "1", "gamma") else rf" {{\scriptsize {_esc(r['unit'])}}}"
+        lines.append(
+            _row(
+                [
+                    claim,
+                    _esc(r["published"]) + unit,
+                    _esc(r["ours"]),
+                    _esc(r["tolerance"]),
+                    STATUS_TEX[r["status"]],
+                    _esc(r["reason"]),
+                ]
+            )
+        )
+    return lines
+
+
+def audit_tex(df: pd.DataFrame) -> str:
+    """The scored claims (results, then derivations; no slip of the paper) as a ``longtable``."""
+    rows = pd.concat([scored(df, "result"), scored(df, "derivation")])
+    lines = _audit_longtable(
+        rows,
+        r"The score: every result and derivation of the paper against ours (the paper's slips are in "
+        r"Table~\ref{tab:inconsistencies}, the transcription checks in Table~\ref{tab:transcription}).",
+        "tab:audit",
+    )
+    lines.append(r"\end{longtable}")
+    return "\n".join(lines) + "\n"
+
+
+def transcription_tex(df: pd.DataFrame) -> str:
+    """The transcription checks (inputs and context claims; no slip) as a ``longtable``.
+
+    The inputs that config.yaml holds as printed are collapsed into one line.
+    """
+    rows = df[df["claim_kind"].isin(("input", "context")) & (df["slip"].fillna("").astype(str) == "")]
+    plain = rows[rows["id"].str.startswith("param_") & (rows["status"] == "reproduced")]
+    rest = rows.drop(plain.index)
+    lines = _audit_longtable(
+        rest,
+        r"Transcription checks: the printed inputs and the field facts the paper quotes (not part of the score).",
+        "tab:transcription",
+    )
+    if len(plain):
+        names = ", ".join(SYMBOLS.get(i[len("param_") :], _esc(i[len("param_") :])) for i in plain["id"])
+        lines.append(r"\multicolumn{6}{@{}l}{\emph{printed inputs}} \\")
+        lines.append(
+            rf"{count_word(len(plain)).capitalize()} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
+            r"\texttt{config.yaml} holds the printed value \\"
+        )
+    lines.append(r"\end{longtable}")
+    return "\n".join(lines) + "\n"
+
+
+def claims_tex(df: pd.DataFrame, manifest: dict) -> str:
+    """The one-page table of the paper's scientific claims (the ``result`` claims): the claim, our
+    verdict, the conditions it holds under and where the evidence is (manifest keys
+    ``conditions`` and ``evidence``, a report label such as ``sec:local`` or ``tab:hopf``)."""
+    by_id = {c["id"]: c for c in manifest["claims"]}
+    lines = [
+        r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.30\linewidth}"
+        r">{\raggedright\arraybackslash}p{0.13\linewidth}"
+        r">{\raggedright\arraybackslash}p{0.39\linewidth}"
+        r">{\raggedright\arraybackslash}p{0.10\linewidth}@{}}",
+        r"\toprule",
+        r"claim of the paper & verdict & conditions & evidence \\",
+        r"\midrule",
+    ]
+    for _, r in scored(df, "result").iterrows():
+        c = by_id[r["id"]]
+        ev = ", ".join(_pointer(e) for e in _as_list(c.get("evidence")))
+        lines.append(
+            _row(
+                [
+                    _esc(r["claim"]),
+                    STATUS_TEX[r["status"]],
+                    c["conditions"] if "conditions" in c else _esc(r["reason"]),
+                    ev,
+                ]
+            )
+        )
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
+
+
+def _as_list(x) -> list:
+    return [] if x is None else (x if isinstance(x, list) else [x])
+
+
+def _pointer(label: str) -> str:
+    """A reference to the report's own section, table or figure (``sec:local`` -> §5.2)."""
+    kind = label.split(":", 1)[0]
+    word = {"sec": r"\S", "tab": "Tab.~", "fig": "Fig.~"}[kind]
+    return rf"{word}\ref{{{label}}}"
+
+
+def audit_macros(df: pd.DataFrame, manifest: dict) -> str:
+    """Macros for the report: the score, status counts, and the published and our value of every claim.
+
+    ``\\hpuScoreResultSentence`` and ``\\hpuScoreDerivationSentence`` are sentences of the
+    score; ``\\hpuScoreResultReproduced`` ... the counts; ``\\hpuAuditTotal`` all claims,
+    ``\\hpuAuditTranscription`` the inputs and context, ``\\hpuAuditSlips`` the slips of
+    the paper. For a claim ``interval_lsq_rh``: ``\\hpuPubIntervalLsqRh`` (published),
+    ``\\hpuOursIntervalLsqRh`` and its verdict ``\\hpuStatusIntervalLsqRh``.
+    """
+    values: dict[str, object] = {f"audit_{s}": n for s, n in summary(df).items()}
+    values["audit_total"] = len(df)
+    sc = score(df)
+    for kind, counts in sc.items():
+        for s, n in counts.items():
+            values[f"score_{kind}_{s}"] = n
+    nouns = {"result": ("result of the paper", "results of the paper"),
+             "derivation": ("derived number", "derived numbers")}  # fmt: skip
+    text = {f"score_{k}_sentence": count_sentence(sc[k], nouns[k]) for k in sc}
+    slip = df["slip"].fillna("").astype(str) != ""
+    values["audit_slips"] = int(slip.sum())
+    values["audit_transcription"] = int((df["claim_kind"].isin(("input", "context")) & ~slip).sum())
+    for _, r in df.iterrows():
+        values[f"pub_{r['id']}"] = str(r["published"])
+        values[f"ours_{r['id']}"] = str(r["ours"])
+        values[f"status_{r['id']}"] = str(r["status"])  # the verdict, for prose that quotes it
+    sentences = "".join(rf"\newcommand{{\{macro_name(k)}}}{{{v}}}" + "\n" for k, v in text.items())
+    return macros(values) + sentences
+
+
+def figure_index(manifest: dict, available: set[str]) -> pd.DataFrame:
+    """The 18 figure slots: label, section, caption, status (regenerated / redrawn / not regenerable / not in
+    this build) and the reason or the stage that makes it."""
+    rows = []
+    for f in manifest["figures"]:
+        kind = f["kind"]
+        if kind == "regenerated" and f["label"] not in available:
+            status, note = "not in this build", f"made by the {f['source']} stage, which this build lacks"
+        else:
+            status = kind
+            note = f.get("reason") or f"from results files of the {f['source']} stage"
+        rows.append(
+            {
+                "label": f["label"],
+                "section": f["section"],
+                "caption": f["caption"],
+                "status": status,
+                "note": note,
+                "source": f["source"],
+            }
+        )
+    return pd.DataFrame(rows, columns=["label", "section", "caption", "status", "note", "source"])
+
+
+def figure_index_tex(df: pd.DataFrame) -> str:
+    """The figure index as a ``longtable``; the label links to the report's figure ``fig:<label>`` if present."""
+    head = r"\textbf{label} & \textbf{sec.} & \textbf{caption in the paper} & \textbf{status} & \textbf{how / why} \\"
+    lines = longtable_head(
+        (0.17, 0.04, 0.31, 0.11, 0.26), r"The 18 figures of the paper, by label.", "tab:figures", head
+    )
+    for _, r in df.iterrows():
+        label = rf"\hpufigref{{{r['label']}}}{{\texttt{{\footnotesize {r['label'].replace('_', chr(92) + '_')}}}}}"
+        lines.append(
+            "{}"
+            + " & ".join([label, _esc(r["section"]), _esc(r["caption"]), _esc(r["status"]), _esc(r["note"])])
+            + r" \\"
+        )
+    lines.append(r"\end{longtable}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,373 @@
+"""The audit's checks on the results files of the analysis stages (stability, transients, cycles).
+
+Results-file contracts
+----------------------
+The checks need only these columns (other columns are ignored). A ``status`` column, where
+present, selects the rows with ``status == "ok"``. Where a file holds several readings,
+:func:`default_rows` keeps the configured one (a ``default`` column, or the reading columns
+``flux``/``reading_flux`` ..., ``variant``, ``T_c``, ``sigma`` matched against the config).
+The paths are the manifest's; the columns are those the stages wrote when this was written.
+
+``results/tables/derived_parameters.csv``
+    name, computed (``hpu.report.tables.derived_parameters``).
+``results/stability/hopf_points.csv``
+    gamma (one row per Hopf point), l1 (first Lyapunov coefficient).
+``results/stability/readings_map.csv``
+    method, gamma_1, gamma_2 (NaN if no interval), verdict (``all_unstable`` ...) or
+    all_unstable (bool), the reading columns; ``where`` in the manifest selects point/method.
+``results/stability/equilibria.csv``
+    gamma, theta, stability (stable/unstable) or stable (bool).
+``results/balance/balance.csv``
+    gamma, mu_0, saturated (empty, ``mu_min`` or ``mu_max``).
+``results/transients/stability_test.csv``
+    gamma, a boolean column named by ``args.column`` (e.g. grows_after_100s), deadband.
+``results/transients/scenario_summary.csv``
+    phase (A | B | C), gamma, a column named by ``args.column`` (settled: equilibrium |
+    oscillation | ...), optional operating (bool) and equilibrium_theta.
+``results/cycles/hidden_search.csv``
+    gamma, class or classification (``self-excited`` | ``hidden`` | ...).
+``results/cycles/amplitude.csv``
+    gamma, period, amplitude_s, amplitude_theta, max_abs_floquet, stable, method, status.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from hpu.io import ResultsFileError, read_table
+from hpu.report.checks import (
+    Outcome,
+    _bool,
+    _interval_outcome,
+    _numeric,
+    _ok_rows,
+    _stable_flags,
+    _where,
+    default_rows,
+    tolerance_of,
+    within,
+)
+from hpu.report.tex import num
+
+
+def check_hopf_interval(claim, inputs, config) -> Outcome:
+    """The instability interval of theta_0 from the Hopf points of the default reading."""
+    df = _ok_rows(read_table(inputs["hopf"], required=("gamma",)))
+    g = np.sort(df["gamma"].to_numpy(dtype=float))
+    if g.size < 2:
+        return Outcome("no interval", "deviates", f"{g.size} Hopf point(s) under the default reading", float("nan"))
+    return _interval_outcome(
+        claim, g[0], g[-1], bool(claim.get("calibrated")), f"{g.size} Hopf points, default reading"
+    )
+
+
+def check_hopf_supercritical(claim, inputs, config) -> Outcome:
+    """'a small stable limit cycle is born': every Hopf point supercritical (l1 < 0)."""
+    df = _ok_rows(read_table(inputs["hopf"], required=("gamma", "l1")))
+    l1 = df["l1"].to_numpy(dtype=float)
+    n_sup = int(np.sum(l1 < 0))
+    text = f"{n_sup} of {l1.size} supercritical"
+    ok = l1.size > 0 and n_sup == l1.size
+    return Outcome(text, "reproduced" if ok else "deviates", "sign of the first Lyapunov coefficient l1", float(n_sup))
+
+
+def _readings(claim, inputs):
+    df = _ok_rows(read_table(inputs["readings"], required=("method", "gamma_1", "gamma_2")))
+    where = claim["check"].get("args", {}).get("where")
+    df = _where(df, where)
+    if df.empty:
+        raise ResultsFileError(f"readings_map has no rows for {claim['check'].get('args', {}).get('where')}")
+    skip = {
+        "method",
+        "default",
+        "gamma_1",
+        "gamma_2",
+        "all_unstable",
+        "status",
+        "reason",
+        "verdict",
+        "n_intervals",
+        "intervals",
+        "max_alpha",
+        "gamma_at_max_alpha",
+        "omega_at_max_alpha",
+        "n_gamma",
+        "n_failed",
+        "case",
+    }
+    return df, [c for c in df.columns if c not in skip]
+
+
+def _selection(df: pd.DataFrame, claim) -> str:
+    """'the 1440 map rows at point = printed_mg, ...': which part of the readings map a count is over."""
+    where = claim["check"].get("args", {}).get("where") or {}
+    what = (
+        "; ".join(f"{k} = {f'one of {len(v)}' if isinstance(v, list) and len(v) > 2 else v}" for k, v in where.items())
+        .replace("[", "")
+        .replace("]", "")
+        .replace("'", "")
+    )
+    return f"the {len(df)} map rows with {what}" if what else f"the {len(df)} map rows"
+
+
+def _describe(row, cols) -> str:
+    return ", ".join(f"{c}={row[c]}" for c in cols)
+
+
+def check_readings_interval(claim, inputs, config) -> Outcome:
+    """An instability interval over the readings map (``args: {where: {column: value(s)}}``).
+
+    Reproduced if the default reading's row gives it; depends on reading if another row does.
+    """
+    df, cols = _readings(claim, inputs)
+    pub = claim["value"]
+    t0, t1 = tolerance_of(claim, 0), tolerance_of(claim, 1)
+
+    def hit(r):
+        return within(float(pub[0]), float(r["gamma_1"]), t0) and within(float(pub[1]), float(r["gamma_2"]), t1)
+
+    default = default_rows(df, config)
+    hits = df[df.apply(hit, axis=1)] if len(df) else df
+    if len(default):
+        d = default.iloc[0]
+        g1, g2 = float(d["gamma_1"]), float(d["gamma_2"])
+        text = f"[{num(g1, 4)}, {num(g2, 4)}]" if np.isfinite(g1) else "no interval"
+        if hit(d):
+            if claim.get("calibrated"):
+                return Outcome(
+                    text,
+                    "depends on reading",
+                    "default reading; within tolerance because T_c, sigma were calibrated to it",
+                    g2 - g1,
+                )
+            return Outcome(text, "reproduced", "default reading", g2 - g1)
+    else:
+        text, g1, g2 = "default not in map", float("nan"), float("nan")
+    if len(hits):
+        h = hits.iloc[0]
+        return Outcome(
+            f"[{num(h['gamma_1'], 4)}, {num(h['gamma_2'], 4)}]" if not len(default) else text,
+            "depends on reading",
+            f"{len(hits)} of {_selection(df, claim)}, e.g. {_describe(h, cols)}",
+            g2 - g1,
+        )
+    # ours is the nearest row of the configured reading (one per evaluation point), so that the
+    # audit quotes the configuration the report's text uses; the nearest of all rows is in the reason
+    pool = default if len(default) else df
+    dist = np.maximum(
+        np.abs(pool["gamma_1"].astype(float) - float(pub[0])), np.abs(pool["gamma_2"].astype(float) - float(pub[1]))
+    )
+    if dist.notna().any():
+        n = pool.loc[dist.idxmin()]
+        return Outcome(
+            f"[{num(n['gamma_1'], 4)}, {num(n['gamma_2'], 4)}]",
+            "deviates",
+            f"none of {_selection(df, claim)} within tolerance; nearest"
+            + (" of the configured reading" if len(default) else "")
+            + f": {_describe(n, cols)}",
+            float(n["gamma_2"]) - float(n["gamma_1"]),
+        )
+    return Outcome(text, "deviates", f"none of {_selection(df, claim)} gives it", g2 - g1)
+
+
+def check_readings_all_unstable(claim, inputs, config) -> Outcome:
+    """'all equilibria unstable for all gamma': ``all_unstable`` (bool) or ``verdict == all_unstable``."""
+    df, cols = _readings(claim, inputs)
+    if "all_unstable" in df.columns:
+        flag = _bool(df["all_unstable"])
+    elif "verdict" in df.columns:
+        flag = df["verdict"].astype(str) == "all_unstable"
+    else:
+        raise ResultsFileError("readings_map lacks 'all_unstable' and 'verdict'")
+    default = default_rows(df, config)
+    if len(default) and bool(flag[default.index].iloc[0]):
+        return Outcome("all unstable", "reproduced", "default reading", 1.0)
+    verdicts = ", ".join(sorted(set(df["verdict"].astype(str)))) if "verdict" in df.columns else ""
+    if flag.any():
+        return Outcome(
+            "not all unstable",
+            "depends on reading",
+            f"{int(flag.sum())} of {_selection(df, claim)}, e.g. {_describe(df[flag].iloc[0], cols)}",
+            0.0,
+        )
+    return Outcome(
+        "not all unstable", "deviates", f"none of {_selection(df, claim)} ({verdicts})".replace(" ()", ""), 0.0
+    )
+
+
+def check_transient_interval(claim, inputs, config) -> Outcome:
+    """The instability interval of the 1000 s transient test.
+
+    ``args: {where: {...}, column: <bool column, default 'unstable'>}``: the gammas whose
+    trajectory leaves the neighbourhood.
+    """
+    a = claim["check"].get("args", {})
+    col = a.get("column", "unstable")
+    df = default_rows(_where(_ok_rows(read_table(inputs["scan"], required=("gamma", col))), a.get("where")), config)
+    g = df["gamma"].to_numpy(dtype=float)[_bool(df[col]).to_numpy()]
+    if g.size == 0:
+        return Outcome("stable", "deviates", f"no gamma of {len(df)} leaves the neighbourhood", float("nan"))
+    return _interval_outcome(
+        claim, g.min(), g.max(), bool(claim.get("calibrated")), f"{len(df)} gammas scanned ({col})"
+    )
+
+
+def _equilibria(inputs, config):
+    df = _ok_rows(read_table(inputs["equilibria"], required=("gamma", "theta")))
+    return default_rows(df, config)
+
+
+def check_equilibria_count(claim, inputs, config) -> Outcome:
+    """'0, 1, 2, 3 or 4 equilibria on [0, 2 pi)': the counts per gamma lie in the published set."""
+    df = _equilibria(inputs, config)
+    counts = df.groupby("gamma").size()
+    allowed = set(int(v) for v in claim["value"])
+    seen = sorted(set(int(c) for c in counts))
+    text = "counts " + ", ".join(str(c) for c in seen)
+    ok = len(seen) > 0 and set(seen) <= allowed
+    return Outcome(text, "reproduced" if ok else "deviates", f"over {len(counts)} gammas", float(max(seen, default=0)))
+
+
+def check_other_equilibria_unstable(claim, inputs, config) -> Outcome:
+    """'the rest three equilibria are always unstable': all but the one nearest theta_0 are unstable."""
+    df = _equilibria(inputs, config)
+    theta_0 = math.acos(config["parameters"]["generator"]["cos_theta_0"]["value"])
+    n_other = n_stable = 0
+    for _, grp in df.groupby("gamma"):
+        dist = np.abs(np.angle(np.exp(1j * (grp["theta"].to_numpy(dtype=float) - theta_0))))
+        others = grp.iloc[np.argsort(dist)[1:]]
+        n_other += len(others)
+        n_stable += int(_stable_flags(others).sum())
+    ok = n_stable == 0 and n_other > 0
+    return Outcome(
+        f"{n_stable} of {n_other} stable",
+        "reproduced" if ok else "deviates",
+        "equilibria other than the one nearest theta_0",
+        float(n_stable),
+    )
+
+
+def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
+    """'for the allowed U, mu_0(U) does not saturate' on ``args: {gamma_min, gamma_max}``."""
+    a = claim["check"]["args"]
+    df = _ok_rows(read_table(inputs["mu_0"], required=("gamma", "mu_0", "saturated")))
+    sel = df[(df["gamma"] >= a["gamma_min"] - 1e-12) & (df["gamma"] <= a["gamma_max"] + 1e-12)]
+    sat = sel["saturated"].fillna("").astype(str).str.strip()
+    n_sat = int((sat != "").sum())
+    rng = f"mu_0 in [{num(sel['mu_0'].min(), 3)}, {num(sel['mu_0'].max(), 3)}]" if len(sel) else "no rows"
+    ok = len(sel) > 0 and n_sat == 0
+    return Outcome(
+        f"{n_sat} of {len(sel)} saturated",
+        "reproduced" if ok else "deviates",
+        f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}",
+        float(n_sat),
+    )
+
+
+#: words of the transient stage for what a trajectory does, mapped to the paper's outcomes
+OUTCOME_WORDS = {
+    "equilibrium": "equilibrium",
+    "stable": "equilibrium",
+    "cycle": "cycle",
+    "oscillation": "cycle",
+    "limit cycle": "cycle",
+}
+
+
+def check_scenario_outcome(claim, inputs, config) -> Outcome:
+    """The outcome of one phase of the A -> B -> C scenario (``args: {phase, column}``).
+
+    ``column`` (default ``outcome``; the transient stage writes ``settled``) holds
+    equilibrium / oscillation / ...; with an ``operating`` column an equilibrium must be the
+    operating one (the paper: "the equilibrium state, which corresponds to operating mode").
+    """
+    a = claim["check"]["args"]
+    col = a.get("column", "outcome")
+    df = read_table(inputs["scenario"], required=("phase", col))
+    rows = df[df["phase"].astype(str) == a["phase"]]
+    if rows.empty:
+        raise ResultsFileError(f"scenario file has no phase {a['phase']!r}")
+    r = rows.iloc[0]
+    word = str(r[col])
+    outcome = OUTCOME_WORDS.get(word, word)
+    extra = f" at gamma = {num(r['gamma'], 3)}" if "gamma" in rows.columns else ""
+    if (
+        outcome == "equilibrium"
+        and "operating" in rows.columns
+        and not bool(_bool(pd.Series([r["operating"]])).iloc[0])
+    ):
+        theta = f" theta = {num(r['equilibrium_theta'], 4)}" if "equilibrium_theta" in rows.columns else ""
+        return Outcome(
+            "other equilibrium",
+            "deviates",
+            f"phase {a['phase']}{extra}: settles on a non-operating equilibrium{theta}",
+            0.0,
+        )
+    ok = outcome == str(claim["value"])
+    return Outcome(word, "reproduced" if ok else "deviates", f"phase {a['phase']}{extra}", float(ok))
+
+
+def check_amplitude_peak(claim, inputs, config) -> Outcome:
+    """The gamma of the largest oscillation amplitude (``args: {column}``, default amplitude_s)."""
+    a = claim["check"].get("args", {})
+    col = a.get("column", "amplitude_s")
+    df = default_rows(
+        _where(_ok_rows(read_table(inputs["amplitude"], required=("gamma", col))), a.get("where")), config
+    )
+    df = df[np.isfinite(df[col].to_numpy(dtype=float))]
+    if df.empty:
+        return Outcome("no cycles", "deviates", "no computed cycle", float("nan"))
+    peak = float(df.loc[df[col].astype(float).idxmax(), "gamma"])
+    return _numeric(
+        claim,
+        peak,
+        reason_ok=f"argmax of {col} over the {len(df)} cycles of the default reading",
+        reason_bad=f"argmax of {col} over the {len(df)} cycles of the default reading",
+    )
+
+
+def check_cycle_stable(claim, inputs, config) -> Outcome:
+    """'stable limit cycle' at ``args: {gamma}``: the nearest computed cycle is orbitally stable."""
+    a = claim["check"].get("args", {})
+    df = _ok_rows(read_table(inputs["amplitude"], required=("gamma", "stable", "max_abs_floquet")))
+    df = default_rows(_where(df, a.get("where")), config)
+    if df.empty:
+        return Outcome("no cycles", "deviates", "no computed cycle", float("nan"))
+    g = claim["check"]["args"]["gamma"]
+    row = df.iloc[int(np.argmin(np.abs(df["gamma"].to_numpy(dtype=float) - g)))]
+    stable = bool(_bool(pd.Series([row["stable"]])).iloc[0])
+    return Outcome(
+        "stable" if stable else "unstable",
+        "reproduced" if stable == bool(claim["value"]) else "deviates",
+        f"gamma = {num(row['gamma'], 4)}, max |Floquet| = {num(row['max_abs_floquet'], 6)}",
+        float(stable),
+    )
+
+
+def check_no_hidden(claim, inputs, config) -> Outcome:
+    """'hidden oscillations are not found numerically'.
+
+    With a ``classification`` column: no row says ``hidden``. Otherwise (the transient
+    stage's search) an oscillation is hidden by the paper's definition when it is reached
+    while the operating equilibrium is locally stable (``operating_locally_stable``) and
+    the run ends in an oscillation (``settled``).
+    """
+    df = _ok_rows(read_table(inputs["attractors"], required=("gamma",)))
+    cls = next((c for c in ("classification", "class") if c in df.columns), None)
+    if cls:
+        hidden = df[cls].astype(str) == "hidden"
+    elif {"operating_locally_stable", "settled"} <= set(df.columns):
+        hidden = _bool(df["operating_locally_stable"]) & (df["settled"].astype(str).map(OUTCOME_WORDS) == "cycle")
+    else:
+        raise ResultsFileError("attractors file lacks 'classification'/'class' (or operating_locally_stable + settled)")
+    n_hidden = int(hidden.sum())
+    where = f" at gamma = {num(df.loc[hidden, 'gamma'].iloc[0], 4)}" if n_hidden else ""
+    return Outcome(
+        f"{n_hidden} hidden",
+        "reproduced" if n_hidden == 0 else "deviates",
+        f"{len(df)} searches{where}",
+        float(n_hidden),
+    )

@@ -1,0 +1,124 @@
+"""The published-values manifest (``paper/published.yaml`` in the repository): reading and checking it.
+
+Each claim has an id, the claim's text, its location in the paper, the published value,
+unit and tolerance, a ``claim_kind`` (:data:`CLAIM_KINDS`) and the check that computes ours
+(``check.function``, a name in :data:`CHECKS`). A claim may name, with ``slip``, the row of
+the paper's inconsistencies (:mod:`hpu.report.inconsistencies`) that explains it; such a claim
+is shown there, once, and left out of the score. The path of the manifest is always an
+argument: this package does not know where the repository keeps it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import yaml
+
+from hpu.report import checks as _p
+from hpu.report import checks_results as _r
+from hpu.report.tex import num
+
+#: what a claim is (issue of the score: only results and derivations count)
+CLAIM_KINDS = {
+    "result": "what the paper's analysis concludes (intervals, equilibria, stability, cycles, the amplitude peak)",
+    "derivation": "a number the paper derives from its printed inputs (x_ad, r_rd, omega_0 ...)",
+    "input": "a transcribed value (a printed parameter)",
+    "context": "a field fact the model does not produce (475 MW at a 212 m head, from the accident act)",
+}
+#: the kinds that make the score
+SCORED_KINDS = ("result", "derivation")
+
+#: manifest name of a check -> the check function
+CHECKS: dict[str, Callable] = {
+    "config_value": _p.check_config_value,
+    "derived_parameter": _p.check_derived_parameter,
+    "omega_0": _p.check_omega_0,
+    "theta_0": _p.check_theta_0,
+    "deadband_frequency": _p.check_deadband_frequency,
+    "penstock_area": _p.check_penstock_area,
+    "C_from_S": _p.check_C_from_S,
+    "head_from_pressures": _p.check_head_from_pressures,
+    "penstock_length": _p.check_penstock_length,
+    "operating_power": _p.check_operating_power,
+    "hopf_interval": _r.check_hopf_interval,
+    "hopf_supercritical": _r.check_hopf_supercritical,
+    "readings_interval": _r.check_readings_interval,
+    "readings_all_unstable": _r.check_readings_all_unstable,
+    "transient_interval": _r.check_transient_interval,
+    "equilibria_count": _r.check_equilibria_count,
+    "other_equilibria_unstable": _r.check_other_equilibria_unstable,
+    "mu0_not_saturated": _r.check_mu0_not_saturated,
+    "scenario_outcome": _r.check_scenario_outcome,
+    "amplitude_peak": _r.check_amplitude_peak,
+    "cycle_stable": _r.check_cycle_stable,
+    "no_hidden": _r.check_no_hidden,
+}
+
+REQUIRED_KEYS = ("id", "claim", "location", "value", "unit", "tolerance", "claim_kind", "check")
+
+
+class ManifestError(ValueError):
+    """The published-values manifest is malformed (names the claim and the key)."""
+
+
+def load_manifest(path: str | Path) -> dict:
+    """Read and check the manifest at ``path``: every claim has the keys of :data:`REQUIRED_KEYS`,
+    a unique id, a claim kind of :data:`CLAIM_KINDS` and a check of :data:`CHECKS`."""
+    with open(path) as fh:
+        manifest = yaml.safe_load(fh)
+    if not isinstance(manifest, dict) or "claims" not in manifest:
+        raise ManifestError(f"manifest {str(path)!r}: top level must be a mapping with a 'claims' list")
+    seen = set()
+    for i, c in enumerate(manifest["claims"]):
+        cid = c.get("id", f"#{i}")
+        for key in REQUIRED_KEYS:
+            if key not in c:
+                raise ManifestError(f"manifest claim {cid}: missing key {key!r}")
+        if cid in seen:
+            raise ManifestError(f"manifest claim {cid}: duplicate id")
+        seen.add(cid)
+        if c["claim_kind"] not in CLAIM_KINDS:
+            raise ManifestError(
+                f"manifest claim {cid}: claim_kind {c['claim_kind']!r} is not one of {sorted(CLAIM_KINDS)}"
+            )
+        fn = c["check"].get("function")
+        if fn not in CHECKS:
+            raise ManifestError(f"manifest claim {cid}: check.function {fn!r} is not one of {sorted(CHECKS)}")
+    return manifest
+
+
+def published_claims(path: str | Path) -> dict[str, dict]:
+    """The claims of the manifest at ``path`` by id (value, tolerance, location, ...), for stages that quote them."""
+    return {c["id"]: c for c in load_manifest(path)["claims"]}
+
+
+def manifest_inputs(manifest: dict) -> list[str]:
+    """Every results file named by a check (sorted, unique)."""
+    return sorted({p for c in manifest["claims"] for p in c["check"].get("inputs", {}).values()})
+
+
+def published_text(claim: dict) -> str:
+    """The published value as text (numbers, intervals, lists, words)."""
+    v = claim["value"]
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, list):
+        if claim.get("kind") == "set":
+            return ", ".join(str(x) for x in v)
+        return "[" + ", ".join(num(x, 5) for x in v) + "]"
+    if isinstance(v, (int, float)):
+        return num(v, 6)
+    return str(v)
+
+
+def tolerance_text(claim: dict) -> str:
+    """The tolerance as text."""
+    t = claim["tolerance"]
+    if isinstance(t, list):
+        return ", ".join("±" + num(x, 2) for x in t)
+    if isinstance(t, dict):
+        return ", ".join(f"{k} {num(v, 2)}" for k, v in t.items())
+    if isinstance(t, str):
+        return t
+    return "±" + num(t, 2)
