@@ -55,7 +55,7 @@ parameters:
     mu_min:  {value: 0.0, unit: p.u., source: "assumption: fully closed guide vanes"}
     mu_max:  {value: 0.865, unit: p.u., source: "assumption: mu at which Q_st = C mu sqrt(p_u - p_l) reaches Q_max = 358 m^3/s"}
   base:                 # per-unit bases the paper leaves open
-    S_b:     {value: 711.111e+6, unit: VA, source: "assumption: rated apparent power 640 MW / 0.9 (renatyv/hydropower-model GenModel.m)", note: "The paper defines T_J = J omega_0^2 / S_b but never gives S_b."}
+    S_b:     {value: 711.111e+6, unit: VA, source: "assumption: rated apparent power P_rated / cos theta_0 = 640 MW / 0.9 (ours; GenModel.m of renatyv/hydropower-model has S_base = 640e6 W, not 640/0.9)", note: "The paper defines T_J = J omega_0^2 / S_b but never gives S_b."}
     P_rated: {value: 640.0e+6, unit: W, source: "assumption: renatyv/hydropower-model GenModel.m, rated active power"}
   consistent:           # model.variant = consistent (issue 7): per-unit bases, rated point, typical governor (hpu.model.consistent)
     cos_phi_rated: {value: 0.9, unit: "1", source: "paper Sec. 3: nominal power factor cos = 0.8 ... 0.9 (Karapetyan), 0.9 for the Sayano-Shushenskaya generators", note: "Used as a power factor (S_b = P_rated / 0.9, Q_rated = P_rated tan(phi)), not as the load angle theta_0 the paper makes of it; theta_0 and E_r then follow from the rated point."}

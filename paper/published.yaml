@@ -22,6 +22,7 @@
 # Tolerances: half a unit in the last printed digit unless the entry says otherwise.
 
 figures:
+  # in the order of the paper: the report cites each by its position here ("paper Fig. 7", \paperfig{label})
   # label: caption of the paper (shortened), kind: redrawn | regenerated | not regenerable,
   # source: the TikZ file or the results stage that makes results/figures/<label>.pdf
   - {label: zones_1, section: "1", kind: not regenerable, source: paper/figures/zones_1.tex,

@@ -170,16 +170,53 @@ def test_provenance_block(config, monkeypatch):
 # ----------------------------------------------------------------- report sources and DAG
 
 
+#: a number of the model or of the paper typed into the .tex: a decimal, three or more digits, or a
+#: number with a unit (4\,s, 50 Hz, 475~MW); not a digit of a symbol (omega_0, x^2, j_{2,9})
+HAND_TYPED = re.compile(
+    r".{0,30}(?<![_^{\\\d.])(\d\.\d|\d{3,}|\d\$?\s*(?:\\,|~|\s)?\s*(?:s\b|Hz|MW|MVA|kV|rad\b|m\b|mHz|\\%"
+    r"|\\mathrm\{(?:s|Hz|MW|MVA|kV)\})).{0,30}"
+)
+#: what is not a number of the model: references, file names, lengths, product codes, citations
+NOT_NUMBERS = [
+    r"(?<!\\)%.*",
+    r"\\(label|ref|cite(\[[^]]*\])?|texttt|generated|stagemacros|paperfig|includegraphics(\[[^]]*\])?|input"
+    r"|InputIfFileExists|IfFileExists|paperfigure\[[^]]*\]|usepackage(\[[^]]*\])?|documentclass(\[[^]]*\])?"
+    r"|hypersetup)\{[^}]*\}",
+    r"\\renewcommand\{\\arraystretch\}\{[^}]*\}",
+    r"\[[0-9.]+\\linewidth\]|width=[0-9.]+\\linewidth|[0-9.]+(pt|em|cm)\b",
+    r"No\.~\d+",  # citation of the technical report
+    r"paper~§\d+(\.\d+)?",  # the paper's section numbers
+    r"\b[A-Z]{2,}[-\d][\w/.-]*",  # type names of the turbine and generator (RO-230/833-B-677), DOP853
+]
+
+
+def hand_typed_numbers(text: str) -> list[str]:
+    """The numbers typed by hand into a LaTeX source (with some context), after removing what is not one."""
+    for pattern in NOT_NUMBERS:
+        text = re.sub(pattern, "", text)
+    return [m.group(0).replace("\n", " ") for m in HAND_TYPED.finditer(text)]
+
+
+def report_sources() -> list[Path]:
+    """Every LaTeX source of the report: the main file and every section."""
+    return [ROOT / "paper" / "hpu-report.tex", *sorted((ROOT / "paper" / "sections").glob("*.tex"))]
+
+
 def test_no_hand_typed_numbers_in_report_sections():
-    """My sections quote no decimal numbers: they come from macros and generated tables."""
-    for name in ("introduction", "model", "figures_schematic", "audit", "inconsistencies", "provenance"):
-        text = (ROOT / "paper" / "sections" / f"{name}.tex").read_text()
-        text = re.sub(r"%.*", "", text)
-        text = re.sub(r"\\(label|ref|texttt|generated|paperfigure\[[^]]*\]|input)\{[^}]*\}", "", text)
-        text = re.sub(r"\[[0-9.]+\\linewidth\]", "", text)
-        text = re.sub(r"No\.~\d+", "", text)  # citation of the technical report, not a number of the model
-        hit = re.search(r".{0,30}(\d\.\d|\d{3,}).{0,30}", text)
-        assert hit is None, f"{name}: {hit.group(0) if hit else ''}"
+    """No section quotes a number of the model or of the paper: they come from macros and generated tables."""
+    assert len(report_sources()) > 10
+    for path in report_sources():
+        hits = hand_typed_numbers(path.read_text())
+        assert not hits, f"{path.name}: {hits}"
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [(r"at $T_c=4$\,s", 1), ("the interval [0.86, 0.90]", 1), ("475~MW", 1), (r"$\omega_0 s$, $x_d^2$, $j_{2,9}$", 0),
+     (r"\hpuSetTc\,s, \ref{fig:U2}, \paperfig{0.9U2}", 0)],  # fmt: skip
+)
+def test_hand_typed_number_guard_sees_numbers_and_not_symbols(text, n):
+    assert len(hand_typed_numbers(text)) == n, hand_typed_numbers(text)
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="posix only")

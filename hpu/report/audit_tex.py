@@ -11,7 +11,7 @@ import pandas as pd
 
 from hpu.report.audit import STATUSES, score, scored, summary
 from hpu.report.tables import SYMBOLS, texify
-from hpu.report.tex import longtable_head, macro_name, macros
+from hpu.report.tex import count_word, longtable_head, macro_name, macros
 
 STATUS_TEX = {
     "reproduced": r"\textcolor{green!45!black}{reproduced}",
@@ -26,18 +26,9 @@ _PREDICATE = {
     "deviates": ("deviates", "deviate"),
     "not computed": ("is not computed in this build", "are not computed in this build"),
 }
-_NUMBER_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-                 "eleven", "twelve")  # fmt: skip
-
-
 def _esc(text: str) -> str:
     """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.report.tables.texify`)."""
     return texify(str(text))
-
-
-def count_word(n: int) -> str:
-    """A count in words up to twelve (as a journal prints it), in digits above."""
-    return _NUMBER_WORDS[n] if 0 <= n < len(_NUMBER_WORDS) else str(n)
 
 
 def count_sentence(counts: dict[str, int], noun: tuple[str, str]) -> str:
@@ -195,7 +186,21 @@ def audit_macros(df: pd.DataFrame, manifest: dict) -> str:
         values[f"ours_{r['id']}"] = str(r["ours"])
         values[f"status_{r['id']}"] = str(r["status"])  # the verdict, for prose that quotes it
     sentences = "".join(rf"\newcommand{{\{macro_name(k)}}}{{{v}}}" + "\n" for k, v in text.items())
-    return macros(values) + sentences
+    return macros(values) + sentences + paper_figure_numbers(manifest)
+
+
+def paper_figure_numbers(manifest: dict) -> str:
+    """``\\paperfig{pic_statics}`` -> "paper Fig. 7": the paper's figures by their number in its source.
+
+    The manifest lists the figures in the paper's order, so the number is the position there.
+    """
+    lines = [
+        rf"\expandafter\def\csname hpuPaperFig@{f['label']}\endcsname{{{i}}}"
+        for i, f in enumerate(manifest["figures"], start=1)
+    ]
+    lines.append(r"\newcommand{\paperfig}[1]{paper Fig.~\csname hpuPaperFig@#1\endcsname}")
+    lines.append(r"\newcommand{\paperfigs}[1]{paper Figs.~#1}")
+    return "\n".join(lines) + "\n"
 
 
 def figure_index(manifest: dict, available: set[str]) -> pd.DataFrame:

@@ -78,6 +78,20 @@ def num(x: float, digits: int = 4) -> str:
     return f"{mant}e{exp}"
 
 
+_NUMBER_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+                 "eleven", "twelve")  # fmt: skip
+
+
+def count_word(n: int) -> str:
+    """A count in words up to twelve (as a journal prints it), in digits above; zero is "no"."""
+    return _NUMBER_WORDS[n] if 0 <= n < len(_NUMBER_WORDS) else str(n)
+
+
+def count_noun(n: int, singular: str, plural: str) -> str:
+    """"no case", "one case", "two cases", "14 cases": a count that reads well, zero included."""
+    return f"{count_word(int(n))} {singular if int(n) == 1 else plural}"
+
+
 def macro_name(name: str) -> str:
     """A valid LaTeX macro name from an identifier: letters only, prefixed ``hpu``.
 

@@ -96,3 +96,4 @@ REPORT_INPUTS.extend(
         "provenance",
     )
 )
+REPORT_INPUTS.append("paper/references.bib")  # the bibliography (BibTeX, run by latexmk)

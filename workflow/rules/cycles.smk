@@ -85,7 +85,8 @@ rule hidden_search:
 
 rule fig_amplituda:
     input:
-        f"{RESULTS}/cycles/amplitude.csv",
+        amplitude=f"{RESULTS}/cycles/amplitude.csv",
+        hidden=f"{RESULTS}/cycles/hidden_search.csv",
     output:
         figure("amplituda"),
     log:

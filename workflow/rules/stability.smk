@@ -110,7 +110,7 @@ rule fig_stability:
     log:
         f"{RESULTS}/logs/fig_stability.log",
     params:
-        config=config_subset("parameters.governor"),
+        config=config_subset("parameters.governor", "model.reading"),
     conda:
         "../envs/hpu.yaml"
     script:

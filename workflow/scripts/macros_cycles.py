@@ -1,22 +1,12 @@
-"""Macros and the hidden-search table of the cycles section. Thin: calls hpu.analysis.cycles."""
+"""Macros and the hidden-search table of the cycles section. Thin: calls hpu.analysis.cycles, hpu.report.cycles."""
 
 from hpu.analysis.cycles import cycle_macros
 from hpu.io import read_table, write_text
-from hpu.report.tex import macros, tabular
-from hpu.workflow import script_config
+from hpu.report.cycles import cycles_macros, hidden_table
 
-config = script_config(snakemake)  # noqa: F821
-amp = read_table(snakemake.input.amplitude, required=("gamma", "amplitude_s", "method", "status", "deadband"))  # noqa: F821
-conv = read_table(snakemake.input.convergence)  # noqa: F821
-hidden = read_table(snakemake.input.hidden, required=("deadband", "gamma", "class"))  # noqa: F821
-runs = read_table(snakemake.input.runs, required=("deadband", "gamma", "start", "settled"))  # noqa: F821
-write_text(macros(cycle_macros(amp, conv, hidden, runs)), snakemake.output.macros)  # noqa: F821
-cols = {
-    "deadband": "deadband",
-    "gamma": r"$\gamma$",
-    "operating_locally_stable": "eq.\\ stable",
-    "class": "oscillation found",
-    "ptp_s": "p-p $s$",
-    "n_starts": "starts",
-}
-write_text(tabular(hidden, cols, align="lrlp{0.42\\linewidth}rr"), snakemake.output.hidden_table)  # noqa: F821
+inp, out = snakemake.input, snakemake.output  # noqa: F821 (injected by Snakemake)
+amp = read_table(inp.amplitude, required=("gamma", "amplitude_s", "method", "status", "deadband"))
+hidden = read_table(inp.hidden, required=("deadband", "gamma", "class"))
+runs = read_table(inp.runs, required=("deadband", "gamma", "start", "settled"))
+write_text(cycles_macros(cycle_macros(amp, read_table(inp.convergence), hidden, runs), hidden), out.macros)
+write_text(hidden_table(hidden), out.hidden_table)

@@ -1,0 +1,83 @@
+"""Macros and the hidden-search table of the cycles section of the report.
+
+The numbers are those of :func:`hpu.analysis.cycles.cycle_macros`; this module adds the
+sentences whose counts may be zero (:func:`hpu.report.tex.count_noun`) and the extent of the
+deadband-kept cycle found by the search, and typesets the search table.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from hpu.report.plots import figure
+from hpu.report.tables import texify
+from hpu.report.tex import count_noun, macros, tabular
+
+HIDDEN_COLUMNS = {
+    "deadband": "deadband",
+    "gamma": r"$\gamma$",
+    "operating_locally_stable": "eq.\\ stable",
+    "class": "oscillation found",
+    "ptp_s": "p-p $s$",
+    "n_starts": "starts",
+}
+
+
+def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
+    """The cycles section's macro file: ``values`` and the count phrases of the hidden search.
+
+    ``hidden_coexist_cases`` ("two cases", "no case"), ``hidden_hidden_oscillations`` and
+    ``hidden_self_oscillations``; ``resp_search_gamma_max``: the largest gamma at which the search
+    finds a self-excited cycle with the deadband kept (NaN if none).
+    """
+    v = dict(values)
+    v["hidden coexist cases"] = count_noun(v["hidden n coexist"], "case", "cases")
+    v["hidden hidden oscillations"] = count_noun(v["hidden n hidden"], "oscillation", "oscillations")
+    v["hidden self oscillations"] = count_noun(v["hidden n self"], "oscillation", "oscillations")
+    kept = hidden[(hidden["deadband"] == "respected") & (hidden["class"] == "self-excited")]
+    v["resp search gamma max"] = float(kept["gamma"].max()) if len(kept) else float("nan")
+    return macros(v)
+
+
+def hidden_table(hidden: pd.DataFrame) -> str:
+    """The search for coexisting attractors as a ``tabular``, the paper's symbols typeset."""
+    df = hidden.assign(**{"class": hidden["class"].map(lambda t: texify(str(t)))})
+    return tabular(df, HIDDEN_COLUMNS, align="lrlp{0.42\\linewidth}rr", raw_cols=("class",))
+
+
+AMPLITUDE_LABELS = {"amplitude_s": r"peak-to-peak $s$", "amplitude_theta": r"peak-to-peak $\theta_\Delta$ [rad]"}
+DEADBAND_COLORS = {"neglected": "tab:blue", "respected": "tab:green"}
+
+
+def amplitude_figure(amp: pd.DataFrame, hidden: pd.DataFrame):
+    """Fig. amplituda: peak-to-peak amplitude of s and theta_D of the cycles against gamma, for both
+    deadband readings (the continuation branches, the cycles the hidden search found), the Hopf
+    points and the long transients. The legend sits above the panels, off the data."""
+    fig, axes = figure(ncols=2, figsize=(6.5, 2.9))
+    for ax, (col, lab) in zip(axes, AMPLITUDE_LABELS.items(), strict=True):
+        for db, color in DEADBAND_COLORS.items():
+            c = amp[(amp["method"] == "continuation") & (amp["status"] == "ok") & (amp["deadband"] == db)]
+            c = c.sort_values("gamma")
+            if len(c) == 0:
+                continue
+            stable = c["stable"].astype(str) == "True"
+            kept = db == "respected"  # the deadband branch is short: drawn on top, larger
+            ax.plot(c.loc[stable, "gamma"], c.loc[stable, col], "o" if kept else ".", ms=3 if kept else 2,
+                    color=color, zorder=3 if kept else 2, label=f"cycles, deadband {db}")  # fmt: skip
+            if (~stable).any():
+                ax.plot(c.loc[~stable, "gamma"], c.loc[~stable, col], "x", ms=3, color="tab:red",
+                        label=f"unstable cycles, deadband {db}")  # fmt: skip
+        h = amp[amp["method"] == "hopf_point"]
+        ax.plot(h["gamma"], h[col], "kD", ms=4, label="Hopf points")
+        b = amp[(amp["method"] == "brute_force") & (amp["status"] == "ok")]
+        ax.plot(b["gamma"], b[col], "o", mfc="none", color="tab:orange", ms=7, label="long transients")
+        if col == "amplitude_s" and "ptp_s" in hidden.columns:
+            found = hidden[(hidden["deadband"] == "respected") & (hidden["class"] == "self-excited")]
+            ax.plot(found["gamma"], found["ptp_s"].astype(float), "^", ms=6, mfc="none", color="tab:green",
+                    zorder=4, label="deadband cycles of the search")  # fmt: skip
+        ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+        ax.set_ylabel(lab)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize=7)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,346 @@
+"""Macros and tables of the stability sections (operating modes, local analysis) of the report.
+
+:func:`stability_tex` reads the stability stage's results files and returns the text of
+``macros_stability.tex`` and of the Hopf, printed-Jacobian, linearization and readings tables.
+The default reading is the configured one (``config["model"]["reading"]``), never a literal.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pandas as pd
+
+from hpu.analysis.readings_map import interval_error
+from hpu.io import read_table
+from hpu.report.manifest import published_claims
+from hpu.report.tex import count_noun, macros, tabular
+
+#: the reading axes of the readings map that the default reading fixes
+MAP_READINGS = ("flux", "deadband", "inertia")
+
+
+def _is_default(df: pd.DataFrame, reading: dict) -> pd.Series:
+    """Rows of the readings map under the configured flux, deadband and inertia readings."""
+    mask = pd.Series(True, index=df.index)
+    for key in MAP_READINGS:
+        mask &= df[key].astype(str) == str(reading[key])
+    return mask
+
+
+def _interval(value) -> str:
+    return "[" + ", ".join(f"{float(x):.2f}" for x in value) + "]"
+
+
+def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
+    """The stability section's generated files, by output name (``macros``, ``hopf_table``,
+    ``jacobian_table``, ``linearization_table``, ``readings_table``).
+
+    ``inputs`` maps the names of the rule's inputs (published, equilibria, hopf, linearization,
+    printed_jacobian, routh, candidates, readings_map, calibration) to paths; ``cfg`` is the
+    stage's configuration (parameters, model, analysis.stability).
+    """
+    inp = SimpleNamespace(**inputs)
+    reading = cfg["model"]["reading"]
+    pub = published_claims(inp.published)
+    lsq = tuple(pub["interval_lsq_rh"]["value"])
+    raw = tuple(pub["interval_rh_raw"]["value"])
+    # the stricter of the manifest's per-endpoint tolerances: this section never calls
+    # reproduced what the audit (paper/published.yaml) does not
+    tol = float(min(pub["interval_lsq_rh"]["tolerance"]))
+
+    eq_all = read_table(inp.equilibria, ("gamma", "index", "theta", "stability", "status", "residual", "point"))
+    eq = eq_all[eq_all["point"] == "refined"]
+    put = eq_all[eq_all["point"] == "printed_all"]
+    hopf = read_table(inp.hopf, ("gamma", "omega", "period", "dRe_dgamma", "l1", "criticality"))
+    lin = read_table(inp.linearization, ("gamma", "method", "lambda_re_error", "max_rel_entry_error"))
+    pj = read_table(inp.printed_jacobian, ("entry", "status", "rel_diff", "reason"))
+    rh = read_table(inp.routh, ("gamma", "eig_unstable", "rh_float_unstable", "rh_exact_unstable", "coeff_decades"))
+    cand = read_table(inp.candidates, ("flipped_entry", "method", "verdict", "gamma_1", "gamma_2"))
+    rm = read_table(
+        inp.readings_map,
+        (
+            "case",
+            "flux",
+            "deadband",
+            "inertia",
+            "T_c",
+            "sigma",
+            "point",
+            "method",
+            "gamma_1",
+            "gamma_2",
+            "verdict",
+            "status",
+        ),
+    )
+    cal = read_table(inp.calibration, ("T_c", "gamma_1", "gamma_2", "error", "kind"))
+
+    st = cfg["analysis"]["stability"]
+    v = {}
+    v["set_residual_tol"] = st["residual_tol"]
+    v["set_xtol"] = st["hopf"]["xtol"]
+    v["set_control_eps"] = st["linearization"]["control_eps"]
+    v["set_h_forms"] = st["hopf"]["h_forms"]
+    v["set_rm_gamma_start"] = st["readings_map"]["gamma_grid"]["start"]
+    v["set_rm_gamma_stop"] = st["readings_map"]["gamma_grid"]["stop"]
+    v["set_rm_gamma_step"] = (
+        st["readings_map"]["gamma_grid"]["stop"] - st["readings_map"]["gamma_grid"]["start"]
+    ) / max(st["readings_map"]["gamma_grid"]["num"] - 1, 1)
+    v["set_Tc"] = cfg["parameters"]["governor"]["T_c"]["value"]
+    v["set_sigma"] = cfg["parameters"]["governor"]["sigma"]["value"]
+    v["set_chunks"] = st["readings_map"]["chunks"]
+    v["pub_lsq_one"], v["pub_lsq_two"] = lsq
+    v["pub_raw_one"], v["pub_raw_two"] = raw
+    v["pub_tol"] = tol
+    # equilibria
+    ok = eq[eq["status"] == "ok"]
+    counts = ok.groupby("gamma").size().reindex(sorted(eq["gamma"].unique()), fill_value=0)
+    v["eq_n_gamma"] = int(len(counts))
+    v["eq_count_min"], v["eq_count_max"] = int(counts.min()), int(counts.max())
+    four = counts[counts == 4]
+    v["eq_four_from"] = float(four.index.min()) if len(four) else float("nan")
+    v["eq_max_residual"] = float(ok["residual"].max())
+    v["eq_n_not_converged"] = int((eq["status"] == "not_converged").sum())
+    v["eq_op_unstable_n"] = int(((ok["index"] == 0) & (ok["stability"] == "unstable")).sum())
+    others = ok[ok["index"] > 0]
+    v["eq_others_n"] = int(len(others))
+    v["eq_others_stable_n"] = int((others["stability"] == "stable").sum())
+    stab_others = others[others["stability"] == "stable"]
+    v["eq_others_stable_theta_min"] = float(stab_others["theta"].min()) if len(stab_others) else float("nan")
+    v["eq_others_stable_theta_max"] = float(stab_others["theta"].max()) if len(stab_others) else float("nan")
+    # the putative (printed closed-form) equilibria
+    put_others = put[put["index"] > 0]
+    v["put_n"] = int(len(put))
+    v["put_others_n"] = int(len(put_others))
+    v["put_others_stable_n"] = int((put_others["stability"] == "stable").sum())
+    v["put_residual_min"] = float(put["residual"].min()) if len(put) else float("nan")
+    put_op = put[put["index"] == 0]
+    v["put_op_unstable_n"] = int((put_op["stability"] == "unstable").sum())
+    # Hopf
+    v["hopf_n"] = int(len(hopf))
+    for i in (1, 2):  # defaults where fewer Hopf points exist
+        for k in ("gamma", "omega", "period", "dre", "lone"):
+            v[f"hopf_{i}_{k}"] = float("nan")
+        v[f"hopf_{i}_crit"] = "--"
+        v[f"hopf_{i}_amp_ratio"], v[f"hopf_{i}_amp_alpha"] = float("nan"), float("nan")
+    v["hopf_err"], v["hopf_reproduced"] = float("nan"), "not reproduced (fewer than two Hopf points)"
+    for i, (_, h) in enumerate(hopf.iterrows(), start=1):
+        v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
+        v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
+        if "amp_check_ratio" in hopf.columns:  # normal-form / shooting peak-to-peak s at small alpha
+            v[f"hopf_{i}_amp_ratio"], v[f"hopf_{i}_amp_alpha"] = h["amp_check_ratio"], h["amp_check_alpha"]
+    if len(hopf) and "pf_theta_D" in hopf.columns:
+        h0 = hopf.iloc[0]
+        for n in ("theta_D", "s", "psi_d", "psi_q", "mu_D"):
+            v[f"hopf_pf_{n}"] = float(h0[f"pf_{n}"])
+    v["omega_0"] = (
+        float(cfg["parameters"]["generator"]["f"]["value"])
+        * 2
+        * np.pi
+        / float(cfg["parameters"]["generator"]["p"]["value"])
+    )
+    if len(hopf) >= 2:
+        v["hopf_err"] = interval_error(hopf["gamma"].iloc[0], hopf["gamma"].iloc[-1], lsq)
+        v["hopf_reproduced"] = "reproduced" if v["hopf_err"] <= tol else "not reproduced"
+    # linearization
+    for name, key in (
+        ("control.linearize", "ctrl"),
+        ("control.linearize scaled", "ctrlscaled"),
+        ("printed j_ik (S J S)", "printed"),
+    ):
+        d = lin[lin["method"] == name]
+        v[f"lin_{key}_re_err_max"] = float(d["lambda_re_error"].max())
+        v[f"lin_{key}_entry_err_max"] = float(d["max_rel_entry_error"].max())
+    ref = lin[lin["method"] == "control.linearize"]
+    v["lin_crit_re_abs_min"] = float(ref["lambda_ref_re"].abs().min())
+    v["pj_n_entries"] = int(len(pj))
+    v["pj_n_sign"] = int((pj["status"] == "sign").sum())
+    v["pj_n_differs"] = int(pj["status"].isin(["differs", "missing_in_paper", "extra_in_paper"]).sum())
+    v["pj_equal_max_rel"] = float(pj.loc[pj["status"] == "equal", "rel_diff"].max())
+    v["pj_gamma"] = float(pj["gamma"].iloc[0])
+    # Routh-Hurwitz
+    v["rh_n"] = int(len(rh))
+    v["rh_decades_max"] = float(rh["coeff_decades"].max())
+    v["rh_float_disagree"] = int((rh["eig_unstable"] != rh["rh_float_unstable"]).sum())
+    v["rh_exact_disagree"] = int((rh["eig_unstable"] != rh["rh_exact_unstable"]).sum())
+    v["rh_coeff_rel_diff_max"] = float(rh["coeff_max_rel_diff"].max())
+    bd = read_table(inp.boundaries, ("gamma_eig", "diff_rh_float_vs_eig", "diff_rh_exact_vs_eig"))
+    v["rh_boundary_diff_max"] = (
+        float(bd[["diff_rh_float_vs_eig", "diff_rh_exact_vs_eig"]].to_numpy().max()) if len(bd) else float("nan")
+    )
+    v["rh_boundary_eig_vs_brent_max"] = float(bd["diff_eig_vs_brent"].max()) if len(bd) else float("nan")
+    # sign-flip candidates
+    ce = cand[cand["method"] == "eig"]
+    v["cand_n"] = int((ce["flipped_entry"] != "none").sum())
+    v["cand_all_unstable_n"] = int(((ce["verdict"] == "all_unstable") & (ce["flipped_entry"] != "none")).sum())
+    cand["err_raw"] = [interval_error(a, b, raw) for a, b in zip(cand["gamma_1"], cand["gamma_2"], strict=True)]
+    best = cand[cand["flipped_entry"] != "none"].sort_values("err_raw").iloc[0]
+    v["cand_best_raw_entry"] = "$" + best["flipped_entry"].replace("j_", "j_{") + "}$"
+    v["cand_best_raw_one"], v["cand_best_raw_two"], v["cand_best_raw_err"] = (
+        best["gamma_1"],
+        best["gamma_2"],
+        best["err_raw"],
+    )
+    v["cand_raw_reproduced_n"] = int((cand["err_raw"] <= tol).sum())
+    # readings map
+    rm = rm.copy()
+    rm["err_lsq"] = [interval_error(a, b, lsq) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
+    rm["err_raw"] = [interval_error(a, b, raw) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
+    v["rm_n_cases"] = int(rm["case"].nunique())
+    v["rm_n_rows"] = int(len(rm))
+    v["rm_n_unstable"] = int(np.isfinite(rm["gamma_1"]).sum())
+    v["rm_n_all_unstable"] = int((rm["verdict"] == "all_unstable").sum())
+    v["rm_n_lsq"] = int((rm["err_lsq"] <= tol).sum())
+    v["rm_n_raw"] = int((rm["err_raw"] <= tol).sum())
+    v["rm_n_failed"] = int((rm["status"] != "ok").sum())
+    unstable_readings = rm[np.isfinite(rm["gamma_1"])].groupby(["flux", "deadband", "inertia"]).size()
+    v["rm_unstable_readings"] = "; ".join(f"{a}/{b}/{c}" for a, b, c in unstable_readings.index) or "none"
+    lsq_hits = rm[rm["err_lsq"] <= tol]
+    ratio = lsq_hits["T_c"] / lsq_hits["sigma"]
+    v["rm_lsq_ratio_min"] = float(ratio.min()) if len(ratio) else float("nan")
+    v["rm_lsq_ratio_max"] = float(ratio.max()) if len(ratio) else float("nan")
+    ref_unst = rm[(rm["point"] == "refined") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+    is_default = _is_default(ref_unst, reading)
+    v["rm_default_ratio_max"] = float((ref_unst[is_default]["T_c"] / ref_unst[is_default]["sigma"]).max())
+    other = ref_unst[~is_default]
+    parts = []
+    for (fl, db, inn), d in other.groupby(["flux", "deadband", "inertia"]):
+        r = d["T_c"] / d["sigma"]
+        parts.append(
+            f"{fl}/{db}/{inn} only at T_c/sigma <= {r.max():g} s (unstable gamma {d['intervals'].iloc[0]}, "
+            f"omega = {d['omega_at_max_alpha'].iloc[0]:.1f} rad/s)"
+        )
+    v["rm_other_unstable"] = "; ".join(parts) if parts else "none"
+    v["rm_other_unstable_n"] = int(other.groupby(["flux", "deadband", "inertia"]).ngroups)
+    for k in ("one", "two", "Tc", "sigma", "err"):
+        v[f"rm_pc_best_{k}"] = float("nan")
+    pc = rm[(rm["point"] == "printed_currents") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+    if len(pc):
+        bestpc = pc.sort_values("err_raw").iloc[0]
+        v["rm_pc_best_one"], v["rm_pc_best_two"] = bestpc["gamma_1"], bestpc["gamma_2"]
+        v["rm_pc_best_Tc"], v["rm_pc_best_sigma"], v["rm_pc_best_err"] = (
+            bestpc["T_c"],
+            bestpc["sigma"],
+            bestpc["err_raw"],
+        )
+    dflt = rm[
+        _is_default(rm, reading) & (rm["point"] == "refined") & (rm["method"] == "eig") & (rm["sigma"] == 1.0)
+    ].sort_values("T_c")
+    for T in (4.0, 6.0, 8.0, 10.0):  # the values the text quotes; "--" where the map lacks them
+        r = dflt[dflt["T_c"] == T]
+        tag = f"{T:g}"
+        v[f"rm_tc_{tag}"] = T
+        v[f"rm_tc_{tag}_one"] = float(r["gamma_1"].iloc[0]) if len(r) else float("nan")
+        v[f"rm_tc_{tag}_two"] = float(r["gamma_2"].iloc[0]) if len(r) else float("nan")
+    # the default reading at each evaluation point, at the map T_c nearest the configured T_c (sigma = 1)
+    base = rm[_is_default(rm, reading) & (rm["sigma"] == 1.0)]
+    if len(base):
+        T_near = float(base["T_c"].iloc[(base["T_c"] - v["set_Tc"]).abs().argmin()])
+        v["pt_Tc"] = T_near
+        for point in ("refined", "printed_mg", "printed_currents", "printed_both", "printed_psi_rq", "printed_all"):
+            for method, mtag in (("eig", "eig"), ("routh_hurwitz", "rh")):
+                r = base[(base["T_c"] == T_near) & (base["point"] == point) & (base["method"] == method)]
+                tag = f"pt_{point.replace('printed_', 'p_')}_{mtag}"
+                v[f"{tag}_one"] = float(r["gamma_1"].iloc[0]) if len(r) else float("nan")
+                v[f"{tag}_two"] = float(r["gamma_2"].iloc[0]) if len(r) else float("nan")
+                v[f"{tag}_err"] = float(r["err_raw"].iloc[0]) if len(r) else float("nan")
+    pa = rm[(rm["point"] == "printed_all") & (rm["method"] == "eig") & np.isfinite(rm["gamma_1"])]
+    pa_def = pa[(pa["flux"] == reading["flux"]) & (pa["inertia"] == reading["inertia"])]
+    v["pa_one_min"] = float(pa_def["gamma_1"].min()) if len(pa_def) else float("nan")
+    v["pa_one_max"] = float(pa_def["gamma_1"].max()) if len(pa_def) else float("nan")
+    v["pa_two_min"] = float(pa_def["gamma_2"].min()) if len(pa_def) else float("nan")
+    v["pa_two_max"] = float(pa_def["gamma_2"].max()) if len(pa_def) else float("nan")
+    pa_hit = rm[(rm["point"] == "printed_all") & (rm["err_raw"] <= tol)]
+    v["pa_n_raw"] = int(len(pa_hit))
+    v["pa_raw_deadbands"] = ", ".join(sorted(pa_hit["deadband"].unique())) or "none"
+    # calibration
+    b = cal[cal["kind"] == "best"].iloc[0]
+    v["cal_Tc"], v["cal_one"], v["cal_two"], v["cal_err"] = b["T_c"], b["gamma_1"], b["gamma_2"], b["error"]
+    sc = cal[cal["kind"] == "scan"]
+    van = cal[cal["kind"] == "vanish"]
+    v["cal_Tc_vanish"] = float(van["T_c"].iloc[0]) if len(van) else float("nan")
+    v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
+    # sentences whose counts may be zero
+    n = v["eq_n_not_converged"]
+    v["eq_convergence_sentence"] = (
+        "Every point converged." if n == 0 else f"At {count_noun(n, 'point', 'points')} the iteration did not converge."
+    )
+    nf, ne = v["rh_float_disagree"], v["rh_exact_disagree"]
+    v["rh_disagree_sentence"] = (
+        "the Routh--Hurwitz verdict agrees with the eigenvalues at every point, in floating point and in exact "
+        "arithmetic"
+        if nf == 0 and ne == 0
+        else f"the Routh--Hurwitz verdict disagrees with the eigenvalues at {count_noun(nf, 'point', 'points')} "
+        f"in floating point and at {count_noun(ne, 'point', 'points')} in exact arithmetic"
+    )
+    v["pa_raw_sentence"] = (
+        "No map row at this point is within tolerance of the published interval."
+        if v["pa_n_raw"] == 0
+        else f"{count_noun(v['pa_n_raw'], 'map row', 'map rows').capitalize()} at this point "
+        f"{'is' if v['pa_n_raw'] == 1 else 'are'} within tolerance of the published interval "
+        f"(deadband {v['pa_raw_deadbands']})."
+    )
+    # quantities that are settings or printed values read better as given (0.86, not 0.8600)
+    AS_GIVEN = ("pub_lsq_one", "pub_lsq_two", "pub_raw_one", "pub_raw_two", "pub_tol", "set_Tc", "set_sigma", "pt_Tc",
+                "set_rm_gamma_start", "set_rm_gamma_stop", "rm_lsq_ratio_min", "rm_lsq_ratio_max",
+                "rm_default_ratio_max", "rm_pc_best_Tc", "rm_pc_best_sigma", "pj_gamma")  # fmt: skip
+    for key in AS_GIVEN:
+        if key in v and isinstance(v[key], float) and np.isfinite(v[key]):
+            v[key] = f"{v[key]:g}"
+    texts = {"macros": macros(v)}
+
+    # tables
+    hp = hopf.copy()
+    texts["hopf_table"] = tabular(
+        hp,
+        {
+            "gamma": r"$\gamma_*$",
+            "omega": r"$\omega$ [rad/s]",
+            "period": "period [s]",
+            "dRe_dgamma": r"$d\,\mathrm{Re}\lambda/d\gamma$",
+            "l1": "$l_1$",
+            "criticality": "type",
+        },
+        align="rrrrrl",
+        digits=6,
+    )
+    d = pj[pj["status"] != "equal"]
+    texts["jacobian_table"] = tabular(
+        d,
+        {"entry": "entry", "ours": "ours", "printed": "printed", "status": "status", "reason": "reason"},
+        align="lrrlp{0.45\\linewidth}",
+    )
+    lt = (
+        lin.groupby("method", sort=False)
+        .agg(entry=("max_rel_entry_error", "max"), re=("lambda_re_error", "max"))
+        .reset_index()
+    )
+    texts["linearization_table"] = tabular(
+        lt,
+        {"method": "A-matrix", "entry": "max rel.\\ entry error", "re": r"max $|\Delta\,\mathrm{Re}\lambda_c|$"},
+        align="lrr",
+        digits=3,
+    )
+    lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval(lsq))
+    raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches=_interval(raw))
+    hits = pd.concat([lsq_rows, raw_rows], ignore_index=True)
+    texts["readings_table"] = tabular(
+        hits,
+        {
+            "flux": "flux",
+            "deadband": "deadband",
+            "inertia": "$T_J$",
+            "T_c": "$T_c$",
+            "sigma": r"$\sigma$",
+            "point": "point",
+            "method": "test",
+            "gamma_1": r"$\gamma_1$",
+            "gamma_2": r"$\gamma_2$",
+            "matches": "matches",
+        },
+        align="llllrrllrrl",
+        digits=3,
+    )
+    return texts

@@ -1,0 +1,112 @@
+"""Figures of the local analysis: every equilibrium (paper's Fig. eq_lsqnonlin), the real part of the
+critical pair with the Hopf points, and the readings map. Each is a function of results tables."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
+
+#: words for the readings-map codes in figure labels (the codes are config.yaml's)
+READING_WORDS = {"closed_form": "closed-form flux", "printed": "printed flux"}
+INERTIA_TEX = {"J": "J", "J_omega_0": r"J\omega_0", "base_power": r"J\omega_0^2/S_b"}
+POINT_WORDS = {
+    "refined": "equilibrium",
+    "printed_mg": r"$\mu_0$ from printed $M_G$",
+    "printed_currents": r"printed $i^{st}$",
+    "printed_both": r"printed $M_G$, $i^{st}$",
+    "printed_psi_rq": r"printed $\Psi_{rq}^{st}$",
+    "printed_all": "all printed forms",
+}
+METHOD_WORDS = {"eig": "eig", "routh_hurwitz": "RH"}
+
+
+def equilibria_figure(eq: pd.DataFrame):
+    """Fig. eq_lsqnonlin: gamma against theta for every refined equilibrium, stable and unstable."""
+    eq = eq[(eq["status"] == "ok") & (eq["point"] == "refined")]
+    eq = eq[(eq["status"] == "ok") & (eq["point"] == "refined")]
+    fig, ax = figure()
+    for kind, style, z in (("stable", STABLE_STYLE, 2), ("unstable", UNSTABLE_STYLE, 3)):  # unstable on top
+        d = eq[eq["stability"] == kind]
+        ax.plot(d["theta"], d["gamma"], **{**style, "label": f"{kind} ({len(d)})", "zorder": z})
+    ax.set_xlabel(r"$\theta = \theta_0 + \theta_\Delta^{st}$ [rad]")
+    ax.set_ylabel(r"$\gamma = U/U_{nom}$")
+    ax.set_xlim(0, 2 * np.pi)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2)  # above the axes, off the data
+    return fig
+
+
+def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[float, float]):
+    """Real part of the rightmost complex pair at theta_0 against gamma, the Hopf points and the
+    published interval."""
+    fig, ax = figure()
+    ax.plot(scan["gamma"], scan["crit_re"], label=r"$\mathrm{Re}\,\lambda$ of the rightmost complex pair")
+    ax.plot(hopf["gamma"], np.zeros(len(hopf)), "o", color="k", ms=3, label="Hopf points")
+    lo, hi = published
+    ax.axvspan(lo, hi, color="0.85", label=f"published [{lo}, {hi}]")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel(r"$\gamma = U/U_{nom}$")
+    ax.set_ylabel(r"$\mathrm{Re}\,\lambda$ [1/s]")
+    ax.set_ylim(max(scan["crit_re"].min(), -0.02), scan["crit_re"].max() * 1.5 + 1e-4)
+    ax.legend(loc="lower left")
+    return fig
+
+
+def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, pub: dict):
+    """The readings map: unstable gamma against T_c/sigma per reading, and the default reading at
+    every evaluation point (eig and Routh-Hurwitz) beside the published intervals."""
+    fig, (a1, a2) = figure(ncols=2, figsize=(7.6, 3.6), gridspec_kw={"wspace": 0.55})
+    sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
+    n_any = 0
+    for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
+        d = d[np.isfinite(d["gamma_1"])]
+        if d.empty:
+            continue
+        n_any += 1
+        x = d["T_c"] / d["sigma"]
+        a1.vlines(
+            x + 0.12 * (n_any - 1),
+            d["gamma_1"],
+            d["gamma_2"],
+            color=f"C{n_any - 1}",
+            lw=2,
+            label=rf"{READING_WORDS.get(flux, flux)}, deadband {db}, $T_J={INERTIA_TEX.get(inertia, inertia)}$, $\sigma$={sigma:g}",
+        )
+    lo, hi = pub["interval_lsq_rh"]["value"]
+    a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
+    a1.set_xlabel(r"$T_c/\sigma$ [s]")
+    a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
+    a1.legend(fontsize=5.5, loc="upper right", ncol=1, framealpha=0.8)
+    a1.set_ylim(0.55, 1.45)
+    a1.set_title(
+        f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
+        f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable",
+        fontsize=7,
+    )
+    ref = rm[
+        (rm["flux"] == reading["flux"])
+        & (rm["deadband"] == reading["deadband"])
+        & (rm["inertia"] == reading["inertia"])
+    ]
+    # the configured (default) T_c and sigma: always rows of the map (hpu.analysis.readings_map.map_cases include)
+    ref = ref[np.isclose(ref["sigma"], S0) & np.isclose(ref["T_c"], T0)]
+    labels = []
+    for k, (_, r) in enumerate(ref.iterrows()):
+        if np.isfinite(r["gamma_1"]):
+            a2.hlines(k, r["gamma_1"], r["gamma_2"], color="C1" if r["method"] == "eig" else "C2", lw=3, zorder=3)
+        labels.append(f"{POINT_WORDS.get(r['point'], r['point'])}, {METHOD_WORDS.get(r['method'], r['method'])}")
+    for key, color, z in (("interval_rh_raw", "0.92", 0), ("interval_lsq_rh", "0.7", 1)):
+        a, b = pub[key]["value"]
+        a2.axvspan(a, b, color=color, zorder=z, label=f"published [{a}, {b}]")
+    a2.set_yticks(range(len(labels)))
+    a2.set_yticklabels(labels, fontsize=6)
+    a2.set_xlabel(r"unstable $\gamma$")
+    a2.set_title(
+        rf"default: {READING_WORDS.get(reading['flux'], reading['flux'])}, deadband {reading['deadband']}, "
+        rf"$T_J={INERTIA_TEX.get(reading['inertia'], reading['inertia'])}$, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}",
+        fontsize=7,
+    )
+    a2.legend(fontsize=6, loc="upper right")
+    a2.set_ylim(-0.5, len(labels) + 1.5)
+    return fig
