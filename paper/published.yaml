@@ -327,7 +327,7 @@ claims:
     conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; gone with the deadband kept, with $T_J=J\omega_0$ or $J\omega_0^2/S_b$, or for larger $T_c/\sigma$'
     evidence: [tab:hopf, sec:local]
     claim: "theta_0 unstable for gamma in [0.86, 0.90] (least squares, then Routh-Hurwitz)"
-    location: "Sec. 8, text and Fig. eq_lsqnonlin"
+    location: "Sec. 8, text and Fig. 11"
     value: [0.86, 0.9]
     unit: gamma
     tolerance: [0.005, 0.05]
@@ -398,7 +398,7 @@ claims:
     conditions: 'from the paper\''s initial data the rotor slips to the equilibrium near $\theta_0+\pi$; holds when started at $\theta_0$'
     evidence: [sec:transients, fig:scenop]
     claim: "point A (U = U_nom): stable equilibrium"
-    location: "Sec. 9, Figs. U2, U3"
+    location: "Sec. 9, Figs. 12, 13"
     value: equilibrium
     unit: "-"
     tolerance: exact
@@ -409,7 +409,7 @@ claims:
     conditions: 'from the paper\''s initial data (near $\theta_0+\pi$, stable at B); holds when started at $\theta_0$'
     evidence: [sec:transients, fig:scenop]
     claim: "point B (U = 0.89 U_nom): stable limit cycle"
-    location: "Sec. 9, Figs. 0.9U2, 0.9U3"
+    location: "Sec. 9, Figs. 14, 15"
     value: cycle
     unit: "-"
     tolerance: exact
@@ -420,7 +420,7 @@ claims:
     conditions: 'as for A'
     evidence: [sec:transients]
     claim: "point C (U = 0.7 U_nom): stable equilibrium"
-    location: "Sec. 9, Figs. 0.8U2, 0.8U3"
+    location: "Sec. 9, Figs. 16, 17"
     value: equilibrium
     unit: "-"
     tolerance: exact
@@ -442,7 +442,7 @@ claims:
     conditions: 'default reading; the peak is inside the Hopf interval'
     evidence: [fig:amplituda]
     claim: "maximum oscillation amplitude at U = 0.89 U_nom"
-    location: "Sec. 9, Fig. amplituda"
+    location: "Sec. 9, Fig. 18"
     value: 0.89
     unit: gamma
     tolerance: 0.005
@@ -562,7 +562,7 @@ claims:
     group: parameters
     claim_kind: input
     claim: "input parameter U_nom"
-    location: "Table 1 (15.75 kV); captions of Figs. U2-0.8U3"
+    location: "Table 1 (15.75 kV); captions of Figs. 12-17"
     value: 15750.0
     unit: "V"
     tolerance: 0.5
@@ -661,7 +661,7 @@ claims:
     group: parameters
     claim_kind: input
     claim: "input parameter k"
-    location: "parameter list (Sec. 7); caption of Fig. mu_0U"
+    location: "parameter list (Sec. 7); caption of Fig. 8"
     value: 40.0
     unit: "kg m^2/s^2"
     tolerance: 0.5

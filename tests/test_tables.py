@@ -81,6 +81,12 @@ def test_group_tables(config):
         ("penstock_length", r"penstock\_length"),
         ("2 pi f", r"2 $\pi$ f"),
         ("±0.005", r"$\pm$0.005"),
+        # formulas become one math expression: a minus sign, a root, an arrow, never ASCII
+        ("x_d - x_s", "$x_{d} - x_{s}$"),
+        ("C = S/sqrt(rho)", r"$C = S/\sqrt{\rho}$"),
+        ("Q_st = C mu sqrt(p_u - p_l) reaches", r"$Q_{st} = C \mu \sqrt{p_{u} - p_{l}}$ reaches"),
+        ("with mu_D -> -mu_D (row 9)", r"with $\mu_{\Delta} \to -\mu_{\Delta}$ (row 9)"),
+        ("j_2,9 and j_92 = 1/T_c", r"$j_{2,9}$ and $j_{92} = 1/T_{c}$"),
     ],
 )
 def test_texify(text, tex):

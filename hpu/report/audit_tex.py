@@ -10,7 +10,7 @@ from __future__ import annotations
 import pandas as pd
 
 from hpu.report.audit import STATUSES, score, scored, summary
-from hpu.report.tables import SYMBOLS, texify
+from hpu.report.tables import SYMBOLS, paper_sections, texify
 from hpu.report.tex import count_word, longtable_head, macro_name, macros
 
 STATUS_TEX = {
@@ -64,7 +64,7 @@ def _audit_longtable(rows: pd.DataFrame, caption: str, label: str) -> list[str]:
         if r["group"] != group:
             group = r["group"]
             lines.append(rf"\multicolumn{{6}}{{@{{}}l}}{{\emph{{{_esc(group)}}}}} \\")
-        claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(r['location'])})}}"
+        claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(paper_sections(r['location']))})}}"
         unit = "" if r["unit"] in ("-", "1", "gamma") else rf" {{\scriptsize {_esc(r['unit'])}}}"
         lines.append(
             _row(

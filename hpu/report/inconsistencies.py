@@ -21,7 +21,7 @@ from hpu.model.equations import jacobian, pack, steady_currents, steady_currents
 from hpu.model.flux import closed_form_matrices, flux_matrices, paper_closed_form_inverse
 from hpu.model.governor import FORM_DERIVATION, FORM_PRINTED, chi_mu, servo_rate
 from hpu.model.params import build_parameters, derive_generator_parameters, inertia_constant, r_rd_with_x_d_pp
-from hpu.report.tables import texify
+from hpu.report.tables import paper_sections, texify
 from hpu.report.tex import longtable_head, macros, num
 
 COLUMNS = ["id", "topic", "location", "paper", "evidence", "numbers"]
@@ -116,7 +116,7 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     add(
         "flux",
         "flux equations vs their inverses",
-        "eq. (equation_flux); Sec. 8 (X_d ... P_rq)",
+        "the flux equations; Sec. 8 (X_d ... P_rq)",
         "psi_rd = ... + E_rq + x_ad/x_rd (E_q + E_rq), psi_rq = ... - E_rd - x_aq/x_rq E_rd",
         f"max rel. difference of the printed closed forms from inv(D), inv(Q): {_g(dev['printed'], 3)} for the "
         f"printed equations, {_g(dev['closed_form'], 2)} for psi_rd = a5 i_d + a6 E_q + E_rq, psi_rq = a7 i_q - E_rd",
@@ -160,7 +160,7 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     add(
         "mg",
         "closed-form M_G(U, theta)",
-        "Sec. 6, eq. (balance)",
+        "Sec. 6, the balance equation",
         "M_G = r(x_d - x_q)/(r^2 + x_d x_q))^2 (...) ... (unbalanced parenthesis)",
         f"read as /(r^2+x_d x_q)^2, at gamma = 1 the closed form is {_g(100 * n['mg.rel'], 3)} % above "
         f"psi_d i_q - psi_q i_d from the steady currents ({_g(mg_c, 5)})",
@@ -184,7 +184,7 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     add(
         "tj",
         "T_J without S_b",
-        "Sec. 3, eq. (eq_moment)",
+        "Sec. 3, the torque equation",
         "T_J = J omega_0^2 / S_b [s]; S_b never given",
         f"candidates: T_J = J = {_g(n['tj.J'], 3)}; J omega_0 = {_g(n['tj.J_omega_0'], 3)}; J omega_0^2/S_b = "
         f"{_g(n['tj.base_power'], 3)} s with the assumed S_b = {_g(base['S_b'] / 1e6, 4)} MVA; default reading "
@@ -228,7 +228,7 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
         "xirho",
         "xi_rho inside chi_rho",
         "Sec. 5, final governor equation",
-        "mu' = chi_rho(-sigma chi_s - chi_mu - xi_rho)/T_c, but eq. (eq_servo) gives (rho - xi_rho)/T_c",
+        "mu' = chi_rho(-sigma chi_s - chi_mu - xi_rho)/T_c, but the servomotor equation gives (rho - xi_rho)/T_c",
         f"past the upper stop with a saturated rate (s = {_g(s_test)}): "
         f"derivation mu' = {_g(n['xirho.derivation'], 3)}, "
         f"printed form mu' = {_g(n['xirho.printed'], 3)} 1/s: the vanes move through the stop; "
@@ -280,7 +280,7 @@ def evidence(config: dict) -> tuple[pd.DataFrame, dict[str, float]]:
     # 18 rotor / stator panels
     add(
         "panels",
-        "panels of Fig. pic_rotor_stator",
+        "panels of Fig. 4",
         "Sec. 3",
         "text: stator (a), rotor (b); caption: (a) rotor, (b) stator",
         "the text and the caption swap the panels; the redrawn figure follows the caption",
@@ -300,7 +300,7 @@ def evidence_tex(df: pd.DataFrame) -> str:
         head,
     )
     for i, (_, r) in enumerate(df.iterrows(), start=1):
-        topic = rf"{texify(r['topic'])} {{\scriptsize\color{{black!60}}({texify(r['location'])})}}"
+        topic = rf"{texify(r['topic'])} {{\scriptsize\color{{black!60}}({texify(paper_sections(r['location']))})}}"
         lines.append(f"{i} & {topic} & {texify(r['paper'])} & {texify(r['evidence'])}" + r" \\")
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"

@@ -129,12 +129,15 @@ def texify(text: str) -> str:
     """Plain text with the paper's symbols (x_ad, psi_rq^st, omega_0, mu_Delta, theta) set in math.
 
     Everything else is escaped for LaTeX. ``theta_D`` and ``mu_D`` are the paper's
-    theta_Delta and mu_Delta; ``psi`` is the flux linkage Psi.
+    theta_Delta and mu_Delta; ``psi`` is the flux linkage Psi. A formula of symbols and
+    operators becomes one math expression (``x_d - x_s`` -> ``$x_{d} - x_{s}$``), with
+    ``sqrt(...)`` as a root and ``->`` as an arrow, so that no ASCII formula reaches the PDF.
     """
     from hpu.report.tex import escape
 
+    text = _JK.sub(lambda m: f"\u2063{m.group(1)},{m.group(2)}\u2063", str(text)).replace("->", _ARROW)
     out, pos = [], 0
-    for m in _TOKEN.finditer(str(text)):
+    for m in _TOKEN.finditer(text):
         out.append(escape(text[pos : m.start()]))
         pos = m.end()
         if m.group("sym"):
@@ -152,7 +155,60 @@ def texify(text: str) -> str:
         else:
             out.append(f"$^{{{m.group('exp')}}}$")
     out.append(escape(text[pos:]))
-    return "".join(out).replace("±", r"$\pm$")
+    tex = re.sub("\u2063(\\d,\\d)\u2063", r"$j_{\1}$", "".join(out).replace(_ARROW, r"$\to$"))
+    return _formulas(tex).replace("±", r"$\pm$")
+
+
+_ARROW = "\u2192"
+_JK = re.compile(r"(?<![A-Za-z0-9\\])j_(\d),(\d)(?!\d)")
+#: text between two math pieces that belongs to the formula: operators, brackets, numbers, a root,
+#: a single capital letter (C, S, Q)
+_JOIN = re.compile(r"\$([^$]*)\$((?:\s*(?:[-+*/=<>(),.^\d]|sqrt\(|\b[A-Z]\b))*\s*)\$([^$]*)\$")
+#: a capital letter or number and an operator just before a math piece ("C = S/sqrt(" rho ...)
+_LEAD = re.compile(r"(?<![A-Za-z\\$])((?:(?:[A-Z]|\d+(?:\.\d+)?)\s*[-+*/=]\s*)+(?:sqrt\()?)\$")
+
+
+def _formulas(tex: str) -> str:
+    """Join math pieces separated only by operators, numbers and single capitals into one formula;
+    close brackets opened inside; ``sqrt( )`` -> ``\\sqrt{}``."""
+    tex = _LEAD.sub(lambda m: "$" + m.group(1), tex)
+    prev = None
+    while prev != tex:
+        prev = tex
+        tex = _JOIN.sub(
+            lambda m: (
+                f"${m.group(1)}{m.group(2)}{m.group(3)}$"
+                if m.group(2).strip(" ,.") or m.group(2) == " "
+                else m.group(0)
+            ),
+            tex,
+        )
+        # a bracket opened inside a formula and closed just after it belongs to it
+        tex = re.sub(r"\$([^$]*)\$\)", lambda m: f"${m.group(1)})$" if m.group(1).count("(") > m.group(1).count(")")
+                     else m.group(0), tex)  # fmt: skip
+    return re.sub(r"\$([^$]*)\$", lambda m: "$" + _roots(m.group(1)) + "$", tex)
+
+
+def _roots(math: str) -> str:
+    """``sqrt(a - b)`` -> ``\\sqrt{a - b}`` inside a math expression; an unclosed one stays a word."""
+    while "sqrt(" in math:
+        i = math.index("sqrt(")
+        depth, close = 0, None
+        for j in range(i + 4, len(math)):
+            depth += {"(": 1, ")": -1}.get(math[j], 0)
+            if depth == 0:
+                close = j
+                break
+        if close is None:
+            return math.replace("sqrt(", r"\mathrm{sqrt}(")
+        math = math[:i] + r"\sqrt{" + math[i + 5 : close] + "}" + math[close + 1 :]
+    return math
+
+
+def paper_sections(text: str) -> str:
+    """The paper's section numbers kept apart from the report's: ``Sec. 8`` -> ``paper §8``."""
+    text = re.sub(r"\bSecs\.\s*", "paper §§", str(text))
+    return re.sub(r"\bSec\.\s*", "paper §", text)
 
 
 def printed_number(x: float) -> str:
