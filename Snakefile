@@ -17,6 +17,7 @@ include: "workflow/rules/consistent.smk"
 include: "workflow/rules/schematics.smk"
 # the audit reads the results of every stage above: keep it after them
 include: "workflow/rules/audit.smk"
+include: "workflow/rules/figures.smk"
 include: "workflow/rules/auto07p.smk"
 include: "workflow/rules/map2d.smk"
 include: "workflow/rules/report.smk"

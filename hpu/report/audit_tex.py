@@ -26,6 +26,8 @@ _PREDICATE = {
     "deviates": ("deviates", "deviate"),
     "not computed": ("is not computed in this build", "are not computed in this build"),
 }
+
+
 def _esc(text: str) -> str:
     """Plain text for a table cell, with the paper's symbols in math (:func:`hpu.report.tables.texify`)."""
     return texify(str(text))

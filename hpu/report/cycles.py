@@ -78,6 +78,6 @@ def amplitude_figure(amp: pd.DataFrame, hidden: pd.DataFrame):
         ax.set_xlabel(r"$\gamma = U/U_{nom}$")
         ax.set_ylabel(lab)
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize=7)
+    fig.legend(handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize=7.5)
     fig.tight_layout()
     return fig

@@ -17,6 +17,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 from hpu.io import atomic_path  # noqa: E402
 
 STYLE = Path(__file__).resolve().parents[1] / "data" / "hpu.mplstyle"
+#: the text width of the report (A4, 2.2 cm margins) [in]: a figure included at ``w\linewidth``
+#: is made ``w * TEXT_WIDTH_IN`` wide, so that its fonts print at their nominal size
+TEXT_WIDTH_IN = (595.276 - 2 * 2.2 / 2.54 * 72) / 72
+#: the smallest font size on paper [pt] (tests/test_figure_style.py measures it)
+MIN_PRINTED_PT = 7.0
 STABLE_STYLE = dict(marker="+", color="tab:blue", linestyle="none", label="stable")
 UNSTABLE_STYLE = dict(marker="x", color="tab:red", linestyle="none", label="unstable")
 
@@ -26,9 +31,18 @@ def use_style() -> None:
     plt.style.use(STYLE)
 
 
-def figure(**kwargs):
-    """``plt.subplots`` under the project style."""
+def figure(width: float | None = None, height: float | None = None, **kwargs):
+    """``plt.subplots`` under the project style.
+
+    ``width`` is the fraction of the text width at which the report includes the figure
+    (``0.49`` for ``\\includegraphics[width=0.49\\linewidth]``); the figure is made that wide,
+    ``height`` inches high (default: 3/4 of the width). Without ``width``, ``figsize`` or the
+    style's half-width size applies.
+    """
     use_style()
+    if width is not None:
+        w = width * TEXT_WIDTH_IN
+        kwargs["figsize"] = (w, height if height is not None else 0.75 * w)
     return plt.subplots(**kwargs)
 
 

@@ -56,7 +56,7 @@ def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[f
 def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, pub: dict):
     """The readings map: unstable gamma against T_c/sigma per reading, and the default reading at
     every evaluation point (eig and Routh-Hurwitz) beside the published intervals."""
-    fig, (a1, a2) = figure(ncols=2, figsize=(7.6, 3.6), gridspec_kw={"wspace": 0.55})
+    fig, (a1, a2) = figure(width=0.68, height=3.4, ncols=2, gridspec_kw={"wspace": 0.75})
     sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
     n_any = 0
     for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
@@ -77,12 +77,12 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
     a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
     a1.set_xlabel(r"$T_c/\sigma$ [s]")
     a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
-    a1.legend(fontsize=5.5, loc="upper right", ncol=1, framealpha=0.8)
+    a1.legend(fontsize=8, loc="upper right", ncol=1, framealpha=0.8)
     a1.set_ylim(0.55, 1.45)
     a1.set_title(
         f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
         f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable",
-        fontsize=7,
+        fontsize=7.5,
     )
     ref = rm[
         (rm["flux"] == reading["flux"])
@@ -100,13 +100,13 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
         a, b = pub[key]["value"]
         a2.axvspan(a, b, color=color, zorder=z, label=f"published [{a}, {b}]")
     a2.set_yticks(range(len(labels)))
-    a2.set_yticklabels(labels, fontsize=6)
+    a2.set_yticklabels(labels, fontsize=8)
     a2.set_xlabel(r"unstable $\gamma$")
     a2.set_title(
         rf"default: {READING_WORDS.get(reading['flux'], reading['flux'])}, deadband {reading['deadband']}, "
         rf"$T_J={INERTIA_TEX.get(reading['inertia'], reading['inertia'])}$, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}",
-        fontsize=7,
+        fontsize=7.5,
     )
-    a2.legend(fontsize=6, loc="upper right")
+    a2.legend(fontsize=8, loc="upper right")
     a2.set_ylim(-0.5, len(labels) + 1.5)
     return fig

@@ -88,7 +88,7 @@ def count_word(n: int) -> str:
 
 
 def count_noun(n: int, singular: str, plural: str) -> str:
-    """"no case", "one case", "two cases", "14 cases": a count that reads well, zero included."""
+    """ "no case", "one case", "two cases", "14 cases": a count that reads well, zero included."""
     return f"{count_word(int(n))} {singular if int(n) == 1 else plural}"
 
 

@@ -34,6 +34,8 @@ rule fig_balance:
         PU=figure("PU"),
     log:
         f"{RESULTS}/logs/fig_balance.log",
+    params:
+        config=config_subset("parameters.generator.cos_theta_0"),
     conda:
         "../envs/hpu.yaml"
     script:

@@ -1,7 +1,7 @@
 """Macros and the parameter table of the consistent-model section. Thin: calls hpu."""
 
-from hpu.model.consistent import report_macros, summary_table
 from hpu.io import read_table, write_text
+from hpu.model.consistent import report_macros, summary_table
 from hpu.report.tex import macros, tabular
 from hpu.workflow import script_config
 

@@ -1,7 +1,7 @@
 """Figure consistent_comparison: faithful vs consistent variant. Thin: reads results, calls hpu."""
 
-from hpu.model.consistent import comparison_figure
 from hpu.io import read_table
+from hpu.model.consistent import comparison_figure
 from hpu.report.plots import save_figure
 from hpu.workflow import script_config
 

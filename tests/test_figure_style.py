@@ -1,0 +1,148 @@
+"""Figures legible in print: the smallest font of each figure at the width the report includes it,
+and embedded fonts.
+
+The size is measured in the PDF itself, not in rcParams: the smallest text size of the page
+(its ``Tf`` operators) times the printed scale, the ``\\includegraphics`` width over the
+figure's own width. The unit tests draw figures from small tables; the build test checks every
+figure of a built report (``results/`` of the checkout, or ``$HPU_RESULTS``).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hpu.report.balance_figures import statics_figure
+from hpu.report.cycles import amplitude_figure
+from hpu.report.plots import MIN_PRINTED_PT, TEXT_WIDTH_IN, save_figure
+from hpu.report.transients_figures import projection_figure, states_figure
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = 0.7  # matplotlib's mathtext script scale (SHRINK_FACTOR)
+
+
+def pdf_fonts(path: Path) -> tuple[float, float, bool]:
+    """(page width [pt], smallest text size [pt], every font embedded) of a one-page PDF figure."""
+    data = path.read_bytes()
+    width = float(re.search(rb"/MediaBox\s*\[\s*[\d.]+\s+[\d.]+\s+([\d.]+)", data).group(1))
+    sizes = []
+    for m in re.finditer(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S):
+        try:
+            text = zlib.decompress(m.group(1))
+        except zlib.error:
+            text = m.group(1)
+        sizes += [float(s) for s in re.findall(rb"/F\d+\s+([\d.]+)\s+Tf", text)]
+    n_fonts = len(re.findall(rb"/Type\s*/FontDescriptor", data))
+    n_embedded = len(re.findall(rb"/FontFile[23]?\s", data))
+    # sub- and superscripts of mathtext are set at 0.7 of their base size: not a font size of the figure
+    base = [x for x in sizes if not any(abs(y * SCRIPT - x) < 1e-3 * x for y in sizes)]
+    return width, min(base), n_fonts > 0 and n_embedded >= n_fonts
+
+
+def printed_min_pt(path: Path, fraction: float) -> float:
+    """The smallest font of the figure on paper when included at ``fraction`` of the text width."""
+    width, smallest, _ = pdf_fonts(path)
+    return smallest * fraction * TEXT_WIDTH_IN * 72 / width
+
+
+def includes() -> dict[str, float]:
+    """Figure name -> fraction of the line width at which the report's sources include it."""
+    out = {}
+    for tex in [ROOT / "paper" / "hpu-report.tex", *(ROOT / "paper" / "sections").glob("*.tex")]:
+        text = tex.read_text()
+        for m in re.finditer(r"\\includegraphics\[width=([0-9.]*)\\linewidth\]\{([^}]+?)(?:\.pdf)?\}", text):
+            out[m.group(2)] = float(m.group(1) or 1)
+        for m in re.finditer(r"\\paperfigure(?:\[([0-9.]*)\\linewidth\])?\{([^}]+)\}", text):
+            out[m.group(2)] = float(m.group(1) or 0.9) if m.group(1) is not None else 0.9
+    return out
+
+
+def _amplitude_tables():
+    g = np.linspace(0.86, 0.90, 30)
+    amp = pd.DataFrame({"gamma": g, "amplitude_s": 0.25 - 100 * (g - 0.88) ** 2, "stable": True,
+                        "method": "continuation", "status": "ok", "deadband": "neglected"})  # fmt: skip
+    amp["amplitude_theta"] = amp["amplitude_s"]
+    hidden = pd.DataFrame({"deadband": ["respected"], "gamma": [0.88], "class": ["self-excited"], "ptp_s": [0.2]})
+    return amp, hidden
+
+
+def _scenario():
+    t = np.linspace(0, 100, 2001)
+    d = {"t": t, "phase": "B", "gamma": 0.89}
+    for i, name in enumerate(("theta_D", "s", "Q", "psi_d", "psi_q", "psi_r", "psi_rd", "psi_rq", "mu_D")):
+        d[name] = (10.0**i) * np.exp(-t / 30) * np.sin(2 * np.pi * 2.4 * t)
+    return pd.DataFrame(d)
+
+
+@pytest.mark.parametrize(
+    "name, make",
+    [
+        ("amplituda", lambda: amplitude_figure(*_amplitude_tables())),
+        (
+            "pic_statics",
+            lambda: statics_figure(
+                pd.DataFrame(
+                    {
+                        "line": np.repeat([1, 2], 50),
+                        "theta": np.tile(np.linspace(0, 6.28, 50), 2),
+                        "M_G": np.concatenate(
+                            [4e7 * np.sin(np.linspace(0, 6.28, 50)), 4e5 * np.sin(np.linspace(0, 6.28, 50))]
+                        ),
+                    }
+                ),
+                pd.DataFrame({"line": [1, 2], "gamma": [1.0, 0.1], "M_T": [2e7, 2e5], "theta_balance": [0.45, 0.45]}),
+            ),
+        ),
+        ("0.9U2", lambda: states_figure(_scenario(), "phase B")),
+        ("0.9U3", lambda: projection_figure(_scenario(), "phase B", 0.0)),
+    ],  # fmt: skip
+)
+def test_figure_fonts_at_printed_width(name, make, tmp_path):
+    """Drawn from small tables, each figure has no font below the minimum at the width the report
+    includes it, and its fonts are embedded."""
+    fraction = includes()[name]
+    pdf = tmp_path / f"{name}.pdf"
+    save_figure(make(), pdf, tmp_path / f"{name}.png")
+    assert printed_min_pt(pdf, fraction) >= MIN_PRINTED_PT - 1e-6, (name, printed_min_pt(pdf, fraction))
+    assert pdf_fonts(pdf)[2], f"{name}: a font is not embedded"
+
+
+def test_measure_sees_a_small_font(tmp_path):
+    """The measurement is not vacuous: a 5 pt label on a figure printed at scale 1 is found."""
+    from hpu.report.plots import figure
+
+    fig, ax = figure(width=0.49)
+    ax.set_xlabel("x", fontsize=5)
+    save_figure(fig, tmp_path / "f.pdf", tmp_path / "f.png")
+    own = pdf_fonts(tmp_path / "f.pdf")[0] / (TEXT_WIDTH_IN * 72)  # printed at the figure's own width
+    assert printed_min_pt(tmp_path / "f.pdf", own) == pytest.approx(5.0, rel=1e-6)
+
+
+BUILT = Path(os.environ.get("HPU_RESULTS", ROOT / "results")) / "figures"
+
+
+@pytest.mark.skipif(not BUILT.is_dir(), reason=f"no built figures in {BUILT} (set HPU_RESULTS)")
+def test_built_figures_are_legible_in_print():
+    """Every figure of a built report, at the width the report includes it. Figures of other stages'
+    code that are not yet sized for print are listed, not hidden (see tests' KNOWN_SMALL)."""
+    small = {}
+    for name, fraction in includes().items():
+        pdf = BUILT / f"{name}.pdf"
+        if not pdf.exists() or b"/Producer (hpu)" not in pdf.read_bytes():
+            continue  # the TikZ drawings are typeset by LaTeX at the document's own font size
+        assert pdf_fonts(pdf)[2], f"{name}: a font is not embedded"
+        pt = printed_min_pt(pdf, fraction)
+        if pt < MIN_PRINTED_PT - 1e-6:
+            small[name] = round(pt, 2)
+    assert set(small) <= KNOWN_SMALL, f"figures with fonts below {MIN_PRINTED_PT} pt in print: {small}"
+
+
+#: figures whose code is owned elsewhere and not yet sized for print (the AUTO-07p overlay is being
+#: moved to hpu/report/auto07p.py; the 2-D map and the consistent-model comparison are the science stage's)
+KNOWN_SMALL = {"auto07p_amplitude", "auto07p_period", "map2d", "consistent_comparison"}
