@@ -56,7 +56,7 @@ def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[f
 def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, pub: dict):
     """The readings map: unstable gamma against T_c/sigma per reading, and the default reading at
     every evaluation point (eig and Routh-Hurwitz) beside the published intervals."""
-    fig, (a1, a2) = figure(width=0.68, height=3.4, ncols=2, gridspec_kw={"wspace": 0.75})
+    fig, (a1, a2) = figure(width=0.8, height=3.9, ncols=2, gridspec_kw={"wspace": 1.35, "width_ratios": [1.0, 1.0]})
     sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
     n_any = 0
     for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
@@ -71,19 +71,15 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
             d["gamma_2"],
             color=f"C{n_any - 1}",
             lw=2,
-            label=rf"{READING_WORDS.get(flux, flux)}, deadband {db}, $T_J={INERTIA_TEX.get(inertia, inertia)}$, $\sigma$={sigma:g}",
+            label=rf"{READING_WORDS.get(flux, flux)}, {db}, $T_J={INERTIA_TEX.get(inertia, inertia)}$, $\sigma$={sigma:g}",
         )
     lo, hi = pub["interval_lsq_rh"]["value"]
     a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
     a1.set_xlabel(r"$T_c/\sigma$ [s]")
     a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
-    a1.legend(fontsize=8, loc="upper right", ncol=1, framealpha=0.8)
+    a1.legend(loc="upper left", bbox_to_anchor=(-0.25, -0.2), ncol=1, fontsize=7.5)  # below the axes
     a1.set_ylim(0.55, 1.45)
-    a1.set_title(
-        f"{sub.groupby(['flux', 'deadband', 'inertia']).ngroups - 0} reading combinations; "
-        f"{int(np.isfinite(sub['gamma_1']).sum())}/{len(sub)} cases unstable",
-        fontsize=7.5,
-    )
+    a1.set_title(f"{int(np.isfinite(sub['gamma_1']).sum())} of {len(sub)} cases unstable", fontsize=7.5)
     ref = rm[
         (rm["flux"] == reading["flux"])
         & (rm["deadband"] == reading["deadband"])
@@ -102,11 +98,7 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
     a2.set_yticks(range(len(labels)))
     a2.set_yticklabels(labels, fontsize=8)
     a2.set_xlabel(r"unstable $\gamma$")
-    a2.set_title(
-        rf"default: {READING_WORDS.get(reading['flux'], reading['flux'])}, deadband {reading['deadband']}, "
-        rf"$T_J={INERTIA_TEX.get(reading['inertia'], reading['inertia'])}$, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}",
-        fontsize=7.5,
-    )
-    a2.legend(fontsize=8, loc="upper right")
-    a2.set_ylim(-0.5, len(labels) + 1.5)
+    a2.set_title(rf"default reading, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}", fontsize=7.5)
+    a2.legend(loc="upper left", bbox_to_anchor=(-0.1, -0.2), ncol=1, fontsize=7.5)  # below the axes
+    a2.set_ylim(-0.5, len(labels) - 0.5)
     return fig

@@ -54,7 +54,7 @@ def _zoom(ax, t, y, t0: float, t1: float) -> None:
 
 def states_figure(d: pd.DataFrame, title: str, width: float = 0.9):
     """The nine states against time for one phase, each with a zoom on the first seconds of the phase."""
-    fig, axes = figure(width=width, height=5.6, nrows=3, ncols=3, sharex=True)
+    fig, axes = figure(width=width, height=4.3, nrows=3, ncols=3, sharex=True)
     t = d["t"].to_numpy()
     t0 = float(t[0])
     for ax, name in zip(axes.ravel(), STATE_NAMES, strict=True):
