@@ -41,15 +41,16 @@ def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[f
     """Real part of the rightmost complex pair at theta_0 against gamma, the Hopf points and the
     published interval."""
     fig, ax = figure()
-    ax.plot(scan["gamma"], scan["crit_re"], label=r"$\mathrm{Re}\,\lambda$ of the rightmost complex pair")
+    ax.plot(scan["gamma"], scan["crit_re"], label=r"$\mathrm{Re}\,\lambda_c$")
     ax.plot(hopf["gamma"], np.zeros(len(hopf)), "o", color="k", ms=3, label="Hopf points")
     lo, hi = published
-    ax.axvspan(lo, hi, color="0.85", label=f"published [{lo}, {hi}]")
+    ax.axvspan(lo, hi, color="0.85", label="published")
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel(r"$\gamma = U/U_{nom}$")
-    ax.set_ylabel(r"$\mathrm{Re}\,\lambda$ [1/s]")
-    ax.set_ylim(max(scan["crit_re"].min(), -0.02), scan["crit_re"].max() * 1.5 + 1e-4)
-    ax.legend(loc="lower left")
+    ax.set_ylabel(r"$\mathrm{Re}\,\lambda$ [1/s] (symlog)")
+    # the whole curve, not clipped: linear within 1e-3 of zero (the unstable bump), logarithmic beyond
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3)  # above the axes, off the curve
     return fig
 
 

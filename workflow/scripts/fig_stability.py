@@ -8,8 +8,7 @@ from hpu.report.stability_figures import equilibria_figure, hopf_alpha_figure, r
 cfg, inp, out = snakemake.params.config, snakemake.input, snakemake.output  # noqa: F821
 pub, gov = published_claims(inp.published), cfg["parameters"]["governor"]
 save_figure(equilibria_figure(read_table(inp.equilibria)), *out.eq_lsqnonlin)
-hopf_fig = hopf_alpha_figure(read_table(inp.scan), read_table(inp.hopf), pub["interval_lsq_rh"]["value"])
-save_figure(hopf_fig, *out.hopf_alpha)
+save_figure(hopf_alpha_figure(read_table(inp.scan), read_table(inp.hopf), pub["interval_lsq_rh"]["value"]), *out.hopf_alpha)
 rm_fig = readings_map_figure(
     read_table(inp.readings_map), cfg["model"]["reading"], gov["T_c"]["value"], gov["sigma"]["value"], pub
 )
