@@ -52,7 +52,7 @@ def theta_figure(bal: pd.DataFrame, theta_0: float):
     ax.plot(bal["U"] / 1e3, dev * 1e3)
     ax.set_xlabel(r"$U$ [kV]")
     ax.set_ylabel(r"$(\theta - \theta_0)\cdot 10^{3}$ [rad]")
-    if np.allclose(dev, 0.0, atol=1e-12):
+    if np.allclose(dev, 0.0, atol=1e-9):  # round-off of the balance solve
         ax.set_ylim(-1, 1)
         ax.text(0.5, 0.6, r"$\theta = \theta_0$ wherever $\mu_0$ is not saturated", transform=ax.transAxes,
                 ha="center", fontsize=7.5)  # fmt: skip

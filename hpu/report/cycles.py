@@ -11,7 +11,7 @@ import pandas as pd
 
 from hpu.report.plots import figure
 from hpu.report.tables import texify
-from hpu.report.tex import count_noun, macros, tabular
+from hpu.report.tex import count_noun, count_phrases, macros, tabular
 
 HIDDEN_COLUMNS = {
     "deadband": "deadband",
@@ -34,6 +34,14 @@ def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
     v["hidden coexist cases"] = count_noun(v["hidden n coexist"], "case", "cases")
     v["hidden hidden oscillations"] = count_noun(v["hidden n hidden"], "oscillation", "oscillations")
     v["hidden self oscillations"] = count_noun(v["hidden n self"], "oscillation", "oscillations")
+    v.update(count_phrases(v, ("n cont failed",), ("failure", "failures")))
+    n_st, n_un = int(v.get("resp n stable", 0)), int(v.get("resp n unstable", 0))
+    v["resp stability phrase"] = (
+        f"all {count_noun(n_st, 'cycle', 'cycles')} of this branch are stable"
+        if n_un == 0
+        else f"this branch has {count_noun(n_st, 'stable cycle', 'stable cycles')} and "
+        f"{count_noun(n_un, 'unstable cycle', 'unstable cycles')}"
+    )
     kept = hidden[(hidden["deadband"] == "respected") & (hidden["class"] == "self-excited")]
     v["resp search gamma max"] = float(kept["gamma"].max()) if len(kept) else float("nan")
     return macros(v)

@@ -263,6 +263,12 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     v["cal_Tc_vanish"] = float(van["T_c"].iloc[0]) if len(van) else float("nan")
     v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
     # sentences whose counts may be zero
+    k, n_put = v["put_others_stable_n"], v["put_others_n"]
+    v["put_others_stable_phrase"] = (
+        f"none of the {n_put} non-operating points is stable"
+        if k == 0
+        else f"{k} of the {n_put} non-operating points {'is' if k == 1 else 'are'} stable"
+    )
     n = v["eq_n_not_converged"]
     v["eq_convergence_sentence"] = (
         "Every point converged." if n == 0 else f"At {count_noun(n, 'point', 'points')} the iteration did not converge."

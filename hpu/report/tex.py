@@ -92,6 +92,11 @@ def count_noun(n: int, singular: str, plural: str) -> str:
     return f"{count_word(int(n))} {singular if int(n) == 1 else plural}"
 
 
+def count_phrases(values: dict, keys, noun: tuple[str, str]) -> dict[str, str]:
+    """``{key + " phrase": "no grid point" | "one grid point" | ...}`` for the counts ``values[key]``."""
+    return {f"{k} phrase": count_noun(int(values[k]), *noun) for k in keys if k in values}
+
+
 def macro_name(name: str) -> str:
     """A valid LaTeX macro name from an identifier: letters only, prefixed ``hpu``.
 

@@ -12,6 +12,8 @@ rule fig_cycle_B:
         config=stage_config("solver"),
         # point B of the paper's scenario (the published gamma of the cycle claim)
         gamma=lambda wc: next(c for c in _MANIFEST["claims"] if c["id"] == "cycle_B_stable")["check"]["args"]["gamma"],
+    conda:
+        "../envs/hpu.yaml"
     script:
         "../scripts/fig_cycle_B.py"
 

@@ -5,7 +5,7 @@ import numpy as np
 from hpu.analysis.balance import balance_table, saturation_gammas, statics_curves
 from hpu.io import write_csv, write_text
 from hpu.model.params import build_parameters
-from hpu.report.tex import macros, tabular
+from hpu.report.tex import count_noun, macros, tabular
 from hpu.workflow import script_config
 
 cfg = script_config(snakemake)  # noqa: F821
@@ -44,6 +44,9 @@ values["balance_r"] = f"{p.r:g}"
 values["balance_statics_gammas"] = ", ".join(f"{g:g}" for g in bal["statics_gammas"])
 for key in ("balance_gamma_min", "balance_gamma_max", "balance_mu_max"):  # settings, as given
     values[key] = f"{values[key]:g}"
+values["balance_saturation_phrase"] = (
+    "stays within its limits at every point" if n_sat == 0 else f"saturates at {count_noun(n_sat, 'point', 'points')}"
+)
 write_text(macros(values), snakemake.output.macros)  # noqa: F821
 pick = table.iloc[np.unique(np.linspace(0, len(table) - 1, 7).round().astype(int))]
 cols = {

@@ -2,7 +2,7 @@
 
 from hpu.analysis.transient import transient_macros
 from hpu.io import read_table, write_text
-from hpu.report.tex import macros
+from hpu.report.tex import count_phrases, macros
 from hpu.workflow import script_config
 
 config, inp = script_config(snakemake), snakemake.input  # noqa: F821 (injected by Snakemake)
@@ -10,4 +10,5 @@ summary, summary_op = (read_table(f, required=("phase", "settled", "theta_end"))
 stab = read_table(inp.stability, required=("deadband", "gamma", "grows_after_100s"))
 radii = config["analysis"]["transients"]["stability_test"]["radius_factors"]
 values = {**transient_macros(summary, summary_op, stab, config), "stab radius first": radii[0], "stab radius last": radii[-1]}
+values.update(count_phrases(values, ("stab neglected left r1p0 n", "stab respected n grows"), ("grid point", "grid points")))
 write_text(macros(values), snakemake.output[0])  # noqa: F821
