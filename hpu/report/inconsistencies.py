@@ -301,7 +301,7 @@ def evidence_tex(df: pd.DataFrame) -> str:
     )
     for i, (_, r) in enumerate(df.iterrows(), start=1):
         topic = rf"{texify(r['topic'])} {{\scriptsize\color{{black!60}}({texify(paper_sections(r['location']))})}}"
-        lines.append(f"{i} & {topic} & {texify(r['paper'])} & {texify(r['evidence'])}" + r" \\")
+        lines.append(f"{i} & {topic} & {texify(paper_sections(r['paper']))} & {texify(r['evidence'])}" + r" \\")
     lines.append(r"\end{longtable}")
     return "\n".join(lines) + "\n"
 
