@@ -186,7 +186,10 @@ def _formulas(tex: str) -> str:
         # a bracket opened inside a formula and closed just after it belongs to it
         tex = re.sub(r"\$([^$]*)\$\)", lambda m: f"${m.group(1)})$" if m.group(1).count("(") > m.group(1).count(")")
                      else m.group(0), tex)  # fmt: skip
-    return re.sub(r"\$([^$]*)\$", lambda m: "$" + _roots(m.group(1)) + "$", tex)
+    # a product of a number and a symbol keeps its space (pi/4 D^2 is not pi/(4D^2))
+    return re.sub(
+        r"\$([^$]*)\$", lambda m: "$" + re.sub(r"(\d) (?=[A-Za-z\\])", r"\1\\,", _roots(m.group(1))) + "$", tex
+    )
 
 
 def _roots(math: str) -> str:
