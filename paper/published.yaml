@@ -395,7 +395,7 @@ claims:
   - id: scenario_A
     group: transients
     claim_kind: result
-    conditions: 'from the paper\''s initial data the rotor slips to the equilibrium near $\theta_0+\pi$; holds when started at $\theta_0$'
+    conditions: 'from the paper''s initial data the rotor slips to the equilibrium near $\theta_0+\pi$; holds when started at $\theta_0$'
     evidence: [sec:transients, fig:scenop]
     claim: "point A (U = U_nom): stable equilibrium"
     location: "Sec. 9, Figs. 12, 13"
@@ -406,7 +406,7 @@ claims:
   - id: scenario_B
     group: transients
     claim_kind: result
-    conditions: 'from the paper\''s initial data (near $\theta_0+\pi$, stable at B); holds when started at $\theta_0$'
+    conditions: 'from the paper''s initial data (near $\theta_0+\pi$, stable at B); holds when started at $\theta_0$'
     evidence: [sec:transients, fig:scenop]
     claim: "point B (U = 0.89 U_nom): stable limit cycle"
     location: "Sec. 9, Figs. 14, 15"
@@ -450,7 +450,7 @@ claims:
   - id: no_hidden
     group: transients
     claim_kind: result
-    conditions: 'deadband neglected (the paper\''s model); with the deadband kept a stable cycle coexists with the stable equilibrium, and it is self-excited'
+    conditions: 'deadband neglected (the paper''s model); with the deadband kept a stable cycle coexists with the stable equilibrium, and it is self-excited'
     evidence: [tab:hidden]
     claim: "hidden oscillations are not found numerically"
     location: "Sec. 9, text and footnote"
