@@ -15,6 +15,7 @@ import pandas as pd
 from hpu.analysis.readings_map import interval_error
 from hpu.io import read_table
 from hpu.report.manifest import published_claims
+from hpu.report.tables import texify
 from hpu.report.tex import count_noun, macros, tabular
 
 #: the reading axes of the readings map that the default reading fixes
@@ -263,6 +264,12 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     v["cal_Tc_vanish"] = float(van["T_c"].iloc[0]) if len(van) else float("nan")
     v["cal_Tc_min"], v["cal_Tc_max"] = float(sc["T_c"].min()), float(sc["T_c"].max())
     # sentences whose counts may be zero
+    n_all = v["rm_n_all_unstable"]
+    v["rm_all_unstable_phrase"] = (
+        "no map row is unstable on the whole grid"
+        if n_all == 0
+        else f"{count_noun(n_all, 'map row', 'map rows')} {'is' if n_all == 1 else 'are'} unstable on the whole grid"
+    )
     k, n_put = v["put_others_stable_n"], v["put_others_n"]
     v["put_others_stable_phrase"] = (
         f"none of the {n_put} non-operating points is stable"
@@ -319,7 +326,8 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         align="lrrlp{0.45\\linewidth}",
     )
     lt = (
-        lin.groupby("method", sort=False)
+        lin.assign(method=lin["method"].map(lambda m: texify(str(m)).replace("(S J S)", "($SJS$)")))
+        .groupby("method", sort=False)
         .agg(entry=("max_rel_entry_error", "max"), re=("lambda_re_error", "max"))
         .reset_index()
     )
@@ -327,6 +335,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         lt,
         {"method": "A-matrix", "entry": "max rel.\\ entry error", "re": r"max $|\Delta\,\mathrm{Re}\lambda_c|$"},
         align="lrr",
+        raw_cols=("method",),
         digits=3,
     )
     lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval(lsq))
