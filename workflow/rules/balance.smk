@@ -33,6 +33,8 @@ rule fig_balance:
         PU=figure("PU"),
     log:
         f"{RESULTS}/logs/fig_balance.log",
+    params:
+        config=view("parameters.generator.cos_theta_0"),
     script:
         "../scripts/fig_balance.py"
 

@@ -115,7 +115,7 @@ rule fig_stability:
     log:
         f"{RESULTS}/logs/fig_stability.log",
     params:
-        config=view("parameters.governor.T_c", "parameters.governor.sigma"),
+        config=view("parameters.governor.T_c", "parameters.governor.sigma", "model.reading"),
     script:
         "../scripts/fig_stability.py"
 
