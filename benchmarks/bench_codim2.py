@@ -58,7 +58,7 @@ def main() -> None:
                     codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"], 0, hps)
                     t_full.append(time.perf_counter() - t0)
                     if am_ok:
-                        curve, wall = auto_codim2.hopf_curve(p, parameter, work, (max(g1 - 0.05, g["start"]), g1 + 0.15),
+                        curve, wall = auto_codim2.auto_hopf_curve(p, parameter, work, (max(g1 - 0.05, g["start"]), g1 + 0.15),
                                                              tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
                         t_auto.append(wall)
                         n_auto = len(curve)

@@ -31,8 +31,8 @@ def test_genrou_reactances_are_the_data_sheet(config):
     The published derived reactances are rounded to 4-5 digits, so the circuit values agree
     with the sheet to ~1e-4.
     """
-    g = A.genrou_values(A.consistent_parameters(config), 1.0)
-    st = A.subtransient(A.consistent_parameters(config))
+    g = A.genrou_values(A.consistent_model(config), 1.0)
+    st = A.subtransient(A.consistent_model(config))
     assert g["xl"] == pytest.approx(_v(config, "generator", "x_s"), abs=1e-12)
     assert g["xd1"] == pytest.approx(_v(config, "generator", "x_d_p"), abs=1e-4)
     assert g["xd2"] == pytest.approx(_v(config, "generator", "x_d_pp"), abs=1e-4)
@@ -43,7 +43,7 @@ def test_genrou_reactances_are_the_data_sheet(config):
 
 def test_genrou_time_constants_by_hand(config):
     """T'_d0 = T_r (Table 1); T''_q0 = T_q'' x_q / x_q'' (the one-circuit q axis); M = 2H = J omega_m^2 / S_b."""
-    g = A.genrou_values(A.consistent_parameters(config), 1.0)
+    g = A.genrou_values(A.consistent_model(config), 1.0)
     gen = {k: _v(config, "generator", k) for k in ("T_r", "T_q_pp", "x_q", "x_q_pp", "J", "f", "p")}
     assert g["Td10"] == pytest.approx(gen["T_r"], rel=1e-12)
     assert g["Tq20"] == pytest.approx(gen["T_q_pp"] * gen["x_q"] / gen["x_q_pp"], rel=1e-4)
@@ -55,7 +55,7 @@ def test_genrou_time_constants_by_hand(config):
 def test_genrou_open_circuit_d_axis_matches_hpu_circuit(config):
     """With I_d = 0, GENROU's d-axis rotor equations (ANDES genrou.py, the Sauer-Pai form) have the
     same two time constants as hpu's field and damper circuit (hpu.model.flux matrices, E_r = 0)."""
-    p = A.consistent_parameters(config)
+    p = A.consistent_model(config)
     g = A.genrou_values(p, 1.0)
     # GENROU, I_d = 0, vf = 0: Td10 e1q' = -(e1q + (xd - xd1) gd2 (e1q - e2d)), Td20 e2d' = e1q - e2d
     gd2 = (g["xd1"] - g["xd2"]) / (g["xd1"] - g["xl"]) ** 2
@@ -69,7 +69,7 @@ def test_genrou_open_circuit_d_axis_matches_hpu_circuit(config):
 
 def test_hygov_values_by_hand(config):
     """T_w, A_t from the turbine's data: Q_b = C sqrt(p_u - p_l); A_t = rated torque / rated gate."""
-    h = A.hygov_values(A.consistent_parameters(config), 1e-3, 1e-3, 5.0)
+    h = A.hygov_values(A.consistent_model(config), 1e-3, 1e-3, 5.0)
     t = {k: _v(config, "turbine", k) for k in ("C", "D", "l_list", "rho", "p_u", "p_l", "Q_nom")}
     dp = t["p_u"] - t["p_l"]
     Q_b = t["C"] * math.sqrt(dp)
@@ -111,7 +111,7 @@ def test_reduced_jacobian_of_linear_fast_states():
 @pytest.fixture(scope="module")
 def andes_rows(config):
     pytest.importorskip("andes", reason="ANDES is not installed (pip install andes; it is in the 'test' extra)")
-    p = A.consistent_parameters(config)
+    p = A.consistent_model(config)
     rows = {}
     for g in (0.3, 1.0):
         row = A.andes_point(config, g)

@@ -82,10 +82,13 @@ import pandas as pd
 from scipy.linalg import eig
 from scipy.optimize import brentq
 
-from hpu.analysis.balance import solve_balance, turbine_torque_st
+from hpu.analysis.balance import turbine_torque_st
 from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
 from hpu.config import parameter_values
-from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_currents, steady_state
+from hpu.crosscheck.optional import report_includes
+from hpu.model.consistent import variant_config
+from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_currents
 from hpu.model.params import Parameters, build_parameters
 
 logger = logging.getLogger(__name__)
@@ -109,8 +112,8 @@ class AndesMissing(RuntimeError):
     """ANDES is not installed."""
 
 
-def missing_reason() -> str | None:
-    """Why the cross-check cannot run here (``None`` if ANDES is installed; found without importing it)."""
+def andes_missing_reason() -> str | None:
+    """Why the ANDES cross-check cannot run here (``None`` if ANDES is installed; found without importing it)."""
     from importlib.util import find_spec
 
     if find_spec("andes") is None:
@@ -118,21 +121,22 @@ def missing_reason() -> str | None:
     return None
 
 
-def in_report(setting: bool | str) -> bool:
+def andes_in_report(setting: bool | str) -> bool:
     """Whether the report includes the cross-check: ``analysis.andes.in_report`` (``"auto"``: if ANDES is installed)."""
-    if setting == "auto":
-        return missing_reason() is None
-    return bool(setting)
+    return report_includes(setting, andes_missing_reason)
+
+
+#: the former names, kept for this session (branches merged later may still use them)
+missing_reason = andes_missing_reason
+in_report = andes_in_report
 
 
 # ---------------------------------------------------------------------------
 # parameters
 # ---------------------------------------------------------------------------
-def consistent_parameters(config: dict) -> Parameters:
+def consistent_model(config: dict) -> Parameters:
     """The consistent variant's :class:`Parameters` (``build_parameters`` with model.variant = consistent)."""
-    cfg = copy.deepcopy(config)
-    cfg["model"]["variant"] = "consistent"
-    return build_parameters(cfg)
+    return build_parameters(variant_config(config, "consistent"))
 
 
 def with_line(p: Parameters, x_e: float) -> Parameters:
@@ -260,7 +264,7 @@ MAPPING_NOTES = (
 def mapping_table(config: dict) -> pd.DataFrame:
     """ANDES's parameter values of the case (:data:`MAPPING_NOTES`)."""
     a = config["analysis"]["andes"]
-    p = consistent_parameters(config)
+    p = consistent_model(config)
     values = {
         "GENROU": genrou_values(p, a["Tq10"]),
         "HYGOV": hygov_values(p, a["r_over_R"], a["Tf"], a["Tr"]),
@@ -288,7 +292,7 @@ def mapping_table(config: dict) -> pd.DataFrame:
 # the operating point and the ANDES case
 # ---------------------------------------------------------------------------
 @dataclass(frozen=True)
-class OperatingPoint:
+class SmibPoint:
     """hpu's equilibrium at U = gamma U_nom behind the line, in ANDES's quantities (p.u. on S_b)."""
 
     gamma: float
@@ -302,28 +306,26 @@ class OperatingPoint:
     status: str
 
 
-def operating_point(gamma: float, p: Parameters, x_e: float) -> OperatingPoint:
-    """hpu's equilibrium (theta_0, E_r fixed, mu_0 from the balance) with the line x_e, and its terminal quantities."""
+def smib_operating_point(gamma: float, p: Parameters, x_e: float) -> SmibPoint:
+    """hpu's equilibrium (:func:`hpu.analysis.operating.operating_point`) with the line x_e, and its terminal quantities."""
     pl = with_line(p, x_e)
-    U = gamma * p.U_nom
-    bal = solve_balance(U, pl)
-    theta = bal.theta
-    x = steady_state(U, theta - pl.theta_0, bal.mu_0, pl)
+    op = operating_point(gamma, pl)
+    U, theta = op.U, op.theta
     i_d, i_q = steady_currents(U, theta, pl)
     rot = np.exp(1j * (theta - np.pi / 2))  # dq -> network frame, infinite bus at angle 0
     V_inf = complex(U * np.sin(theta), U * np.cos(theta)) * rot
     I = complex(-i_d, i_q) * rot  # ANDES's (Id, Iq) = (-i_d, i_q)
     V_t = V_inf + 1j * x_e * I
     S_t = V_t * np.conj(I)
-    return OperatingPoint(gamma, U, bal.mu_0, theta, x, float(S_t.real), float(S_t.imag), float(abs(V_t)), bal.status)
+    return SmibPoint(gamma, U, op.mu_0, theta, op.x, float(S_t.real), float(S_t.imag), float(abs(V_t)), op.status)
 
 
 def case_records(config: dict, gamma: float) -> dict[str, list[dict]]:
     """The SMIB case at gamma as ANDES device records (model -> list of parameter dicts); no ANDES needed."""
     a = config["analysis"]["andes"]
-    p = consistent_parameters(config)
+    p = consistent_model(config)
     b = base_values(config)
-    op = operating_point(gamma, p, a["x_line"])
+    op = smib_operating_point(gamma, p, a["x_line"])
     common = {"Sn": b["S_b"], "Vn": b["V_n"]}
     gov = hygov_values(p, a["r_over_R"], a["Tf"], a["Tr"])
     return {
@@ -380,7 +382,7 @@ def andes_system(
         import andes
         from andes.thirdparty.sympymod import FixPiecewise
     except ImportError as err:
-        raise AndesMissing(missing_reason()) from err
+        raise AndesMissing(andes_missing_reason()) from err
     sympy.Piecewise = FixPiecewise
     try:
         andes.config_logger(stream_level=logging.ERROR)
@@ -431,7 +433,7 @@ def reduced_jacobian(J: np.ndarray, omega_1: bool = False) -> np.ndarray:
     return J[np.ix_(slow, slow)] - J[np.ix_(slow, fast)] @ np.linalg.solve(J[np.ix_(fast, fast)], J[np.ix_(fast, slow)])
 
 
-def hpu_jacobian(p: Parameters, op: OperatingPoint, x_e: float) -> np.ndarray:
+def hpu_jacobian(p: Parameters, op: SmibPoint, x_e: float) -> np.ndarray:
     """hpu's Jacobian at the operating point (machine with the line)."""
     pl = with_line(p, x_e)
     return jacobian(op.x, op.U, op.mu_0, pack(pl))
@@ -442,7 +444,7 @@ def hpu_swing_modes(p: Parameters, gamma: float, x_e: float) -> dict[str, comple
     out = {}
     for name, mapped, reduction in HPU_VARIANTS:
         q = as_mapped(p) if mapped else p
-        op = operating_point(gamma, q, x_e)
+        op = smib_operating_point(gamma, q, x_e)
         J = hpu_jacobian(q, op, x_e)
         if reduction is not None:
             J = reduced_jacobian(J, omega_1=reduction.endswith("omega_1"))
@@ -459,8 +461,8 @@ def andes_point(config: dict, gamma: float, overrides: dict | None = None) -> di
     cfg["analysis"]["andes"].update(overrides or {})
     a = cfg["analysis"]["andes"]
     b = base_values(cfg)
-    p = consistent_parameters(cfg)
-    op = operating_point(gamma, p, a["x_line"])
+    p = consistent_model(cfg)
+    op = smib_operating_point(gamma, p, a["x_line"])
     row = {"gamma": gamma, "P": op.P, "Q_t": op.Q_t, "V_t": op.V_t, "mu_0": op.mu_0, "hpu_status": op.status}
     ss = andes_system(case_records(cfg, gamma), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]))
     ss.PFlow.run()
@@ -519,7 +521,7 @@ def damping_ratio(lam: complex) -> float:
 def small_signal_table(config: dict) -> pd.DataFrame:
     """ANDES's and hpu's swing mode over ``analysis.andes.gammas`` (frequency, damping ratio, relative differences)."""
     a = config["analysis"]["andes"]
-    p = consistent_parameters(config)
+    p = consistent_model(config)
     rows = []
     for g in a["gammas"]:
         row = andes_point(config, float(g))
@@ -538,7 +540,7 @@ def small_signal_table(config: dict) -> pd.DataFrame:
 def damping_crossings(config: dict, df: pd.DataFrame) -> pd.DataFrame:
     """The gammas where the swing mode's real part changes sign: ANDES and hpu (full, reduced), by Brent's method."""
     a = config["analysis"]["andes"]
-    p = consistent_parameters(config)
+    p = consistent_model(config)
     funcs = {
         "andes": lambda g: andes_point(config, g)["andes_real"],
         "full": lambda g: hpu_swing_modes(p, g, a["x_line"])["full"].real,
@@ -562,7 +564,7 @@ def governor_sensitivity(config: dict) -> pd.DataFrame:
     """
     a = config["analysis"]["andes"]
     s = a["sensitivity"]
-    ref = hpu_swing_modes(consistent_parameters(config), s["gamma"], a["x_line"])["mapped_reduced_w1"]
+    ref = hpu_swing_modes(consistent_model(config), s["gamma"], a["x_line"])["mapped_reduced_w1"]
     rows = []
     for r_over_R in s["r_over_R"]:
         for Tf in s["Tf"]:
@@ -592,8 +594,8 @@ def step_response(config: dict) -> pd.DataFrame:
     a = config["analysis"]["andes"]
     st = a["step"]
     b = base_values(config)
-    p = consistent_parameters(config)
-    op = operating_point(st["gamma_0"], p, a["x_line"])
+    p = consistent_model(config)
+    op = smib_operating_point(st["gamma_0"], p, a["x_line"])
     t = np.arange(0.0, st["t_end"] + 0.5 * st["dt_out"], st["dt_out"])
     # ANDES
     alter = {
@@ -695,13 +697,13 @@ def _first_peak(dev: np.ndarray) -> int:
 
 def stator_mode_Hz(p: Parameters, gamma: float) -> float:
     """Frequency [Hz] of hpu's stator-flux pair (largest psi_d + psi_q participation) at gamma, no line."""
-    op = operating_point(gamma, p, 0.0)
+    op = smib_operating_point(gamma, p, 0.0)
     return swing_mode(hpu_jacobian(p, op, 0.0), STATOR)[0].imag / (2.0 * math.pi)
 
 
 def critical_mode_Hz(p: Parameters, gamma: float) -> float:
     """Frequency [Hz] of hpu's rightmost complex pair at gamma, no line (the paper's critical mode)."""
-    lam = np.linalg.eigvals(hpu_jacobian(p, operating_point(gamma, p, 0.0), 0.0))
+    lam = np.linalg.eigvals(hpu_jacobian(p, smib_operating_point(gamma, p, 0.0), 0.0))
     lam = lam[lam.imag > 1e-6]
     return float(lam[np.argmax(lam.real)].imag / (2.0 * math.pi))
 
@@ -716,7 +718,7 @@ def meta_table(config: dict) -> pd.DataFrame:
 
     rows = [
         {"key": "andes_version", "value": version("andes")},
-        {"key": "stator_Hz_consistent", "value": stator_mode_Hz(consistent_parameters(config), 1.0)},
+        {"key": "stator_Hz_consistent", "value": stator_mode_Hz(consistent_model(config), 1.0)},
         {"key": "critical_Hz_config", "value": critical_mode_Hz(build_parameters(config), 1.0)},
     ]
     return pd.DataFrame(rows)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 import time
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -28,9 +29,8 @@ from hpu.model.params import Parameters, build_parameters
 PACKED_INDEX = {"T_c": T_C, "sigma": SIGMA}
 
 
-def equations_file(p: Parameters, parameter: str, scaling, gamma_start: float) -> str:
-    """The equations file of :func:`hpu.crosscheck.auto07p.equations_file` with PAR(2) = ``parameter``."""
-    src = auto07p.equations_file(p, scaling, gamma_start)
+def two_parameter_source(src: str, p: Parameters, parameter: str) -> str:
+    """The equations file ``src`` of :func:`hpu.crosscheck.auto07p.equations_file` with PAR(2) = ``parameter``."""
     k = PACKED_INDEX[parameter] + 1  # Fortran index
     head = "  integer :: i, k\n  gamma = PAR(1)\n"
     if src.count(head) != 1 or src.count("P_PACKED, fx)") != 1 or src.count("P_PACKED, dfdx") != 1:
@@ -42,19 +42,7 @@ def equations_file(p: Parameters, parameter: str, scaling, gamma_start: float) -
     return src.replace(stp, stp + f"  PAR(2) = {float(getattr(p, parameter))!r}d0\n")
 
 
-def build(p: Parameters, parameter: str, workdir, gamma_start: float) -> auto07p.AutoModel:
-    """Write and compile the two-parameter equations file (as :func:`hpu.crosscheck.auto07p.build`)."""
-    workdir = Path(workdir).resolve()
-    workdir.mkdir(parents=True, exist_ok=True)
-    scaling = auto07p.critical_scaling(p, gamma_start)
-    name = f"hopf2_{parameter}"
-    (workdir / f"{name}.f90").write_text(equations_file(p, parameter, scaling, gamma_start))
-    libs = [str(x) for x in sorted((auto07p.auto_dir() / "lib").glob("*.o"))]
-    auto07p._gfortran(["-O2", "-fopenmp", f"{name}.f90", *libs, "-o", f"{name}.exe"], workdir)
-    return auto07p.AutoModel(p, workdir, workdir / f"{name}.exe", scaling, gamma_start)
-
-
-def hopf_curve(
+def auto_hopf_curve(
     p: Parameters,
     parameter: str,
     workdir: str | os.PathLike,
@@ -70,8 +58,8 @@ def hopf_curve(
 
     Returns the branch points (gamma, a, direction) and AUTO's wall time of the curve runs.
     """
-    auto07p._require()
-    am = build(p, parameter, workdir, gamma_window[1])
+    am = auto07p.build(p, workdir, gamma_window[1], name=f"hopf2_{parameter}",
+                       edit=partial(two_parameter_source, p=p, parameter=parameter))  # fmt: skip
     settings = auto07p.AutoSettings(gamma_min=gamma_window[0], gamma_max=gamma_window[1], eps=eps)
     r1, hopf = auto07p.continue_equilibria(am, settings)
     if hopf.empty:
@@ -152,7 +140,7 @@ def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
                 continue
             g1 = c.hopf_points[0][0]
             try:
-                curve, wall = hopf_curve(p, parameter, Path(workdir) / f"{reading}_{parameter}", (max(g1 - 0.05, ana["gamma_bounds"][0]), g1 + 0.15),
+                curve, wall = auto_hopf_curve(p, parameter, Path(workdir) / f"{reading}_{parameter}", (max(g1 - 0.05, ana["gamma_bounds"][0]), g1 + 0.15),
                                          tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
             except auto07p.AutoError as exc:
                 rows.append(tag | {"status": f"AUTO-07p failed: {exc}"[:300]})

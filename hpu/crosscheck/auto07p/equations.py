@@ -26,6 +26,7 @@ import ctypes
 import hashlib
 import os
 import shutil
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -216,13 +217,24 @@ end subroutine PVLS
     return gen.source + "\n" + "\n".join(data) + "\n" + func
 
 
-def build(p: Parameters, workdir: str | os.PathLike, gamma_start: float = 1.0, name: str = "hpu") -> AutoModel:
-    """Write the equations file and compile it against AUTO-07p's library (as ``@r`` does)."""
+def build(
+    p: Parameters,
+    workdir: str | os.PathLike,
+    gamma_start: float = 1.0,
+    name: str = "hpu",
+    edit: Callable[[str], str] | None = None,
+) -> AutoModel:
+    """Write the equations file and compile it against AUTO-07p's library (as ``@r`` does).
+
+    ``edit``, if given, rewrites the equations file before it is compiled (e.g. another free
+    parameter, :func:`hpu.crosscheck.auto_codim2.two_parameter_source`).
+    """
     require_auto()
     workdir = Path(workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     scaling = critical_scaling(p, gamma_start)
-    (workdir / f"{name}.f90").write_text(equations_file(p, scaling, gamma_start))
+    src = equations_file(p, scaling, gamma_start)
+    (workdir / f"{name}.f90").write_text(src if edit is None else edit(src))
     libs = [str(x) for x in sorted((auto_dir() / "lib").glob("*.o"))]
     gfortran(["-O2", "-fopenmp", f"{name}.f90", *libs, "-o", f"{name}.exe"], workdir)
     return AutoModel(p, workdir, workdir / f"{name}.exe", scaling, gamma_start)

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.crosscheck.auto07p.parsing import Solution, parse_fort7, parse_fort8, parse_fort9
+from hpu.crosscheck.optional import report_includes
 from hpu.model.params import Parameters
 
 #: Debian's location of AUTO-07p (package auto-07p); $AUTO_DIR overrides it.
@@ -46,14 +47,16 @@ def missing_reason() -> str | None:
     return None
 
 
-def in_report(setting: bool | str) -> bool:
+def auto07p_in_report(setting: bool | str) -> bool:
     """Whether the report includes the cross-check: ``analysis.auto07p.in_report``.
 
     ``True``/``False`` as given; ``"auto"`` when AUTO-07p and gfortran are installed.
     """
-    if setting == "auto":
-        return missing_reason() is None
-    return bool(setting)
+    return report_includes(setting, missing_reason)
+
+
+#: the former name, kept for this session (branches merged later may still use it)
+in_report = auto07p_in_report
 
 
 def require_auto() -> None:
