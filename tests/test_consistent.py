@@ -22,10 +22,10 @@ from hpu.analysis.balance import generator_torque_st, solve_balance
 from hpu.analysis.consistent import (
     comparison_tables,
     consistent_summary,
-    instability_intervals,
+    instability_interval_rows,
     max_real_part,
-    participation,
 )
+from hpu.analysis.operating import participation_factors
 from hpu.config import ConfigError, apply_overrides, load_config, parameter_values, validate_config
 from hpu.model import units
 from hpu.model.consistent import _currents, electrical_power, reactive_power
@@ -253,7 +253,7 @@ def test_rhs_vanishes_at_equilibrium(p, gamma):
 def test_participation_factors_sum_to_one(p):
     bal = solve_balance(1.0, p)
     x = steady_state(1.0, 0.0, bal.mu_0, p)
-    lam, Pm = participation(jacobian(x, 1.0, bal.mu_0, pack(p)))
+    lam, Pm = participation_factors(jacobian(x, 1.0, bal.mu_0, pack(p)))
     assert np.allclose(Pm.sum(axis=0), 1.0, atol=1e-12)
     assert np.allclose(np.sort_complex(lam), np.sort_complex(np.linalg.eigvals(jacobian(x, 1.0, bal.mu_0, pack(p)))))
 
@@ -306,7 +306,7 @@ def test_interval_crossings_are_roots(config):
     from hpu.analysis.consistent import equilibrium_scan
 
     rows = equilibrium_scan(p_f, np.linspace(0.8, 0.95, 16))
-    ivs = instability_intervals(p_f, rows)
+    ivs = instability_interval_rows(p_f, rows)
     assert ivs, "the faithful reading has an unstable interval on [0.8, 0.95]"
     for iv in ivs:
         for side in ("gamma_1", "gamma_2"):

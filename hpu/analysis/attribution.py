@@ -4,7 +4,7 @@ The consistent variant is the faithful parameter set with the named changes of
 :data:`hpu.model.consistent.CHANGES` applied. For each change this module computes the
 stability of the operating equilibrium theta = theta_0 over gamma = U / U_nom, its
 instability intervals (crossings refined by Brent's method on the rightmost real part,
-:func:`hpu.analysis.consistent.instability_intervals`), whether each crossing is a Hopf point
+:func:`hpu.analysis.consistent.instability_interval_rows`), whether each crossing is a Hopf point
 (a complex pair, with its frequency and first Lyapunov coefficient l1 from
 :func:`hpu.analysis.hopf.hopf_point_at`) and the critical mode with its participation, in two
 directions:
@@ -22,7 +22,7 @@ import copy
 
 import numpy as np
 
-from hpu.analysis.consistent import equilibrium_scan, instability_intervals
+from hpu.analysis.consistent import equilibrium_scan, instability_interval_rows
 from hpu.analysis.hopf import hopf_point_at
 from hpu.model.consistent import CHANGE_NAMES, CHANGES, apply_changes, consistent_targets
 from hpu.model.params import Parameters, build_parameters, faithful_parameters
@@ -101,7 +101,7 @@ def attribution_case(config: dict, case: dict) -> list[dict]:
         "max_crit_p_em": worst.get("crit_p_em", float("nan")),
         "max_crit_states": worst.get("crit_states", ""),
     }
-    intervals = instability_intervals(p, rows, mg_form)
+    intervals = instability_interval_rows(p, rows, mg_form)
     if not intervals:
         return [head | {"n_intervals": 0, "index": -1, "status": "ok" if ok else "failed"}]
     out = []

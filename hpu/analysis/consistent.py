@@ -11,12 +11,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
-from hpu.analysis.balance import solve_balance
+from hpu.analysis.operating import instability_intervals, operating_point, participation_factors
 from hpu.config import parameter_values
 from hpu.model.consistent import consistent_targets, variant_config
-from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
+from hpu.model.equations import STATE_NAMES, pack, rhs
 from hpu.model.params import build_parameters, derive_generator_parameters
 
 
@@ -62,19 +61,6 @@ ROTOR = ("psi_r", "psi_rd", "psi_rq")
 HYDRO_GOVERNOR = ("Q", "mu_D")
 
 
-def participation(J: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues and participation factors p_ki = |v_ki w_ik| (normalised per mode).
-
-    Right eigenvectors v from ``numpy.linalg.eig``; left eigenvectors W = V^-1 (rows).
-    Columns of the returned (n_states x n_modes) matrix sum to 1 (Kundur 1994, Sec. 12.2).
-    """
-    lam, V = np.linalg.eig(J)
-    W = np.linalg.inv(V)
-    Pm = np.abs(V * W.T)
-    Pm /= Pm.sum(axis=0, keepdims=True)
-    return lam, Pm
-
-
 def _mode_row(lam, Pm, j, names, prefix):
     col = Pm[:, j]
     order = np.argsort(col)[::-1]
@@ -101,22 +87,20 @@ def equilibrium_row(p, gamma: float, mg_form: str = "currents") -> dict:
     and s, the three most participating states), the electromechanical mode (``em_*``: the
     oscillatory mode with the largest theta_D + s participation), and a status.
     """
-    U = gamma * p.U_nom
-    row = {"gamma": gamma, "U": U}
-    bal = solve_balance(U, p, mg_form)
-    row.update(mu_0=bal.mu_0, theta=bal.theta, saturated=bal.saturated)
-    if bal.status != "ok":
-        return row | {"status": "no_balance", "reason": bal.status}
     P = pack(p)
-    x = steady_state(U, bal.theta - p.theta_0, bal.mu_0, p)
-    f = rhs(x, U, bal.mu_0, P)
-    Jm = jacobian(x, U, bal.mu_0, P)
+    op = operating_point(gamma, p, mg_form, P=P)
+    row = {"gamma": gamma, "U": op.U, "mu_0": op.mu_0, "theta": op.theta, "saturated": op.saturated}
+    if op.status != "ok":
+        return row | {"status": "no_balance", "reason": op.status}
+    x = op.x
+    f = rhs(x, op.U, op.mu_0, P)
+    Jm = op.jacobian()
     scale = np.abs(Jm) @ np.maximum(np.abs(x), 1e-300) + 1e-300
     row["residual"] = float(np.max(np.abs(f) / scale))
     row["Q"] = float(x[2])
     if not np.all(np.isfinite(Jm)):
         return row | {"status": "failed", "reason": "non-finite Jacobian"}
-    lam, Pm = participation(Jm)
+    lam, Pm = participation_factors(Jm)
     names = list(STATE_NAMES)
     j_crit = int(np.argmax(lam.real + 1e-12 * np.sign(lam.imag)))  # prefer Im > 0 of a pair
     row.update(_mode_row(lam, Pm, j_crit, names, "crit"))
@@ -141,38 +125,38 @@ def equilibrium_scan(p, gammas, mg_form: str = "currents") -> list[dict]:
     return [equilibrium_row(p, float(g), mg_form) for g in gammas]
 
 
-def instability_intervals(p, rows: list[dict], mg_form: str = "currents", xtol: float = 1e-8) -> list[dict]:
-    """Intervals of gamma with an unstable equilibrium, crossings refined by bisection.
+def instability_interval_rows(p, rows: list[dict], mg_form: str = "currents", xtol: float = 1e-8) -> list[dict]:
+    """Intervals of gamma with an unstable equilibrium, as rows with their brackets and midpoint mode.
 
-    Each sign change of the rightmost real part between neighbouring grid points is a
-    crossing, bracketed by the two points and refined with ``brentq`` on
-    :func:`max_real_part` (continuous in gamma). An interval open at the grid's end is
-    reported with ``bracketed = False`` on that side.
+    The intervals are :func:`hpu.analysis.operating.instability_intervals` of the rightmost real
+    part over the rows that have one (status ok): each sign change between neighbouring grid
+    points is a crossing, refined with ``brentq`` on :func:`max_real_part` (continuous in gamma).
+    Each endpoint comes with the grid points that bracket it (``_lo``, ``_hi``); an interval open
+    at the grid's end is reported with ``bracketed = False`` on that side. The midpoint's
+    critical mode (:func:`equilibrium_row`) says which mode is unstable.
     """
     ok = [r for r in rows if r["status"] == "ok"]
-    crossings = []
-    for a, b in zip(ok[:-1], ok[1:], strict=True):
-        if a["stable"] != b["stable"]:
-            g = brentq(lambda t: max_real_part(p, t, mg_form), a["gamma"], b["gamma"], xtol=xtol)
-            crossings.append(
-                {"gamma": g, "lo": a["gamma"], "hi": b["gamma"], "kind": "loss" if a["stable"] else "gain"}
-            )
+    g = np.array([r["gamma"] for r in ok], dtype=float)
+    alpha = np.array([r["crit_real"] for r in ok], dtype=float)
+    intervals = instability_intervals(g, alpha, alpha_of=lambda t: max_real_part(p, t, mg_form), xtol=xtol)
     out = []
-    start = (
-        None
-        if not ok or ok[0]["stable"]
-        else {"gamma": ok[0]["gamma"], "bracketed": False, "lo": ok[0]["gamma"], "hi": ok[0]["gamma"]}
-    )
-    for c in crossings:
-        if c["kind"] == "loss":
-            start = c | {"bracketed": True}
-        elif start is not None:
-            out.append(_interval(p, start, c | {"bracketed": True}, mg_form))
-            start = None
-    if start is not None:
-        end = {"gamma": ok[-1]["gamma"], "bracketed": False, "lo": ok[-1]["gamma"], "hi": ok[-1]["gamma"]}
+    for k, (g1, g2) in enumerate(intervals):
+        start = _endpoint(g, g1, k == 0 and alpha[0] > 0, "right")
+        end = _endpoint(g, g2, k == len(intervals) - 1 and alpha[-1] > 0, "left")
         out.append(_interval(p, start, end, mg_form))
     return out
+
+
+def _endpoint(g, gamma, open_end, side):
+    """An interval's endpoint with the two grid points around it (itself, unbracketed, at an open end).
+
+    A crossing lies in (g[i-1], g[i]]: a loss of stability at or after the stable point g[i-1]
+    (``side="right"``), a gain at or before the stable point g[i] (``side="left"``).
+    """
+    if open_end:
+        return {"gamma": gamma, "bracketed": False, "lo": gamma, "hi": gamma}
+    i = int(np.searchsorted(g, gamma, side=side))
+    return {"gamma": gamma, "bracketed": True, "lo": float(g[i - 1]), "hi": float(g[i])}
 
 
 def _interval(p, start, end, mg_form):
@@ -231,12 +215,10 @@ def governor_scan(p, sigmas, T_cs, gammas, mg_form: str = "currents") -> list[di
 
 def spectrum_rows(p, gamma: float, mg_form: str = "currents") -> list[dict]:
     """Every eigenvalue at theta_0, U = gamma U_nom, with the participation of each state."""
-    U = gamma * p.U_nom
-    bal = solve_balance(U, p, mg_form)
-    if bal.status != "ok":
-        return [{"gamma": gamma, "status": "no_balance", "reason": bal.status}]
-    x = steady_state(U, bal.theta - p.theta_0, bal.mu_0, p)
-    lam, Pm = participation(jacobian(x, U, bal.mu_0, pack(p)))
+    op = operating_point(gamma, p, mg_form)
+    if op.status != "ok":
+        return [{"gamma": gamma, "status": "no_balance", "reason": op.status}]
+    lam, Pm = participation_factors(op.jacobian())
     rows = []
     for j in np.argsort(-lam.real):
         if lam[j].imag < -1e-9:
@@ -276,7 +258,7 @@ def comparison_tables(config: dict) -> dict[str, list[dict]]:
         out["equilibria"] += [{"variant": variant} | r for r in rows]
         fine = np.linspace(grid["start"], grid["stop"], 2 * grid["num"] - 1)  # half the step: a convergence check
         for label, rows_g in (("base", rows), ("half_step", equilibrium_scan(p, fine, mg_form))):
-            intervals = instability_intervals(p, rows_g, mg_form)
+            intervals = instability_interval_rows(p, rows_g, mg_form)
             if not intervals:
                 out["intervals"].append(
                     {"variant": variant, "grid": label, "n_intervals": 0, "status": "stable on the grid"}
