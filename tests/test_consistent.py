@@ -353,13 +353,13 @@ def test_electromechanical_mode_between_classical_estimates(config, p):
     Lower: K_s = dM_G/dtheta with E_q = E_r constant (synchronous reactances). Upper: the same
     scaled by sqrt(x_d / x_d''), the stiffest coupling (flux behind the subtransient reactance).
     """
-    from hpu.analysis.consistent import equilibrium_row
+    from hpu.analysis.consistent import stability_row
 
     h = 1e-6
     K_s = (generator_torque_st(1.0, p.theta_0 + h, p) - generator_torque_st(1.0, p.theta_0 - h, p)) / (2 * h)
     f_low = math.sqrt(p.omega_0 * K_s / p.T_J) / (2 * math.pi)
     f_high = f_low * math.sqrt(p.x_d / config["parameters"]["generator"]["x_d_pp"]["value"])
-    row = equilibrium_row(p, 1.0)
+    row = stability_row(p, 1.0)
     assert row["em_p_em"] > 0.5
     assert f_low < row["em_freq_Hz"] < f_high
 

@@ -79,7 +79,7 @@ def _mode_row(lam, Pm, j, names, prefix):
     }
 
 
-def equilibrium_row(p, gamma: float, mg_form: str = "currents") -> dict:
+def stability_row(p, gamma: float, mg_form: str = "currents") -> dict:
     """Stability of the operating equilibrium theta = theta_0 at U = gamma U_nom.
 
     Returns a row with the balance (mu_0, theta, saturation), the relative RHS residual,
@@ -116,13 +116,13 @@ def equilibrium_row(p, gamma: float, mg_form: str = "currents") -> dict:
 
 def max_real_part(p, gamma: float, mg_form: str = "currents") -> float:
     """The largest real part of the Jacobian's eigenvalues at theta_0, U = gamma U_nom (nan on failure)."""
-    row = equilibrium_row(p, gamma, mg_form)
+    row = stability_row(p, gamma, mg_form)
     return row.get("crit_real", float("nan")) if row["status"] == "ok" else float("nan")
 
 
 def equilibrium_scan(p, gammas, mg_form: str = "currents") -> list[dict]:
-    """:func:`equilibrium_row` over a grid of gamma."""
-    return [equilibrium_row(p, float(g), mg_form) for g in gammas]
+    """:func:`stability_row` over a grid of gamma."""
+    return [stability_row(p, float(g), mg_form) for g in gammas]
 
 
 def instability_interval_rows(p, rows: list[dict], mg_form: str = "currents", xtol: float = 1e-8) -> list[dict]:
@@ -133,7 +133,7 @@ def instability_interval_rows(p, rows: list[dict], mg_form: str = "currents", xt
     points is a crossing, refined with ``brentq`` on :func:`max_real_part` (continuous in gamma).
     Each endpoint comes with the grid points that bracket it (``_lo``, ``_hi``); an interval open
     at the grid's end is reported with ``bracketed = False`` on that side. The midpoint's
-    critical mode (:func:`equilibrium_row`) says which mode is unstable.
+    critical mode (:func:`stability_row`) says which mode is unstable.
     """
     ok = [r for r in rows if r["status"] == "ok"]
     g = np.array([r["gamma"] for r in ok], dtype=float)
@@ -161,7 +161,7 @@ def _endpoint(g, gamma, open_end, side):
 
 def _interval(p, start, end, mg_form):
     mid = 0.5 * (start["gamma"] + end["gamma"])
-    row = equilibrium_row(p, mid, mg_form)
+    row = stability_row(p, mid, mg_form)
     return {
         "gamma_1": start["gamma"],
         "gamma_1_lo": start["lo"],
