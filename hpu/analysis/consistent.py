@@ -14,6 +14,7 @@ import numpy as np
 
 from hpu.analysis.operating import instability_intervals, operating_point, participation_factors
 from hpu.config import parameter_values
+from hpu.model import readings
 from hpu.model.consistent import consistent_targets, variant_config
 from hpu.model.equations import STATE_NAMES, pack, rhs
 from hpu.model.params import build_parameters, derive_generator_parameters
@@ -35,12 +36,10 @@ def consistent_summary(config: dict) -> dict[str, float]:
     reading = config["model"]["reading"]
     gen = parameter_values(config, "generator")
     t = consistent_targets(config)
-    if reading["derived"] == "published":
+    if readings.reading("derived").check(reading["derived"]) == "published":
         der = parameter_values(config, "derived")
-    elif reading["derived"] == "recomputed":
-        der = derive_generator_parameters(gen, t["omega_b"])
     else:
-        raise ValueError(f"model.reading.derived: {reading['derived']!r} is not one of 'published', 'recomputed'")
+        der = derive_generator_parameters(gen, t["omega_b"])
     dr = damper_resistances(gen, t["omega_b"])
     out = {k: t[k] for k in ("S_b", "U_b", "I_b", "Z_b", "psi_b", "M_b", "omega_b", "omega_m", "n_m_rpm")}
     out |= {k: der[k] for k in ("x_ad", "x_aq", "x_r", "x_rd", "x_rq", "T_rd", "T_rq")}
