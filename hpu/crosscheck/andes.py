@@ -79,12 +79,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.linalg import eig
 from scipy.optimize import brentq
 
 from hpu.analysis.balance import turbine_torque_st
 from hpu.analysis.integrator import integrate
-from hpu.analysis.operating import operating_point
+from hpu.analysis.operating import critical_mode, operating_point, participation_factors
 from hpu.config import parameter_values
 from hpu.crosscheck.optional import report_includes
 from hpu.model.consistent import variant_config
@@ -409,9 +408,7 @@ def swing_mode(A: np.ndarray, em_index: tuple[int, int]) -> tuple[complex, float
     Participation p_ki = |w_ik v_ki| / sum_k |w_ik v_ki| (Kundur 1994, Sec. 12.2; w left, v right
     eigenvectors). Returns the eigenvalue and the rotor states' participation in it.
     """
-    lam, W, V = eig(A, left=True, right=True)
-    Pm = np.abs(np.conj(W) * V)
-    Pm = Pm / Pm.sum(axis=0, keepdims=True)
+    lam, Pm = participation_factors(A)
     em = Pm[list(em_index), :].sum(axis=0)
     osc = np.flatnonzero(lam.imag > 1e-6)
     j = int(osc[np.argmax(em[osc])])
@@ -703,9 +700,8 @@ def stator_mode_Hz(p: Parameters, gamma: float) -> float:
 
 def critical_mode_Hz(p: Parameters, gamma: float) -> float:
     """Frequency [Hz] of hpu's rightmost complex pair at gamma, no line (the paper's critical mode)."""
-    lam = np.linalg.eigvals(hpu_jacobian(p, smib_operating_point(gamma, p, 0.0), 0.0))
-    lam = lam[lam.imag > 1e-6]
-    return float(lam[np.argmax(lam.real)].imag / (2.0 * math.pi))
+    lam = critical_mode(hpu_jacobian(p, smib_operating_point(gamma, p, 0.0), 0.0)).eigenvalue
+    return float(lam.imag / (2.0 * math.pi))
 
 
 def meta_table(config: dict) -> pd.DataFrame:
