@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hpu.analysis.cycles import operating_point
+from hpu.analysis.operating import operating_point
 from hpu.analysis.ensemble import integrate_batch, resume_batch, run_to_answer, section_ptp
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import integrate
@@ -26,7 +26,7 @@ def p():
 
 def _starts(p, gamma, offsets):
     op = operating_point(gamma, p)
-    X0 = np.repeat(op.x_eq[None, :], len(offsets), axis=0)
+    X0 = np.repeat(op.x[None, :], len(offsets), axis=0)
     X0[:, 1] += offsets
     return op, X0
 
@@ -98,9 +98,9 @@ def test_event_termination_keeps_the_classification(p, case):
     for gamma, offsets, along_eigvec in cases:
         op, X0 = _starts(p, gamma, offsets)
         if along_eigvec:
-            ev, V = np.linalg.eig(jacobian(op.x_eq, op.U, op.mu_0, pack(p)))
+            ev, V = np.linalg.eig(jacobian(op.x, op.U, op.mu_0, pack(p)))
             v = V[:, int(np.argmax(ev.real))].real
-            X0 = op.x_eq + np.outer(offsets, v / v[1])
+            X0 = op.x + np.outer(offsets, v / v[1])
         fixed, _ = _classes(p, gamma, X0, 3000.0, None)
         events, res = _classes(p, gamma, X0, 3000.0, EVENTS)
         assert events == fixed, (gamma, [r["criterion"] for r in res])
