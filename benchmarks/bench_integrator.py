@@ -36,8 +36,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from hpu.analysis.cycles import operating_point  # noqa: E402
 from hpu.analysis.integrator import integrate  # noqa: E402
+from hpu.analysis.operating import operating_point  # noqa: E402
 from hpu.config import load_config  # noqa: E402
 from hpu.crosscheck.codegen import generate_c  # noqa: E402
 from hpu.model.equations import pack  # noqa: E402
@@ -52,7 +52,7 @@ def issue_case(gamma: float = 0.8775, T_c: float = 5.5, ds: float = 0.05, rtol: 
     config = load_config()
     p = build_parameters(config).replace(T_c=T_c)
     op = operating_point(gamma, p)
-    x0 = op.x_eq.copy()
+    x0 = op.x.copy()
     x0[1] += ds
     S = np.asarray(config["analysis"]["solver"]["state_scale"], float)
     return x0, t_end, op.U, op.mu_0, pack(p), rtol, rtol * S, p

@@ -8,8 +8,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.cycles import Solver, operating_point
+from hpu.analysis.cycles import Solver
 from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
 from hpu.model.equations import STATE_NAMES, STATE_TEX, pack
 from hpu.model.params import Parameters
 from hpu.report.plots import figure
@@ -157,4 +158,4 @@ def cycle_B_figure(orbits: pd.DataFrame, p: Parameters, solver: Solver, gamma: f
     """The portrait of the computed limit cycle nearest ``gamma`` (point B)."""
     orbit = orbits.iloc[int((orbits["gamma"] - gamma).abs().argmin())]
     g = float(orbit["gamma"])
-    return cycle_portrait_figure(cycle_samples(orbit, p, solver), g, float(orbit["period"]), operating_point(g, p).x_eq)
+    return cycle_portrait_figure(cycle_samples(orbit, p, solver), g, float(orbit["period"]), operating_point(g, p).x)

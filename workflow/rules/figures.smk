@@ -9,11 +9,9 @@ rule fig_cycle_B:
     log:
         f"{RESULTS}/logs/fig_cycle_B.log",
     params:
-        config=stage_config("solver"),
+        config=view("analysis.solver", "parameters", "model"),
         # point B of the paper's scenario (the published gamma of the cycle claim)
         gamma=lambda wc: next(c for c in _MANIFEST["claims"] if c["id"] == "cycle_B_stable")["check"]["args"]["gamma"],
-    conda:
-        "../envs/hpu.yaml"
     script:
         "../scripts/fig_cycle_B.py"
 

@@ -147,6 +147,7 @@ rule stability_tex:
             "parameters.governor.sigma",
             "parameters.generator.f",
             "parameters.generator.p",
+            "model.reading",
         ),
     script:
         "../scripts/stability_tex.py"

@@ -44,6 +44,7 @@ for _label, (_phase, _kind) in SCENARIO_FIGURES.items():
         log:
             f"{RESULTS}/logs/fig_{_label}.log",
         params:
+            config=view("parameters.generator.cos_theta_0"),
             phase=_phase,
             kind=_kind,
         script:
