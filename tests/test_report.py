@@ -179,7 +179,7 @@ HAND_TYPED = re.compile(
 #: what is not a number of the model: references, file names, lengths, product codes, citations
 NOT_NUMBERS = [
     r"(?<!\\)%.*",
-    r"\\(label|ref|cite(\[[^]]*\])?|texttt|generated|stagemacros|paperfig|includegraphics(\[[^]]*\])?|input"
+    r"\\(label|ref|cite[pt]?(\[[^]]*\])?|texttt|generated|stagemacros|paperfig|includegraphics(\[[^]]*\])?|input"
     r"|InputIfFileExists|IfFileExists|paperfigure\[[^]]*\]|usepackage(\[[^]]*\])?|documentclass(\[[^]]*\])?"
     r"|hypersetup)\{[^}]*\}",
     r"\\renewcommand\{\\arraystretch\}\{[^}]*\}",
