@@ -32,6 +32,8 @@ NOTE_RULES = {"table1", "table2", "assumptions", "provenance", "report"}
 #: rules that read raw parameter values (not only through build_parameters), and their dependants
 RAW_VALUE_RULES = NOTE_RULES | {"derived_parameters", "inconsistencies", "audit"} | {
     "consistent_comparison", "consistent_tex", "consistent_figure",
+} | {  # the attribution and the codim-2 curves switch `derived: recomputed`, which recomputes r_rq from T_q''
+    "attribution", "attribution_tex", "fig_attribution", "codim2", "codim2_tex", "fig_codim2",
 }  # fmt: skip
 #: analyses that integrate the model (reach hpu.model.governor through their imports)
 MODEL_STAGES = {"hopf_points", "cycle_branch", "scenario", "stability_test_chunk", "hidden_chunk"}

@@ -9,7 +9,8 @@ rule fig_cycle_B:
     log:
         f"{RESULTS}/logs/fig_cycle_B.log",
     params:
-        config=view("analysis.solver", "parameters", "model"),
+        config=view("analysis.solver", "model"),
+        parameters=PARAMETERS,
         # point B of the paper's scenario (the published gamma of the cycle claim)
         gamma=lambda wc: next(c for c in _MANIFEST["claims"] if c["id"] == "cycle_B_stable")["check"]["args"]["gamma"],
     script:
