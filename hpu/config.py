@@ -344,8 +344,12 @@ def _check_costs(config: dict) -> None:
             f"{m2['T_c_grid']['num']} (a chunk is a set of T_c rows)"
         )
     rm = an["stability"]["readings_map"]
-    # at least this many (hpu.analysis.readings_map.map_cases adds the configured T_c, sigma)
-    n_cases = math.prod(len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma", "points"))
+    # as hpu.analysis.readings_map.map_cases counts them: the configured T_c and sigma join their lists
+    gov = config["parameters"]["governor"]
+    sizes = {k: len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma", "points")}
+    for k in ("T_c", "sigma"):
+        sizes[k] += gov[k]["value"] not in rm[k]
+    n_cases = math.prod(sizes.values())
     if rm["chunks"] > n_cases:
         raise ConfigError(
             f"config key analysis.stability.readings_map.chunks: value {rm['chunks']} must be <= the number of "

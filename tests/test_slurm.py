@@ -79,7 +79,7 @@ def runs(cluster, tmp_path_factory):
     """The targets run locally with --cores 2 and through the SLURM profile with one chunk cancelled."""
     local = copy_repo(tmp_path_factory.mktemp("local"))
     t0 = time.time()
-    snakemake(local, "--config", SETTINGS, "--", *TARGETS)
+    snakemake(local, *TARGETS, "--config", SETTINGS)  # targets first: --config takes every word up to the next option
     local_s = time.time() - t0
 
     remote = copy_repo(tmp_path_factory.mktemp("remote"))
