@@ -51,7 +51,7 @@ def count_sentence(counts: dict[str, int], noun: tuple[str, str]) -> str:
     return f"Of the {count_word(total)} {noun[1]}, {body}."
 
 
-def _row(cells: list[str]) -> str:
+def _tex_row(cells: list[str]) -> str:
     return "{}" + " & ".join(cells) + r" \\"
 
 
@@ -69,7 +69,7 @@ def _audit_longtable(rows: pd.DataFrame, caption: str, label: str) -> list[str]:
         claim = rf"{_esc(r['claim'])} {{\scriptsize\color{{black!60}}({_esc(paper_sections(r['location']))})}}"
         unit = "" if r["unit"] in ("-", "1", "gamma") else rf" {{\scriptsize {_esc(r['unit'])}}}"
         lines.append(
-            _row(
+            _tex_row(
                 [
                     claim,
                     _esc(r["published"]) + unit,
@@ -138,7 +138,7 @@ def claims_tex(df: pd.DataFrame, manifest: dict) -> str:
         c = by_id[r["id"]]
         ev = ", ".join(_pointer(e) for e in _as_list(c.get("evidence")))
         lines.append(
-            _row(
+            _tex_row(
                 [
                     _esc(r["claim"]),
                     STATUS_TEX[r["status"]],

@@ -30,7 +30,7 @@ def _is_default(df: pd.DataFrame, reading: dict) -> pd.Series:
     return mask
 
 
-def _interval(value) -> str:
+def _interval_text(value) -> str:
     return "[" + ", ".join(f"{float(x):.2f}" for x in value) + "]"
 
 
@@ -338,8 +338,8 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         raw_cols=("method",),
         digits=3,
     )
-    lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval(lsq))
-    raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches=_interval(raw))
+    lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval_text(lsq))
+    raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches=_interval_text(raw))
     hits = pd.concat([lsq_rows, raw_rows], ignore_index=True)
     texts["readings_table"] = tabular(
         hits,
