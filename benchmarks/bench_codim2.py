@@ -39,9 +39,7 @@ def main() -> None:
     for reading, overrides in ana["readings"].items():
         p = build_parameters(apply_overrides(config, overrides))
         for parameter in ana["parameters"]:
-            bounds = tuple(ana["bounds"][parameter])
-            s = codim2.Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
-                                      gamma_bounds=tuple(ana["gamma_bounds"]), a_bounds=bounds)  # fmt: skip
+            s = codim2.Codim2Settings.from_config(ana, parameter)
             hps, sys, u0 = codim2.start_point(p, parameter, gammas, ana["mg_form"])
             t_cont, t_full, t_auto, n_hpu, n_auto = [], [], [], 0, 0
             g1 = hps[0].gamma
@@ -59,7 +57,7 @@ def main() -> None:
                     t_full.append(time.perf_counter() - t0)
                     if am_ok:
                         curve, wall = auto_codim2.auto_hopf_curve(p, parameter, work, (max(g1 - 0.05, g["start"]), g1 + 0.15),
-                                                             tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
+                                                             tuple(ana["gamma_bounds"]), s.a_bounds)  # fmt: skip
                         t_auto.append(wall)
                         n_auto = len(curve)
             med = statistics.median

@@ -147,6 +147,13 @@ class Codim2Settings:
     gamma_bounds: tuple = (0.05, 1.5)
     a_bounds: tuple = (0.05, 30.0)
 
+    @classmethod
+    def from_config(cls, codim2_cfg: dict, parameter: str) -> "Codim2Settings":
+        """The settings of the curve in (gamma, ``parameter``) from config ``analysis.codim2``."""
+        a = codim2_cfg
+        return cls(ds=a["ds"], ds_max=a["ds_max"], max_points=a["max_points"],
+                   gamma_bounds=tuple(a["gamma_bounds"]), a_bounds=tuple(a["bounds"][parameter]))  # fmt: skip
+
 
 def start_point(p: Parameters, parameter: str, gamma_grid, mg_form: str = "currents", index: int = 0, hps=None):
     """The Hopf points of ``p`` on ``gamma_grid`` (or ``hps``) and the extended system started at the ``index``-th."""
@@ -341,9 +348,7 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
         p = build_parameters(apply_overrides(config, overrides))
         hps_reading = find_hopf_points(p, gammas, xtol=1e-10, mg_form=ana["mg_form"])  # the same for every parameter
         for parameter in ana["parameters"]:
-            s = Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
-                               gamma_bounds=tuple(ana["gamma_bounds"]),
-                               a_bounds=tuple(ana["bounds"][parameter]))  # fmt: skip
+            s = Codim2Settings.from_config(ana, parameter)
             tag = {"reading": reading, "parameter": parameter}
             covered: list[float] = []  # gammas of the nominal Hopf points already on a branch
             hps = hps_reading

@@ -128,9 +128,7 @@ def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
     for reading, overrides in ana["readings"].items():
         p = build_parameters(apply_overrides(config, overrides))
         for parameter in ana["parameters"]:
-            bounds = tuple(ana["bounds"][parameter])
-            s = codim2.Codim2Settings(ds=ana["ds"], ds_max=ana["ds_max"], max_points=ana["max_points"],
-                                      gamma_bounds=tuple(ana["gamma_bounds"]), a_bounds=bounds)  # fmt: skip
+            s = codim2.Codim2Settings.from_config(ana, parameter)
             t0 = time.perf_counter()
             c = codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"])
             hpu_wall = time.perf_counter() - t0
@@ -141,11 +139,11 @@ def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
             g1 = c.hopf_points[0][0]
             try:
                 curve, wall = auto_hopf_curve(p, parameter, Path(workdir) / f"{reading}_{parameter}", (max(g1 - 0.05, ana["gamma_bounds"][0]), g1 + 0.15),
-                                         tuple(ana["gamma_bounds"]), bounds)  # fmt: skip
+                                         tuple(ana["gamma_bounds"]), s.a_bounds)  # fmt: skip
             except auto07p.AutoError as exc:
                 rows.append(tag | {"status": f"AUTO-07p failed: {exc}"[:300]})
                 continue
-            cmp = compare(curve, c, bounds)
+            cmp = compare(curve, c, s.a_bounds)
             ok = cmp.dropna()
             rows.append(tag | {"n_auto": len(curve), "n_compared": len(ok), "n_unmatched": len(cmp) - len(ok),
                                "n_fixed_gamma": int((ok["fixed"] == "gamma").sum()),
