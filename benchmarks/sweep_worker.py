@@ -1,12 +1,12 @@
 """One timed workload of ``bench_sweeps.py`` in the checkout on PYTHONPATH (prints one JSON line).
 
-Works with the hpu of ``main`` before issue 15 too: where a function has no ``threads`` argument,
-or the config no ``events`` block, it runs as that checkout runs it.
+Both checkouts compared must have the layout of the architecture re-cut (``hpu.analysis.hidden``,
+``hpu.analysis.operating``, the typed ``StabilityTest``, ``Solver`` and ``Continuation``, the
+``threads`` arguments and the ``chunks`` keys).
 """
 
 from __future__ import annotations
 
-import inspect
 import json
 import os
 import sys
@@ -15,21 +15,10 @@ import time
 import numpy as np
 
 
-def _chunks(section: dict) -> int:
-    return section["chunks"] if "chunks" in section else section["n_chunks"]  # renamed in the re-cut
-
-
-def _kw(func, threads: int) -> dict:
-    return {"threads": threads} if "threads" in inspect.signature(func).parameters else {}
-
-
 def hidden(config, threads: int) -> dict:
     import pandas as pd
 
-    try:  # the hidden search has its own module since the architecture re-cut
-        from hpu.analysis.hidden import classify_hidden, hidden_chunk, hidden_tasks
-    except ImportError:
-        from hpu.analysis.transient import classify_hidden, hidden_chunk, hidden_tasks
+    from hpu.analysis.hidden import classify_hidden, hidden_chunk, hidden_tasks
     from hpu.io import read_table
     from hpu.model.equations import STATE_NAMES
 
@@ -41,8 +30,8 @@ def hidden(config, threads: int) -> dict:
         points[round(g, 6)] = [(float(row["gamma"]), float(row["period"]), row[list(STATE_NAMES)].to_numpy(float))]
     t0 = time.perf_counter()
     rows = []
-    for ch in range(_chunks(config["analysis"]["cycles"]["hidden"])):
-        rows += hidden_chunk(config, ch, points, **_kw(hidden_chunk, threads))
+    for ch in range(config["analysis"]["cycles"]["hidden"]["chunks"]):
+        rows += hidden_chunk(config, ch, points, threads=threads)
     dt = time.perf_counter() - t0
     df = pd.DataFrame(rows).sort_values(["deadband", "gamma", "start"], kind="stable")
     cl = classify_hidden(df)
@@ -54,19 +43,9 @@ def hidden(config, threads: int) -> dict:
 
 def brute(config, threads: int) -> dict:
     from hpu.analysis.cycles import Solver
+    from hpu.analysis.operating import operating_point
     from hpu.analysis.transient import brute_force_amplitude
     from hpu.model.params import build_parameters
-
-    try:
-        from hpu.analysis.operating import operating_point
-
-        def x_eq(g, p):
-            return operating_point(g, p).x
-    except ImportError:
-        from hpu.analysis.cycles import operating_point
-
-        def x_eq(g, p):
-            return operating_point(g, p).x_eq
 
     p = build_parameters(config)
     bf = config["analysis"]["cycles"]["brute_force"]
@@ -74,7 +53,7 @@ def brute(config, threads: int) -> dict:
     t0 = time.perf_counter()
     amps = []
     for g in bf["gammas"]:
-        x0 = x_eq(g, p).copy()
+        x0 = operating_point(g, p).x.copy()
         x0[1] += 0.01
         r = brute_force_amplitude(g, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], solver.scale, bf["rel_change"])
         amps.append(r["amplitude_s"])
@@ -82,37 +61,34 @@ def brute(config, threads: int) -> dict:
 
 
 def stability(config, threads: int) -> dict:
-    from hpu.analysis import transient
+    from hpu.analysis.transient import StabilityTest, stability_chunk
+    from hpu.model.params import build_parameters
 
+    spec = config["analysis"]["transients"]["stability_test"]
+    st = StabilityTest.from_config(spec)
+    p, scale = build_parameters(config), config["analysis"]["solver"]["state_scale"]
     t0 = time.perf_counter()
     rows = []
-    for ch in range(_chunks(config["analysis"]["transients"]["stability_test"])):
-        if hasattr(transient, "StabilityTest"):  # typed settings since the architecture re-cut
-            from hpu.model.params import build_parameters
-
-            st = transient.StabilityTest.from_config(config["analysis"]["transients"]["stability_test"])
-            scale = config["analysis"]["solver"]["state_scale"]
-            rows += transient.stability_chunk(build_parameters(config), scale, st, ch, threads)
-        else:
-            rows += transient.stability_chunk(config, ch, **_kw(transient.stability_chunk, threads))
+    for ch in range(spec["chunks"]):
+        rows += stability_chunk(p, scale, st, ch, threads)
     return {"seconds": time.perf_counter() - t0, "sum_growth": float(sum(r.get("growth", 0.0) for r in rows))}
 
 
 def map2d(config, threads: int, n_rows: int) -> dict:
     from hpu.analysis import map2d as m
+    from hpu.analysis.cycle_branch import Continuation
+    from hpu.analysis.cycles import Solver
     from hpu.model.params import build_parameters
 
+    an = config["analysis"]
     p = build_parameters(config)
-    spec = config["analysis"]["map2d"]
-    gammas, T_cs = m.grid(spec)
+    solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+    gammas, T_cs = m.grid(an["map2d"])
     idx = np.linspace(0, len(T_cs) - 1, n_rows + 2)[1:-1].round().astype(int)
     t0 = time.perf_counter()
     rows = []
-    if hasattr(m, "map_rows"):
-        rows = m.map_rows(config, p, T_cs[idx], gammas)
-    else:
-        for i in idx:
-            rows += m.map_row(config, p, T_cs[i], gammas)
+    for i in idx:
+        rows += m.map_row(p, T_cs[i], gammas, solver, cont)
     amp = np.array([r["amplitude_s"] for r in rows], float)
     return {"seconds": time.perf_counter() - t0, "rows": int(n_rows), "sum_amplitude": float(np.nansum(amp))}
 
@@ -124,9 +100,9 @@ def main() -> None:
     config = load_config()
     if len(sys.argv) > 4 and sys.argv[4] == "warm":  # a short run that compiles / loads the numba caches
         a = config["analysis"]
-        a["cycles"]["hidden"].update(t_end=1000.0, n_chunks=8, gammas=a["cycles"]["hidden"]["gammas"][:1])
+        a["cycles"]["hidden"].update(t_end=1000.0, chunks=8, gammas=a["cycles"]["hidden"]["gammas"][:1])
         a["cycles"]["brute_force"].update(t_max=1000.0, gammas=a["cycles"]["brute_force"]["gammas"][:1])
-        a["transients"]["stability_test"].update(t_end=200.0, n_chunks=8)
+        a["transients"]["stability_test"].update(t_end=200.0, chunks=8)
         n_rows = 1
     if workload == "map2d":
         out = map2d(config, threads, n_rows)
