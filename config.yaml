@@ -86,7 +86,6 @@ analysis:
   consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side (issue 7)
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
     spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors
-    mg_form: currents
     em_band_Hz: [0.5, 2.0]     # range expected for the local electromechanical mode of such a unit
     governor_scan:             # consistent variant: sigma = 1/R_p and T_c over typical and extreme values
       sigma: [1.0, 2.0, 3.333, 5.0, 10.0, 15.0, 25.0, 35.0, 50.0]
@@ -212,7 +211,6 @@ analysis:
     step: {gamma_0: 1.0, gamma_1: 0.9, t_step: 1.0, t_end: 30.0, dt_out: 0.001, andes_tstep: 0.005, rtol: 1.0e-9, settle_window: 1.0}   # infinite-bus voltage step
   attribution:                 # issue 13 item 1: each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
     gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
-    mg_form: currents
     readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants
   codim2:                      # issue 13 item 2: Hopf curves in (gamma, T_c) and (gamma, sigma), pseudo-arclength on the extended system (hpu.analysis.codim2)
     readings:                  # name -> dotted config overrides
@@ -221,7 +219,6 @@ analysis:
       consistent: {model.variant: consistent}
     parameters: [T_c, sigma]   # the second parameter of each curve (the other governor value stays nominal)
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # where the starting Hopf points are searched (find_hopf_points)
-    mg_form: currents
     ds: 0.02                   # first arclength step in (z, v, omega, gamma, a); adapted in [1e-6, ds_max]
     ds_max: 0.5
     max_points: 2000

@@ -40,7 +40,7 @@ def main() -> None:
         p = build_parameters(apply_overrides(config, overrides))
         for parameter in ana["parameters"]:
             s = codim2.Codim2Settings.from_config(ana, parameter)
-            hps, sys, u0 = codim2.start_point(p, parameter, gammas, ana["mg_form"])
+            hps, sys, u0 = codim2.start_point(p, parameter, gammas, p.mg_form)
             t_cont, t_full, t_auto, n_hpu, n_auto = [], [], [], 0, 0
             g1 = hps[0].gamma
             with tempfile.TemporaryDirectory() as work:
@@ -53,7 +53,7 @@ def main() -> None:
                     t_cont.append(time.perf_counter() - t0)
                     n_hpu = len(a) + len(b) - 1
                     t0 = time.perf_counter()
-                    codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"], 0, hps)
+                    codim2.hopf_curve(p, parameter, gammas, s, p.mg_form, 0, hps)
                     t_full.append(time.perf_counter() - t0)
                     if am_ok:
                         curve, wall = auto_codim2.auto_hopf_curve(p, parameter, work, (max(g1 - 0.05, g["start"]), g1 + 0.15),

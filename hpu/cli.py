@@ -318,7 +318,9 @@ def cmd_cycle(args):
 
     an = args.cfg["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
-    o = cycles_at_gammas(_parameters(args), solver, cont, [args.gamma])[0]
+    # the branch has at most max_points orbits from each Hopf point; the bar counts them as they converge
+    with _progress_bar("cycle", "orbit", args) as bar:
+        o = cycles_at_gammas(_parameters(args), solver, cont, [args.gamma], callback=lambda _: bar.update(1))[0]
     if o is None or o.status != "ok":
         reason = "no converged orbit on the branch" if o is None else o.reason
         raise UsageError(f"no periodic orbit at gamma = {args.gamma}: {reason}")
@@ -351,6 +353,11 @@ def _progress(iterable, desc: str, unit: str, args):
     """A progress bar on stderr for a terminal (none for --json, a pipe, or a short run)."""
     short = len(iterable) < 5
     return tqdm(iterable, desc=desc, unit=unit, file=sys.stderr, disable=True if args.json or short else None)
+
+
+def _progress_bar(desc: str, unit: str, args):
+    """A progress counter on stderr for a terminal (none for --json or a pipe), for runs of unknown length."""
+    return tqdm(desc=desc, unit=unit, file=sys.stderr, disable=True if args.json else None)
 
 
 class _Parser(argparse.ArgumentParser):

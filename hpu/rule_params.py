@@ -7,7 +7,10 @@ rule's script reads, and nothing else (``workflow/rules/common.smk`` calls these
   parameter entries reduced to their ``value`` unless the rule prints sources and notes;
 - ``parameters``: digests of the built :class:`~hpu.model.params.Parameters`
   (:func:`parameters_digest`), for rules that call ``build_parameters``: a value the active
-  readings do not use (``T_q_pp`` under ``derived: published``) does not change them;
+  readings do not use (``S_b`` under ``inertia: J``) does not change them. A rule that builds
+  other cases (the attribution's, the codim-2 readings, both variants) has the digests of
+  exactly those cases (:func:`attribution_digest`, :func:`comparison_digest`);
+- the parameter tables view only the entries they print (:func:`table_entries`);
 - ``code``: the fingerprint of the hpu code the script runs (:mod:`hpu.fingerprint`).
 
 The scripts read them back through :func:`hpu.workflow.script_config`.
@@ -21,8 +24,12 @@ import itertools
 import json
 from collections.abc import Iterable, Mapping
 
+from hpu.analysis.attribution import Attribution, case_parameters, cases
+from hpu.analysis.consistent import consistent_summary
 from hpu.config import apply_overrides
+from hpu.model.consistent import variant_config
 from hpu.model.params import build_parameters
+from hpu.report.tables import is_assumption
 from hpu.workflow import values_only
 
 
@@ -45,6 +52,20 @@ def config_view(config: Mapping, paths: Iterable[str], notes: bool = False) -> d
             node = values_only(node)
         dst[keys[-1]] = node
     return out
+
+
+def table_entries(config: Mapping, groups: Iterable[str], assumed: bool) -> list[str]:
+    """Dotted keys of the parameter entries of ``groups`` that a parameter table prints.
+
+    ``assumed``: the entries the paper leaves open (the assumptions table), else the printed
+    ones (Tables 1 and 2); see :func:`hpu.report.tables.group_table`.
+    """
+    return [
+        f"parameters.{g}.{name}"
+        for g in groups
+        for name, entry in config["parameters"][g].items()
+        if is_assumption(entry) == assumed
+    ]
 
 
 def _digest(obj) -> str:
@@ -73,3 +94,18 @@ def parameters_digest(
     for name, overrides in (cases or {}).items():
         out[f"case {name}"] = _digest(build_parameters(apply_overrides(config, dict(overrides))).to_dict())
     return out
+
+
+def attribution_digest(config: dict) -> dict[str, str]:
+    """Digests of the Parameters of every case of the attribution (:func:`hpu.analysis.attribution.cases`)."""
+    s = Attribution.from_config(config["analysis"]["attribution"])
+    return {
+        f"{c['direction']} {c['change']}": _digest(case_parameters(config, c["changes"], c["reading"]).to_dict())
+        for c in cases(s)
+    }
+
+
+def comparison_digest(config: dict) -> dict[str, str]:
+    """Digests of what the comparison of the variants builds: both Parameters and the consistent summary."""
+    out = {v: _digest(build_parameters(variant_config(config, v)).to_dict()) for v in ("faithful", "consistent")}
+    return out | {"summary": _digest(consistent_summary(variant_config(config, "consistent")))}

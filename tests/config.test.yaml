@@ -6,7 +6,6 @@ analysis:
   consistent:
     gamma_grid: {start: 0.1, stop: 1.5, num: 57}
     spectrum_gammas: [0.4, 1.0]
-    mg_form: currents
     em_band_Hz: [0.5, 2.0]
     governor_scan:
       sigma: [3.333, 25.0]
@@ -109,7 +108,6 @@ analysis:
     chunks: 2
   attribution:
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}
-    mg_form: currents
     readings: {deadband: respected, flux: printed, derived: recomputed}
   codim2:
     readings:
@@ -118,7 +116,6 @@ analysis:
       consistent: {model.variant: consistent}
     parameters: [T_c, sigma]
     gamma_grid: {start: 0.05, stop: 1.5, num: 59}
-    mg_form: currents
     ds: 0.05
     ds_max: 1.0
     max_points: 400

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hpu.analysis.attribution import attribution_case, case_parameters
+from hpu.analysis.attribution import Attribution, attribution_case, case_parameters
 from hpu.analysis.equilibria import operating_point
 from hpu.analysis.hopf import find_hopf_points
 from hpu.config import load_config
@@ -52,7 +52,8 @@ def test_electrical_omega_keeps_the_turbine_torque(config):
 
 
 def test_faithful_crossings_agree_with_find_hopf_points(config):
-    rows = attribution_case(config, {"direction": "base", "change": "faithful", "changes": [], "reading": {}})
+    s = Attribution.from_config(config["analysis"]["attribution"])
+    rows = attribution_case(case_parameters(config, []), {"direction": "base", "change": "faithful", "changes": [], "reading": {}}, s)
     assert len(rows) == 1 and rows[0]["kind_1"] == "hopf" and rows[0]["kind_2"] == "hopf"
     hp = find_hopf_points(build_parameters(config), np.linspace(0.8, 0.95, 31), xtol=1e-10)
     assert [h.gamma for h in hp] == pytest.approx([rows[0]["gamma_1"], rows[0]["gamma_2"]], abs=1e-6)

@@ -20,6 +20,7 @@ import pytest
 
 from hpu.analysis.balance import generator_torque_st, solve_balance
 from hpu.analysis.consistent import (
+    Comparison,
     comparison_tables,
     consistent_summary,
     instability_interval_rows,
@@ -28,7 +29,7 @@ from hpu.analysis.consistent import (
 from hpu.analysis.operating import participation_factors
 from hpu.config import ConfigError, apply_overrides, load_config, parameter_values, validate_config
 from hpu.model import units
-from hpu.model.consistent import _currents, electrical_power, reactive_power
+from hpu.model.consistent import _currents, electrical_power, reactive_power, variant_config
 from hpu.model.equations import jacobian, pack, rhs, steady_state, turbine_torque
 from hpu.model.params import build_parameters, derive_generator_parameters
 
@@ -324,7 +325,9 @@ def test_comparison_tables_small_grid():
     small = yaml.safe_load((REPO / "tests" / "config.test.yaml").read_text())
     test_cfg["analysis"]["consistent"] = small["analysis"]["consistent"]
     validate_config(test_cfg)
-    out = comparison_tables(test_cfg)
+    params = {v: build_parameters(variant_config(test_cfg, v)) for v in ("faithful", "consistent")}
+    summary = consistent_summary(variant_config(test_cfg, "consistent"))
+    out = comparison_tables(params, summary, Comparison.from_config(test_cfg["analysis"]["consistent"]))
     assert {r["variant"] for r in out["equilibria"]} == {"faithful", "consistent"}
     n = small["analysis"]["consistent"]["gamma_grid"]["num"]
     assert len(out["equilibria"]) == 2 * n  # failures are rows, never dropped

@@ -29,12 +29,27 @@ SCHEMATIC_LABELS = re.findall(
 SCHEMATICS = {f"fig_{label.replace('-', '_')}" for label in SCHEMATIC_LABELS}
 #: rules that print parameter sources and notes, or hash the whole config (provenance), and the report
 NOTE_RULES = {"table1", "table2", "assumptions", "provenance", "report"}
-#: rules that read raw parameter values (not only through build_parameters), and their dependants
-RAW_VALUE_RULES = NOTE_RULES | {"derived_parameters", "inconsistencies", "audit"} | {
-    "consistent_comparison", "consistent_tex", "consistent_figure",
-} | {  # the attribution and the codim-2 curves switch `derived: recomputed`, which recomputes r_rq from T_q''
-    "attribution", "attribution_tex", "fig_attribution", "codim2", "codim2_tex", "fig_codim2",
-}  # fmt: skip
+#: what each stage computes from T_q'' (written from the science, not from the rules' params):
+#: r_rq = (x_rq x_q - x_aq^2) / (omega_0 x_q T_q'') is used only where the derived parameters are
+#: recomputed, and T_q'' is printed only where the assumptions are (it is not in the paper's Table 1)
+T_Q_PP_READERS = {
+    "derived_parameters",  # the derived-parameter table recomputes r_rq and T_rq from it
+    "assumptions",  # T_q'' is an assumption (not printed in the paper): the assumptions table prints it
+    "inconsistencies",  # derives the winding parameters from Table 1 (the r_rd discussion)
+    "audit",  # checks the derived parameters (and reads the derived-parameter table)
+    "attribution",  # switches `derived: recomputed` on both variants
+    "codim2",  # its reading derived_recomputed
+    "consistent_comparison",  # prints the damper resistances r_rd, r_rq recomputed with omega_b
+    "provenance",  # the record of the whole configuration
+}
+#: the rules downstream of those (the DAG of the rule files: tex, figures, the report)
+T_Q_PP_DEPENDANTS = {"attribution_tex", "fig_attribution", "codim2_tex", "fig_codim2", "consistent_tex",
+                     "consistent_figure", "report"}  # fmt: skip
+#: S_b enters the model only through T_J = J omega_0^2 / S_b (`inertia: base_power`), which no analysis of the
+#: small build runs (readings map: inertia J; attribution and codim-2 do not switch the inertia; the consistent
+#: mapping uses its own S_b = P_rated / cos(phi_rated)); it is printed by the assumptions table and by the
+#: T_J inconsistency, and recorded by the provenance
+S_B_READERS = {"assumptions", "inconsistencies", "provenance"}
 #: analyses that integrate the model (reach hpu.model.governor through their imports)
 MODEL_STAGES = {"hopf_points", "cycle_branch", "scenario", "stability_test_chunk", "hidden_chunk"}
 #: the rules of the report layer (audit.smk, report.smk)
@@ -124,12 +139,27 @@ def test_note_or_source_edit_plans_no_analysis(e2e_build, tmp_path):
     assert set(jobs) <= NOTE_RULES, sorted(set(jobs) - NOTE_RULES)
 
 
-def test_parameter_unused_by_the_readings_plans_no_analysis(e2e_build):
-    """T_q_pp is unused under derived: published: only the rules that print or recompute raw values re-run."""
+def test_parameter_unused_by_the_active_readings_plans_no_analysis(e2e_build):
+    """S_b, unused by the small build's readings (T_J = J): no analysis re-runs, only what prints it.
+
+    Not 0 jobs: every parameter of config.yaml is printed in the report (Tables 1 and 2, the
+    assumptions, the derived list, the consistent mapping) and recorded by the provenance, so a
+    changed value must re-run the table that prints it, or the PDF would show the old one.
+    """
+    jobs = rebuild_plan(e2e_build, "--config", "set=parameters.base.S_b=700.0e+6")
+    assert set(jobs) == S_B_READERS | {"report"}, sorted(set(jobs) ^ (S_B_READERS | {"report"}))
+
+
+def test_T_q_pp_reruns_exactly_the_rules_that_read_it(e2e_build):
+    """T_q'' (unused under `derived: published`) re-runs the rules that recompute or print it, and nothing else.
+
+    It is not unused by the build: the attribution and the codim-2 curves switch `derived:
+    recomputed`, which computes r_rq from it, and three tables print or recompute it.
+    """
     jobs = rebuild_plan(e2e_build, "--config", "set=parameters.generator.T_q_pp=0.25")
-    assert "derived_parameters" in jobs  # it recomputes r_rq from T_q_pp
-    assert set(jobs) <= RAW_VALUE_RULES, sorted(set(jobs) - RAW_VALUE_RULES)
-    assert not set(jobs) & (MODEL_STAGES | SCHEMATICS | {"balance", "equilibria", "linearization"})
+    expected = T_Q_PP_READERS | T_Q_PP_DEPENDANTS
+    assert set(jobs) == expected, sorted(set(jobs) ^ expected)
+    assert not set(jobs) & (MODEL_STAGES | SCHEMATICS | {"balance", "equilibria", "linearization", "table1"})
 
 
 def test_T_c_change_plans_its_stages_never_the_schematics(e2e_build):

@@ -19,6 +19,7 @@ alone on both variants (``reading_faithful``, ``reading_consistent``).
 from __future__ import annotations
 
 import copy
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,7 +42,21 @@ def case_parameters(config: dict, changes, reading: dict | None = None) -> Param
     return base.replace(**d)
 
 
-def cases(config: dict) -> list[dict]:
+@dataclass(frozen=True)
+class Attribution:
+    """Settings of the attribution (config ``analysis.attribution``): the gamma grid of the
+    equilibria and the readings switched alone on both variants (``{"deadband": "respected", ...}``)."""
+
+    gammas: np.ndarray
+    readings: tuple[tuple[str, str], ...]
+
+    @classmethod
+    def from_config(cls, ana: dict) -> "Attribution":
+        g = ana["gamma_grid"]
+        return cls(np.linspace(g["start"], g["stop"], g["num"]), tuple((k, v) for k, v in ana["readings"].items()))
+
+
+def cases(s: Attribution) -> list[dict]:
     """The cases of the attribution: label, direction, change and the changes applied."""
     everything = list(CHANGE_NAMES)
     out = [
@@ -52,7 +67,7 @@ def cases(config: dict) -> list[dict]:
         out.append({"direction": "applied", "change": c.name, "changes": [c.name], "reading": {}})
         rest = [n for n in everything if n != c.name]
         out.append({"direction": "removed", "change": c.name, "changes": rest, "reading": {}})
-    for key, value in config["analysis"]["attribution"]["readings"].items():
+    for key, value in s.readings:
         reading = {key: value}
         out.append({"direction": "reading_faithful", "change": f"{key}={value}", "changes": [], "reading": reading})
         drop = READING_CHANGES.get(key)
@@ -75,14 +90,11 @@ def _crossing(p: Parameters, gamma: float, bracketed: bool, mg_form: str, side: 
     }
 
 
-def attribution_case(config: dict, case: dict) -> list[dict]:
-    """Rows of one case: one per instability interval, or one row saying there is none."""
-    ana = config["analysis"]["attribution"]
-    mg_form = ana["mg_form"]
-    g = ana["gamma_grid"]
-    gammas = np.linspace(g["start"], g["stop"], g["num"])
-    p = case_parameters(config, case["changes"], case["reading"])
-    rows = equilibrium_scan(p, gammas, mg_form)
+def attribution_case(p: Parameters, case: dict, s: Attribution) -> list[dict]:
+    """Rows of one case (its parameters ``p``, :func:`case_parameters`): one per instability interval,
+    or one row saying there is none."""
+    mg_form = p.mg_form  # the reading model.reading.mg_form
+    rows = equilibrium_scan(p, s.gammas, mg_form)
     ok = [r for r in rows if r["status"] == "ok"]
     worst = max(ok, key=lambda r: r["crit_real"]) if ok else {}
     at_one = min(ok, key=lambda r: abs(r["gamma"] - 1.0)) if ok else {}
@@ -115,6 +127,6 @@ def attribution_case(config: dict, case: dict) -> list[dict]:
     return out
 
 
-def attribution_table(config: dict) -> list[dict]:
-    """:func:`attribution_case` for every case of :func:`cases`."""
-    return [row for case in cases(config) for row in attribution_case(config, case)]
+def attribution_table(case_params: list[tuple[dict, Parameters]], s: Attribution) -> list[dict]:
+    """:func:`attribution_case` for every (case, its parameters) of :func:`cases`."""
+    return [row for case, p in case_params for row in attribution_case(p, case, s)]

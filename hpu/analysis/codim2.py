@@ -47,7 +47,7 @@ class HopfSystem:
     p: Parameters
     parameter: str
     sc: np.ndarray
-    mg_form: str = "currents"
+    mg_form: str | None = None
     P: np.ndarray = field(init=False)
     w: np.ndarray = field(init=False)
 
@@ -155,7 +155,7 @@ class Codim2Settings:
                    gamma_bounds=tuple(a["gamma_bounds"]), a_bounds=tuple(a["bounds"][parameter]))  # fmt: skip
 
 
-def start_point(p: Parameters, parameter: str, gamma_grid, mg_form: str = "currents", index: int = 0, hps=None):
+def start_point(p: Parameters, parameter: str, gamma_grid, mg_form: str | None = None, index: int = 0, hps=None):
     """The Hopf points of ``p`` on ``gamma_grid`` (or ``hps``) and the extended system started at the ``index``-th."""
     hps = find_hopf_points(p, gamma_grid, xtol=1e-10, mg_form=mg_form) if hps is None else hps
     if len(hps) <= index:
@@ -276,7 +276,7 @@ def hopf_curve(
     parameter: str,
     gamma_grid,
     settings: Codim2Settings | None = None,
-    mg_form: str = "currents",
+    mg_form: str | None = None,
     index: int = 0,
     hps=None,
 ) -> HopfCurve | None:
@@ -315,7 +315,7 @@ def hopf_curve(
     return HopfCurve(parameter, nominal, points, events, [(h.gamma, h.omega) for h in hps], (stop_b, stop_f), sys, us)
 
 
-def hopf_gamma_at(p: Parameters, parameter: str, a: float, gamma_guess: float, mg_form: str = "currents") -> float:
+def hopf_gamma_at(p: Parameters, parameter: str, a: float, gamma_guess: float, mg_form: str | None = None) -> float:
     """A Hopf gamma of ``p`` with ``parameter`` = ``a``, near ``gamma_guess``, by 1-D root finding (an
     independent check of the curve: :func:`hpu.analysis.hopf.find_hopf_points` on a fine bracket)."""
     q = p.replace(**{parameter: a})
@@ -346,7 +346,7 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
     out: dict[str, list[dict]] = {"curves": [], "events": []}
     for reading, overrides in ana["readings"].items():
         p = build_parameters(apply_overrides(config, overrides))
-        hps_reading = find_hopf_points(p, gammas, xtol=1e-10, mg_form=ana["mg_form"])  # the same for every parameter
+        hps_reading = find_hopf_points(p, gammas, xtol=1e-10, mg_form=p.mg_form)  # the same for every parameter
         for parameter in ana["parameters"]:
             s = Codim2Settings.from_config(ana, parameter)
             tag = {"reading": reading, "parameter": parameter}
@@ -356,7 +356,7 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
             for index, h in enumerate(hps):
                 if any(abs(h.gamma - g0) < 1e-6 for g0 in covered):
                     continue
-                c = hopf_curve(p, parameter, gammas, s, ana["mg_form"], index, hps)
+                c = hopf_curve(p, parameter, gammas, s, p.mg_form, index, hps)
                 hp = np.array(c.hopf_points)
                 out["curves"] += [tag | {"branch": branch} | r for r in c.points]
                 for e in c.events:

@@ -9,15 +9,16 @@ numbers of the mapping for the report are :func:`consistent_summary`.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from hpu.analysis.operating import instability_intervals, operating_point, participation_factors
 from hpu.config import parameter_values
 from hpu.model import readings
-from hpu.model.consistent import consistent_targets, variant_config
+from hpu.model.consistent import consistent_targets
 from hpu.model.equations import STATE_NAMES, pack, rhs
-from hpu.model.params import build_parameters, derive_generator_parameters
+from hpu.model.params import derive_generator_parameters
 
 
 def damper_resistances(gen: dict[str, float], omega_b: float) -> dict[str, float]:
@@ -78,7 +79,7 @@ def _mode_row(lam, Pm, j, names, prefix):
     }
 
 
-def stability_row(p, gamma: float, mg_form: str = "currents") -> dict:
+def stability_row(p, gamma: float, mg_form: str | None = None) -> dict:
     """Stability of the operating equilibrium theta = theta_0 at U = gamma U_nom.
 
     Returns a row with the balance (mu_0, theta, saturation), the relative RHS residual,
@@ -113,18 +114,18 @@ def stability_row(p, gamma: float, mg_form: str = "currents") -> dict:
     return row
 
 
-def max_real_part(p, gamma: float, mg_form: str = "currents") -> float:
+def max_real_part(p, gamma: float, mg_form: str | None = None) -> float:
     """The largest real part of the Jacobian's eigenvalues at theta_0, U = gamma U_nom (nan on failure)."""
     row = stability_row(p, gamma, mg_form)
     return row.get("crit_real", float("nan")) if row["status"] == "ok" else float("nan")
 
 
-def equilibrium_scan(p, gammas, mg_form: str = "currents") -> list[dict]:
+def equilibrium_scan(p, gammas, mg_form: str | None = None) -> list[dict]:
     """:func:`stability_row` over a grid of gamma."""
     return [stability_row(p, float(g), mg_form) for g in gammas]
 
 
-def instability_interval_rows(p, rows: list[dict], mg_form: str = "currents", xtol: float = 1e-8) -> list[dict]:
+def instability_interval_rows(p, rows: list[dict], mg_form: str | None = None, xtol: float = 1e-8) -> list[dict]:
     """Intervals of gamma with an unstable equilibrium, as rows with their brackets and midpoint mode.
 
     The intervals are :func:`hpu.analysis.operating.instability_intervals` of the rightmost real
@@ -178,7 +179,7 @@ def _interval(p, start, end, mg_form):
     }
 
 
-def governor_scan(p, sigmas, T_cs, gammas, mg_form: str = "currents") -> list[dict]:
+def governor_scan(p, sigmas, T_cs, gammas, mg_form: str | None = None) -> list[dict]:
     """Stability over gamma for each (sigma, T_c): the unstable part of the grid and the worst mode.
 
     One row per (sigma, T_c): the number of unstable grid points, the smallest and largest
@@ -212,7 +213,7 @@ def governor_scan(p, sigmas, T_cs, gammas, mg_form: str = "currents") -> list[di
     return out
 
 
-def spectrum_rows(p, gamma: float, mg_form: str = "currents") -> list[dict]:
+def spectrum_rows(p, gamma: float, mg_form: str | None = None) -> list[dict]:
     """Every eigenvalue at theta_0, U = gamma U_nom, with the participation of each state."""
     op = operating_point(gamma, p, mg_form)
     if op.status != "ok":
@@ -231,12 +232,41 @@ def spectrum_rows(p, gamma: float, mg_form: str = "currents") -> list[dict]:
     return rows
 
 
-def comparison_tables(config: dict) -> dict[str, list[dict]]:
-    """The results of the comparison stage for both variants, from one config.
+@dataclass(frozen=True)
+class Comparison:
+    """Settings of the comparison stage (config ``analysis.consistent``).
 
-    Uses ``config["analysis"]["consistent"]``: ``gamma_grid`` (equilibria and intervals of
-    both variants), ``governor_scan`` (sigma and T_c lists and a coarser gamma grid, for
-    the consistent variant) and ``spectrum_gammas`` (full spectra).
+    ``gammas``: equilibria and instability intervals of both variants (the intervals are
+    repeated on the grid of half the step, a convergence check); ``spectrum_gammas``: full
+    spectra; ``scan_sigma``, ``scan_T_c`` and ``scan_gammas``: the governor scan of the
+    consistent variant.
+    """
+
+    gammas: np.ndarray
+    spectrum_gammas: tuple[float, ...]
+    scan_sigma: tuple[float, ...]
+    scan_T_c: tuple[float, ...]
+    scan_gammas: np.ndarray
+
+    @classmethod
+    def from_config(cls, ana: dict) -> "Comparison":
+        g, scan = ana["gamma_grid"], ana["governor_scan"]
+        sg = scan["gamma_grid"]
+        return cls(
+            gammas=np.linspace(g["start"], g["stop"], g["num"]),
+            spectrum_gammas=tuple(float(x) for x in ana["spectrum_gammas"]),
+            scan_sigma=tuple(scan["sigma"]),
+            scan_T_c=tuple(scan["T_c"]),
+            scan_gammas=np.linspace(sg["start"], sg["stop"], sg["num"]),
+        )
+
+
+def comparison_tables(params: dict, summary: dict[str, float], s: Comparison) -> dict[str, list[dict]]:
+    """The results of the comparison stage for both variants.
+
+    ``params`` maps ``"faithful"`` and ``"consistent"`` to their :class:`Parameters`
+    (:func:`hpu.model.consistent.variant_config` of one config); ``summary`` is
+    :func:`consistent_summary` of the consistent variant; ``s`` the settings.
 
     Returns
     -------
@@ -244,18 +274,13 @@ def comparison_tables(config: dict) -> dict[str, list[dict]]:
         ``equilibria``, ``intervals``, ``spectra``, ``governor_scan`` and ``parameters``
         (the consistent mapping, :func:`consistent_summary`), each a list of rows.
     """
-    ana = config["analysis"]["consistent"]
-    mg_form = ana["mg_form"]
-    grid = ana["gamma_grid"]
-    gammas = np.linspace(grid["start"], grid["stop"], grid["num"])
     out: dict[str, list[dict]] = {"equilibria": [], "intervals": [], "spectra": [], "governor_scan": []}
-    params = {}
     for variant in ("faithful", "consistent"):
-        p = build_parameters(variant_config(config, variant))
-        params[variant] = p
-        rows = equilibrium_scan(p, gammas, mg_form)
+        p = params[variant]
+        mg_form = p.mg_form  # the reading model.reading.mg_form
+        rows = equilibrium_scan(p, s.gammas, mg_form)
         out["equilibria"] += [{"variant": variant} | r for r in rows]
-        fine = np.linspace(grid["start"], grid["stop"], 2 * grid["num"] - 1)  # half the step: a convergence check
+        fine = np.linspace(s.gammas[0], s.gammas[-1], 2 * len(s.gammas) - 1)  # half the step: a convergence check
         for label, rows_g in (("base", rows), ("half_step", equilibrium_scan(p, fine, mg_form))):
             intervals = instability_interval_rows(p, rows_g, mg_form)
             if not intervals:
@@ -268,14 +293,10 @@ def comparison_tables(config: dict) -> dict[str, list[dict]]:
                     | iv
                     | {"status": "ok"}
                 )
-        for g in ana["spectrum_gammas"]:
+        for g in s.spectrum_gammas:
             out["spectra"] += [{"variant": variant} | r for r in spectrum_rows(p, float(g), mg_form)]
-    scan = ana["governor_scan"]
-    sg = scan["gamma_grid"]
-    out["governor_scan"] = governor_scan(
-        params["consistent"], scan["sigma"], scan["T_c"], np.linspace(sg["start"], sg["stop"], sg["num"]), mg_form
-    )
-    summary = consistent_summary(variant_config(config, "consistent"))
+    c = params["consistent"]
+    out["governor_scan"] = governor_scan(c, s.scan_sigma, s.scan_T_c, s.scan_gammas, c.mg_form)
     out["parameters"] = [{"name": k, "value": v, "unit": SUMMARY_UNITS.get(k, "")} for k, v in summary.items()]
     f = params["faithful"]
     out["parameters"] += [

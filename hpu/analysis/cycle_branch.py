@@ -72,13 +72,14 @@ class Continuation:
 
 
 def branches_from_hopf(
-    hopf_gammas, p: Parameters, solver: Solver, cont: Continuation, gamma_bounds=None
+    hopf_gammas, p: Parameters, solver: Solver, cont: Continuation, gamma_bounds=None, callback=None
 ) -> list[tuple[Orbit, Orbit, list[Orbit] | None]]:
     """One branch of cycles continued from each Hopf point (each resolves the steep end near its own start best).
 
     For each gamma_H: the first two orbits off the Hopf point (:func:`cycle_near_hopf` at the two
     ``start_amplitudes``) and the branch continued from them (:func:`continue_branch`, within
     ``gamma_bounds``, by default ``cont.gamma_bounds``); the branch is None when a start failed.
+    ``callback(orbit)``, if given, is called on each new point of a branch (progress of a long run).
     """
     bounds = tuple(cont.gamma_bounds if gamma_bounds is None else gamma_bounds)
     e1, e2 = cont.start_amplitudes
@@ -89,7 +90,7 @@ def branches_from_hopf(
             out.append((o1, o2, None))
             continue
         br = continue_branch(o1, o2, p, solver, cont.ds, cont.max_points, bounds, cont.amplitude_stop,
-                             cont.weight_gamma)  # fmt: skip
+                             cont.weight_gamma, callback=callback)  # fmt: skip
         out.append((o1, o2, br))
     return out
 
@@ -113,12 +114,14 @@ def orbit_row(o: Orbit, method: str, deadband: str) -> dict:
     }
 
 
-def amplitude_branch(p: Parameters, solver: Solver, cont: Continuation) -> tuple[list[dict], list, list[Orbit]]:
+def amplitude_branch(
+    p: Parameters, solver: Solver, cont: Continuation, callback=None
+) -> tuple[list[dict], list, list[Orbit]]:
     """The cycle branch of the operating equilibrium, from its Hopf points, by continuation.
 
     One branch is continued from each Hopf point (column ``branch``, :func:`branches_from_hopf`);
     both should join the two Hopf points, and each resolves the steep end near its own start best.
-    Returns (rows, Hopf points, orbits).
+    Returns (rows, Hopf points, orbits). ``callback(orbit)``: see :func:`branches_from_hopf`.
     """
     deadband = p.deadband
     hopf = cont.hopf_points(p)
@@ -154,7 +157,7 @@ def amplitude_branch(p: Parameters, solver: Solver, cont: Continuation) -> tuple
             }
         )
         return rows, hopf, orbits
-    for k, (o1, o2, br) in enumerate(branches_from_hopf([h.gamma for h in hopf], p, solver, cont)):
+    for k, (o1, o2, br) in enumerate(branches_from_hopf([h.gamma for h in hopf], p, solver, cont, callback=callback)):
         if br is None:
             rows.append(orbit_row(o1 if o1.status != "ok" else o2, "continuation", deadband) | {"branch": k + 1})
             continue
@@ -163,14 +166,15 @@ def amplitude_branch(p: Parameters, solver: Solver, cont: Continuation) -> tuple
     return rows, hopf, orbits
 
 
-def cycles_at_gammas(p: Parameters, solver: Solver, cont: Continuation, gammas) -> list[Orbit | None]:
+def cycles_at_gammas(p: Parameters, solver: Solver, cont: Continuation, gammas, callback=None) -> list[Orbit | None]:
     """The periodic orbits of the operating equilibrium's branch at each of ``gammas``.
 
     Continues the branch from the Hopf points once (:func:`amplitude_branch`), takes the
     converged orbit nearest each gamma and corrects it by shooting at that gamma
-    (:func:`newton_orbit`). None where the branch has no converged orbit.
+    (:func:`newton_orbit`). None where the branch has no converged orbit. ``callback(orbit)``: each
+    new point of the branch (:func:`branches_from_hopf`).
     """
-    _, _, orbits = amplitude_branch(p, solver, cont)
+    _, _, orbits = amplitude_branch(p, solver, cont, callback)
     ok = [o for o in orbits if o.status == "ok"]
     if not ok:
         return [None for _ in gammas]

@@ -130,7 +130,7 @@ def crosscheck_table(config: dict, workdir: str | os.PathLike) -> list[dict]:
         for parameter in ana["parameters"]:
             s = codim2.Codim2Settings.from_config(ana, parameter)
             t0 = time.perf_counter()
-            c = codim2.hopf_curve(p, parameter, gammas, s, ana["mg_form"])
+            c = codim2.hopf_curve(p, parameter, gammas, s, p.mg_form)
             hpu_wall = time.perf_counter() - t0
             tag = {"reading": reading, "parameter": parameter}
             if c is None:

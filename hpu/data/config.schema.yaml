@@ -210,11 +210,10 @@ properties:
         description: "comparison of the faithful and consistent variants (hpu.model.consistent.comparison_tables)"
         type: object
         additionalProperties: false
-        required: [gamma_grid, spectrum_gammas, mg_form, em_band_Hz, governor_scan]
+        required: [gamma_grid, spectrum_gammas, em_band_Hz, governor_scan]
         properties:
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           spectrum_gammas: {$ref: '#/$defs/gamma_list'}
-          mg_form: {enum: [currents, printed]}
           em_band_Hz:
             type: array
             minItems: 2
@@ -463,10 +462,9 @@ properties:
         description: "issue 13 item 1: each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
         type: object
         additionalProperties: false
-        required: [gamma_grid, mg_form, readings]
+        required: [gamma_grid, readings]
         properties:
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
-          mg_form: {enum: [currents, printed]}
           readings:
             type: object
             additionalProperties: false
@@ -488,7 +486,7 @@ properties:
         description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
         type: object
         additionalProperties: false
-        required: [readings, parameters, gamma_grid, mg_form, ds, ds_max, max_points, gamma_bounds, bounds]
+        required: [readings, parameters, gamma_grid, ds, ds_max, max_points, gamma_bounds, bounds]
         properties:
           uncertainty:
             type: object
@@ -499,7 +497,6 @@ properties:
           readings: {type: object, additionalProperties: {type: object}}
           parameters: {type: array, items: {enum: [T_c, sigma]}, minItems: 1}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
-          mg_form: {enum: [currents, printed]}
           ds: {type: number, exclusiveMinimum: 0}
           ds_max: {type: number, exclusiveMinimum: 0}
           max_points: {type: integer, minimum: 2, maximum: 100000}

@@ -71,8 +71,8 @@ def group_table(config: dict, groups: tuple[str, ...], assumptions: bool | None 
     ``assumptions``: True keeps only assumed entries, False only published ones, None all.
     """
     rows = []
-    for g in groups:
-        for name, e in config["parameters"][g].items():
+    for g in groups:  # a rule's view holds only the entries its table prints: a group with none is absent
+        for name, e in config["parameters"].get(g, {}).items():
             if assumptions is not None and is_assumption(e) != assumptions:
                 continue
             rows.append(

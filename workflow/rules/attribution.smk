@@ -11,7 +11,8 @@ rule attribution:
     log:
         f"{RESULTS}/logs/attribution.log",
     params:
-        config=stage_config("attribution"),
+        config=view("analysis.attribution", "model"),
+        parameters=attribution_digest(config),  # the Parameters of every case
     script:
         "../scripts/attribution.py"
 

@@ -30,7 +30,8 @@ rule audit:
     benchmark:
         f"{RESULTS}/benchmarks/audit.tsv",
     params:
-        config=view("parameters", "model", "analysis.audit"),
+        # the parameter groups its checks read (transcribed inputs, omega_0, z, D, the penstock)
+        config=view("parameters.generator", "parameters.turbine", "parameters.governor", "model", "analysis.audit"),
     script:
         "../scripts/audit.py"
 

@@ -15,7 +15,8 @@ rule codim2:
     log:
         f"{RESULTS}/logs/codim2.log",
     params:
-        config=stage_config("codim2"),
+        config=view("analysis.codim2", "model"),
+        parameters=built_cases(config["analysis"]["codim2"]["readings"]),
     script:
         "../scripts/codim2.py"
 
@@ -58,7 +59,8 @@ rule codim2_auto07p:
     log:
         f"{RESULTS}/logs/codim2_auto07p.log",
     params:
-        config=stage_config("codim2"),
+        config=view("analysis.codim2", "model"),
+        parameters=built_cases(config["analysis"]["codim2"]["readings"]),
     script:
         "../scripts/codim2_auto07p.py"
 

@@ -45,7 +45,7 @@ REPORT_INPUTS = []
 #                                                      added to every script rule by add_code_fingerprints
 # Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
 from hpu.fingerprint import CodeIndex, use_keyed_numba_cache
-from hpu.rule_params import config_view, parameters_digest
+from hpu.rule_params import attribution_digest, comparison_digest, config_view, parameters_digest, table_entries
 
 PARAMETERS = parameters_digest(config)  # the active readings
 CODE = CodeIndex()  # the hpu package's sources and import graph, read once per invocation

@@ -13,7 +13,8 @@ rule consistent_comparison:
     benchmark:
         f"{RESULTS}/benchmarks/consistent_comparison.tsv",
     params:
-        config=view("parameters", "analysis.consistent", "model"),
+        config=view("analysis.consistent", "model"),
+        parameters=comparison_digest(config),  # both variants' Parameters and the consistent summary
     script:
         "../scripts/consistent_comparison.py"
 

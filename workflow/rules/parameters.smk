@@ -25,7 +25,7 @@ rule table1:
         f"{RESULTS}/logs/table1.log",
     params:
         which="table1",
-        config=view("parameters.generator", notes=True),
+        config=view(*table_entries(config, ["generator"], assumed=False), notes=True),  # the entries it prints
     script:
         "../scripts/parameter_tables.py"
 
@@ -38,7 +38,7 @@ rule table2:
         f"{RESULTS}/logs/table2.log",
     params:
         which="table2",
-        config=view("parameters.turbine", "parameters.governor", notes=True),
+        config=view(*table_entries(config, ["turbine", "governor"], assumed=False), notes=True),
     script:
         "../scripts/parameter_tables.py"
 
@@ -51,7 +51,7 @@ rule assumptions:
         f"{RESULTS}/logs/assumptions.log",
     params:
         which="assumptions",
-        config=view("parameters", notes=True),
+        config=view(*table_entries(config, ["generator", "turbine", "governor", "base"], assumed=True), notes=True),
     script:
         "../scripts/parameter_tables.py"
 

@@ -9,7 +9,8 @@ rule start_vector_outcomes:
     log:
         f"{RESULTS}/logs/start_vector.log",
     params:
-        config=stage_config("start_vector", "transients", "solver"),
+        config=view("analysis.start_vector", "analysis.transients", "analysis.solver", "model"),
+        parameters=PARAMETERS,
     script:
         "../scripts/start_vector.py"
 

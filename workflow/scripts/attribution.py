@@ -2,9 +2,11 @@
 
 import pandas as pd
 
-from hpu.analysis.attribution import attribution_table
+from hpu.analysis.attribution import Attribution, attribution_table, case_parameters, cases
 from hpu.io import write_csv
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
-write_csv(pd.DataFrame(attribution_table(config)), snakemake.output[0])  # noqa: F821
+s = Attribution.from_config(config["analysis"]["attribution"])
+case_params = [(c, case_parameters(config, c["changes"], c["reading"])) for c in cases(s)]
+write_csv(pd.DataFrame(attribution_table(case_params, s)), snakemake.output[0])  # noqa: F821

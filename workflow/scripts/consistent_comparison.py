@@ -2,11 +2,15 @@
 
 import pandas as pd
 
-from hpu.analysis.consistent import comparison_tables
+from hpu.analysis.consistent import Comparison, comparison_tables, consistent_summary
 from hpu.io import write_csv
+from hpu.model.consistent import variant_config
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
-tables = comparison_tables(config)
+params = {v: build_parameters(variant_config(config, v)) for v in ("faithful", "consistent")}
+summary = consistent_summary(variant_config(config, "consistent"))
+tables = comparison_tables(params, summary, Comparison.from_config(config["analysis"]["consistent"]))
 for name, path in snakemake.output.items():  # noqa: F821
     write_csv(pd.DataFrame(tables[name]), path)
