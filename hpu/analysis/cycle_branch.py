@@ -275,6 +275,11 @@ def cycle_macros(amp, conv, hidden, runs) -> dict:
     out["n hopf"] = int(len(hp))
     c = amp[(amp["method"] == "continuation") & (amp["deadband"] == "neglected")]
     ok = c[c["status"] == "ok"]
+    none = c[c["status"] == "no branch"]  # the status row of a grid without a Hopf point
+    out["branch sentence"] = (
+        f"No cycle branch: {'; '.join(none['reason'].astype(str))}." if len(none) and not len(ok)
+        else f"{len(ok)} converged cycle{'' if len(ok) == 1 else 's'} on the branch."
+    )  # fmt: skip
     out["n cont"] = int(len(c))
     out["n cont ok"] = int(len(ok))
     out["n cont failed"] = int(len(c) - len(ok))

@@ -193,4 +193,18 @@ def hopf_table(p: Parameters, solver: Solver, hc: dict, labels: dict) -> tuple[p
     cols = list(labels) + HOPF_COLUMNS + [f"pf_{n}" for n in STATE_NAMES]
     crit = scan_critical(gammas, p)
     scan = pd.DataFrame({"gamma": gammas, "crit_re": crit[:, 0], "crit_im": crit[:, 1]})
+    if not rows:  # a status row saying why the table has no Hopf point (never an empty table)
+        rows.append({**labels, "status": "no Hopf point", "reason": no_hopf_reason(gammas, crit[:, 0])})
     return pd.DataFrame(rows, columns=cols), scan
+
+
+def no_hopf_reason(gammas: np.ndarray, alpha: np.ndarray) -> str:
+    """Why a grid has no Hopf point: the sign of the critical real part alpha(gamma) on it."""
+    where = f"on gamma in [{gammas[0]:g}, {gammas[-1]:g}] ({len(gammas)} points)"
+    finite = alpha[np.isfinite(alpha)]
+    if finite.size == 0:
+        return f"no operating equilibrium with a complex pair {where}"
+    side = "stable" if np.all(finite < 0) else "unstable" if np.all(finite > 0) else "no sign change of alpha"
+    if side == "no sign change of alpha":
+        return f"the critical real part changes sign only where the equilibrium is missing {where}"
+    return f"the operating equilibrium is {side} at every point {where} (the critical real part keeps its sign)"

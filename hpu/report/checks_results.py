@@ -55,8 +55,13 @@ from hpu.report.tex import num
 
 def check_hopf_interval(claim, inputs, config) -> Outcome:
     """The instability interval of theta_0 from the Hopf points of the default reading."""
-    df = _ok_rows(read_table(inputs["hopf"], required=("gamma",)))
+    full = read_table(inputs["hopf"], required=("gamma",))
+    df = _ok_rows(full)
     g = np.sort(df["gamma"].to_numpy(dtype=float))
+    if g.size == 0:
+        why = "; ".join(full.loc[full["status"].astype(str) != "ok", "reason"].astype(str)) if "reason" in full else ""
+        return Outcome("no interval", "deviates", f"no Hopf point under the default reading: {why or 'none on the grid'}",
+                       float("nan"))  # fmt: skip
     if g.size < 2:
         return Outcome("no interval", "deviates", f"{g.size} Hopf point(s) under the default reading", float("nan"))
     return _interval_outcome(
@@ -69,7 +74,7 @@ def check_hopf_supercritical(claim, inputs, config) -> Outcome:
     df = _ok_rows(read_table(inputs["hopf"], required=("gamma", "l1")))
     l1 = df["l1"].to_numpy(dtype=float)
     n_sup = int(np.sum(l1 < 0))
-    text = f"{n_sup} of {l1.size} supercritical"
+    text = f"{n_sup} of {l1.size} supercritical" if l1.size else "no Hopf point"
     ok = l1.size > 0 and n_sup == l1.size
     return Outcome(text, "reproduced" if ok else "deviates", "sign of the first Lyapunov coefficient l1", float(n_sup))
 

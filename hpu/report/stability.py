@@ -54,7 +54,10 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     eq_all = read_table(inp.equilibria, ("gamma", "index", "theta", "stability", "status", "residual", "point"))
     eq = eq_all[eq_all["point"] == "refined"]
     put = eq_all[eq_all["point"] == "printed_all"]
-    hopf = read_table(inp.hopf, ("gamma", "omega", "period", "dRe_dgamma", "l1", "criticality"))
+    hopf = read_table(inp.hopf, ("gamma", "omega", "period", "dRe_dgamma", "l1", "criticality", "status", "reason"))
+    # a grid without a Hopf point has one status row saying why (hpu.analysis.stability_tables.hopf_table)
+    no_hopf = "; ".join(hopf.loc[hopf["status"] != "ok", "reason"].astype(str))
+    hopf = hopf[hopf["status"] == "ok"]
     lin = read_table(inp.linearization, ("gamma", "method", "lambda_re_error", "max_rel_entry_error"))
     pj = read_table(inp.printed_jacobian, ("entry", "status", "rel_diff", "reason"))
     rh = read_table(inp.routh, ("gamma", "eig_unstable", "rh_float_unstable", "rh_exact_unstable", "coeff_decades"))
@@ -127,6 +130,13 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         v[f"hopf_{i}_crit"] = "--"
         v[f"hopf_{i}_amp_ratio"], v[f"hopf_{i}_amp_alpha"] = float("nan"), float("nan")
     v["hopf_err"], v["hopf_reproduced"] = float("nan"), "not reproduced (fewer than two Hopf points)"
+    if not len(hopf):
+        v["hopf_reproduced"] = f"not reproduced: no Hopf point ({no_hopf})"
+    # one sentence on the Hopf points of the grid, for any count
+    v["hopf_sentence"] = (
+        f"No Hopf point: {no_hopf}." if not len(hopf)
+        else "One Hopf point." if len(hopf) == 1 else f"{len(hopf)} Hopf points."
+    )  # fmt: skip
     for i, (_, h) in enumerate(hopf.iterrows(), start=1):
         v[f"hopf_{i}_gamma"], v[f"hopf_{i}_omega"], v[f"hopf_{i}_period"] = h["gamma"], h["omega"], h["period"]
         v[f"hopf_{i}_dre"], v[f"hopf_{i}_lone"], v[f"hopf_{i}_crit"] = h["dRe_dgamma"], h["l1"], h["criticality"]
@@ -306,6 +316,8 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
 
     # tables
     hp = hopf.copy()
+    if not len(hp):  # one row saying why, instead of an empty table
+        hp = pd.DataFrame([{"gamma": "none", "omega": "", "period": "", "dRe_dgamma": "", "l1": "", "criticality": no_hopf}])
     texts["hopf_table"] = tabular(
         hp,
         {

@@ -40,6 +40,8 @@ def equilibria_figure(eq: pd.DataFrame):
 def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[float, float]):
     """Real part of the rightmost complex pair at theta_0 against gamma, the Hopf points and the
     published interval."""
+    if "status" in hopf.columns:  # a grid without a Hopf point has one status row (no point to draw)
+        hopf = hopf[hopf["status"] == "ok"]
     fig, ax = figure()
     ax.plot(scan["gamma"], scan["crit_re"], label=r"$\mathrm{Re}\,\lambda_c$")
     ax.plot(hopf["gamma"], np.zeros(len(hopf)), "o", color="k", ms=3, label="Hopf points")
