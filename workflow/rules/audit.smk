@@ -32,6 +32,7 @@ rule audit:
     params:
         # the parameter groups its checks read (transcribed inputs, omega_0, z, D, the penstock)
         config=view("parameters.generator", "parameters.turbine", "parameters.governor", "model", "analysis.audit"),
+        parameters=PARAMETERS,  # the operating-power check builds the Parameters
     script:
         "../scripts/audit.py"
 
