@@ -28,7 +28,9 @@ rule consistent_tex:
     log:
         f"{RESULTS}/logs/consistent_tex.log",
     params:
-        config=view("parameters", "analysis.consistent", "model"),
+        # the inputs its macros quote (hpu.report.consistent.report_macros); the rest comes from the tables
+        config=view("parameters.consistent", "parameters.base.P_rated", "parameters.turbine.Q_nom", "parameters.turbine.k",
+                    *(f"parameters.generator.{k}" for k in ("U_nom", "f", "p", "E_r")), "analysis.consistent", "model"),
     script:
         "../scripts/consistent_tex.py"
 
