@@ -207,7 +207,7 @@ properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
       consistent:
-        description: "comparison of the faithful and consistent variants (hpu.analysis.consistent.comparison_tables)"
+        description: "comparison of the faithful and consistent variants (hpu.model.consistent.comparison_tables)"
         type: object
         additionalProperties: false
         required: [gamma_grid, spectrum_gammas, em_band_Hz, governor_scan]
