@@ -319,7 +319,7 @@ def cmd_cycle(args):
     an = args.cfg["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
     # the branch has at most max_points orbits from each Hopf point; the bar counts them as they converge
-    with _progress_bar("cycle", "orbit", args) as bar:
+    with _progress_bar("cycle", " orbits", args) as bar:
         o = cycles_at_gammas(_parameters(args), solver, cont, [args.gamma], callback=lambda _: bar.update(1))[0]
     if o is None or o.status != "ok":
         reason = "no converged orbit on the branch" if o is None else o.reason

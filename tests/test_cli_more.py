@@ -51,3 +51,29 @@ def test_simulate_rejects_negative_time(capsys):
         main(["simulate", "--t-end", "-5"])
     assert info.value.code == 2
     assert "--t-end: value -5.0 is out of range" in capsys.readouterr().err
+
+
+def test_cycle_shows_progress_on_a_terminal(monkeypatch, tmp_path):
+    """`hpu cycle` counts the branch orbits on stderr when it is a terminal (as hopf and simulate do)."""
+    import io
+    import shutil
+    import sys
+    from pathlib import Path
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    def three_orbits(p, solver, cont, gammas, callback=None):  # stands for the continuation: 3 orbits converge
+        for _ in range(3):
+            callback(None)
+        return [None]
+
+    shutil.copy2(Path(__file__).resolve().parents[1] / "config.yaml", tmp_path / "config.yaml")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("hpu.cli.cycles_at_gammas", three_orbits)
+    err = Terminal()
+    monkeypatch.setattr(sys, "stderr", err)
+    assert main(["cycle", "--gamma", "0.88"]) == 2  # no orbit: one line, exit 2
+    text = err.getvalue()
+    assert "cycle: 3 orbits" in text and "no periodic orbit at gamma = 0.88" in text
