@@ -163,9 +163,10 @@ def test_T_q_pp_reruns_exactly_the_rules_that_read_it(e2e_build):
 
 
 def test_T_c_change_plans_its_stages_never_the_schematics(e2e_build):
+    """T_c (an assumption: printed in the assumptions table, not in Table 2) re-runs every model stage."""
     jobs = rebuild_plan(e2e_build, "--config", "set=parameters.governor.T_c=6.5")
-    assert MODEL_STAGES <= set(jobs)
-    assert not set(jobs) & (SCHEMATICS | {"table1", "derived_parameters"})
+    assert MODEL_STAGES <= set(jobs) and "assumptions" in jobs
+    assert not set(jobs) & (SCHEMATICS | {"table1", "table2", "derived_parameters"})
 
 
 def test_turbine_parameter_reruns_only_dependants(e2e_build):
