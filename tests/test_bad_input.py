@@ -53,7 +53,7 @@ class Case:
     line: str  # regex searched in the one stderr line (failure) or in stdout (success)
     files: dict[str, str | bytes] = field(default_factory=dict)  # written into the scratch directory
     env: dict[str, str] = field(default_factory=dict)
-    sigint_after: float | None = None  # seconds, for "sh" rows
+    sigint_after: float | None = None  # CPU seconds of the child, for "sh" rows (wall time depends on the load)
     interrupt: bool = False  # "hpu" rows: Ctrl-C arrives while the integrator runs
     e2e: bool = False
 
@@ -222,7 +222,7 @@ CASES = [
         "sh simulate --t-end 20000",
         130,
         r"^hpu simulate: interrupted$",
-        sigint_after=8.0,
+        sigint_after=6.0,
         env={"HPU_ALLOW_LONG_RUNS": "0"},
         e2e=True,
     ),
@@ -558,13 +558,23 @@ def _run_cli(case: Case, work: Path, capsys, monkeypatch) -> tuple[int, str, str
     return code, out, err
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a running process (Linux /proc/<pid>/stat)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def _run_sh(case: Case, work: Path) -> tuple[int, str, str]:
     env = {**os.environ, **case.env}
     proc = subprocess.Popen(
         [str(BIN / "hpu"), *case.argv[1:]], cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
     )
     if case.sigint_after is not None:
-        time.sleep(case.sigint_after)
+        # Ctrl-C once the child has run for sigint_after seconds of CPU: past its imports (about
+        # 2 s of CPU) on a busy machine too, where a wall-clock wait could interrupt the import
+        deadline = time.time() + 120
+        while proc.poll() is None and _cpu_seconds(proc.pid) < case.sigint_after and time.time() < deadline:
+            time.sleep(0.1)
         proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
     return proc.returncode, out, err
