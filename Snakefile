@@ -31,10 +31,17 @@ include: "workflow/rules/map2d.smk"
 include: "workflow/rules/report.smk"
 
 
-rule all:
+rule all:  # the report; the cross-checks and the large sweeps are optional targets (README, "Targets")
     default_target: True
     input:
         REPORT_PDF,
+
+
+rule crosschecks:  # optional: AUTO-07p (cycle branch and codim-2 curves) and ANDES; the report shows what was built
+    input:
+        rules.auto07p.input,
+        rules.codim2_auto07p_tex.output,
+        rules.andes.input,
 
 
 # every rule that runs a script depends on the hpu code it imports (common.smk); keep this last

@@ -175,7 +175,7 @@ analysis:
       chunks: 4
       events: {check: 100.0, settle_margin: 0.1, rel_change: 3.0e-5}   # stop a run when its answer is known (hpu.analysis.ensemble.run_to_answer): checks every `check` s; settled within settle_margin * eq_tol of a stable equilibrium; section peak-to-peak changing < rel_change; omit for the fixed t_end
   auto07p:                     # cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
-    in_report: auto            # true: the report depends on the cross-check (and so needs AUTO-07p); false: its section says it was not run; auto: true when AUTO-07p and gfortran are installed
+    in_report: false           # true: the report depends on the cross-check and the codim-2 AUTO curves (and so needs AUTO-07p); false (default, issue 15: not in `all`, for the rebuild time): their sections say they were not run, `snakemake --cores 2 crosschecks` builds them; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)
       default: {}
       penstock_table: {model.reading.penstock_length: table}
@@ -197,7 +197,7 @@ analysis:
     T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
     chunks: 10                 # Snakemake chunk jobs (rows of T_c, round-robin)
   andes:                       # issue 17: the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
-    in_report: auto            # true: the report depends on the cross-check; false: its section says it was not run; auto: true when ANDES imports
+    in_report: false           # true: the report depends on the cross-check; false (default, issue 15: not in `all`, for the rebuild time): its section says it was not run, `snakemake --cores 2 crosschecks` builds it; auto: true when ANDES imports
     gammas: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]   # small-signal comparison (mu_0 reaches mu_max = 1 near gamma = 1.2)
     pflow_grid: {start: 0.02, stop: 1.6, num: 80}   # where ANDES's power flow converges at hpu's operating point
     x_line: 1.0e-3             # p.u. on S_b: reactance between the machine bus and the slack (infinite) bus, in both tools

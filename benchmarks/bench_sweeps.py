@@ -10,7 +10,8 @@ script prints the median wall times and their ratio. Workloads:
   batched on ``--threads`` cores (the classifications are compared, and must be identical);
 * ``brute``: the brute-force amplitude runs at the gammas of ``analysis.cycles.brute_force``;
 * ``stability``: the paper's 1000 s transient test of stability (all chunks), batched after;
-* ``map2d``: ``--map-rows`` rows of the 2-D map (``analysis.map2d``), evenly spread over T_c.
+* ``map2d``: ``--map-rows`` consecutive rows of the 2-D map (``analysis.map2d``) from the middle of the
+  T_c grid (0: the whole map, 12,100 points), in one process (the classes of every point are compared).
 
 Usage: ``PYTHONPATH=. python benchmarks/bench_sweeps.py --before <checkout> [--repeats 3] [--orbits
 results/cycles/orbits.parquet]`` (the measurements of ``README.md`` used the orbits of the baseline build).
@@ -72,8 +73,8 @@ def main() -> None:
         same = results["before"].get("classes") == results["after"].get("classes")
         print(f"{w}: before {med['before']:.1f} s, after {med['after']:.1f} s, speed-up "
               f"{med['before'] / med['after']:.2f}x (per pair {pair.min():.2f} .. {pair.max():.2f}); "
-              f"{'same classes; ' if w == 'hidden' and same else ''}{extra}", flush=True)  # fmt: skip
-        if w == "hidden" and not same:
+              f"{'same classes; ' if w in ('hidden', 'map2d') and same else ''}{extra}", flush=True)  # fmt: skip
+        if w in ("hidden", "map2d") and not same:
             print("  CLASSES DIFFER:", results["before"].get("classes"), results["after"].get("classes"))
 
 

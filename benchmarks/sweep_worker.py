@@ -99,22 +99,36 @@ def stability(config, threads: int) -> dict:
 
 
 def map2d(config, threads: int, n_rows: int) -> dict:
+    """``n_rows`` consecutive rows of the 2-D map from the middle of the T_c grid (``n_rows = 0``: the whole map).
+
+    Consecutive, as a chunk of the map after issue 15 holds them (each row warm-starts the next);
+    before it, each row is computed alone whatever the order.
+    """
     from hpu.analysis import map2d as m
     from hpu.model.params import build_parameters
 
     p = build_parameters(config)
     spec = config["analysis"]["map2d"]
     gammas, T_cs = m.grid(spec)
-    idx = np.linspace(0, len(T_cs) - 1, n_rows + 2)[1:-1].round().astype(int)
+    first = (len(T_cs) - n_rows) // 2
+    idx = np.arange(len(T_cs)) if n_rows == 0 else np.arange(first, first + n_rows)
+    legacy = "config" in inspect.signature(m.map_row).parameters  # before the typed settings
+    if not legacy:
+        from hpu.analysis.cycle_branch import Continuation
+        from hpu.analysis.cycles import Solver
+
+        solver = Solver.from_config(config["analysis"]["solver"])
+        cont = Continuation.from_config(config["analysis"]["cycles"])
     t0 = time.perf_counter()
     rows = []
     if hasattr(m, "map_rows"):
-        rows = m.map_rows(config, p, T_cs[idx], gammas)
+        rows = m.map_rows(p, T_cs[idx], gammas, solver, cont)
     else:
         for i in idx:
-            rows += m.map_row(config, p, T_cs[i], gammas)
+            rows += m.map_row(config, p, T_cs[i], gammas) if legacy else m.map_row(p, T_cs[i], gammas, solver, cont)
     amp = np.array([r["amplitude_s"] for r in rows], float)
-    return {"seconds": time.perf_counter() - t0, "rows": int(n_rows), "sum_amplitude": float(np.nansum(amp))}
+    return {"seconds": time.perf_counter() - t0, "rows": int(len(idx)), "sum_amplitude": float(np.nansum(amp)),
+            "classes": [[r["stable"], r["status"]] for r in rows]}  # fmt: skip
 
 
 def main() -> None:

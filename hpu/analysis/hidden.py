@@ -9,6 +9,9 @@ oscillations (reached from a neighbourhood of an equilibrium) from hidden ones.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass
+
 import numpy as np
 
 from hpu.analysis.cycles import Solver
@@ -20,12 +23,78 @@ from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters, build_parameters
 
 
+@dataclass(frozen=True)
+class HiddenEvents:
+    """When a run of the search stops (config ``analysis.cycles.hidden.events``, :func:`hpu.analysis.ensemble.run_to_answer`)."""
+
+    check: float
+    settle_margin: float
+    rel_change: float
+
+    def as_dict(self) -> dict:
+        return {"check": self.check, "settle_margin": self.settle_margin, "rel_change": self.rel_change}
+
+
+@dataclass(frozen=True)
+class HiddenSettings:
+    """The search for coexisting attractors (config ``analysis.cycles.hidden``, with the shared
+    ``analysis.solver.state_scale`` and the classification tolerances of ``analysis.transients``).
+
+    ``events`` is None for the fixed-length design (every run to ``t_end``).
+    """
+
+    gammas: tuple[float, ...]
+    deadbands: tuple[str, ...]
+    s_offsets: tuple[float, ...]
+    manifold_offset: float
+    t_end: float
+    rtol: float
+    chunks: int
+    events: HiddenEvents | None
+    state_scale: np.ndarray
+    paper_start: tuple[float, ...]
+    osc_tol: float
+    eq_tol: float
+
+    @classmethod
+    def from_config(cls, config: dict) -> "HiddenSettings":
+        """From the whole config (the keys of ``analysis.cycles.hidden``, ``analysis.solver`` and ``analysis.transients``)."""
+        an = config["analysis"]
+        hc, tc = an["cycles"]["hidden"], an["transients"]
+        ev = hc["events"] if "events" in hc else None
+        return cls(
+            gammas=tuple(float(g) for g in hc["gammas"]),
+            deadbands=tuple(str(d) for d in hc["deadbands"]),
+            s_offsets=tuple(float(d) for d in hc["s_offsets"]),
+            manifold_offset=float(hc["manifold_offset"]),
+            t_end=float(hc["t_end"]),
+            rtol=float(hc["rtol"]),
+            chunks=int(hc["chunks"]),
+            events=None if ev is None else HiddenEvents(float(ev["check"]), float(ev["settle_margin"]), float(ev["rel_change"])),
+            state_scale=np.asarray(an["solver"]["state_scale"], float),
+            paper_start=tuple(float(v) for v in tc["initial_state"]),
+            osc_tol=float(tc["classify"]["osc_tol"]),
+            eq_tol=float(tc["classify"]["eq_tol"]),
+        )
+
+    def tasks(self) -> list[tuple[str, float]]:
+        """The (deadband, gamma) tasks of the search, deadband-major."""
+        return _tasks(self.deadbands, self.gammas)
+
+
+def _tasks(deadbands, gammas) -> list[tuple[str, float]]:
+    return [(str(db), float(g)) for db in deadbands for g in gammas]
+
+
 def hidden_tasks(config: dict) -> list[tuple[str, float]]:
+    """The (deadband, gamma) tasks of ``analysis.cycles.hidden`` (:meth:`HiddenSettings.tasks`), from the config."""
     hc = config["analysis"]["cycles"]["hidden"]
-    return [(db, float(g)) for db in hc["deadbands"] for g in hc["gammas"]]
+    return _tasks(hc["deadbands"], hc["gammas"])
 
 
-def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start, cycle_points: list) -> list[tuple]:
+def hidden_initial_conditions(
+    gamma: float, p: Parameters, hc: HiddenSettings | Mapping, paper_start, cycle_points: list
+) -> list[tuple]:
     """The documented set of starts of the search for coexisting attractors.
 
     (name, near_equilibrium, x0): the paper's initial data; the operating equilibrium with
@@ -35,7 +104,14 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
     procedure for self-excited oscillations); and points on computed cycles of the
     neglected-deadband model (``cycle_points``: (gamma_c, period_c, x_c), from the amplitude branch).
+    ``hc`` is a :class:`HiddenSettings` or a mapping with ``s_offsets``, ``manifold_offset`` and
+    ``state_scale``.
     """
+    if isinstance(hc, Mapping):
+        s_offsets, manifold_offset, scale = hc["s_offsets"], hc["manifold_offset"], hc["state_scale"]
+    else:
+        s_offsets, manifold_offset, scale = hc.s_offsets, hc.manifold_offset, hc.state_scale
+    scale = np.asarray(scale, float)
     P = pack(p)
     eqs = equilibria(gamma, p, P)
     balance = operating_point(gamma, p)
@@ -43,7 +119,7 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
     op = next((e for e in eqs if e["operating"]), None)
     ics = [("paper_start", False, np.asarray(paper_start, float))]
     if op is not None:
-        for k, ds in enumerate(sorted(hc["s_offsets"])):
+        for k, ds in enumerate(sorted(s_offsets)):
             x = op["x"].copy()
             x[1] += ds
             ics.append((f"operating_s+{ds:g}", k == 0, x))
@@ -51,19 +127,19 @@ def hidden_initial_conditions(gamma: float, p: Parameters, hc: dict, paper_start
         ev, V = np.linalg.eig(jacobian(op["x"], U, mu_0, P))
         v = V[:, int(np.argmax(ev.real))].real
         if abs(v[1]) > 0:
-            for k, ds in enumerate(sorted(hc["s_offsets"])):
+            for k, ds in enumerate(sorted(s_offsets)):
                 ics.append((f"operating_eigvec_s+{ds:g}", k == 0, op["x"] + ds * v / v[1]))
     for e in eqs:
         ev, V = np.linalg.eig(jacobian(e["x"], U, mu_0, P))
         for j in np.flatnonzero(ev.real > 0):
             v = V[:, j].real if abs(ev[j].imag) < 1e-12 else V[:, j].real
-            v = v / np.max(np.abs(v / hc["state_scale"]))
+            v = v / np.max(np.abs(v / scale))
             for sign in (+1, -1):
                 ics.append(
                     (
                         f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}",
                         True,
-                        e["x"] + sign * hc["manifold_offset"] * v * hc["state_scale"],
+                        e["x"] + sign * manifold_offset * v * scale,
                     )
                 )
             if abs(ev[j].imag) > 1e-12:
@@ -82,13 +158,11 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1)
     known (the criterion and time are recorded: ``end_criterion``, ``t_stop``), else at t_end.
     Each run is classified by :func:`classify_end`.
     """
-    hc = dict(config["analysis"]["cycles"]["hidden"])
-    hc["state_scale"] = np.asarray(config["analysis"]["solver"]["state_scale"], float)
-    tc = config["analysis"]["transients"]
-    tasks = hidden_tasks(config)
+    hs = HiddenSettings.from_config(config)
+    tasks = hs.tasks()
     solver = Solver.from_config(config["analysis"]["solver"])
     runs = []  # (task data, start name, near_eq, x0)
-    for i in chunk_indices(len(tasks), hc["chunks"], chunk, "analysis.cycles.hidden.chunks"):
+    for i in chunk_indices(len(tasks), hs.chunks, chunk, "analysis.cycles.hidden.chunks"):
         db, g = tasks[i]
         p = build_parameters(config).replace(deadband=db)
         P = pack(p)
@@ -97,30 +171,30 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1)
         op = next((e for e in eqs if e["operating"]), None)
         pts = cycle_points.get(round(g, 6), [])
         task = {"db": db, "g": g, "p": p, "P": P, "U": balance.U, "mu_0": balance.mu_0, "eqs": eqs, "op": op, "pts": pts}
-        for name, near_eq, x0 in hidden_initial_conditions(g, p, hc, tc["initial_state"], pts):
+        for name, near_eq, x0 in hidden_initial_conditions(g, p, hs, hs.paper_start, pts):
             runs.append((task, name, near_eq, np.asarray(x0, float)))
     if not runs:
         return []
     results = run_to_answer(
         np.array([r[3] for r in runs]),
-        hc["t_end"],
+        hs.t_end,
         np.array([r[0]["U"] for r in runs]),
         np.array([r[0]["mu_0"] for r in runs]),
         np.array([r[0]["P"] for r in runs]),
-        hc["rtol"],
-        hc["rtol"] * hc["state_scale"],
+        hs.rtol,
+        hs.rtol * hs.state_scale,
         [[(e["x"], e["max_re"]) for e in r[0]["eqs"]] for r in runs],
-        hc["state_scale"],
+        hs.state_scale,
         runs[0][0]["p"].theta_0,
-        tc["classify"]["osc_tol"],
-        tc["classify"]["eq_tol"],
-        events=hc.get("events"),
+        hs.osc_tol,
+        hs.eq_tol,
+        events=None if hs.events is None else hs.events.as_dict(),
         threads=threads,
     )
     rows = []
     for (task, name, near_eq, _), res in zip(runs, results, strict=True):
         g, p, P, op, X = task["g"], task["p"], task["P"], task["op"], res["X"]
-        end = classify_end(X, g, p, hc["state_scale"], 401, tc["classify"]["osc_tol"], tc["classify"]["eq_tol"])
+        end = classify_end(X, g, p, hs.state_scale, 401, hs.osc_tol, hs.eq_tol)
         cyc = NO_CYCLE
         if end["settled"] == "oscillation":
             cyc = confirm_cycle(X[-1], g, p, P, solver, candidates=task["pts"], ptp_end=end["ptp_s"])
