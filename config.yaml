@@ -195,7 +195,7 @@ analysis:
   map2d:                       # optional target `snakemake --cores 2 map2d`: stability and cycle amplitude over (gamma, T_c), the case for a cluster
     gamma_grid: {start: 0.80, stop: 0.95, num: 121}
     T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
-    chunks: 10                 # Snakemake chunk jobs (rows of T_c, round-robin)
+    chunks: 4                  # Snakemake chunk jobs, each a block of consecutive T_c rows (the first row of a block starts cold, the next warm, issue 15)
   andes:                       # issue 17: the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
     in_report: false           # true: the report depends on the cross-check; false (default, issue 15: not in `all`, for the rebuild time): its section says it was not run, `snakemake --cores 2 crosschecks` builds it; auto: true when ANDES imports
     gammas: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]   # small-signal comparison (mu_0 reaches mu_max = 1 near gamma = 1.2)

@@ -1,11 +1,12 @@
 """The (gamma, T_c) map: one row against the Hopf points found independently."""
 
 import numpy as np
+import pytest
 
 from hpu.analysis.cycle_branch import Continuation
 from hpu.analysis.cycles import Solver
 from hpu.analysis.hopf import find_hopf_points
-from hpu.analysis.map2d import map_row, map_rows
+from hpu.analysis.map2d import map_row, map_rows, row_blocks
 
 
 def test_row_is_unstable_exactly_between_the_hopf_points(base_config, params):
@@ -27,9 +28,11 @@ def test_row_is_unstable_exactly_between_the_hopf_points(base_config, params):
 
 def test_warm_started_row_equals_the_cold_one(base_config, params):
     """A row warm-started from the row before it (map_rows) finds the orbits a cold row finds:
-    same classes; where both shot the orbit at the grid gamma, amplitudes equal to 1e-8 relative
-    (orbits converged to newton_tol = 1e-9 in scaled units, from different starts)."""
-    gammas = np.linspace(0.86, 0.895, 5)
+    same classes; where both shot the orbit at the grid gamma, amplitudes equal to 1e-6 relative:
+    both are converged to newton_tol = 1e-9 (scaled residual or step) from different starts, and
+    the orbit moves by the residual times 1 / (1 - mu_2), with mu_2 the largest non-trivial Floquet
+    multiplier (0.9986-0.9999 on the default branch, results/cycles/amplitude.csv: up to 1000x)."""
+    gammas = np.linspace(0.85, 0.905, 5)  # both Hopf points inside, as on the map's grid
     an = base_config["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
     T_cs = [params.T_c, params.T_c + 0.1]
@@ -42,5 +45,14 @@ def test_warm_started_row_equals_the_cold_one(base_config, params):
         if w["stable"] is False and w["reason"] == c["reason"] == "":
             shot += 1
             for key in ("amplitude_s", "amplitude_theta"):
-                assert abs(w[key] - c[key]) <= 1e-8 * abs(c[key]), (w, c)
+                assert abs(w[key] - c[key]) <= 1e-6 * abs(c[key]), (w, c)
     assert shot >= 3
+
+
+def test_row_blocks_are_consecutive_and_cover_the_rows_once():
+    blocks = [row_blocks(100, 7, k) for k in range(7)]
+    assert sum(blocks, []) == list(range(100))
+    assert all(b == list(range(b[0], b[-1] + 1)) for b in blocks)
+    assert max(map(len, blocks)) - min(map(len, blocks)) <= 1
+    with pytest.raises(ValueError, match=r"analysis.map2d.chunks: chunk 7 is outside 0..6"):
+        row_blocks(100, 7, 7, "analysis.map2d.chunks")

@@ -22,6 +22,8 @@ rule andes_crosscheck:
         sensitivity=f"{ANDES}/governor_sensitivity.csv",
     log:
         f"{RESULTS}/logs/andes_crosscheck.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/andes_crosscheck.tsv",
     params:
         config=stage_config("andes"),
     script:
@@ -34,6 +36,8 @@ rule andes_step:
         metrics=f"{ANDES}/step_metrics.csv",
     log:
         f"{RESULTS}/logs/andes_step.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/andes_step.tsv",
     params:
         config=stage_config("andes"),
     script:

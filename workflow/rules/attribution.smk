@@ -10,6 +10,8 @@ rule attribution:
         f"{ATTRIBUTION}/attribution.csv",
     log:
         f"{RESULTS}/logs/attribution.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/attribution.tsv",
     params:
         config=stage_config("attribution"),
     script:

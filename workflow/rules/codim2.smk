@@ -14,6 +14,8 @@ rule codim2:
         events=f"{CODIM2}/events.csv",
     log:
         f"{RESULTS}/logs/codim2.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/codim2.tsv",
     params:
         config=stage_config("codim2"),
     script:
@@ -57,6 +59,8 @@ rule codim2_auto07p:
         f"{CODIM2}/auto07p.csv",
     log:
         f"{RESULTS}/logs/codim2_auto07p.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/codim2_auto07p.tsv",
     params:
         config=stage_config("codim2"),
     script:
