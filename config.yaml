@@ -115,6 +115,8 @@ analysis:
       flux: [printed, closed_form]
       deadband: [respected, neglected]
       inertia: [J, J_omega_0, base_power]
+      derived: [published, recomputed]   # model.reading.derived: the printed T_rd, T_q'' ... or recomputed from Table 1
+      derived_points: [refined]  # the points at which the derived readings other than the configured one are evaluated (the configured one: at all points)
       T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
       sigma: [0.5, 1.0, 2.0]
       points: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]

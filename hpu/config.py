@@ -346,14 +346,18 @@ def _check_costs(config: dict) -> None:
     rm = an["stability"]["readings_map"]
     # as hpu.analysis.readings_map.map_cases counts them: the configured T_c and sigma join their lists
     gov = config["parameters"]["governor"]
-    sizes = {k: len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma", "points")}
+    sizes = {k: len(rm[k]) for k in ("flux", "deadband", "inertia", "T_c", "sigma")}
     for k in ("T_c", "sigma"):
         sizes[k] += gov[k]["value"] not in rm[k]
-    n_cases = math.prod(sizes.values())
+    # the configured derived reading at every point, the other derived readings at derived_points only
+    others = len(set(rm["derived"]) - {config["model"]["reading"]["derived"]})
+    points = len(rm["points"]) + others * len(set(rm["derived_points"]) & set(rm["points"]))
+    n_cases = math.prod(sizes.values()) * points
     if rm["chunks"] > n_cases:
         raise ConfigError(
             f"config key analysis.stability.readings_map.chunks: value {rm['chunks']} must be <= the number of "
-            f"cases {n_cases} (flux x deadband x inertia x T_c x sigma x points)"
+            f"cases {n_cases} (flux x deadband x inertia x T_c x sigma x (points + other derived readings x "
+            "derived_points))"
         )
     if os.environ.get(LIFT_ENV) == "1":
         return

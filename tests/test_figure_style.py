@@ -127,22 +127,33 @@ def test_measure_sees_a_small_font(tmp_path):
 BUILT = Path(os.environ.get("HPU_RESULTS", ROOT / "results")) / "figures"
 
 
-@pytest.mark.skipif(not BUILT.is_dir(), reason=f"no built figures in {BUILT} (set HPU_RESULTS)")
-def test_built_figures_are_legible_in_print():
-    """Every figure of a built report, at the width the report includes it. Figures of other stages'
-    code that are not yet sized for print are listed, not hidden (see tests' KNOWN_SMALL)."""
-    small = {}
+def small_figures(figures: Path) -> tuple[dict[str, float], list[str]]:
+    """({figure: printed min pt} below the minimum, figures checked) of the built figures in ``figures``,
+    each at the width the report includes it; asserts that their fonts are embedded."""
+    small, checked = {}, []
     for name, fraction in includes().items():
-        pdf = BUILT / f"{name}.pdf"
+        pdf = figures / f"{name}.pdf"
         if not pdf.exists() or b"/Producer (hpu)" not in pdf.read_bytes():
-            continue  # the TikZ drawings are typeset by LaTeX at the document's own font size
+            continue  # not built by this configuration, or a TikZ drawing (typeset by LaTeX at the document's size)
         assert pdf_fonts(pdf)[2], f"{name}: a font is not embedded"
+        checked.append(name)
         pt = printed_min_pt(pdf, fraction)
         if pt < MIN_PRINTED_PT - 1e-6:
             small[name] = round(pt, 2)
-    assert set(small) <= KNOWN_SMALL, f"figures with fonts below {MIN_PRINTED_PT} pt in print: {small}"
+    return small, checked
 
 
-#: figures whose code is owned elsewhere and not yet sized for print (the AUTO-07p overlay is being
-#: moved to hpu/report/auto07p.py; the 2-D map and the consistent-model comparison are the science stage's)
-KNOWN_SMALL = {"auto07p_amplitude", "auto07p_period", "map2d", "consistent_comparison"}
+@pytest.mark.e2e
+def test_figures_of_the_test_build_are_legible_in_print(e2e_build):
+    """Every figure the small build (tests/conftest.py's e2e_build) makes, no exemptions."""
+    small, checked = small_figures(e2e_build / "results" / "figures")
+    assert checked, "the test build made no figure"
+    assert small == {}, f"figures with fonts below {MIN_PRINTED_PT} pt in print: {small}"
+
+
+@pytest.mark.skipif(not BUILT.is_dir(), reason=f"no built figures in {BUILT} (set HPU_RESULTS)")
+def test_built_figures_are_legible_in_print():
+    """Every figure of a default build, at the width the report includes it, no exemptions (the
+    stages the small config leaves out: AUTO-07p, ANDES, the consistent variant, attribution ...)."""
+    small, _ = small_figures(BUILT)
+    assert small == {}, f"figures with fonts below {MIN_PRINTED_PT} pt in print: {small}"

@@ -11,6 +11,7 @@ SPEC = {
     "flux": ["printed", "closed_form"],
     "deadband": ["respected", "neglected"],
     "inertia": ["J", "base_power"],
+    "derived": ["published"],
     "T_c": [6.0, 8.0],
     "sigma": [1.0],
     "points": list(POINTS),
@@ -50,6 +51,18 @@ def test_every_combination_is_one_case():
     assert [c["case"] for c in cases] == list(range(len(cases)))
 
 
+def test_other_derived_readings_only_at_their_points():
+    """The configured derived reading at every point, the other at derived_points only: 16 x 6 + 16 x 1 cases."""
+    spec = {**SPEC, "derived": ["published", "recomputed"], "derived_points": ["refined"]}
+    cases = map_cases(spec, include={"derived": "published"})
+    other = [c for c in cases if c["derived"] == "recomputed"]
+    assert {c["point"] for c in other} == {"refined"}
+    assert len(other) == 16 and len(cases) == 16 * len(POINTS) + 16
+    # the configured reading decides which one is complete
+    flipped = map_cases(spec, include={"derived": "recomputed"})
+    assert {c["point"] for c in flipped if c["derived"] == "published"} == {"refined"}
+
+
 def test_empty_list():
     with pytest.raises(ValueError, match="readings_map.T_c"):
         map_cases({**SPEC, "T_c": []})
@@ -65,6 +78,7 @@ def test_default_case_matches_hopf_points():
         "flux": "closed_form",
         "deadband": "neglected",
         "inertia": "J",
+        "derived": "published",
         "case": 0,
         "point": "refined",
         "T_c": cfg["parameters"]["governor"]["T_c"]["value"],
@@ -90,7 +104,8 @@ def test_printed_closed_forms_give_one_wide_interval_by_both_methods():
     cfg = load_config()
     g = np.linspace(0.80, 1.20, 81)
     case = {
-        "flux": "closed_form", "deadband": "neglected", "inertia": "J", "case": 0, "point": "printed_all",
+        "flux": "closed_form", "deadband": "neglected", "inertia": "J", "derived": "published", "case": 0,
+        "point": "printed_all",
         "T_c": cfg["parameters"]["governor"]["T_c"]["value"], "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
     }  # fmt: skip
     rows = run_case(case, g, _parameters_of(cfg))

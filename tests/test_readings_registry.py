@@ -29,7 +29,7 @@ def test_the_readings_map_axes_allow_the_declared_options():
 
 def test_default_mask_follows_the_config(base_config):
     table = pd.DataFrame({"flux": ["printed", "closed_form", "closed_form"], "deadband": ["neglected"] * 3,
-                          "inertia": ["J", "J", "base_power"]})  # fmt: skip
+                          "inertia": ["J", "J", "base_power"], "derived": ["published"] * 3})  # fmt: skip
     assert readings.default_mask(table, base_config).tolist() == [False, True, False]
     other = apply_overrides(base_config, {"model.reading.flux": "printed"})
     assert readings.default_mask(table, other).tolist() == [True, False, False]

@@ -1,6 +1,8 @@
 """The LaTeX helpers, and the uniqueness of macro names across the stages' macro files."""
 
+import os
 import re
+from pathlib import Path
 
 import pytest
 
@@ -32,3 +34,59 @@ def test_macros_file():
     text = macros({"x_ad": 1.396, "name": "closed_form"})
     assert "\\newcommand{\\hpuXAd}{\\ensuremath{1.396}}" in text
     assert "\\newcommand{\\hpuName}{closed\\_form}" in text
+
+
+#: template leftovers a referee flags in generated text (issue 14, items 4 and 7): a count of zero
+#: printed as a number, "(s)" plurals, yes/no slots, and digits padded beyond what the value says
+LEFTOVERS = {
+    "zero count": re.compile(r"(?<![\d.,])0 (?:points?|cases?|rows?|Bautin|oscillations?|intervals?|equilibri)"
+                             r"|in 0 cases|: 0(?!\.?\d)"),
+    "(s) plural": re.compile(r"[a-z]\(s\)"),
+    "yes/no slot": re.compile(r"\((?:[a-z ]+): (?:yes|no)\)"),
+    "padded digits": re.compile(r"(?<![\d.])\d+\.\d*[1-9]0{2,}(?![\d])|(?<![\d.])\d\.0{2,}\\times|(?<![\d.])\d+\.0{2,}\s*Hz"),
+}  # fmt: skip
+
+
+def leftovers(text: str) -> list[str]:
+    """The template leftovers in ``text``, as ``"kind: excerpt"``."""
+    found = []
+    for kind, pattern in LEFTOVERS.items():
+        for m in pattern.finditer(text):
+            found.append(f"{kind}: {text[max(m.start() - 40, 0) : m.end() + 20]!r}")
+    return found
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("Equilibria that failed: 0.", 1),
+        ("at 0 Bautin points", 1),
+        ("(closes in range: yes)", 1),
+        ("found in 2 case(s)", 1),
+        ("a step of $1.000\\times 10^{-4}$", 1),
+        ("from 0.05000 to 1.5", 1),
+        ("at 50.00 Hz", 1),
+        ("no point failed; 10 points; 0.05 to 1.5; 1.0000 (0.99996 rounded); 0.8776; $10^{-4}$; 50 Hz; 0.1", 0),
+    ],
+)
+def test_leftover_guard_sees_the_phrases_and_not_good_text(text, n):
+    assert len(leftovers(text)) == n, leftovers(text)
+
+
+def _generated_text(results: Path) -> str:
+    return "\n".join(p.read_text() for p in sorted((results / "tex").glob("*.tex")))
+
+
+@pytest.mark.e2e
+def test_generated_tex_of_the_test_build_has_no_template_leftovers(e2e_build):
+    """Every generated macro and table of the small build (tests/conftest.py's e2e_build)."""
+    assert leftovers(_generated_text(e2e_build / "results")) == []
+
+
+BUILT = Path(os.environ.get("HPU_RESULTS", Path(__file__).resolve().parents[1] / "results"))
+
+
+@pytest.mark.skipif(not (BUILT / "tex").is_dir(), reason=f"no built tex in {BUILT} (set HPU_RESULTS)")
+def test_generated_tex_of_a_default_build_has_no_template_leftovers():
+    """The same over a default build's results/tex (the stages the small config leaves out)."""
+    assert leftovers(_generated_text(BUILT)) == []

@@ -5,7 +5,8 @@ From each Hopf point of the operating equilibrium a branch of periodic orbits is
 point, then pseudo-arclength continuation in gamma); :func:`amplitude_branch` gives the rows of
 results/cycles/amplitude.csv, :func:`respected_branch` the same family with the deadband
 respected, :func:`convergence_rows` the amplitudes with the integration tolerance halved, and
-:func:`cycle_macros` the numbers of the cycles section of the report.
+:func:`cycle_macros` the numbers of the cycles section of the report, and :func:`orbit_samples` the
+samples of one orbit for its portrait (results/cycles/cycle_B.csv).
 """
 
 from __future__ import annotations
@@ -13,10 +14,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from hpu.analysis.cycles import Orbit, Solver, continue_branch, cycle_near_hopf, newton_orbit
 from hpu.analysis.hopf import find_hopf_points
-from hpu.model.equations import STATE_NAMES
+from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
+from hpu.model.equations import STATE_NAMES, pack
 from hpu.model.params import Parameters
 
 AMPLITUDE_COLUMNS = [
@@ -342,3 +346,22 @@ def nearest_cycle(orbits, gamma: float) -> list[tuple[float, float, np.ndarray]]
         return []
     k = int(np.argmin(np.abs(orbits["gamma"].to_numpy() - gamma)))
     return [(float(orbits.loc[k, "gamma"]), float(orbits.loc[k, "period"]), orbits.loc[k, list(STATE_NAMES)].to_numpy(float))]
+
+
+def orbit_samples(orbits, gamma: float, p: Parameters, solver: Solver, n_periods: float = 3.0, n: int = 1200):
+    """The computed periodic orbit nearest ``gamma`` (a row of results/cycles/orbits.parquet), sampled
+    over ``n_periods`` periods for a portrait, and the operating equilibrium at its gamma.
+
+    Returns a DataFrame with the states (:data:`hpu.model.equations.STATE_NAMES`), ``t``, ``gamma``,
+    ``period`` and ``kind``: ``n`` rows of kind "orbit" (integrated from the orbit's initial state with
+    ``solver``'s tolerances) and one of kind "equilibrium" (the operating point, ``t`` nan).
+    """
+    orbit = orbits.iloc[int((orbits["gamma"] - gamma).abs().argmin())]
+    g, T = float(orbit["gamma"]), float(orbit["period"])
+    op = operating_point(g, p)
+    t = np.linspace(0.0, n_periods * T, n)
+    x0 = orbit[list(STATE_NAMES)].to_numpy(dtype=float)
+    _, X, _ = integrate(x0, t[-1], op.U, op.mu_0, pack(p), solver.rtol, solver.rtol * solver.scale, t_out=t)
+    rows = pd.DataFrame(X, columns=list(STATE_NAMES)).assign(t=t, kind="orbit")
+    eq = pd.DataFrame([op.x], columns=list(STATE_NAMES)).assign(t=np.nan, kind="equilibrium")
+    return pd.concat([rows, eq], ignore_index=True).assign(gamma=g, period=T)

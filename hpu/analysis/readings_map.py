@@ -7,6 +7,10 @@ A *case* is one combination of the reading axes of the registry
 * the flux-equation reading (``model.reading.flux``: printed | closed_form),
 * the deadband treatment (``model.reading.deadband``: respected | neglected),
 * the inertia reading (``model.reading.inertia``: J | J_omega_0 | base_power),
+* the derived generator parameters (``model.reading.derived``: published | recomputed, the
+  printed T_rd, T_q'' ... or those recomputed from Table 1); the configured one is crossed with
+  every evaluation point, the others only with ``derived_points`` (the refined equilibrium by
+  default), so that this axis costs a fraction of the map,
 * the governor time constant T_c and gain sigma (not printed),
 * the evaluation point of the Jacobian (:data:`POINTS`): the refined equilibrium, or an
   unrefined putative equilibrium built from the paper's printed closed forms,
@@ -106,9 +110,12 @@ def summarize(intervals: list[tuple[float, float]], gammas: np.ndarray) -> dict:
 def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
     """All cases of the map (the Cartesian product of the lists in ``spec``), in a fixed order.
 
-    ``spec`` keys: flux, deadband, inertia, T_c, sigma, points (lists). ``include`` adds
-    values to those lists (e.g. the configured default T_c and sigma, so that the
-    default reading is always a row of the map); numeric lists stay sorted.
+    ``spec`` keys: flux, deadband, inertia, derived, T_c, sigma, points (lists), and optionally
+    derived_points. ``include`` adds values to those lists (e.g. the configured default T_c,
+    sigma and derived reading, so that the default reading is always a row of the map); numeric
+    lists stay sorted. The derived reading of ``include`` (else the first of ``spec["derived"]``)
+    is crossed with every point; the other derived readings only with the points of
+    ``derived_points`` (all points if absent).
     """
     keys = (*MAP_AXES, "T_c", "sigma", "points")
     for k in keys:
@@ -118,9 +125,13 @@ def map_cases(spec: dict, include: dict | None = None) -> list[dict]:
     for k, v in (include or {}).items():
         if v not in spec[k]:
             spec[k] = sorted([*spec[k], v]) if k in ("T_c", "sigma") else [*spec[k], v]
+    full = (include or {}).get("derived", spec["derived"][0])
+    partial_points = set(spec.get("derived_points", spec["points"]))
     cases = []
     for *readings, T_c, sigma, point in itertools.product(*(spec[k] for k in keys)):
-        cases.append(dict(zip(MAP_AXES, readings, strict=True)) | {"T_c": float(T_c), "sigma": float(sigma), "point": point})
+        case = dict(zip(MAP_AXES, readings, strict=True)) | {"T_c": float(T_c), "sigma": float(sigma), "point": point}
+        if case["derived"] == full or point in partial_points:
+            cases.append(case)
     for i, c in enumerate(cases):
         c["case"] = i
     return cases

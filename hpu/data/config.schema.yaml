@@ -265,12 +265,17 @@ properties:
           readings_map:
             type: object
             additionalProperties: false
-            required: [gamma_grid, flux, deadband, inertia, T_c, sigma, points, chunks]
+            required: [gamma_grid, flux, deadband, inertia, derived, derived_points, T_c, sigma, points, chunks]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               flux: {type: array, minItems: 1, uniqueItems: true, items: {enum: [printed, closed_form]}}
               deadband: {type: array, minItems: 1, uniqueItems: true, items: {enum: [respected, neglected]}}
               inertia: {type: array, minItems: 1, uniqueItems: true, items: {enum: [J, J_omega_0, base_power]}}
+              derived: {type: array, minItems: 1, uniqueItems: true, items: {enum: [published, recomputed]}}
+              derived_points:
+                type: array
+                uniqueItems: true
+                items: {enum: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]}
               T_c: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               sigma: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               points:

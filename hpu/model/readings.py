@@ -58,6 +58,7 @@ READINGS: tuple[Reading, ...] = (
         "derived", ("published", "recomputed"), "published",
         "the derived generator parameters of the parameter list, against Table 1",
         "the derived generator parameters as printed, or recomputed from Table 1",
+        in_map=True,
     ),
     Reading(
         "omega_0", ("rpm", "rad_per_s"), "rpm",

@@ -11,8 +11,12 @@ import pandas as pd
 
 from hpu.model.consistent import CHANGES, change
 from hpu.report.plots import figure
-from hpu.report.tex import fmt
+from hpu.report.tex import count_noun, fmt
 
+#: a window "like" the faithful one overlaps it at a frequency within this fraction of its own
+FREQ_LIKE = 0.1
+#: the readings switched on each model, in words ({} is the option)
+READING_WORDS = {"deadband": "deadband {}", "flux": "{} flux", "derived": "{} derived parameters"}
 #: tolerance in gamma under which two intervals are the same (the crossings are refined to 1e-8)
 SAME_TOL = 1e-6
 
@@ -53,11 +57,17 @@ def verdicts(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _reading_words(name: str) -> str:
+    """``"deadband=respected"`` -> ``"deadband respected"`` (a reading switched, in words)."""
+    key, _, value = name.partition("=")
+    return f"{READING_WORDS.get(key, key + ' {}').format(value.replace('_', '-'))}"
+
+
 def label_tex(name: str) -> str:
     """The LaTeX label of a change or of a reading switch (``key=value``)."""
     if "=" in name:
         key, value = name.split("=")
-        return rf"$\texttt{{{key}: {value}}}$"  # math-wrapped: macros pass strings starting with $ raw
+        return rf"$\text{{{_reading_words(name)}}}$"  # math-wrapped: macros pass strings starting with $ raw
     return change(name).tex
 
 
@@ -124,10 +134,26 @@ def attribution_macros(df: pd.DataFrame, gamma_min: float, gamma_max: float) -> 
     like = 0
     for name in dict.fromkeys(df[df["direction"] == "removed"]["change"]):
         for a, b, f in _intervals(df, "removed", name):
-            like += bool(fa) and a <= fa[0][1] and b >= fa[0][0] and abs(f - fa[0][2]) <= 0.1 * fa[0][2]
+            like += bool(fa) and a <= fa[0][1] and b >= fa[0][0] and abs(f - fa[0][2]) <= FREQ_LIKE * fa[0][2]
     m["att_removed_n_faithful_like"] = int(like)  # removed-alone cases with a window like the faithful one
-    m["att_n_failed"] = int(df.groupby(["direction", "change"])["n_failed"].first().sum())
+    like_words = f"(overlapping it, at a frequency within {FREQ_LIKE:.0%} of its own)"
+    m["att_removed_faithful_like_sentence"] = (
+        f"Removing any single change from the consistent model never brings back a window like it {like_words}."
+        if like == 0
+        else f"Removing a single change from the consistent model brings back a window like it {like_words} in "
+        f"{count_noun(like, 'case', 'cases')}."
+    )
+    n_failed = int(df.groupby(["direction", "change"])["n_failed"].first().sum())
+    m["att_n_failed"] = n_failed
+    m["att_failed_sentence"] = (
+        "The balance has a solution at every grid point of every case."
+        if n_failed == 0
+        else f"The balance has no solution at {count_noun(n_failed, 'grid point', 'grid points')} (over all cases)."
+    )
     return m
+
+
+
 
 
 def attribution_figure(df: pd.DataFrame, gamma_min: float, gamma_max: float):
@@ -135,7 +161,7 @@ def attribution_figure(df: pd.DataFrame, gamma_min: float, gamma_max: float):
     v = verdicts(df).set_index(["direction", "change"])
     readings = sorted(df[df["direction"] == "reading_faithful"]["change"].unique())
     names = ["(none)"] + [c.name for c in CHANGES] + readings
-    fig, axes = figure(ncols=2, sharey=True, figsize=(6.5, 4.6))
+    fig, axes = figure(width=1.0, height=4.6, ncols=2, sharey=True)  # the report includes it at the text width
     for ax, (variant, pair) in zip(axes, (("faithful", ("applied", "reading_faithful")),
                                           ("consistent", ("removed", "reading_consistent"))), strict=True):  # fmt: skip
         for y, name in enumerate(names):
@@ -144,20 +170,20 @@ def attribution_figure(df: pd.DataFrame, gamma_min: float, gamma_max: float):
             else:
                 iv = v.loc[(pair[1] if "=" in name else pair[0], name)]["intervals"]
             if not iv:
-                ax.text(gamma_min + 0.02, y, "stable", va="center", fontsize=7, color="tab:blue")
+                ax.text(gamma_min + 0.02, y, "stable", va="center", fontsize=7.5, color="tab:blue")
             for a, b, f in iv:
                 ax.plot([a, b], [y, y], color="tab:red" if name != "(none)" else "k", lw=5, solid_capstyle="butt")
-                ax.text(b + 0.01, y, f"{f:.2f} Hz", va="center", fontsize=7)
+                ax.text(b + 0.01, y, f"{f:.2f} Hz", va="center", fontsize=7.5)
         ax.axhline(len(CHANGES) + 0.5, color="0.6", lw=0.6)
         ax.set_xlim(gamma_min, gamma_max)
         ax.set_xlabel(r"$\gamma = U/U_{nom}$")
         ax.grid(axis="x", lw=0.3, color="0.85")
-        ax.set_title(f"{variant}: " + ("each change applied alone" if variant == "faithful" else "each change removed alone"),
+        ax.set_title(f"{variant}, " + ("one change applied" if variant == "faithful" else "one change removed"),
                      fontsize=8)  # fmt: skip
-    labels = [f"{variant_label}" for variant_label in
-              ["base variant"] + [change(n).label for n in names[1 : len(CHANGES) + 1]] + readings]  # fmt: skip
+    # typeset labels (mathtext): the changes' LaTeX form, the readings in words
+    labels = ["base variant"] + [change(n).tex.replace(r"\,", " ") for n in names[1 : len(CHANGES) + 1]] + [f"reading: {_reading_words(r)}" for r in readings]
     axes[0].set_yticks(np.arange(len(names)))
-    axes[0].set_yticklabels(labels, fontsize=7)
+    axes[0].set_yticklabels(labels, fontsize=7.5)
     axes[0].invert_yaxis()
     fig.tight_layout()
     return fig

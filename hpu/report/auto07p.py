@@ -85,7 +85,7 @@ def plot_crosscheck(inputs, outputs) -> None:
         ("amplitude_s", r"peak-to-peak amplitude of $s$ [p.u.]", outputs["amplitude"]),
         ("period", r"period $T$ [s]", outputs["period"]),
     ):
-        fig, ax = figure()
+        fig, ax = figure(width=0.8, height=3.0)  # the report includes it at 0.8 of the text width
         handles = []
         for k, (name, a) in enumerate(auto.groupby("reading", sort=False)):
             color = f"C{k}"
@@ -104,5 +104,5 @@ def plot_crosscheck(inputs, outputs) -> None:
         ]
         ax.set_xlabel(r"$\gamma = U/U_{nom}$")
         ax.set_ylabel(ylabel)
-        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        ax.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3)  # above the axes, off the data
         save_figure(fig, out[0], out[1])

@@ -186,7 +186,7 @@ def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=No
     ``nominal`` = (sigma, T_c) of the consistent parameter set and ``sigma_transient`` = 1/r are
     marked in the scan panel.
     """
-    fig, axes = figure(nrows=3, figsize=(6.5, 7.8))
+    fig, axes = figure(width=0.92, height=8.2, nrows=3)  # the report includes it at 0.92 of the text width
     colors = {"faithful": "tab:red", "consistent": "tab:blue"}
     ax = axes[0]
     for variant in ("faithful", "consistent"):
@@ -225,7 +225,7 @@ def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=No
     ax.set_xlabel(r"$\gamma = U/U_{nom}$")
     ax.set_ylabel("frequency [Hz]")
     ax.set_ylim(0.0, 3.6)
-    ax.legend(loc="upper left", ncol=1, fontsize=7)
+    ax.legend(loc="upper left", ncol=1, fontsize=7.5)
     ax = axes[2]
     s = scan[scan["status"] == "ok"]
     un = s[s["n_unstable"] > 0]
@@ -266,6 +266,6 @@ def comparison_figure(eq, intervals, scan, ana, nominal=None, sigma_transient=No
     ax.set_xlabel(r"$T_c$ [s]")
     ax.set_ylabel(r"$\sigma$ (= $1/R_p$)")
     ax.set_title("consistent variant: governor scan")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.25, 1.0), fontsize=7)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=7.5)  # below the axes, within the width
     fig.tight_layout()
     return fig

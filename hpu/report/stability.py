@@ -16,7 +16,7 @@ from hpu.analysis.readings_map import interval_error
 from hpu.io import read_table
 from hpu.report.manifest import published_claims
 from hpu.report.tables import texify
-from hpu.report.tex import count_noun, macros, tabular
+from hpu.report.tex import count_noun, fmt, macros, tabular
 
 #: the reading axes of the readings map that the default reading fixes
 MAP_READINGS = ("flux", "deadband", "inertia")
@@ -32,6 +32,54 @@ def _is_default(df: pd.DataFrame, reading: dict) -> pd.Series:
 
 def _interval_text(value) -> str:
     return "[" + ", ".join(f"{float(x):.2f}" for x in value) + "]"
+
+
+def _derived_axis_macros(rm_all: pd.DataFrame, reading: dict, T0: float, S0: float, tol: float) -> dict:
+    """Macros of the readings map's derived axis (model.reading.derived): the case counts of each
+    derived reading and, for the other derived reading at the configured flux, deadband and inertia
+    (refined equilibrium, eig), its interval at the configured T_c and sigma and the largest unstable T_c/sigma."""
+    v = {}
+    own = rm_all["derived"] == reading["derived"]
+    other = rm_all[~own]
+    v["rm_n_cases_all"] = int(rm_all["case"].nunique())
+    v["rm_n_cases_other_derived"] = int(other["case"].nunique())
+    v["rm_other_derived"] = "none" if other.empty else ", ".join(sorted(other["derived"].unique()))
+    v["rm_other_derived_points"] = ", ".join(sorted(other["point"].unique())) or "none"
+    same = np.ones(len(other), dtype=bool)
+    for key in MAP_READINGS:
+        same &= (other[key].astype(str) == str(reading[key])).to_numpy()
+    d = other[same & (other["point"] == "refined").to_numpy() & (other["method"] == "eig").to_numpy()]
+    at = d[np.isclose(d["T_c"], T0) & np.isclose(d["sigma"], S0)]
+    v["rm_od_one"] = float(at["gamma_1"].iloc[0]) if len(at) else float("nan")
+    v["rm_od_two"] = float(at["gamma_2"].iloc[0]) if len(at) else float("nan")
+    unst = d[np.isfinite(d["gamma_1"])]
+    v["rm_od_ratio_max"] = f"{(unst['T_c'] / unst['sigma']).max():g}" if len(unst) else "--"
+    v["rm_ratio_grid_max"] = f"{(rm_all['T_c'] / rm_all['sigma']).max():g}"
+    # the other deadband treatment (flux and inertia as configured), other derived reading, refined, eig
+    same_fi = np.ones(len(other), dtype=bool)
+    for key in ("flux", "inertia"):
+        same_fi &= (other[key].astype(str) == str(reading[key])).to_numpy()
+    e = other[same_fi & (other["deadband"] != reading["deadband"]).to_numpy() & (other["point"] == "refined").to_numpy()
+              & (other["method"] == "eig").to_numpy()]  # fmt: skip
+    e = e[np.isclose(e["T_c"], T0) & np.isclose(e["sigma"], S0)]
+    one, two = (float(e["gamma_1"].iloc[0]), float(e["gamma_2"].iloc[0])) if len(e) else (np.nan, np.nan)
+    v["rm_od_db_sentence"] = (
+        f"With the deadband {e['deadband'].iloc[0]} instead it is still unstable, on [{fmt(one)}, {fmt(two)}]."
+        if np.isfinite(one)
+        else "With the other deadband treatment it is stable."
+    )
+    groups = other[(other["point"] == "refined") & (other["method"] == "eig")].groupby(list(MAP_READINGS))
+    v["rm_od_n_readings"] = int(groups.ngroups)
+    v["rm_od_n_unstable_readings"] = int(groups["gamma_1"].apply(lambda g: bool(np.isfinite(g).any())).sum())
+    v["rm_od_n_hits"] = int(((other["err_lsq"] <= tol) | (other["err_raw"] <= tol)).sum())
+    n = v["rm_od_n_hits"]
+    v["rm_od_hits_sentence"] = (
+        "None of its rows is within tolerance of a published interval."
+        if n == 0
+        else f"{count_noun(n, 'row', 'rows').capitalize()} of it {'is' if n == 1 else 'are'} within tolerance "
+        "of a published interval (listed in the readings table)."
+    )
+    return v
 
 
 def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
@@ -66,6 +114,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
             "flux",
             "deadband",
             "inertia",
+            "derived",
             "T_c",
             "sigma",
             "point",
@@ -185,10 +234,12 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         best["err_raw"],
     )
     v["cand_raw_reproduced_n"] = int((cand["err_raw"] <= tol).sum())
-    # readings map
-    rm = rm.copy()
-    rm["err_lsq"] = [interval_error(a, b, lsq) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
-    rm["err_raw"] = [interval_error(a, b, raw) for a, b in zip(rm["gamma_1"], rm["gamma_2"], strict=True)]
+    # readings map: the configured derived reading at every point (rm), the others at fewer points (rd)
+    rm_all = rm.copy()
+    rm_all["err_lsq"] = [interval_error(a, b, lsq) for a, b in zip(rm_all["gamma_1"], rm_all["gamma_2"], strict=True)]
+    rm_all["err_raw"] = [interval_error(a, b, raw) for a, b in zip(rm_all["gamma_1"], rm_all["gamma_2"], strict=True)]
+    rm = rm_all[rm_all["derived"] == reading["derived"]]
+    v.update(_derived_axis_macros(rm_all, reading, v["set_Tc"], v["set_sigma"], tol))
     v["rm_n_cases"] = int(rm["case"].nunique())
     v["rm_n_rows"] = int(len(rm))
     v["rm_n_unstable"] = int(np.isfinite(rm["gamma_1"]).sum())
@@ -338,6 +389,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         raw_cols=("method",),
         digits=3,
     )
+    rm = rm_all  # the table lists every row within tolerance, of either derived reading
     lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval_text(lsq))
     raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches=_interval_text(raw))
     hits = pd.concat([lsq_rows, raw_rows], ignore_index=True)
@@ -347,6 +399,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
             "flux": "flux",
             "deadband": "deadband",
             "inertia": "$T_J$",
+            "derived": "derived",
             "T_c": "$T_c$",
             "sigma": r"$\sigma$",
             "point": "point",
@@ -355,7 +408,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
             "gamma_2": r"$\gamma_2$",
             "matches": "matches",
         },
-        align="llllrrllrrl",
+        align="lllllrrllrrl",
         digits=3,
     )
     return texts

@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
+from hpu.model.readings import default_mask
 from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
 
 #: words for the readings-map codes in figure labels (the codes are config.yaml's)
@@ -54,50 +57,68 @@ def hopf_alpha_figure(scan: pd.DataFrame, hopf: pd.DataFrame, published: tuple[f
     return fig
 
 
-def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, pub: dict):
-    """The readings map: unstable gamma against T_c/sigma per reading, and the default reading at
-    every evaluation point (eig and Routh-Hurwitz) beside the published intervals."""
-    fig, (a1, a2) = figure(width=0.8, height=3.9, ncols=2, gridspec_kw={"wspace": 1.35, "width_ratios": [1.0, 1.0]})
-    sub = rm[(rm["point"] == "refined") & (rm["method"] == "eig")]
-    n_any = 0
+def _reading_label(flux: str, deadband: str, inertia: str) -> str:
+    return rf"{READING_WORDS.get(flux, flux)}, deadband {deadband}, $T_J={INERTIA_TEX.get(inertia, inertia)}$"
+
+
+def _unstable_by_ratio(ax, sub: pd.DataFrame, colors: dict) -> int:
+    """Unstable gamma against T_c/sigma, one colour per (flux, deadband, inertia), sigma side by side."""
+    n = 0
+    sigmas = sorted(sub["sigma"].unique())
     for (flux, db, inertia, sigma), d in sub.groupby(["flux", "deadband", "inertia", "sigma"], sort=True):
         d = d[np.isfinite(d["gamma_1"])]
         if d.empty:
             continue
-        n_any += 1
-        x = d["T_c"] / d["sigma"]
-        a1.vlines(
-            x + 0.12 * (n_any - 1),
-            d["gamma_1"],
-            d["gamma_2"],
-            color=f"C{n_any - 1}",
-            lw=2,
-            label=rf"{READING_WORDS.get(flux, flux)}, {db}, $T_J={INERTIA_TEX.get(inertia, inertia)}$, $\sigma$={sigma:g}",
-        )
+        key = (flux, db, inertia)
+        if key not in colors:
+            colors[key] = f"C{len(colors)}"
+        shift = 0.12 * (sigmas.index(sigma) - (len(sigmas) - 1) / 2)
+        ax.vlines(d["T_c"] / d["sigma"] + shift, d["gamma_1"], d["gamma_2"], color=colors[key], lw=1.6)
+        n += len(d)
+    return n
+
+
+def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, pub: dict):
+    """The readings map: unstable gamma against T_c/sigma per reading, for the configured derived
+    parameters (left) and the other derived reading (middle; refined equilibrium, eig), and the default
+    reading at every evaluation point (eig and Routh-Hurwitz) beside the published intervals (right)."""
+    fig, (a1, a0, a2) = figure(
+        width=1.0, height=3.6, ncols=3, gridspec_kw={"wspace": 0.25, "width_ratios": [1.0, 1.0, 1.25]}
+    )
     lo, hi = pub["interval_lsq_rh"]["value"]
-    a1.axhspan(lo, hi, color="0.85", zorder=0, label="published")
-    a1.set_xlabel(r"$T_c/\sigma$ [s]")
+    colors: dict = {}
+    own = rm["derived"] == reading["derived"]
+    for ax, part, title in ((a1, rm[own], reading["derived"]), (a0, rm[~own], "other")):
+        sub = part[(part["point"] == "refined") & (part["method"] == "eig")]
+        n = _unstable_by_ratio(ax, sub, colors)
+        names = ", ".join(sorted(part["derived"].unique())) if title == "other" else title
+        ax.axhspan(lo, hi, color="0.85", zorder=0)
+        ax.set_xlabel(r"$T_c/\sigma$ [s]")
+        ax.set_ylim(0.55, 1.35)
+        ax.set_title(f"derived: {names or 'none'}; {n} of {len(sub)} unstable", fontsize=7.5)
     a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
-    a1.legend(loc="upper left", bbox_to_anchor=(-0.25, -0.2), ncol=1, fontsize=7.5)  # below the axes
-    a1.set_ylim(0.55, 1.45)
-    a1.set_title(f"{int(np.isfinite(sub['gamma_1']).sum())} of {len(sub)} cases unstable", fontsize=7.5)
-    ref = rm[
-        (rm["flux"] == reading["flux"])
-        & (rm["deadband"] == reading["deadband"])
-        & (rm["inertia"] == reading["inertia"])
-    ]
+    a0.tick_params(labelleft=False)
+    handles = [Line2D([], [], color=c, lw=1.6, label=_reading_label(*k)) for k, c in colors.items()]
+    handles.append(Patch(color="0.85", label=f"published [{lo}, {hi}]"))
+    a1.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.0, -0.2), ncol=2, fontsize=7.5)
+    ref = rm[default_mask(rm, {"model": {"reading": reading}})]
     # the configured (default) T_c and sigma: always rows of the map (hpu.analysis.readings_map.map_cases include)
     ref = ref[np.isclose(ref["sigma"], S0) & np.isclose(ref["T_c"], T0)]
+    other = rm[~own & np.isclose(rm["sigma"], S0) & np.isclose(rm["T_c"], T0) & (rm["point"] == "refined")]
+    for key in ("flux", "deadband", "inertia"):
+        other = other[other[key] == reading[key]]
     labels = []
-    for k, (_, r) in enumerate(ref.iterrows()):
+    for k, (_, r) in enumerate(pd.concat([ref, other]).iterrows()):
         if np.isfinite(r["gamma_1"]):
             a2.hlines(k, r["gamma_1"], r["gamma_2"], color="C1" if r["method"] == "eig" else "C2", lw=3, zorder=3)
-        labels.append(f"{POINT_WORDS.get(r['point'], r['point'])}, {METHOD_WORDS.get(r['method'], r['method'])}")
+        label = f"{POINT_WORDS.get(r['point'], r['point'])}, {METHOD_WORDS.get(r['method'], r['method'])}"
+        labels.append(label if r["derived"] == reading["derived"] else f"{r['derived']} derived, {label}")
     for key, color, z in (("interval_rh_raw", "0.92", 0), ("interval_lsq_rh", "0.7", 1)):
         a, b = pub[key]["value"]
         a2.axvspan(a, b, color=color, zorder=z, label=f"published [{a}, {b}]")
+    a2.yaxis.tick_right()
     a2.set_yticks(range(len(labels)))
-    a2.set_yticklabels(labels, fontsize=8)
+    a2.set_yticklabels(labels, fontsize=7.5)
     a2.set_xlabel(r"unstable $\gamma$")
     a2.set_title(rf"default reading, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}", fontsize=7.5)
     a2.legend(loc="upper left", bbox_to_anchor=(-0.1, -0.2), ncol=1, fontsize=7.5)  # below the axes

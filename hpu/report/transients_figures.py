@@ -8,11 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.cycles import Solver
-from hpu.analysis.integrator import integrate
-from hpu.analysis.operating import operating_point
-from hpu.model.equations import STATE_NAMES, STATE_TEX, pack
-from hpu.model.params import Parameters
+from hpu.model.equations import STATE_NAMES, STATE_TEX
 from hpu.report.plots import figure
 
 #: units of the states on the axes: the fluxes are in the model's mixed units, not p.u.
@@ -110,17 +106,6 @@ def operating_scenario_figure(df: pd.DataFrame, width: float = 0.9):
     return fig
 
 
-def cycle_samples(orbit: pd.Series, p: Parameters, solver: Solver, n_periods: float = 3.0, n: int = 1200):
-    """Samples of the periodic orbit computed by shooting (its state ``orbit[STATE_NAMES]`` and
-    ``period`` from orbits.parquet) over ``n_periods`` periods, for drawing it."""
-    op = operating_point(float(orbit["gamma"]), p)
-    T = float(orbit["period"])
-    t = np.linspace(0.0, n_periods * T, n)
-    x0 = orbit[list(STATE_NAMES)].to_numpy(dtype=float)
-    _, X, _ = integrate(x0, t[-1], op.U, op.mu_0, pack(p), solver.rtol, solver.rtol * solver.scale, t_out=t)
-    return pd.DataFrame(X, columns=list(STATE_NAMES)).assign(t=t)
-
-
 def cycle_portrait_figure(c: pd.DataFrame, gamma: float, period: float, x_eq: np.ndarray, width: float = 0.9):
     """The limit cycle at point B: s and theta_D over a few periods, and the projection onto
     (theta_D, s) with the (unstable) operating equilibrium inside it."""
@@ -154,8 +139,9 @@ def scenario_figure(df: pd.DataFrame, summary: pd.DataFrame, phase: str, kind: s
     return projection_figure(d, title, float(row["equilibrium_theta"]) - theta_0)
 
 
-def cycle_B_figure(orbits: pd.DataFrame, p: Parameters, solver: Solver, gamma: float):
-    """The portrait of the computed limit cycle nearest ``gamma`` (point B)."""
-    orbit = orbits.iloc[int((orbits["gamma"] - gamma).abs().argmin())]
-    g = float(orbit["gamma"])
-    return cycle_portrait_figure(cycle_samples(orbit, p, solver), g, float(orbit["period"]), operating_point(g, p).x)
+def cycle_B_figure(samples: pd.DataFrame):
+    """The portrait of the limit cycle at point B from results/cycles/cycle_B.csv
+    (:func:`hpu.analysis.cycle_branch.orbit_samples`: the orbit's samples and the equilibrium)."""
+    c = samples[samples["kind"] == "orbit"]
+    x_eq = samples[samples["kind"] == "equilibrium"][list(STATE_NAMES)].to_numpy(dtype=float)[0]
+    return cycle_portrait_figure(c, float(c["gamma"].iloc[0]), float(c["period"].iloc[0]), x_eq)

@@ -69,6 +69,7 @@ rule readings_map_chunk:
             model__reading__flux=config["analysis"]["stability"]["readings_map"]["flux"],
             model__reading__deadband=config["analysis"]["stability"]["readings_map"]["deadband"],
             model__reading__inertia=config["analysis"]["stability"]["readings_map"]["inertia"],
+            model__reading__derived=config["analysis"]["stability"]["readings_map"]["derived"],
         ),
     script:
         "../scripts/readings_map_chunk.py"

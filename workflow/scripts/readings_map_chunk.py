@@ -12,7 +12,8 @@ from hpu.workflow import script_config
 cfg = script_config(snakemake)  # noqa: F821
 rm, gov = cfg["analysis"]["stability"]["readings_map"], cfg["parameters"]["governor"]
 gammas = gamma_grid(rm["gamma_grid"])
-cases = map_cases(rm, include={"T_c": float(gov["T_c"]["value"]), "sigma": float(gov["sigma"]["value"])})  # default a row
+default = {"T_c": float(gov["T_c"]["value"]), "sigma": float(gov["sigma"]["value"]), "derived": cfg["model"]["reading"]["derived"]}
+cases = map_cases(rm, include=default)  # the default reading is a row
 mine = chunk_indices(len(cases), rm["chunks"], int(snakemake.wildcards.chunk), "analysis.stability.readings_map.chunks")  # noqa: F821
 def parameters_of(case):
     return build_parameters(apply_overrides(cfg, case_overrides(case)))
