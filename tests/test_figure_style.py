@@ -21,6 +21,7 @@ import pytest
 from hpu.report.balance_figures import statics_figure
 from hpu.report.cycles import amplitude_figure
 from hpu.report.plots import MIN_PRINTED_PT, TEXT_WIDTH_IN, save_figure
+from hpu.report.stability_figures import readings_map_figure
 from hpu.report.transients_figures import projection_figure, states_figure
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -80,6 +81,25 @@ def _scenario():
     return pd.DataFrame(d)
 
 
+def _readings_map():
+    """A readings map of two derived readings (the other at the refined point only), unstable in a window."""
+    from hpu.analysis.readings_map import POINTS
+
+    rows = []
+    for derived, points in (("published", list(POINTS)), ("recomputed", ["refined"])):
+        for flux in ("printed", "closed_form"):
+            for T_c in (2.0, 6.0):
+                for point in points:
+                    for method in ("eig", "routh_hurwitz"):
+                        unstable = flux == "closed_form"
+                        rows.append({"flux": flux, "deadband": "neglected", "inertia": "J", "derived": derived,
+                                     "T_c": T_c, "sigma": 1.0, "point": point, "method": method,
+                                     "gamma_1": 0.86 if unstable else np.nan, "gamma_2": 0.9 if unstable else np.nan})  # fmt: skip
+    reading = {"flux": "closed_form", "deadband": "neglected", "inertia": "J", "derived": "published"}
+    pub = {"interval_lsq_rh": {"value": [0.86, 0.9]}, "interval_rh_raw": {"value": [0.84, 1.17]}}
+    return pd.DataFrame(rows), reading, 6.0, 1.0, pub
+
+
 @pytest.mark.parametrize(
     "name, make",
     [
@@ -99,6 +119,7 @@ def _scenario():
                 pd.DataFrame({"line": [1, 2], "gamma": [1.0, 0.1], "M_T": [2e7, 2e5], "theta_balance": [0.45, 0.45]}),
             ),
         ),
+        ("readings_map", lambda: readings_map_figure(*_readings_map())),
         ("0.9U2", lambda: states_figure(_scenario(), "phase B")),
         ("0.9U3", lambda: projection_figure(_scenario(), "phase B", 0.0)),
     ],  # fmt: skip

@@ -157,7 +157,7 @@ def run_case(case: dict, gammas: np.ndarray, parameters_of) -> list[dict]:
     except (ValueError, np.linalg.LinAlgError) as exc:
         return [dict(case, method=m, status="failed", reason=f"{type(exc).__name__}: {exc}") for m in METHODS]
     n_bad = int((scan["status"] != "ok").sum())
-    reason = f"{n_bad} gamma point(s) without an operating point" if n_bad else ""
+    reason = f"{n_bad} of {len(gammas)} gamma points without an operating point" if n_bad else ""
     rows = []
     for method in METHODS:
         if method == "eig":

@@ -50,7 +50,7 @@ from hpu.report.checks import (
     tolerance_of,
     within,
 )
-from hpu.report.tex import num
+from hpu.report.tex import count_noun, num
 
 
 def check_hopf_interval(claim, inputs, config) -> Outcome:
@@ -58,7 +58,7 @@ def check_hopf_interval(claim, inputs, config) -> Outcome:
     df = _ok_rows(read_table(inputs["hopf"], required=("gamma",)))
     g = np.sort(df["gamma"].to_numpy(dtype=float))
     if g.size < 2:
-        return Outcome("no interval", "deviates", f"{g.size} Hopf point(s) under the default reading", float("nan"))
+        return Outcome("no interval", "deviates", f"{count_noun(g.size, 'Hopf point', 'Hopf points')} under the default reading", float("nan"))
     return _interval_outcome(
         claim, g[0], g[-1], bool(claim.get("calibrated")), f"{g.size} Hopf points, default reading"
     )

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.plots import figure
-from hpu.report.tex import fmt
+from hpu.report.tex import count_noun, fmt
 
 SYMBOL = {"T_c": r"$T_c$ [s]", "sigma": r"$\sigma$"}
 #: the fold that closes the window: the largest T_c, the smallest sigma on the branch
@@ -45,6 +45,7 @@ def codim2_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) -> dict
             m[f"{tag}_fold_gamma"] = float(fold["gamma"]) if fold is not None else float("nan")
             b = e[e["kind"] == "bautin"].sort_values("gamma")
             m[f"{tag}_n_bautin"] = int(len(b))
+            m[f"{tag}_bautin_phrase"] = count_noun(len(b), "Bautin point", "Bautin points")
             m[f"{tag}_bautin"] = (
                 ", ".join(f"$(\\gamma, {SYMBOL[parameter].split(' ')[0].strip('$')}) = ({fmt(r.gamma)}, {fmt(r.a)})$"
                           for r in b.itertuples()) or "none"

@@ -82,25 +82,33 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
     """The readings map: unstable gamma against T_c/sigma per reading, for the configured derived
     parameters (left) and the other derived reading (middle; refined equilibrium, eig), and the default
     reading at every evaluation point (eig and Routh-Hurwitz) beside the published intervals (right)."""
-    fig, (a1, a0, a2) = figure(
-        width=1.0, height=3.6, ncols=3, gridspec_kw={"wspace": 0.25, "width_ratios": [1.0, 1.0, 1.25]}
-    )
+    fig, axd = figure(width=1.0, height=6.4, nrows=2, ncols=2,
+                      gridspec_kw={"wspace": 0.08, "hspace": 0.7, "height_ratios": [1.0, 1.3]})  # fmt: skip
+    fig.subplots_adjust(left=0.3, right=0.98)  # the point labels of the lower panel inside the printed width
+    a1, a0 = axd[0]
+    gs = axd[1, 0].get_gridspec()
+    for ax in axd[1]:
+        ax.remove()
+    a2 = fig.add_subplot(gs[1, :])
     lo, hi = pub["interval_lsq_rh"]["value"]
     colors: dict = {}
     own = rm["derived"] == reading["derived"]
-    for ax, part, title in ((a1, rm[own], reading["derived"]), (a0, rm[~own], "other")):
+    for ax, part in ((a1, rm[own]), (a0, rm[~own])):
         sub = part[(part["point"] == "refined") & (part["method"] == "eig")]
         n = _unstable_by_ratio(ax, sub, colors)
-        names = ", ".join(sorted(part["derived"].unique())) if title == "other" else title
+        names = ", ".join(sorted(part["derived"].unique())) or "none"
         ax.axhspan(lo, hi, color="0.85", zorder=0)
         ax.set_xlabel(r"$T_c/\sigma$ [s]")
         ax.set_ylim(0.55, 1.35)
-        ax.set_title(f"derived: {names or 'none'}; {n} of {len(sub)} unstable", fontsize=7.5)
+        ax.set_title(f"{names} derived: {n} of {len(sub)} unstable", fontsize=7.5)
+    a0.sharey(a1)
+    a0.sharex(a1)
+    a1.set_xlim(0.0, 1.04 * float((rm["T_c"] / rm["sigma"]).max()))  # the whole map, both panels
     a1.set_ylabel(r"unstable $\gamma$ (eig, refined point)")
     a0.tick_params(labelleft=False)
     handles = [Line2D([], [], color=c, lw=1.6, label=_reading_label(*k)) for k, c in colors.items()]
     handles.append(Patch(color="0.85", label=f"published [{lo}, {hi}]"))
-    a1.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.0, -0.2), ncol=2, fontsize=7.5)
+    a1.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.0, -0.2), ncol=1, fontsize=7.5)  # below the axes
     ref = rm[default_mask(rm, {"model": {"reading": reading}})]
     # the configured (default) T_c and sigma: always rows of the map (hpu.analysis.readings_map.map_cases include)
     ref = ref[np.isclose(ref["sigma"], S0) & np.isclose(ref["T_c"], T0)]
@@ -116,11 +124,10 @@ def readings_map_figure(rm: pd.DataFrame, reading: dict, T0: float, S0: float, p
     for key, color, z in (("interval_rh_raw", "0.92", 0), ("interval_lsq_rh", "0.7", 1)):
         a, b = pub[key]["value"]
         a2.axvspan(a, b, color=color, zorder=z, label=f"published [{a}, {b}]")
-    a2.yaxis.tick_right()
     a2.set_yticks(range(len(labels)))
     a2.set_yticklabels(labels, fontsize=7.5)
     a2.set_xlabel(r"unstable $\gamma$")
-    a2.set_title(rf"default reading, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}", fontsize=7.5)
-    a2.legend(loc="upper left", bbox_to_anchor=(-0.1, -0.2), ncol=1, fontsize=7.5)  # below the axes
+    a2.set_title(rf"default reading, $T_c$ = {T0:g} s, $\sigma$ = {S0:g}", fontsize=7.5, loc="left")
+    a2.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=7.5)  # below the axes, off the bars
     a2.set_ylim(-0.5, len(labels) - 0.5)
     return fig
