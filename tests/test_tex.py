@@ -43,7 +43,9 @@ LEFTOVERS = {
                              r"|in 0 cases|: 0(?!\.?\d)"),
     "(s) plural": re.compile(r"[a-z]\(s\)"),
     "yes/no slot": re.compile(r"\((?:[a-z ]+): (?:yes|no)\)"),
-    "padded digits": re.compile(r"(?<![\d.])\d+\.\d*[1-9]0{2,}(?![\d])|(?<![\d.])\d\.0{2,}\\times|(?<![\d.])\d+\.0{2,}\s*Hz"),
+    # a setting padded to four digits (0.05000, 1.000e-4, 50.00 Hz); a computed value shown with more
+    # digits than printed, to show how it rounds (1.39600 in the derived-parameter table), is not one
+    "padded digits": re.compile(r"(?<![\d.])0\.0*[1-9]0{3,}(?![\d])|(?<![\d.])\d\.0{2,}\\times|(?<![\d.])\d+\.0{2,}\s*Hz"),
 }  # fmt: skip
 
 

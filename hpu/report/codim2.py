@@ -110,7 +110,7 @@ def auto_macros(table: pd.DataFrame) -> dict[str, object]:
         "cd_auto_n_failed": int(len(table) - len(ok)),
         "cd_auto_n_points": int(ok["n_compared"].sum()),
         "cd_auto_n_fixed_gamma": int(ok["n_fixed_gamma"].sum()),
-        "cd_auto_max_d_gamma": float(ok["max_diff_gamma"].max()),
+        "cd_auto_max_d_gamma": float(f"{float(ok['max_diff_gamma'].max()):.2g}"),  # a difference: two digits
         "cd_auto_max_d_a_rel": float(ok["max_diff_a_rel"].max()),
         "cd_auto_wall_s": float(ok["auto_wall_s"].sum()),
         "cd_hpu_wall_s": float(ok["hpu_wall_s"].sum()),

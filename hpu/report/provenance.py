@@ -156,7 +156,7 @@ def provenance_tex(facts: dict) -> str:
         r"\begin{small}",
         r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.22\linewidth}>{\raggedright\arraybackslash}p{0.74\linewidth}@{}}",
         r"\toprule",
-        rf"git commit & {tt(facts['commit'])} (uncommitted changes: {escape(facts['dirty'])}) \\",
+        rf"git commit & {tt(facts['commit'])}{' with uncommitted changes' if facts['dirty'] == 'yes' else ''} \\",
         rf"build date & {escape(facts['date'])} \\",
         rf"config (SHA-256) & {tt(facts['config_sha256'])} \\",
         "model readings & " + ", ".join(tt(f"{k}={v}") for k, v in facts["readings"].items()) + r" \\",

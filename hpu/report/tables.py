@@ -263,7 +263,7 @@ def derived_tex(df: pd.DataFrame) -> str:
             rel_txt = "0"
         else:
             mant, exp = f"{rel:.1e}".split("e")
-            rel_txt = f"${mant}\\times 10^{{{int(exp)}}}$"
+            rel_txt = f"${mant}$" if int(exp) == 0 else f"${mant}\\times 10^{{{int(exp)}}}$"
         lines.append(
             " & ".join(
                 [
