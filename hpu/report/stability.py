@@ -7,6 +7,7 @@ The default reading is the configured one (``config["model"]["reading"]``), neve
 
 from __future__ import annotations
 
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -15,9 +16,12 @@ import pandas as pd
 from hpu.analysis.readings_map import interval_error
 from hpu.io import read_table
 from hpu.report.manifest import published_claims
+from hpu.report.stability_figures import INERTIA_TEX, METHOD_WORDS
 from hpu.report.tables import texify
-from hpu.report.tex import count_noun, fmt, macros, tabular
+from hpu.report.tex import count_noun, escape, fmt, macros, tabular
 
+#: the flux readings in words (the codes are config.yaml's)
+FLUX_WORDS = {"closed_form": "closed-form", "printed": "printed"}
 #: the reading axes of the readings map that the default reading fixes
 MAP_READINGS = ("flux", "deadband", "inertia")
 
@@ -260,9 +264,11 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     parts = []
     for (fl, db, inn), d in other.groupby(["flux", "deadband", "inertia"]):
         r = d["T_c"] / d["sigma"]
+        intervals = re.sub(r"\d+\.\d+", lambda m: fmt(float(m.group())), str(d["intervals"].iloc[0])).replace("; ", " and ")
         parts.append(
-            f"{fl}/{db}/{inn} only at T_c/sigma <= {r.max():g} s (unstable gamma {d['intervals'].iloc[0]}, "
-            f"omega = {d['omega_at_max_alpha'].iloc[0]:.1f} rad/s)"
+            rf"$\text{{{FLUX_WORDS.get(fl, fl)} flux, deadband {db}, }}T_J={INERTIA_TEX.get(inn, inn)}$ only at "
+            rf"$T_c/\sigma\le {r.max():g}$\,s (unstable on $\gamma\in{intervals}$, "
+            rf"$\omega={d['omega_at_max_alpha'].iloc[0]:.1f}$\,rad/s)"
         )
     v["rm_other_unstable"] = "; ".join(parts) if parts else "none"
     v["rm_other_unstable_n"] = int(other.groupby(["flux", "deadband", "inertia"]).ngroups)
@@ -393,6 +399,12 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     lsq_rows = rm[rm["err_lsq"] <= tol].sort_values("err_lsq").head(12).assign(matches=_interval_text(lsq))
     raw_rows = rm[rm["err_raw"] <= tol].sort_values("err_raw").head(12).assign(matches=_interval_text(raw))
     hits = pd.concat([lsq_rows, raw_rows], ignore_index=True)
+    hits = hits.assign(
+        flux=hits["flux"].map(lambda f: FLUX_WORDS.get(f, f)),
+        inertia=hits["inertia"].map(lambda i: f"${INERTIA_TEX.get(i, i)}$"),
+        method=hits["method"].map(lambda m: METHOD_WORDS.get(m, m)),
+        point=hits["point"].map(lambda t: rf"\texttt{{{escape(t)}}}"),
+    )
     texts["readings_table"] = tabular(
         hits,
         {
@@ -410,5 +422,6 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         },
         align="lllllrrllrrl",
         digits=3,
+        raw_cols=("point",),
     )
     return texts
