@@ -44,7 +44,7 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     ref = ok.iloc[(ok["gamma"] - 1.0).abs().argmin()]
     m = {
         "andes_version": str(info["andes_version"]),
-        "andes_stator_hz": float(info["stator_Hz_consistent"]),
+        "andes_stator_hz": float(f"{float(info['stator_Hz_consistent']):.4g}"),  # 50 Hz, not 50.00
         "andes_critical_hz_config": float(info["critical_Hz_config"]),
         "andes_n_gammas": len(small),
         "andes_pf_n": len(pf),
@@ -111,8 +111,9 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     val = dict(zip(mapping["parameter"], mapping["value"], strict=True))
     m.update(
         andes_velm=float(val["VELM"]),
-        andes_xd_two=float(val["xd2"]),
-        andes_xq_two_circuit=float(val["x''_q circuit"]),
+        # the mapping's reactances at the digits of their data (the CSV's float noise dropped): 0.31, not 0.3100
+        andes_xd_two=float(format(float(val["xd2"]), ".6g")),
+        andes_xq_two_circuit=float(format(float(val["x''_q circuit"]), ".6g")),
         andes_Td_two_zero=float(val["Td20"]),
         andes_Tw=float(val["Tw"]),
         andes_At=float(val["At"]),

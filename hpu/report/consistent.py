@@ -131,7 +131,7 @@ def report_macros(tables: dict, config: dict) -> dict[str, object]:
         sp1 = sp[(sp["gamma"] - 1.0).abs() < 1e-12]
         if not sp1.empty:
             stator = sp1.loc[(sp1["p_psi_d"] + sp1["p_psi_q"]).idxmax()]
-            m[f"{tag}_stator_freq_Hz"] = float(stator["freq_Hz"])
+            m[f"{tag}_stator_freq_Hz"] = float(f"{float(stator['freq_Hz']):.4g}")  # 50 Hz, not 50.00
             m[f"{tag}_stator_real"] = float(stator["real"])
             m[f"{tag}_stator_p_theta"] = float(stator["p_theta_D"])
             m[f"{tag}_stator_p_s"] = float(stator["p_s"])
