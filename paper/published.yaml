@@ -324,7 +324,7 @@ claims:
   - id: interval_lsq_rh
     group: stability
     claim_kind: result
-    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; gone with the deadband kept, with $T_J=J\omega_0$ or $J\omega_0^2/S_b$, or for larger $T_c/\sigma$; removed by each of \hpuAttAppliedRemoves{} alone (attribution)'
+    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; gone with the deadband kept, with $T_J=J\omega_0$ or $J\omega_0^2/S_b$, or for larger $T_c/\sigma$; removed by each of \hpuAttAppliedRemoves{} alone'
     evidence: [tab:hopf, sec:local, sec:attribution]
     claim: "theta_0 unstable for gamma in [0.86, 0.90] (least squares, then Routh-Hurwitz)"
     location: "Sec. 8, text and Fig. 11"
@@ -336,7 +336,7 @@ claims:
   - id: interval_lsq_rh_readings
     group: stability
     claim_kind: result
-    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; the other readings of the map are stable but for the recomputed $T_{rd}$, $T_q''$: $[\hpuRmOdOne,\hpuRmOdTwo]$'
+    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; the other readings of the map are stable but for the recomputed derived parameters: $[\hpuRmOdOne,\hpuRmOdTwo]$'
     evidence: [tab:readings, fig:readings]
     claim: "[0.86, 0.90] under the readings map (least squares + Routh-Hurwitz)"
     location: "Sec. 8, text"

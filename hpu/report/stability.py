@@ -377,10 +377,12 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         digits=6,
     )
     d = pj[pj["status"] != "equal"]
+    d = d.assign(entry=d["entry"].map(lambda e: texify(str(e))), reason=d["reason"].map(lambda r: texify(str(r))))
     texts["jacobian_table"] = tabular(
         d,
         {"entry": "entry", "ours": "ours", "printed": "printed", "status": "status", "reason": "reason"},
         align="lrrlp{0.45\\linewidth}",
+        raw_cols=("entry", "reason"),
     )
     lt = (
         lin.assign(method=lin["method"].map(lambda m: texify(str(m)).replace("(S J S)", "($SJS$)")))
@@ -420,7 +422,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
             "gamma_2": r"$\gamma_2$",
             "matches": "matches",
         },
-        align="lllllrrllrrl",
+        align="llllrrllrrl",
         digits=3,
         raw_cols=("point",),
     )
