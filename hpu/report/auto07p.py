@@ -98,7 +98,7 @@ def plot_crosscheck(inputs, outputs) -> None:
             ax.plot(ends["gamma"], ends[what], "D", color=color, ms=4)
             handles.append(Line2D([], [], color=color, label=name.replace("_", " ")))
         handles += [
-            Line2D([], [], color="k", label="AUTO-07p, user points"),
+            Line2D([], [], color="k", label="AUTO-07p continuation (lines)"),
             Line2D([], [], color="k", marker="o", mfc="none", ls="none", label="hpu shooting"),
             Line2D([], [], color="k", marker="D", ms=4, ls="none", label="Hopf points (AUTO-07p)"),
         ]
