@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.plots import figure, save_figure
-from hpu.report.tex import escape, tabular
+from hpu.report.tex import escape, fmt, tabular
 
 #: hpu's variant closest to ANDES's model (machine as mapped, stator transients and speed voltages removed)
 CLOSEST = "mapped_reduced_w1"
@@ -111,9 +111,9 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     val = dict(zip(mapping["parameter"], mapping["value"], strict=True))
     m.update(
         andes_velm=float(val["VELM"]),
-        # the mapping's reactances at the digits of their data (the CSV's float noise dropped): 0.31, not 0.3100
-        andes_xd_two=float(format(float(val["xd2"]), ".6g")),
-        andes_xq_two_circuit=float(format(float(val["x''_q circuit"]), ".6g")),
+        # the circuit reactances at three digits, the digits of the data they come from (0.300, 0.310)
+        andes_xd_two=fmt(float(val["xd2"]), 3),
+        andes_xq_two_circuit=fmt(float(val["x''_q circuit"]), 3),
         andes_Td_two_zero=float(val["Td20"]),
         andes_Tw=float(val["Tw"]),
         andes_At=float(val["At"]),
