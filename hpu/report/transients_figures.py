@@ -82,7 +82,7 @@ def projection_figure(d: pd.DataFrame, title: str, theta_D_eq: float | None, wid
     ax.set_ylabel("$s$", labelpad=1)
     ax.set_title(title, fontsize=7.5)
     ax.tick_params(labelsize=7.5)
-    ax.legend(loc="upper right", fontsize=7.5, handlelength=1)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=2, fontsize=7.5, handlelength=1)  # off the data
     return fig
 
 
