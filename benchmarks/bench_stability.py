@@ -14,8 +14,8 @@ import numpy as np
 
 from hpu.analysis.equilibria import find_equilibria, operating_point
 from hpu.analysis.linear import charpoly_exact, linearize_control, routh_hurwitz
-from hpu.analysis.readings_map import run_case
-from hpu.config import load_config
+from hpu.analysis.readings_map import case_overrides, run_case
+from hpu.config import apply_overrides, load_config
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import build_parameters
 
@@ -48,7 +48,13 @@ def main() -> None:
     g = np.linspace(0.5, 1.3, 161)
     case = {"flux": "closed_form", "deadband": "neglected", "inertia": "J", "T_c": 6.0, "sigma": 1.0,
             "point": "refined", "case": 0}  # fmt: skip
-    rows["readings-map case (161 gamma)"] = timeit(lambda: run_case(cfg, case, g), max(n // 10, 1))
+
+    def parameters_of(c):
+        return build_parameters(apply_overrides(cfg, case_overrides(c)))
+
+    for derived in ("published", "recomputed"):  # the derived axis of the map: a recomputed case costs as a printed one
+        c = case | {"derived": derived}
+        rows[f"map case, derived {derived}"] = timeit(lambda c=c: run_case(c, g, parameters_of), max(n // 10, 1))
     base = rows["complex-step jacobian"]
     for name, t in rows.items():
         print(f"{name:32s} {t * 1e3:10.3f} ms   {t / base:8.1f} x jacobian")
