@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.plots import figure, save_figure
-from hpu.report.tex import escape, tabular
+from hpu.report.tex import escape, fmt, tabular
 
 #: hpu's variant closest to ANDES's model (machine as mapped, stator transients and speed voltages removed)
 CLOSEST = "mapped_reduced_w1"
@@ -44,7 +44,7 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     ref = ok.iloc[(ok["gamma"] - 1.0).abs().argmin()]
     m = {
         "andes_version": str(info["andes_version"]),
-        "andes_stator_hz": float(info["stator_Hz_consistent"]),
+        "andes_stator_hz": float(f"{float(info['stator_Hz_consistent']):.4g}"),  # 50 Hz, not 50.00
         "andes_critical_hz_config": float(info["critical_Hz_config"]),
         "andes_n_gammas": len(small),
         "andes_pf_n": len(pf),
@@ -111,8 +111,9 @@ def andes_macros(tables: dict[str, pd.DataFrame], config: dict) -> dict[str, obj
     val = dict(zip(mapping["parameter"], mapping["value"], strict=True))
     m.update(
         andes_velm=float(val["VELM"]),
-        andes_xd_two=float(val["xd2"]),
-        andes_xq_two_circuit=float(val["x''_q circuit"]),
+        # the circuit reactances at three digits, the digits of the data they come from (0.300, 0.310)
+        andes_xd_two=fmt(float(val["xd2"]), 3),
+        andes_xq_two_circuit=fmt(float(val["x''_q circuit"]), 3),
         andes_Td_two_zero=float(val["Td20"]),
         andes_Tw=float(val["Tw"]),
         andes_At=float(val["At"]),

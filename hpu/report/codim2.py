@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.plots import figure
-from hpu.report.tex import fmt
+from hpu.report.tex import count_noun, fmt
 
 SYMBOL = {"T_c": r"$T_c$ [s]", "sigma": r"$\sigma$"}
 #: the fold that closes the window: the largest T_c, the smallest sigma on the branch
@@ -45,6 +45,7 @@ def codim2_macros(curves: pd.DataFrame, events: pd.DataFrame, ana: dict) -> dict
             m[f"{tag}_fold_gamma"] = float(fold["gamma"]) if fold is not None else float("nan")
             b = e[e["kind"] == "bautin"].sort_values("gamma")
             m[f"{tag}_n_bautin"] = int(len(b))
+            m[f"{tag}_bautin_phrase"] = count_noun(len(b), "Bautin point", "Bautin points")
             m[f"{tag}_bautin"] = (
                 ", ".join(f"$(\\gamma, {SYMBOL[parameter].split(' ')[0].strip('$')}) = ({fmt(r.gamma)}, {fmt(r.a)})$"
                           for r in b.itertuples()) or "none"
@@ -109,7 +110,7 @@ def auto_macros(table: pd.DataFrame) -> dict[str, object]:
         "cd_auto_n_failed": int(len(table) - len(ok)),
         "cd_auto_n_points": int(ok["n_compared"].sum()),
         "cd_auto_n_fixed_gamma": int(ok["n_fixed_gamma"].sum()),
-        "cd_auto_max_d_gamma": float(ok["max_diff_gamma"].max()),
+        "cd_auto_max_d_gamma": float(f"{float(ok['max_diff_gamma'].max()):.2g}"),  # a difference: two digits
         "cd_auto_max_d_a_rel": float(ok["max_diff_a_rel"].max()),
         "cd_auto_wall_s": float(ok["auto_wall_s"].sum()),
         "cd_hpu_wall_s": float(ok["hpu_wall_s"].sum()),
