@@ -78,6 +78,7 @@ model:
     penstock_length: list      # list | table: l = 192 m (parameter list) or 212 m (Table 2)
     governor_form: derivation  # derivation | printed: mu' = (rho - xi_rho)/T_c, or xi_rho inside chi_rho as in the final printed equation
     mg_form: currents          # currents | printed: M_G of the balance equation from the steady-state currents, or the paper's closed form
+    mu_0_phase: resolved       # resolved | kept: the scenario's mu_0 re-solved from the balance at each phase's U, or kept from phase A (issue 13 item 4)
 
 analysis:
   balance:                     # Sec. "Operating modes": Figs. pic_statics, mu_0U, pic_static, PU
@@ -230,7 +231,28 @@ analysis:
     uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
       T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
       sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}
-  start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
+  uncertainty:                 # issue 13 item 5: the default reading's Hopf interval at the ends of the plausible range of each unpublished or contradictory value (the others nominal)
+    gamma_grid: {start: 0.80, stop: 0.96, num: 33}   # brackets of the Hopf points (the Hopf search's grid)
+    xtol: 1.0e-8
+    values:                    # keys: config entries set to factor * value
+      T_c: {keys: {parameters.governor.T_c: 1.0}, range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
+      sigma: {keys: {parameters.governor.sigma: 1.0}, range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies"}
+      T_q_pp: {keys: {parameters.generator.T_q_pp: 1.0}, range: [0.12, 0.49], unit: s, source: "assumption: a factor 2 either side of GenModel.m's 0.243 s (renatyv/hydropower-model); the paper prints none"}
+      S_b: {keys: {parameters.base.S_b: 1.0}, range: [640.0e+6, 711.111e+6], unit: VA, source: "GenModel.m's S_base = 640e6 against ours P_rated / cos theta_0 = 711.1e6"}
+      rate_limit: {keys: {parameters.governor.rho_c: 1.0, parameters.governor.rho_o: -1.0}, range: [0.1, 1.0], unit: "1", source: "rho_c = -rho_o: 0.1 (the value under which the limiter acted on the cycles) to 1 (ours); the paper prints none"}
+      mu_max: {keys: {parameters.governor.mu_max: 1.0}, range: [0.865, 1.0], unit: p.u., source: "ours (Q_max = 358 m^3/s reached) against full gate (IEEE Working Group 1992)"}
+      mu_min: {keys: {parameters.governor.mu_min: 1.0}, range: [0.0, 0.05], unit: p.u., source: "assumption: fully closed vanes to a 5 % minimum opening; the paper prints none"}
+      z: {keys: {parameters.governor.z: 1.0}, range: [0.0006, 0.002], unit: p.u., source: "Sec. governor: the text's 30 mHz (0.0006 of 50 Hz) against the printed z = 0.002"}
+    joint: {values: [T_c, sigma], num: 9}   # both governor values together on a num x num grid of their ranges
+  start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector)
     readings:
-      printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes
-      s_zero: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]    # s = 0: the 1 read as a misprint
+      printed: {state: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], angle: deviation}    # as printed (Sec. 9, item 1): s = 1 (100 % overspeed), zero fluxes
+      s_zero: {state: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], angle: deviation}     # s = 0: the 1 read as a misprint
+      absolute: {state: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], angle: absolute}    # the vector read in the variables of Sec. 3 before the deviations: theta = 0 and omega = 1 p.u. (s = 0)
+      operating: {state: operating}                                                         # the operating equilibrium at U_nom (the durations of analysis.transients.operating_start)
+    mu_0_phases: [resolved, kept]   # readings of model.reading.mu_0_phase each start is run under
+    basin_in_report: false     # true: the report depends on the basin map (then `all` builds it, ~2 min on one core); false: shown when built (snakemake start_vector_basin)
+    method: dopri5             # the stage's integrator (the transients stage runs the printed start with lsoda; the outcomes agree, tests/test_start_vector.py)
+    basin:                     # phase A (gamma = 1, 600 s) from (theta_D, s, 0, ..., 0) on a grid (optional target start_vector_basin)
+      theta_D: {start: -3.14159265358979, stop: 3.14159265358979, num: 61}   # rad, 6 degree steps
+      s: {start: -0.5, stop: 1.5, num: 41}                                     # 1; s > -1 (1 + s is the speed)

@@ -1,26 +1,113 @@
-"""Readings of the paper's start vector for the scenario A -> B -> C (issue 13 item 4, first part).
+"""Readings of the paper's start vector for the scenario A -> B -> C (issue 13 item 4).
 
-The paper starts phase A from (theta_D, s, Q, psi_d, ..., mu_D) = (0, 1, 0, ..., 0): s = 1 is
-100 % overspeed with zero fluxes, which may be a misprint. Each reading of
-``analysis.start_vector.readings`` is a start state (a list of 9 numbers) run through the same
-phases, integrator and classification as the transients stage
-(:func:`hpu.analysis.transient.run_scenario`); the operating-equilibrium start is the
-transients stage's own ``scenario_operating`` and is not repeated here.
+The paper (Sec. 9, item 1) starts phase A from (theta_D, s, Q, psi_d, ..., mu_D) = (0, 1, 0, ..., 0):
+s = 1 is 100 % overspeed with zero fluxes, which may be a misprint. Each reading of
+``analysis.start_vector.readings`` is a start: a state of 9 numbers whose first entry is
+theta_D (``angle: deviation``) or the absolute angle theta = theta_0 + theta_D (``angle:
+absolute``), or the operating equilibrium at phase A's voltage (``state: operating``). Each is run
+through the scenario's phases (:func:`hpu.analysis.transient.scenario`, the stage's integrator)
+under every reading of ``model.reading.mu_0_phase`` listed in ``mu_0_phases``.
+
+:func:`basin_map` answers why the printed start lands where it does: phase A (gamma and duration
+of the scenario's first phase) from every start of a (theta_D, s) grid, the other states as
+printed (zero), as one batched ensemble (:func:`hpu.analysis.ensemble.run_to_answer`), each run
+classified by where it settled (:func:`hpu.analysis.transient.classify_end`).
 """
 
 from __future__ import annotations
 
-from hpu.analysis.transient import run_scenario
-from hpu.config import apply_overrides
+import numpy as np
+import pandas as pd
+
+from hpu.analysis.ensemble import WINDOW_SAMPLES, run_to_answer
+from hpu.analysis.operating import operating_point
+from hpu.analysis.sweeps import gamma_grid
+from hpu.analysis.transient import ScenarioSettings, classify_end, equilibria, equilibria_at_mu_0, scenario
+from hpu.model.equations import pack
+from hpu.model.params import Parameters
+from hpu.model.readings import reading
+
+#: what a start reading's ``angle`` may say its first entry is
+ANGLES = ("deviation", "absolute")
 
 
-def start_outcomes(config: dict) -> list[dict]:
-    """One row per (reading, phase): the phase summary of :func:`run_scenario` from that start."""
+def start_state(name: str, spec: dict, gamma: float, p: Parameters) -> np.ndarray:
+    """The start state theta_D, s, ... of reading ``name`` (``analysis.start_vector.readings.<name>``)."""
+    key = f"analysis.start_vector.readings.{name}"
+    state = spec["state"]
+    if state == "operating":
+        return operating_point(gamma, p).x.copy()
+    if isinstance(state, str) or len(state) != 9:
+        raise ValueError(f"{key}.state: {state!r} must be 'operating' or a list of 9 numbers (the states)")
+    angle = spec.get("angle", "deviation")
+    if angle not in ANGLES:
+        raise ValueError(f"{key}.angle: {angle!r} is not one of {', '.join(ANGLES)}")
+    x = np.array(state, float)
+    if angle == "absolute":
+        x[0] -= p.theta_0
+    return x
+
+
+def start_outcomes(p: Parameters, solver, sc: ScenarioSettings, sv: dict) -> list[dict]:
+    """One row per (start reading, mu_0 reading, phase): the phase summary of :func:`scenario`.
+
+    A vector start runs the scenario's phases with ``sv["method"]``; the operating start runs the
+    operating-start durations, method and output step (``analysis.transients.operating_start``),
+    as the transients stage's own run from the operating equilibrium. ``n_equilibria`` counts the
+    equilibria at the phase's (U, mu_0): none means the balance has no solution there.
+    """
+    cl = {"window": sc.classify.window, "osc_tol": sc.classify.osc_tol, "eq_tol": sc.classify.eq_tol}
     rows = []
-    for name, state in config["analysis"]["start_vector"]["readings"].items():
-        if len(state) != 9:
-            raise ValueError(f"analysis.start_vector.readings.{name}: {state!r} must have 9 entries (the states)")
-        cfg = apply_overrides(config, {"analysis.transients.initial_state": [float(v) for v in state]})
-        _, summary = run_scenario(cfg, "paper")
-        rows += [{"reading": name, "start": " ".join(f"{v:g}" for v in state)} | r for r in summary]
+    for name, spec in sv["readings"].items():
+        x0 = start_state(name, spec, sc.phases[0][1], p)
+        if spec["state"] == "operating":
+            phases = [(lab, g, d) for (lab, g, _), d in zip(sc.phases, sc.operating_durations, strict=True)]
+            method, dt_out = sc.operating_method, sc.operating_dt_out
+        else:
+            phases, method, dt_out = list(sc.phases), sv["method"], sc.dt_out
+        for mu_0_phase in sv["mu_0_phases"]:
+            reading("mu_0_phase").check(mu_0_phase)
+            _, summary = scenario(p, x0, phases, method, sc.rtol, solver.state_scale, dt_out, cl, solver,
+                                  mu_0_phase=mu_0_phase)  # fmt: skip
+            start = " ".join(f"{v:.6g}" for v in x0)
+            rows += [{"reading": name, "mu_0_phase": mu_0_phase, "start": start} | r
+                     | {"n_equilibria": len(equilibria_at_mu_0(r["gamma"], r["mu_0"], p))} for r in summary]  # fmt: skip
     return rows
+
+
+def basin_map(p: Parameters, scale, sc: ScenarioSettings, basin: dict, threads: int = 1) -> pd.DataFrame:
+    """Where phase A goes from each start (theta_D, s, 0, ..., 0) of the grid ``basin`` (``theta_D``, ``s``).
+
+    Each run is phase A (the scenario's first gamma and duration, mu_0 from the balance) by the
+    compiled DOPRI5 at the scenario's rtol; the classification reads the last 4 s (and the 4 s
+    500 s before) as the hidden search does. One row per start: theta_D0, s0, settled, theta_end,
+    equilibrium_theta, operating, distance, ptp_s, pole_slips (net whole turns of theta_D between
+    the start and the equilibrium reached), status.
+    """
+    _, gamma, duration = sc.phases[0]
+    op = operating_point(gamma, p)
+    th = gamma_grid(basin["theta_D"])
+    ss = gamma_grid(basin["s"])
+    if ss.min() <= -1.0:
+        raise ValueError(f"analysis.start_vector.basin.s: start {ss.min()!r} must be > -1 (1 + s is the speed)")
+    TH, SS = np.meshgrid(th, ss, indexing="ij")
+    X0 = np.zeros((TH.size, 9))
+    X0[:, 0], X0[:, 1] = TH.ravel(), SS.ravel()
+    eqs = equilibria(gamma, p)
+    S = np.asarray(scale, float)
+    runs = run_to_answer(
+        X0, duration, op.U, op.mu_0, pack(p), sc.rtol, sc.rtol * S, [[(e["x"], e["max_re"]) for e in eqs]] * len(X0),
+        S, p.theta_0, sc.classify.osc_tol, sc.classify.eq_tol, events=None, threads=threads,
+    )  # fmt: skip
+    rows = []
+    for x0, run in zip(X0, runs, strict=True):
+        end = classify_end(run["X"], gamma, p, S, WINDOW_SAMPLES, sc.classify.osc_tol, sc.classify.eq_tol, eqs)
+        slips = np.nan
+        if end["settled"] == "equilibrium":
+            eq = min(eqs, key=lambda e: abs(e["theta"] - end["equilibrium_theta"]))
+            slips = int(round((run["X"][-1, 0] - eq["theta_D"]) / (2 * np.pi)))
+        rows.append({"gamma": gamma, "theta_D0": x0[0], "s0": x0[1], "settled": end["settled"],
+                     "theta_end": end["theta_end"], "equilibrium_theta": end["equilibrium_theta"],
+                     "operating": bool(end["operating"]), "distance": end["distance"], "ptp_s": end["ptp_s"],
+                     "pole_slips": slips, "status": run["reason"]})  # fmt: skip
+    return pd.DataFrame(rows)

@@ -25,12 +25,13 @@ from scipy.integrate import solve_ivp
 
 from hpu.analysis.cycles import Solver, newton_orbit, orbit_at_gamma
 from hpu.analysis.ensemble import integrate_batch
-from hpu.analysis.equilibria import find_equilibria
+from hpu.analysis.equilibria import find_equilibria, theta_roots
 from hpu.analysis.integrator import integrate
-from hpu.analysis.operating import operating_point
+from hpu.analysis.operating import operating_point, refine, sorted_eigenvalues
 from hpu.analysis.sweeps import chunk_indices, gamma_grid
-from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs
+from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
 from hpu.model.params import Parameters
+from hpu.model.readings import reading as _reading
 
 METHODS = ("lsoda", "radau", "bdf", "dopri5")
 #: an oscillation whose peak-to-peak shrinks by more than this factor from one window to
@@ -91,13 +92,36 @@ def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
     return sorted(rows, key=lambda r: r["theta"])
 
 
-def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int, osc_tol: float, eq_tol: float) -> dict:
+def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters) -> list[dict]:
+    """All equilibria at U = gamma U_nom for a given set point ``mu_0`` (not the balance's), as :func:`equilibria`.
+
+    The roots of the balance M_G(U, theta) = M_T(mu_0) (:func:`hpu.analysis.equilibria.theta_roots`),
+    refined by Newton; ``operating`` marks the locally stable one nearest the operating angle at
+    ``gamma`` (the scenario's reading ``model.reading.mu_0_phase: kept``).
+    """
+    op, P = operating_point(gamma, p), pack(p)
+    rows = []
+    for theta in theta_roots(op.U, mu_0, p):
+        x, _, _ = refine(steady_state(op.U, theta - p.theta_0, mu_0, p), op.U, mu_0, P)
+        max_re = float(np.max(sorted_eigenvalues(jacobian(x, op.U, mu_0, P)).real))
+        rows.append({"theta": float(np.mod(p.theta_0 + x[0], 2 * np.pi)), "theta_D": float(x[0]), "x": x,
+                     "max_re": max_re, "operating": False})  # fmt: skip
+    stable = [r for r in rows if r["max_re"] < 0]
+    if stable:
+        min(stable, key=lambda r: abs(np.angle(np.exp(1j * (r["theta"] - op.theta)))))["operating"] = True
+    return sorted(rows, key=lambda r: r["theta"])
+
+
+def classify_end(
+    X: np.ndarray, gamma: float, p: Parameters, scale, window: int, osc_tol: float, eq_tol: float, eqs=None
+) -> dict:
     """Where a trajectory settled, from its last ``window`` samples.
 
     An oscillation when the peak-to-peak of s over the window exceeds ``osc_tol`` and did
     not shrink by more than ``DECAY_TREND`` from the window before; else the equilibrium
     (theta mod 2 pi compared with :func:`equilibria`) within the scaled distance ``eq_tol``;
-    a "decaying oscillation" when it is still farther; else "undecided".
+    a "decaying oscillation" when it is still farther; else "undecided". ``eqs`` (rows as
+    :func:`equilibria` gives them) replaces the equilibria at ``gamma``, e.g. for another mu_0.
     """
     tail = X[-window:]
     ptp_s = float(np.ptp(tail[:, 1]))
@@ -124,7 +148,7 @@ def classify_end(X: np.ndarray, gamma: float, p: Parameters, scale, window: int,
         row["settled"] = "oscillation"
         return row
     best = None
-    for eq in equilibria(gamma, p):
+    for eq in equilibria(gamma, p) if eqs is None else eqs:
         y = x_end.copy()
         y[0] = np.mod(p.theta_0 + y[0], 2 * np.pi) - p.theta_0
         d = float(np.max(np.abs((y - eq["x"]) / np.asarray(scale))))
@@ -194,11 +218,14 @@ def scenario(
     classify: dict,
     solver=None,
     cycle_points=None,
+    mu_0_phase: str = "resolved",
 ):
     """The paper's scenario: phases (label, gamma, duration) run one after the other.
 
-    mu_0 is re-set from the balance equation at the start of each phase; the state
-    carries over. A phase that ends oscillating is checked by shooting
+    mu_0 is re-set from the balance equation at the start of each phase (``mu_0_phase``
+    "resolved", the reading ``model.reading.mu_0_phase``) or kept from the first phase ("kept";
+    the phase's end is then classified against the equilibria at that mu_0 and no cycle is
+    shot, :func:`confirm_cycle` holds mu_0 at the balance); the state carries over. A phase that ends oscillating is checked by shooting
     (:func:`confirm_cycle`); ``cycle_points(gamma)`` may supply states on computed cycles.
     Returns (DataFrame of the time series, list of per-phase summaries).
     """
@@ -210,18 +237,23 @@ def scenario(
     x = np.asarray(x0, float)
     frames, summary = [], []
     t_start = 0.0
+    kept = _reading("mu_0_phase").check(mu_0_phase) == "kept"
+    mu_0_kept = operating_point(phases[0][1], p).mu_0 if phases else np.nan
     for label, gamma, duration in phases:
         op = operating_point(gamma, p)
-        U = op.U
-        t, X, info = simulate(x, duration, U, op.mu_0, P, method, rtol, atol, dt_out)
+        U, mu_0 = op.U, (mu_0_kept if kept else op.mu_0)
+        eqs = equilibria_at_mu_0(gamma, mu_0, p) if kept else None
+        t, X, info = simulate(x, duration, U, mu_0, P, method, rtol, atol, dt_out)
         df = pd.DataFrame(X, columns=list(STATE_NAMES))
         df.insert(0, "t", t_start + t)
         df.insert(1, "phase", label)
         df.insert(2, "gamma", gamma)
-        df.insert(3, "mu_0", op.mu_0)
+        df.insert(3, "mu_0", mu_0)
         frames.append(df if not frames else df.iloc[1:])
-        end = classify_end(X, gamma, p, scale, classify["window"], classify["osc_tol"], classify["eq_tol"])
-        if end["settled"] == "oscillation":
+        end = classify_end(X, gamma, p, scale, classify["window"], classify["osc_tol"], classify["eq_tol"], eqs)
+        if end["settled"] == "oscillation" and kept:
+            end |= NO_CYCLE | {"cycle_status": "not shot (mu_0 kept from the first phase)"}
+        elif end["settled"] == "oscillation":
             cands = cycle_points(gamma) if cycle_points is not None else []
             end |= confirm_cycle(X[-1], gamma, p, P, solver, candidates=cands, ptp_end=end["ptp_s"])
         else:
@@ -231,7 +263,7 @@ def scenario(
                 "phase": label,
                 "gamma": gamma,
                 "U": U,
-                "mu_0": op.mu_0,
+                "mu_0": mu_0,
                 "t_start": t_start,
                 "t_end": t_start + duration,
                 "status": info["status"],
@@ -371,9 +403,10 @@ class ScenarioSettings:
     operating_durations: tuple[float, ...]
     operating_method: str
     operating_dt_out: float
+    mu_0_phase: str = "resolved"  # model.reading.mu_0_phase
 
     @classmethod
-    def from_config(cls, transients_cfg: dict) -> "ScenarioSettings":
+    def from_config(cls, transients_cfg: dict, mu_0_phase: str = "resolved") -> "ScenarioSettings":
         tc = transients_cfg
         os_ = tc["operating_start"]
         return cls(
@@ -386,6 +419,7 @@ class ScenarioSettings:
             operating_durations=tuple(os_["durations"]),
             operating_method=os_["method"],
             operating_dt_out=os_["dt_out"],
+            mu_0_phase=_reading("mu_0_phase").check(mu_0_phase),
         )
 
 
@@ -402,12 +436,12 @@ def run_scenario(p: Parameters, solver: Solver, sc: ScenarioSettings, start: str
     phases = list(sc.phases)
     if start == "paper":
         return scenario(p, list(sc.initial_state), phases, sc.method, sc.rtol, scale, sc.dt_out, cl, solver,
-                        cycle_points)  # fmt: skip
+                        cycle_points, sc.mu_0_phase)  # fmt: skip
     if start == "operating":
         phases = [(lab, g, d) for (lab, g, _), d in zip(phases, sc.operating_durations, strict=True)]
         x0 = operating_point(phases[0][1], p).x
         return scenario(p, x0, phases, sc.operating_method, sc.rtol, scale, sc.operating_dt_out, cl, solver,
-                        cycle_points)  # fmt: skip
+                        cycle_points, sc.mu_0_phase)  # fmt: skip
     raise ValueError(f"run_scenario: start {start!r} is not one of 'paper', 'operating'")
 
 

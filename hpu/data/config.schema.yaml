@@ -474,16 +474,69 @@ properties:
               flux: {enum: [printed, closed_form]}
               deadband: {enum: [respected, neglected]}
               derived: {enum: [published, recomputed]}
+      uncertainty:
+        description: "issue 13 item 5: the Hopf interval at the ends of the plausible ranges of the unpublished values (hpu.analysis.uncertainty)"
+        type: object
+        additionalProperties: false
+        required: [gamma_grid, xtol, values, joint]
+        properties:
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          xtol: {type: number, exclusiveMinimum: 0}
+          values:
+            type: object
+            minProperties: 1
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [keys, range, unit, source]
+              properties:
+                keys: {type: object, minProperties: 1, additionalProperties: {type: number}}
+                range: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
+                unit: {type: string}
+                source: {type: string, minLength: 1}
+          joint:
+            type: object
+            additionalProperties: false
+            required: [values, num]
+            properties:
+              values: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+              num: {type: integer, minimum: 2, maximum: 20}
       start_vector:
         description: "issue 13 item 4: readings of the scenario's start vector (hpu.analysis.start_vector)"
         type: object
         additionalProperties: false
-        required: [readings]
+        required: [readings, mu_0_phases, method, basin, basin_in_report]
         properties:
           readings:
             type: object
             minProperties: 1
-            additionalProperties: {type: array, items: {type: number}, minItems: 9, maxItems: 9}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [state]
+              properties:
+                state:
+                  oneOf:
+                    - {const: operating}
+                    - {type: array, items: {type: number}, minItems: 9, maxItems: 9}
+                angle: {enum: [deviation, absolute]}
+          mu_0_phases: {type: array, items: {enum: [resolved, kept]}, minItems: 1, uniqueItems: true}
+          basin_in_report: {type: boolean}
+          method: {enum: [lsoda, radau, bdf, dopri5]}
+          basin:
+            type: object
+            additionalProperties: false
+            required: [theta_D, s]
+            properties:
+              theta_D: &start_grid
+                type: object
+                additionalProperties: false
+                required: [start, stop, num]
+                properties:
+                  start: {type: number}
+                  stop: {type: number}
+                  num: {$ref: '#/$defs/grid_num'}
+              s: *start_grid
       codim2:
         description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
         type: object

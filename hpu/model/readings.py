@@ -79,6 +79,11 @@ READINGS: tuple[Reading, ...] = (
         "Sec. Operating modes: the balance equation (balance) and the closed form of M_G(U, theta) printed under it",
         "M_G from the steady-state currents, or the paper's printed closed form",
     ),
+    Reading(
+        "mu_0_phase", ("resolved", "kept"), "resolved",
+        "Sec. 9, the scenario A -> B -> C: the voltage steps, with nothing said of the set point mu_0",
+        "mu_0 re-solved from the balance equation at each phase's voltage, or kept from phase A (the set point unchanged)",
+    ),
 )  # fmt: skip
 
 #: the readings by name

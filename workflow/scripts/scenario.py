@@ -9,12 +9,13 @@ from hpu.analysis.transient import ScenarioSettings, run_scenario
 from hpu.io import read_table, write_csv, write_parquet
 from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters
+from hpu.model.readings import default_reading
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period", *STATE_NAMES))  # noqa: F821
 p, solver = build_parameters(config), Solver.from_config(config["analysis"]["solver"])
-settings = ScenarioSettings.from_config(config["analysis"]["transients"])
+settings = ScenarioSettings.from_config(config["analysis"]["transients"], default_reading(config)["mu_0_phase"])
 out = snakemake.output  # noqa: F821
 for start, series_out, summary_out in (("paper", out.series, out.summary), ("operating", out.series_operating, out.summary_operating)):
     series, summary = run_scenario(p, solver, settings, start, lambda g: nearest_cycle(orbits, g))

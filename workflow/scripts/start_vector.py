@@ -1,10 +1,15 @@
-"""Scenario A -> B -> C from each reading of the start vector (optional target start_vector). Thin."""
+"""Scenario A -> B -> C from each reading of the start vector and of mu_0 between the phases. Thin."""
 
 import pandas as pd
 
+from hpu.analysis.cycles import Solver
 from hpu.analysis.start_vector import start_outcomes
+from hpu.analysis.transient import ScenarioSettings
 from hpu.io import write_csv
+from hpu.model.params import build_parameters
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
-write_csv(pd.DataFrame(start_outcomes(config)), snakemake.output[0])  # noqa: F821
+p, solver = build_parameters(config), Solver.from_config(config["analysis"]["solver"])
+settings = ScenarioSettings.from_config(config["analysis"]["transients"])
+write_csv(pd.DataFrame(start_outcomes(p, solver, settings, config["analysis"]["start_vector"])), snakemake.output[0])  # noqa: F821

@@ -1,0 +1,65 @@
+"""Uncertainty of the default reading's Hopf interval over the unpublished values (issue 13 item 5).
+
+Each entry of ``analysis.uncertainty.values`` names a value the paper does not publish or states
+twice (T_c, sigma, T_q'', S_b, the rate limits rho_o/rho_c, the stroke limits, z), the config keys
+it sets (each scaled by a factor, so that one value can set rho_c = -rho_o), its plausible range
+and the source of that range. :func:`interval_at_ends` computes the Hopf interval
+[gamma_1, gamma_2] of the operating equilibrium (:func:`hpu.analysis.hopf.find_hopf_points`)
+with the value at each end of its range, the others nominal, through the same config ->
+:func:`hpu.model.params.build_parameters` chain as every stage; so a value that cannot move the
+linear interval under the default reading (z when the deadband is neglected, S_b when T_J = J
+numerically, T_q'' with the printed derived parameters, the limits that do not act at an
+equilibrium) is shown not to by computation. :func:`joint_interval` does the same on a grid of
+two values varied together (T_c and sigma).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.sweeps import gamma_grid
+from hpu.config import apply_overrides
+from hpu.model.params import build_parameters
+
+
+def hopf_interval(config: dict, overrides: dict, grid, xtol: float) -> tuple[float, float, int]:
+    """(gamma_1, gamma_2, number of Hopf points) of the config with ``overrides`` (NaN without two points)."""
+    pts = find_hopf_points(build_parameters(apply_overrides(config, overrides)), grid, xtol=xtol)
+    g = sorted(h.gamma for h in pts)
+    if len(g) < 2:
+        return float("nan"), float("nan"), len(g)
+    return float(g[0]), float(g[-1]), len(g)
+
+
+def _overrides(spec: dict, value: float) -> dict:
+    return {key: factor * value for key, factor in spec["keys"].items()}
+
+
+def interval_at_ends(config: dict) -> list[dict]:
+    """One row per (value, end): the value, the Hopf interval, and its shift from the nominal interval."""
+    unc = config["analysis"]["uncertainty"]
+    grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
+    g1_0, g2_0, _ = hopf_interval(config, {}, grid, xtol)
+    rows = []
+    for name, spec in unc["values"].items():
+        for end, value in zip(("lo", "hi"), spec["range"], strict=True):
+            g1, g2, n = hopf_interval(config, _overrides(spec, value), grid, xtol)
+            rows.append({"value": name, "end": end, "x": float(value), "unit": spec["unit"], "gamma_1": g1,
+                         "gamma_2": g2, "n_hopf": n, "d_gamma_1": g1 - g1_0, "d_gamma_2": g2 - g2_0,
+                         "gamma_1_nominal": g1_0, "gamma_2_nominal": g2_0})  # fmt: skip
+    return rows
+
+
+def joint_interval(config: dict) -> list[dict]:
+    """The Hopf interval on the grid ``analysis.uncertainty.joint`` of two values varied together."""
+    unc = config["analysis"]["uncertainty"]
+    grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
+    (a, spec_a), (b, spec_b) = ((k, unc["values"][k]) for k in unc["joint"]["values"])
+    n = int(unc["joint"]["num"])
+    rows = []
+    for va in np.linspace(*spec_a["range"], n):
+        for vb in np.linspace(*spec_b["range"], n):
+            g1, g2, m = hopf_interval(config, _overrides(spec_a, va) | _overrides(spec_b, vb), grid, xtol)
+            rows.append({a: float(va), b: float(vb), "gamma_1": g1, "gamma_2": g2, "n_hopf": m})
+    return rows

@@ -1,0 +1,35 @@
+# Issue 13 item 5: the default reading's Hopf interval at the ends of the plausible ranges of the
+# unpublished or contradictory values (analysis.uncertainty), each alone and (T_c, sigma) jointly
+# (~10 s). Table and macros in the codim-2 section.
+
+UNC = f"{RESULTS}/uncertainty"
+
+
+rule uncertainty:
+    output:
+        ends=f"{UNC}/ends.csv",
+        joint=f"{UNC}/joint.csv",
+    log:
+        f"{RESULTS}/logs/uncertainty.log",
+    params:
+        config=stage_config("uncertainty"),
+    script:
+        "../scripts/uncertainty.py"
+
+
+rule uncertainty_tex:
+    input:
+        ends=f"{UNC}/ends.csv",
+        joint=f"{UNC}/joint.csv",
+    output:
+        table=f"{TEX}/uncertainty_table.tex",
+        macros=f"{TEX}/macros_uncertainty.tex",
+    log:
+        f"{RESULTS}/logs/uncertainty_tex.log",
+    params:
+        config=view("analysis.uncertainty"),
+    script:
+        "../scripts/uncertainty_tex.py"
+
+
+REPORT_INPUTS.extend(rules.uncertainty_tex.output)
