@@ -234,9 +234,7 @@ analysis:
   uncertainty:                 # issue 13 item 5: the default reading's Hopf interval at the ends of the plausible range of each unpublished or contradictory value (the others nominal)
     gamma_grid: {start: 0.80, stop: 0.96, num: 33}   # brackets of the Hopf points (the Hopf search's grid)
     xtol: 1.0e-8
-    values:                    # keys: config entries set to factor * value
-      T_c: {keys: {parameters.governor.T_c: 1.0}, range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
-      sigma: {keys: {parameters.governor.sigma: 1.0}, range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies"}
+    values:                    # keys: config entries set to factor * value; T_c and sigma: their ranges in analysis.codim2.uncertainty (parameters.governor.T_c, .sigma)
       T_q_pp: {keys: {parameters.generator.T_q_pp: 1.0}, range: [0.12, 0.49], unit: s, source: "assumption: a factor 2 either side of GenModel.m's 0.243 s (renatyv/hydropower-model); the paper prints none"}
       S_b: {keys: {parameters.base.S_b: 1.0}, range: [640.0e+6, 711.111e+6], unit: VA, source: "GenModel.m's S_base = 640e6 against ours P_rated / cos theta_0 = 711.1e6"}
       rate_limit: {keys: {parameters.governor.rho_c: 1.0, parameters.governor.rho_o: -1.0}, range: [0.1, 1.0], unit: "1", source: "rho_c = -rho_o: 0.1 (the value under which the limiter acted on the cycles) to 1 (ours); the paper prints none"}

@@ -96,8 +96,8 @@ def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters) -> list[dict]:
     """All equilibria at U = gamma U_nom for a given set point ``mu_0`` (not the balance's), as :func:`equilibria`.
 
     The roots of the balance M_G(U, theta) = M_T(mu_0) (:func:`hpu.analysis.equilibria.theta_roots`),
-    refined by Newton; ``operating`` marks the locally stable one nearest the operating angle at
-    ``gamma`` (the scenario's reading ``model.reading.mu_0_phase: kept``).
+    refined by Newton; ``operating`` marks the one nearest the operating angle at ``gamma`` (the
+    operating branch; the scenario's reading ``model.reading.mu_0_phase: kept``).
     """
     op, P = operating_point(gamma, p), pack(p)
     rows = []
@@ -106,9 +106,8 @@ def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters) -> list[dict]:
         max_re = float(np.max(sorted_eigenvalues(jacobian(x, op.U, mu_0, P)).real))
         rows.append({"theta": float(np.mod(p.theta_0 + x[0], 2 * np.pi)), "theta_D": float(x[0]), "x": x,
                      "max_re": max_re, "operating": False})  # fmt: skip
-    stable = [r for r in rows if r["max_re"] < 0]
-    if stable:
-        min(stable, key=lambda r: abs(np.angle(np.exp(1j * (r["theta"] - op.theta)))))["operating"] = True
+    if rows:
+        min(rows, key=lambda r: abs(np.angle(np.exp(1j * (r["theta"] - op.theta)))))["operating"] = True
     return sorted(rows, key=lambda r: r["theta"])
 
 

@@ -1,6 +1,6 @@
 """Uncertainty of the default reading's Hopf interval over the unpublished values (issue 13 item 5).
 
-Each entry of ``analysis.uncertainty.values`` names a value the paper does not publish or states
+Each entry of :func:`uncertainty_values` names a value the paper does not publish or states
 twice (T_c, sigma, T_q'', S_b, the rate limits rho_o/rho_c, the stroke limits, z), the config keys
 it sets (each scaled by a factor, so that one value can set rho_c = -rho_o), its plausible range
 and the source of that range. :func:`interval_at_ends` computes the Hopf interval
@@ -32,6 +32,13 @@ def hopf_interval(config: dict, overrides: dict, grid, xtol: float) -> tuple[flo
     return float(g[0]), float(g[-1]), len(g)
 
 
+def uncertainty_values(config: dict) -> dict[str, dict]:
+    """The values varied: the governor's of ``analysis.codim2.uncertainty`` (T_c, sigma; key
+    ``parameters.governor.<name>``) and those of ``analysis.uncertainty.values``, each with keys, range, unit, source."""
+    gov = {k: {"keys": {f"parameters.governor.{k}": 1.0}} | v for k, v in config["analysis"]["codim2"]["uncertainty"].items()}
+    return gov | config["analysis"]["uncertainty"]["values"]
+
+
 def _overrides(spec: dict, value: float) -> dict:
     return {key: factor * value for key, factor in spec["keys"].items()}
 
@@ -42,7 +49,7 @@ def interval_at_ends(config: dict) -> list[dict]:
     grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
     g1_0, g2_0, _ = hopf_interval(config, {}, grid, xtol)
     rows = []
-    for name, spec in unc["values"].items():
+    for name, spec in uncertainty_values(config).items():
         for end, value in zip(("lo", "hi"), spec["range"], strict=True):
             g1, g2, n = hopf_interval(config, _overrides(spec, value), grid, xtol)
             rows.append({"value": name, "end": end, "x": float(value), "unit": spec["unit"], "gamma_1": g1,
@@ -55,7 +62,8 @@ def joint_interval(config: dict) -> list[dict]:
     """The Hopf interval on the grid ``analysis.uncertainty.joint`` of two values varied together."""
     unc = config["analysis"]["uncertainty"]
     grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
-    (a, spec_a), (b, spec_b) = ((k, unc["values"][k]) for k in unc["joint"]["values"])
+    values = uncertainty_values(config)
+    (a, spec_a), (b, spec_b) = ((k, values[k]) for k in unc["joint"]["values"])
     n = int(unc["joint"]["num"])
     rows = []
     for va in np.linspace(*spec_a["range"], n):

@@ -12,7 +12,7 @@ rule uncertainty:
     log:
         f"{RESULTS}/logs/uncertainty.log",
     params:
-        config=stage_config("uncertainty"),
+        config=stage_config("uncertainty", "codim2.uncertainty"),
     script:
         "../scripts/uncertainty.py"
 
@@ -27,7 +27,7 @@ rule uncertainty_tex:
     log:
         f"{RESULTS}/logs/uncertainty_tex.log",
     params:
-        config=view("analysis.uncertainty"),
+        config=view("analysis.uncertainty", "analysis.codim2.uncertainty"),
     script:
         "../scripts/uncertainty_tex.py"
 

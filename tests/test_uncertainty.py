@@ -1,0 +1,91 @@
+"""The uncertainty statement (issue 13 item 5) against independent computations.
+
+A range end by a direct Hopf-point computation (Brent's method on the largest real part of the
+Jacobian's eigenvalues at the operating point, not hpu.analysis.hopf), and the values that cannot
+move the default reading's linear interval checked through what they feed (T_J, the Jacobian).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.optimize import brentq
+
+from hpu.analysis.operating import operating_point
+from hpu.analysis.uncertainty import interval_at_ends, joint_interval, uncertainty_values
+from hpu.config import apply_overrides
+from hpu.model.equations import jacobian, pack
+from hpu.model.params import build_parameters
+from hpu.report.uncertainty import uncertainty_end_macros
+
+
+@pytest.fixture(scope="module")
+def ends(base_config) -> pd.DataFrame:
+    return pd.DataFrame(interval_at_ends(base_config)).set_index(["value", "end"])
+
+
+def _max_real(gamma: float, p) -> float:
+    op = operating_point(gamma, p)
+    return float(np.max(np.linalg.eigvals(jacobian(op.x, op.U, op.mu_0, pack(p))).real))
+
+
+def _direct_hopf(p, brackets) -> list[float]:
+    return [brentq(_max_real, a, b, args=(p,), xtol=1e-10) for a, b in brackets]
+
+
+def test_the_low_T_c_end_agrees_with_a_direct_hopf_computation(base_config, ends):
+    lo = base_config["analysis"]["codim2"]["uncertainty"]["T_c"]["range"][0]
+    p = build_parameters(apply_overrides(base_config, {"parameters.governor.T_c": lo}))
+    row = ends.loc[("T_c", "lo")]
+    g1, g2 = _direct_hopf(p, [(0.80, 0.85), (0.90, 0.95)])
+    assert (row["gamma_1"], row["gamma_2"]) == pytest.approx((g1, g2), abs=1e-6)
+
+
+def test_the_nominal_interval_is_the_calibrated_one(base_config, ends):
+    p = build_parameters(base_config)
+    g1, g2 = _direct_hopf(p, [(0.84, 0.87), (0.88, 0.91)])
+    row = ends.iloc[0]
+    assert (row["gamma_1_nominal"], row["gamma_2_nominal"]) == pytest.approx((g1, g2), abs=1e-6)
+
+
+def test_the_window_closes_at_the_high_T_c_end(base_config, ends):
+    """Above the fold T_c = 11.4 s (codim-2 curve) the operating equilibrium is stable over the grid."""
+    assert ends.loc[("T_c", "hi"), "n_hopf"] == 0
+    hi = base_config["analysis"]["codim2"]["uncertainty"]["T_c"]["range"][1]
+    p = build_parameters(apply_overrides(base_config, {"parameters.governor.T_c": hi}))
+    assert max(_max_real(g, p) for g in np.linspace(0.80, 0.96, 81)) < 0.0
+
+
+def test_values_the_default_reading_does_not_use_leave_the_jacobian_unchanged(base_config, ends):
+    """S_b (T_J = J numerically), z (deadband neglected), T_q'' (printed derived values) and the limits:
+    at both range ends the Jacobian at gamma = 0.88 is the nominal one bit for bit, hence zero shift."""
+    p0 = build_parameters(base_config)
+    op0 = operating_point(0.88, p0)
+    J0 = jacobian(op0.x, op0.U, op0.mu_0, pack(p0))
+    for name in ("S_b", "z", "T_q_pp", "rate_limit", "mu_max", "mu_min"):
+        spec = uncertainty_values(base_config)[name]
+        for end, value in zip(("lo", "hi"), spec["range"], strict=True):
+            p = build_parameters(apply_overrides(base_config, {k: f * value for k, f in spec["keys"].items()}))
+            op = operating_point(0.88, p)
+            assert np.array_equal(jacobian(op.x, op.U, op.mu_0, pack(p)), J0), (name, end)
+            assert ends.loc[(name, end), "d_gamma_1"] == 0.0 and ends.loc[(name, end), "d_gamma_2"] == 0.0
+
+
+def test_S_b_matters_under_the_base_power_reading(base_config):
+    """The zero shift of S_b is the reading's, not a key that never reaches the model."""
+    cfg = apply_overrides(base_config, {"model.reading.inertia": "base_power"})
+    a = build_parameters(apply_overrides(cfg, {"parameters.base.S_b": 640.0e6})).T_J
+    b = build_parameters(apply_overrides(cfg, {"parameters.base.S_b": 711.111e6})).T_J
+    assert a / b == pytest.approx(711.111 / 640.0, rel=1e-12)
+
+
+def test_joint_grid_and_macros(base_config, ends):
+    joint = pd.DataFrame(joint_interval(base_config))
+    n = base_config["analysis"]["uncertainty"]["joint"]["num"]
+    assert len(joint) == n * n
+    m = uncertainty_end_macros(ends.reset_index(), joint)
+    # the joint box contains the one-at-a-time ranges: its extremes are at least as wide
+    assert m["unc joint g1 min"] <= ends.loc[("T_c", "lo"), "gamma_1"] + 1e-12
+    assert m["unc joint g2 max"] >= ends.loc[("sigma", "hi"), "gamma_2"] - 1e-12
+    assert 0 < m["unc joint n closed"] < n * n
