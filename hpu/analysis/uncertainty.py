@@ -43,15 +43,21 @@ def _overrides(spec: dict, value: float) -> dict:
     return {key: factor * value for key, factor in spec["keys"].items()}
 
 
+def end_cases(config: dict) -> dict[str, dict]:
+    """The config overrides of every range end, named ``<value>_<lo|hi>`` (also the rule's parameter cases)."""
+    return {f"{name}_{end}": _overrides(spec, value) for name, spec in uncertainty_values(config).items()
+            for end, value in zip(("lo", "hi"), spec["range"], strict=True)}  # fmt: skip
+
+
 def interval_at_ends(config: dict) -> list[dict]:
     """One row per (value, end): the value, the Hopf interval, and its shift from the nominal interval."""
     unc = config["analysis"]["uncertainty"]
     grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
     g1_0, g2_0, _ = hopf_interval(config, {}, grid, xtol)
-    rows = []
+    rows, cases = [], end_cases(config)
     for name, spec in uncertainty_values(config).items():
         for end, value in zip(("lo", "hi"), spec["range"], strict=True):
-            g1, g2, n = hopf_interval(config, _overrides(spec, value), grid, xtol)
+            g1, g2, n = hopf_interval(config, cases[f"{name}_{end}"], grid, xtol)
             rows.append({"value": name, "end": end, "x": float(value), "unit": spec["unit"], "gamma_1": g1,
                          "gamma_2": g2, "n_hopf": n, "d_gamma_1": g1 - g1_0, "d_gamma_2": g2 - g2_0,
                          "gamma_1_nominal": g1_0, "gamma_2_nominal": g2_0})  # fmt: skip

@@ -33,10 +33,13 @@ def phase_verdict(row, published: str) -> tuple[str, str]:
     """(our outcome, "holds"/"differs") of one phase against the paper's outcome ``published``.
 
     The words of :data:`hpu.report.checks_results.OUTCOME_WORDS`; an equilibrium holds only when it
-    is the operating one (the paper: "the equilibrium state, which corresponds to operating mode").
+    is the operating one (the paper: "the equilibrium state, which corresponds to operating mode");
+    where the phase's (U, mu_0) has no equilibrium (``n_equilibria`` 0) the outcome is "no equilibrium".
     """
     word = str(row["settled"])
     outcome = OUTCOME_WORDS.get(word, word)
+    if "n_equilibria" in row and int(row["n_equilibria"]) == 0:  # the rotor runs asynchronously, no cycle
+        outcome = "no equilibrium"
     if outcome == "equilibrium" and str(row["operating"]) != "True":
         outcome = "other equilibrium"
     return outcome, ("holds" if outcome == published else "differs")
@@ -125,15 +128,17 @@ def basin_figure(basin: pd.DataFrame, starts: dict[str, tuple[float, float]]):
     cmap = ListedColormap(["#9ecae1", "#fdae6b", "#d9d9d9"])
     ax.pcolormesh(np.degrees(th), ss, grid.loc[ss, th].to_numpy(), cmap=cmap, vmin=-0.5, vmax=2.5, shading="nearest",
                   rasterized=True)  # fmt: skip
-    for name, (t0, s0) in starts.items():
+    for k, (name, (t0, s0)) in enumerate(sorted(starts.items(), key=lambda kv: kv[1])):
         ax.plot(math.degrees(t0), s0, marker="o", ms=5, mfc="k", mec="w", ls="none")
-        ax.annotate(START_WORDS.get(name, name), (math.degrees(t0), s0), xytext=(4, 4), textcoords="offset points")
+        dx, ha = (-6, "right") if k % 2 == 0 else (6, "left")  # neighbouring starts labelled on opposite sides
+        ax.annotate(START_WORDS.get(name, name), (math.degrees(t0), s0), xytext=(dx, -10), textcoords="offset points",
+                    ha=ha, bbox={"boxstyle": "round,pad=0.15", "fc": "w", "ec": "none", "alpha": 0.8})  # fmt: skip
     from matplotlib.patches import Patch
 
-    handles = [Patch(color=cmap(i), label=lab) for i, lab in
-               enumerate([r"settles at $\theta_0$", r"settles at the other stable equilibrium ($\approx\theta_0+\pi$)",
-                          "not settled in phase A"])]  # fmt: skip
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, frameon=False)
+    labels = [r"settles at $\theta_0$", r"settles at the other stable equilibrium ($\approx\theta_0+\pi$)",
+              "not settled in phase A"]  # fmt: skip
+    handles = [Patch(color=cmap(i), label=labels[i]) for i in range(3) if np.any(code == i)]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=len(handles), frameon=False)
     ax.set_xlabel(r"start $\theta_\Delta$ [deg]")
     ax.set_ylabel(r"start $s$")
     return fig

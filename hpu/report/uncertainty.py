@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hpu.report.tex import num, tabular
+from hpu.report.tex import fmt, num, tabular
 
 #: how the table names each value (LaTeX)
 VALUE_WORDS = {"T_c": r"$T_c$", "sigma": r"$\sigma$", "T_q_pp": r"$T_q''$", "S_b": r"$S_b$",
@@ -25,7 +25,7 @@ def uncertainty_table(ends: pd.DataFrame, sources: dict[str, str]) -> str:
         lo, hi = g[g["end"] == "lo"].iloc[0], g[g["end"] == "hi"].iloc[0]
         shift = np.nanmax(np.abs(g[["d_gamma_1", "d_gamma_2"]].to_numpy())) if g["n_hopf"].min() >= 2 else np.nan
         rows.append({"value": VALUE_WORDS.get(name, name.replace("_", r"\_")),
-                     "range": f"$[{num(lo['x'], 3)}, {num(hi['x'], 3)}]$ {lo['unit']}",
+                     "range": f"$[{fmt(lo['x'], 3)}, {fmt(hi['x'], 3)}]$" + ("" if lo["unit"] == "1" else f" {lo['unit']}"),
                      "at_lo": _interval(lo["gamma_1"], lo["gamma_2"]), "at_hi": _interval(hi["gamma_1"], hi["gamma_2"]),
                      "shift": "window closes" if np.isnan(shift) else f"${num(shift, 2)}$",
                      "source": sources[name]})  # fmt: skip

@@ -2,6 +2,8 @@
 # unpublished or contradictory values (analysis.uncertainty), each alone and (T_c, sigma) jointly
 # (~10 s). Table and macros in the codim-2 section.
 
+from hpu.analysis.uncertainty import end_cases
+
 UNC = f"{RESULTS}/uncertainty"
 
 
@@ -12,7 +14,9 @@ rule uncertainty:
     log:
         f"{RESULTS}/logs/uncertainty.log",
     params:
-        config=stage_config("uncertainty", "codim2.uncertainty"),
+        config=view("analysis.uncertainty", "analysis.codim2.uncertainty", "model"),
+        # the Parameters of every range end (the joint T_c x sigma grid varies only what the active ones hold)
+        parameters=built_cases(end_cases(config)),
     script:
         "../scripts/uncertainty.py"
 

@@ -2,7 +2,7 @@
 
 from hpu.analysis.uncertainty import uncertainty_values
 from hpu.io import read_table, write_text
-from hpu.report.tex import escape, macros
+from hpu.report.tex import macros
 from hpu.report.uncertainty import uncertainty_end_macros, uncertainty_table
 from hpu.workflow import script_config
 
@@ -10,6 +10,6 @@ config = script_config(snakemake)  # noqa: F821 (injected by Snakemake)
 inp, out = snakemake.input, snakemake.output  # noqa: F821
 ends = read_table(inp.ends, ("value", "end", "x", "unit", "gamma_1", "gamma_2", "n_hopf", "d_gamma_1", "d_gamma_2"))
 joint = read_table(inp.joint, ("gamma_1", "gamma_2", "n_hopf"))
-sources = {k: escape(v["source"]) for k, v in uncertainty_values(config).items()}
+sources = {k: v["source"] for k, v in uncertainty_values(config).items()}
 write_text(uncertainty_table(ends, sources), out.table)
 write_text(macros(uncertainty_end_macros(ends, joint)), out.macros)
