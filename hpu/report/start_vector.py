@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.checks_results import OUTCOME_WORDS
-from hpu.report.tex import tabular
+from hpu.report.tex import count_word, fmt, tabular
 
 #: the manifest's claims of the scenario, one per phase
 SCENARIO_CLAIMS = {"A": "scenario_A", "B": "scenario_B", "C": "scenario_C"}
@@ -83,10 +83,13 @@ def start_macros(df: pd.DataFrame, audit: pd.DataFrame) -> dict[str, object]:
         m[f"{tag} theta deg"] = math.degrees(float(r.theta_end)) if pd.notna(r.theta_end) else float("nan")
         m[f"{tag} mu0"] = float(r.mu_0)
         m[f"{tag} n eq"] = int(r.n_equilibria)
-    m["sv n readings"] = int(audit["reading"].nunique())
+    n = int(audit["reading"].nunique())
+    m["sv n readings"] = n
+    m["sv n readings words"] = count_word(n)
     for mu in ("resolved", "kept"):
-        a = audit[audit["mu_0_phase"] == mu]
-        m[f"sv n holds {mu}"] = int(a["holds"].sum())
+        k = int(audit[audit["mu_0_phase"] == mu]["holds"].sum())
+        m[f"sv n holds {mu}"] = k
+        m[f"sv holds {mu} text"] = f"{'none' if k == 0 else count_word(k)} of the {count_word(n)} starts"
     return m
 
 
@@ -96,7 +99,10 @@ def basin_macros(basin: pd.DataFrame) -> dict[str, object]:
     eq = basin["settled"] == "equilibrium"
     op = eq & (basin["operating"].astype(str) == "True")
     slips = basin.loc[eq, "pole_slips"].abs()
+    unsettled = 100.0 * (~eq).sum() / n
     return {
+        "svb unsettled text": "every start has settled by the end of phase A" if unsettled == 0
+        else f"{fmt(unsettled, 3)} % have not settled by the end of phase A",
         "svb n": n,
         "svb n theta": int(basin["theta_D0"].nunique()),
         "svb n s": int(basin["s0"].nunique()),
