@@ -111,3 +111,22 @@ def test_the_per_reading_audit_counts_only_the_operating_equilibrium():
     assert not audit.loc["printed", "holds"]
     assert list(audit.loc["s_zero", ["A", "B", "C"]]) == ["equilibrium", "cycle", "equilibrium"]
     assert audit.loc["s_zero", "holds"]
+
+
+def test_basin_figure_is_legible_at_its_printed_width(tmp_path):
+    """Drawn from a small table, no font of the basin figure is below the report's minimum at full width."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from test_figure_style import MIN_PRINTED_PT, includes, printed_min_pt
+
+    from hpu.report.plots import save_figure
+    from hpu.report.start_vector import basin_figure
+
+    th, ss = np.meshgrid(np.linspace(-3.1, 3.1, 7), np.linspace(-0.5, 1.5, 5), indexing="ij")
+    basin = pd.DataFrame({"theta_D0": th.ravel(), "s0": ss.ravel(), "settled": "equilibrium",
+                          "operating": (th.ravel() + ss.ravel()) < 0.5})  # fmt: skip
+    pdf = tmp_path / "start_vector_basin.pdf"
+    save_figure(basin_figure(basin, {"printed": (0.0, 1.0), "s_zero": (0.0, 0.0)}), pdf, tmp_path / "b.png")
+    assert printed_min_pt(pdf, includes()["start_vector_basin"]) >= MIN_PRINTED_PT - 1e-6
