@@ -83,6 +83,11 @@ def basin_map(p: Parameters, scale, sc: ScenarioSettings, basin: dict, threads: 
     500 s before) as the hidden search does. One row per start: theta_D0, s0, settled, theta_end,
     equilibrium_theta, operating, distance, ptp_s, pole_slips (net whole turns of theta_D between
     the start and the equilibrium reached), status.
+
+    Each run lasts the whole phase: the event termination of :func:`run_to_answer` could stop a
+    run no earlier than one check after its 500 s window gap, i.e. at phase A's 600 s end anyway.
+    Checked once on a 21 x 11 subgrid: rtol 1e-8 and 1e-10 give the same class and pole slips in
+    every cell; two cells against SciPy's LSODA in tests/test_start_vector.py.
     """
     _, gamma, duration = sc.phases[0]
     op = operating_point(gamma, p)
