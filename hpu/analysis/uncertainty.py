@@ -39,13 +39,13 @@ def uncertainty_values(config: dict) -> dict[str, dict]:
     return gov | config["analysis"]["uncertainty"]["values"]
 
 
-def _overrides(spec: dict, value: float) -> dict:
+def _end_overrides(spec: dict, value: float) -> dict:
     return {key: factor * value for key, factor in spec["keys"].items()}
 
 
 def end_cases(config: dict) -> dict[str, dict]:
     """The config overrides of every range end, named ``<value>_<lo|hi>`` (also the rule's parameter cases)."""
-    return {f"{name}_{end}": _overrides(spec, value) for name, spec in uncertainty_values(config).items()
+    return {f"{name}_{end}": _end_overrides(spec, value) for name, spec in uncertainty_values(config).items()
             for end, value in zip(("lo", "hi"), spec["range"], strict=True)}  # fmt: skip
 
 
@@ -74,6 +74,6 @@ def joint_interval(config: dict) -> list[dict]:
     rows = []
     for va in np.linspace(*spec_a["range"], n):
         for vb in np.linspace(*spec_b["range"], n):
-            g1, g2, m = hopf_interval(config, _overrides(spec_a, va) | _overrides(spec_b, vb), grid, xtol)
+            g1, g2, m = hopf_interval(config, _end_overrides(spec_a, va) | _end_overrides(spec_b, vb), grid, xtol)
             rows.append({a: float(va), b: float(vb), "gamma_1": g1, "gamma_2": g2, "n_hopf": m})
     return rows

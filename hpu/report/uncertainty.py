@@ -14,7 +14,7 @@ VALUE_WORDS = {"T_c": r"$T_c$", "sigma": r"$\sigma$", "T_q_pp": r"$T_q''$", "S_b
                "z": r"$z$"}  # fmt: skip
 
 
-def _interval(g1: float, g2: float) -> str:
+def _interval_cell(g1: float, g2: float) -> str:
     return "no window" if not (np.isfinite(g1) and np.isfinite(g2)) else f"$[{num(g1, 4)}, {num(g2, 4)}]$"
 
 
@@ -26,7 +26,7 @@ def uncertainty_table(ends: pd.DataFrame, sources: dict[str, str]) -> str:
         shift = np.nanmax(np.abs(g[["d_gamma_1", "d_gamma_2"]].to_numpy())) if g["n_hopf"].min() >= 2 else np.nan
         rows.append({"value": VALUE_WORDS.get(name, name.replace("_", r"\_")),
                      "range": f"$[{fmt(lo['x'], 3)}, {fmt(hi['x'], 3)}]$" + ("" if lo["unit"] == "1" else f" {lo['unit']}"),
-                     "at_lo": _interval(lo["gamma_1"], lo["gamma_2"]), "at_hi": _interval(hi["gamma_1"], hi["gamma_2"]),
+                     "at_lo": _interval_cell(lo["gamma_1"], lo["gamma_2"]), "at_hi": _interval_cell(hi["gamma_1"], hi["gamma_2"]),
                      "shift": "window closes" if np.isnan(shift) else f"${num(shift, 2)}$",
                      "source": sources[name]})  # fmt: skip
     cols = {"value": "value", "range": "range", "at_lo": r"$[\gamma_1,\gamma_2]$ at low end",
