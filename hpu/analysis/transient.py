@@ -224,8 +224,9 @@ def scenario(
     mu_0 is re-set from the balance equation at the start of each phase (``mu_0_phase``
     "resolved", the reading ``model.reading.mu_0_phase``) or kept from the first phase ("kept";
     the phase's end is then classified against the equilibria at that mu_0 and no cycle is
-    shot, :func:`confirm_cycle` holds mu_0 at the balance); the state carries over. A phase that ends oscillating is checked by shooting
-    (:func:`confirm_cycle`); ``cycle_points(gamma)`` may supply states on computed cycles.
+    shot, as :func:`confirm_cycle` holds mu_0 at the balance); the state carries over. A phase
+    that ends oscillating is checked by shooting (:func:`confirm_cycle`); ``cycle_points(gamma)``
+    may supply states on computed cycles.
     Returns (DataFrame of the time series, list of per-phase summaries).
     """
     import pandas as pd
