@@ -89,3 +89,9 @@ def test_joint_grid_and_macros(base_config, ends):
     assert m["unc joint g1 min"] <= ends.loc[("T_c", "lo"), "gamma_1"] + 1e-12
     assert m["unc joint g2 max"] >= ends.loc[("sigma", "hi"), "gamma_2"] - 1e-12
     assert 0 < m["unc joint n closed"] < n * n
+
+
+def test_an_unknown_joint_value_is_named(config):
+    config["analysis"]["uncertainty"]["joint"]["values"] = ["T_c", "tau"]
+    with pytest.raises(ValueError, match=r"analysis\.uncertainty\.joint\.values: 'tau'"):
+        joint_interval(config)

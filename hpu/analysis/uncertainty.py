@@ -69,6 +69,9 @@ def joint_interval(config: dict) -> list[dict]:
     unc = config["analysis"]["uncertainty"]
     grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
     values = uncertainty_values(config)
+    for k in unc["joint"]["values"]:
+        if k not in values:
+            raise ValueError(f"analysis.uncertainty.joint.values: {k!r} is not one of {', '.join(values)}")
     (a, spec_a), (b, spec_b) = ((k, values[k]) for k in unc["joint"]["values"])
     n = int(unc["joint"]["num"])
     rows = []
