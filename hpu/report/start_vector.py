@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.report.checks_results import OUTCOME_WORDS
-from hpu.report.tex import count_word, fmt, tabular
+from hpu.report.tex import count_noun, count_word, fmt, tabular
 
 #: the manifest's claims of the scenario, one per phase
 SCENARIO_CLAIMS = {"A": "scenario_A", "B": "scenario_B", "C": "scenario_C"}
@@ -83,6 +83,7 @@ def start_macros(df: pd.DataFrame, audit: pd.DataFrame) -> dict[str, object]:
         m[f"{tag} theta deg"] = math.degrees(float(r.theta_end)) if pd.notna(r.theta_end) else float("nan")
         m[f"{tag} mu0"] = float(r.mu_0)
         m[f"{tag} n eq"] = int(r.n_equilibria)
+        m[f"{tag} n eq phrase"] = count_noun(int(r.n_equilibria), "solution", "solutions")
     n = int(audit["reading"].nunique())
     m["sv n readings"] = n
     m["sv n readings words"] = count_word(n)
