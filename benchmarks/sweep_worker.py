@@ -85,26 +85,17 @@ def map2d(config, threads: int, n_rows: int) -> dict:
     from hpu.analysis.cycles import Solver
     from hpu.model.params import build_parameters
 
-    an = config["analysis"]
     p = build_parameters(config)
-    spec = config["analysis"]["map2d"]
-    gammas, T_cs = m.grid(spec)
+    gammas, T_cs = m.grid(config["analysis"]["map2d"])
     first = (len(T_cs) - n_rows) // 2
     idx = np.arange(len(T_cs)) if n_rows == 0 else np.arange(first, first + n_rows)
-    legacy = "config" in inspect.signature(m.map_row).parameters  # before the typed settings
-    if not legacy:
-        from hpu.analysis.cycle_branch import Continuation
-        from hpu.analysis.cycles import Solver
-
-        solver = Solver.from_config(config["analysis"]["solver"])
-        cont = Continuation.from_config(config["analysis"]["cycles"])
+    solver = Solver.from_config(config["analysis"]["solver"])
+    cont = Continuation.from_config(config["analysis"]["cycles"])
     t0 = time.perf_counter()
-    rows = []
-    if hasattr(m, "map_rows"):
+    if hasattr(m, "map_rows"):  # warm-started rows (this tree)
         rows = m.map_rows(p, T_cs[idx], gammas, solver, cont)
-    else:
-        for i in idx:
-            rows += m.map_row(config, p, T_cs[i], gammas) if legacy else m.map_row(p, T_cs[i], gammas, solver, cont)
+    else:  # each row alone (main before the warm start, 632877c)
+        rows = [r for i in idx for r in m.map_row(p, T_cs[i], gammas, solver, cont)]
     amp = np.array([r["amplitude_s"] for r in rows], float)
     return {"seconds": time.perf_counter() - t0, "rows": int(len(idx)), "sum_amplitude": float(np.nansum(amp)),
             "classes": [[r["stable"], r["status"]] for r in rows]}  # fmt: skip
