@@ -28,6 +28,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/auto07p.smk"
 include: "workflow/rules/andes.smk"
 include: "workflow/rules/map2d.smk"
+include: "workflow/rules/deadband.smk"
 include: "workflow/rules/report.smk"
 
 

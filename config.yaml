@@ -230,6 +230,27 @@ analysis:
     uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
       T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
       sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}
+  deadband:                    # issue 13 item 3: the deadband cycle family, bistability, unstable manifolds, basin (hpu.analysis.deadband); optional target `snakemake --cores 2 deadband`
+    in_report: auto            # true: the report depends on the deadband results; false: its section says they were not built; auto: included when results/deadband/ holds them
+    gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # where the family, the equilibrium and the manifold runs are reported
+    rtol: 1.0e-12              # shooting tolerance of the deadband cycles: at the shared 1e-10 the residual's floor across |s| = z/2 lies above newton_tol (floor.csv)
+    start_gamma: 0.88          # the first deadband cycle: shooting from the nearest neglected-deadband cycle (results/cycles/orbits.parquet)
+    ds: 0.1                    # arclength step of hpu.analysis.cycles.continue_branch (scaled unknowns)
+    weight_gamma: 0.01
+    max_points: 400            # enough for one turn round the closed family (about 200 points)
+    floor_gammas: [0.865, 0.88, 0.89]   # shooting at the shared and at the deadband rtol (what stops the cycles stage's continuation)
+    offsets: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]   # scaled offsets along the saddles' unstable eigenvectors; fate converged when equal at the two smallest
+    t_end: 6000.0              # s, longest manifold run (event termination, analysis.cycles.hidden.events)
+    run_rtol: 1.0e-8           # DOPRI5 tolerance of the manifold and basin runs
+    basin:
+      gamma: 0.88              # inside the bistability interval
+      n_s: 100
+      n_theta_D: 100
+      s_range: [-0.15, 0.15]   # s_0 (the cycle's s spans about +-0.12)
+      theta_D_range: [-1.0, 1.0]   # rad, theta_D0 (the saddle nearest theta_0 sits at theta_D ~ 0.72)
+      t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
+      rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
+      manifold_t: 40.0         # s of each unstable-manifold curve drawn on the map
   start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
     readings:
       printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes

@@ -474,6 +474,36 @@ properties:
               flux: {enum: [printed, closed_form]}
               deadband: {enum: [respected, neglected]}
               derived: {enum: [published, recomputed]}
+      deadband:
+        description: "issue 13 item 3: the deadband system (hpu.analysis.deadband, hpu.analysis.deadband_basin)"
+        type: object
+        additionalProperties: false
+        required: [in_report, gamma_grid, rtol, start_gamma, ds, weight_gamma, max_points, floor_gammas, offsets, t_end, run_rtol, basin]
+        properties:
+          in_report: {enum: [true, false, auto]}
+          gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-6}
+          start_gamma: {$ref: '#/$defs/gamma'}
+          ds: {type: number, exclusiveMinimum: 0, maximum: 10}
+          weight_gamma: {type: number, exclusiveMinimum: 0, maximum: 100}
+          max_points: {type: integer, minimum: 3, maximum: 100000}
+          floor_gammas: {$ref: '#/$defs/gamma_list'}
+          offsets: {type: array, minItems: 2, maxItems: 20, items: {type: number, exclusiveMinimum: 0, maximum: 1}}
+          t_end: {type: number, minimum: 600, maximum: 1.0e+6}
+          run_rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-4}
+          basin:
+            type: object
+            additionalProperties: false
+            required: [gamma, n_s, n_theta_D, s_range, theta_D_range, t_end, rtol, manifold_t]
+            properties:
+              gamma: {$ref: '#/$defs/gamma'}
+              n_s: {type: integer, minimum: 2, maximum: 2000}
+              n_theta_D: {type: integer, minimum: 2, maximum: 2000}
+              s_range: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -1, maximum: 1}}
+              theta_D_range: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -10, maximum: 10}}
+              t_end: {type: number, minimum: 600, maximum: 1.0e+6}
+              rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-4}
+              manifold_t: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
       start_vector:
         description: "issue 13 item 4: readings of the scenario's start vector (hpu.analysis.start_vector)"
         type: object

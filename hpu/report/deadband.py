@@ -1,0 +1,166 @@
+"""Report pieces of the deadband study (functions of results/deadband/*.csv and results/cycles/amplitude.csv).
+
+:func:`deadband_macros` (the numbers of paper/sections/deadband.tex), :func:`fates_table` (the
+unstable-manifold fates per offset), :func:`family_figure` and :func:`basin_figure`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
+from hpu.report.tex import count_word, tabular
+
+
+def _fold(folds: pd.DataFrame, side: str) -> pd.Series | None:
+    f = folds[folds["side"] == side] if len(folds) else folds
+    return f.iloc[0] if len(f) else None
+
+
+def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude) -> dict[str, object]:
+    """The numbers of the deadband section."""
+    nan = float("nan")
+    m: dict[str, object] = {}
+    ok = family[family["status"] == "ok"]
+    for side, tag in (("min", "lo"), ("max", "hi")):
+        f = _fold(folds, side)
+        m[f"db fold {tag} gamma"] = float(f["gamma"]) if f is not None else nan
+        m[f"db fold {tag} amp s"] = float(f["amplitude_s"]) if f is not None else nan
+    m["db bistable lo"] = float(folds["bistable_lo"].iloc[0]) if len(folds) else nan
+    m["db bistable hi"] = float(folds["bistable_hi"].iloc[0]) if len(folds) else nan
+    m["db n family"] = int(len(ok))
+    m["db n family failed"] = int(len(family) - len(ok))
+    st, un = ok[ok["branch"] == "stable"], ok[ok["branch"] == "unstable"]
+    m["db max amp s"] = float(st["amplitude_s"].max()) if len(st) else nan
+    m["db min amp unstable"] = float(un["amplitude_s"].min()) if len(un) else nan
+    m["db min grazing"] = float(ok["grazing_margin"].min()) if len(ok) else nan
+    m["db max residual"] = float(ok["residual"].max()) if len(ok) else nan
+    m["db max floquet stable"] = float(st["max_abs_floquet"].max()) if len(st) else nan
+    m["db min floquet unstable"] = float(un["max_abs_floquet"].min()) if len(un) else nan
+    gq = grid[grid["status"] == "ok"]
+    m["db n grid"] = int(grid["gamma"].nunique())
+    m["db grid lo"], m["db grid hi"] = float(grid["gamma"].min()), float(grid["gamma"].max())
+    m["db n eq unstable"] = int((~grid.drop_duplicates("gamma")["eq_stable"].astype(bool)).sum())
+    m["db n grid stable cycle"] = int(gq[gq["branch"] == "stable"]["gamma"].nunique())
+    m["db n grid failed"] = int((grid["status"] != "ok").sum())
+    # the cycles stage's continuation with the deadband (shared rtol), and the floor table
+    r = amplitude[(amplitude["deadband"] == "respected") & (amplitude["method"] == "continuation")]
+    r_ok = r[r["status"] == "ok"]
+    m["db cycles stage lo"] = float(r_ok["gamma"].min()) if len(r_ok) else nan
+    m["db cycles stage hi"] = float(r_ok["gamma"].max()) if len(r_ok) else nan
+    m["db cycles stage n failed"] = int((r["status"] != "ok").sum())
+    shared, own = floor[floor["solver"] == "shared"], floor[floor["solver"] == "deadband"]
+    m["db floor shared max"] = float(shared["residual"].max()) if len(shared) else nan
+    m["db floor own max"] = float(own["residual"].max()) if len(own) else nan
+    m["db floor shared rtol"] = float(shared["rtol"].iloc[0]) if len(shared) else nan
+    m["db floor own rtol"] = float(own["rtol"].iloc[0]) if len(own) else nan
+    m["db newton tol"] = float(floor["newton_tol"].iloc[0]) if len(floor) else nan
+    # offsets and classes
+    m["db n manifold starts"] = int(len(fates))
+    m["db n converged"] = int(fates["converged"].astype(bool).sum()) if len(fates) else 0
+    m["db n not converged"] = m["db n manifold starts"] - m["db n converged"]
+    changed = fates[[c for c in fates.columns if c.startswith("fate_")]].nunique(axis=1) > 1 if len(fates) else []
+    m["db n fate changes"] = int(np.sum(changed))
+    for label, key in (("self-excited", "self"), ("hidden", "hidden"), ("no stable cycle", "none")):
+        m[f"db n class {key}"] = int((classes["class"] == label).sum()) if len(classes) else 0
+    m["db n class self word"] = count_word(m["db n class self"])
+    m["db n class hidden word"] = count_word(m["db n class hidden"])
+    offs = sorted((float(c[5:]) for c in fates.columns if c.startswith("fate_")), reverse=True) if len(fates) else []
+    m["db offsets"] = "$" + ", ".join(_power(o) for o in offs) + "$" if offs else "none"
+    m["db offsets small"] = "$" + " and ".join(_power(o) for o in offs[-2:]) + "$" if offs else "none"
+    # basin
+    m["db basin n"] = int(len(basin))
+    for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("t_end", "undecided")):
+        m[f"db basin frac {key}"] = float((basin["attractor"] == label).mean()) if len(basin) else nan
+    other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "t_end"]) if len(basin) else []
+    m["db basin frac other"] = float(np.mean(other)) if len(basin) else nan
+    return m
+
+
+def _power(x: float) -> str:
+    """``10^{k}`` for an exact power of ten, else the number."""
+    k = int(round(np.log10(x)))
+    return f"10^{{{k}}}" if abs(x - 10.0**k) <= 1e-9 * x else f"{x:g}"
+
+
+def fates_table(fates: pd.DataFrame, classes: pd.DataFrame, offsets) -> str:
+    """Per gamma: how many saddle-manifold starts reach the stable cycle at each offset, convergence, class."""
+    rows = []
+    cols = [f"fate_{o:g}" for o in sorted(offsets, reverse=True)]
+    for g, grp in fates.groupby("gamma", sort=True):
+        n = len(grp)
+        row = {"gamma": g}
+        for c in cols:
+            row[c] = f"{int((grp[c] == 'cycle').sum())}/{n}"
+        row["converged"] = f"{int(grp['converged'].astype(bool).sum())}/{n}"
+        cl = classes[classes["gamma"] == g]
+        row["class"] = str(cl["class"].iloc[0]) if len(cl) else ""
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    head = {"gamma": r"$\gamma$"} | {c: f"${_power(float(c[5:]))}$" for c in cols}
+    head |= {"converged": "converged", "class": "class of the cycle"}
+    return tabular(df, head, align="r" + "c" * (len(cols) + 1) + "l", digits=4)
+
+
+def family_figure(family: pd.DataFrame, folds: pd.DataFrame, amplitude: pd.DataFrame):
+    """Peak-to-peak of s of the deadband family against gamma (stable, unstable), folds, and the neglected branch."""
+    fig, ax = figure(width=0.8, height=2.9)
+    neg = amplitude[(amplitude["deadband"] == "neglected") & (amplitude["method"] == "continuation")
+                    & (amplitude["status"] == "ok")].sort_values("gamma")  # fmt: skip
+    ax.plot(neg["gamma"], neg["amplitude_s"], color="0.6", lw=1.0, label="deadband neglected (cycles stage)")
+    ok = family[family["status"] == "ok"]
+    for branch, style in (("stable", STABLE_STYLE), ("unstable", UNSTABLE_STYLE)):
+        b = ok[ok["branch"] == branch]
+        ax.plot(b["gamma"], b["amplitude_s"], **(style | {"markersize": 3, "label": f"deadband kept, {branch}"}))
+    if len(folds):
+        ax.plot(folds["gamma"], folds["amplitude_s"], "ks", markersize=4, fillstyle="none", label="fold of cycles")
+        lo, hi = float(folds["bistable_lo"].iloc[0]), float(folds["bistable_hi"].iloc[0])
+        ax.axvspan(lo, hi, color="tab:green", alpha=0.08, lw=0, label="bistability")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$\gamma = U/U_\mathrm{nom}$")
+    ax.set_ylabel(r"peak-to-peak $s$")
+    ax.legend(loc="lower center", fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+BASIN_COLOURS = {"operating equilibrium": "tab:blue", "cycle": "tab:orange", "t_end": "0.85"}
+
+
+def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
+    """The attractor reached from each (theta_D0, s_0), with the saddles' unstable manifolds projected on the plane."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    labels = list(BASIN_COLOURS) + sorted(set(basin["attractor"]) - set(BASIN_COLOURS))
+    other = ["tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
+    colours = [BASIN_COLOURS.get(lab) or other[(k - len(BASIN_COLOURS)) % len(other)] for k, lab in enumerate(labels)]
+    code = basin["attractor"].map({lab: k for k, lab in enumerate(labels)})
+    th, s = np.sort(basin["theta_D0"].unique()), np.sort(basin["s_0"].unique())
+    Z = basin.assign(code=code).pivot_table(index="s_0", columns="theta_D0", values="code", aggfunc="first")
+    Z = Z.reindex(index=s, columns=th).to_numpy()
+    fig, ax = figure(width=0.8, height=3.6)
+    ax.pcolormesh(th, s, Z, shading="nearest", cmap=ListedColormap(colours), vmin=-0.5, vmax=len(labels) - 0.5)
+    for _, grp in manifolds.groupby("start", sort=True):
+        ax.plot(grp["theta_D"], grp["s"], color="k", lw=0.6)
+        ax.plot(grp["theta_D"].iloc[0], grp["s"].iloc[0], "k^", markersize=4)
+    ax.set_xlim(th[0], th[-1])
+    ax.set_ylim(s[0], s[-1])
+    ax.set_xlabel(r"$\theta_{\Delta,0}$ [rad]")
+    ax.set_ylabel(r"$s_0$")
+    names = {"t_end": "undecided at $t_\\mathrm{end}$"}
+    handles = [Patch(color=c, label=names.get(lab, lab)) for lab, c in zip(labels, colours, strict=True)
+               if (basin["attractor"] == lab).any()]  # fmt: skip
+    handles.append(plt_line("unstable manifolds (projection)"))
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=7)
+    ax.set_title(rf"$\gamma = {gamma:g}$, deadband kept", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def plt_line(label: str):
+    """A legend handle for the manifold curves."""
+    from matplotlib.lines import Line2D
+
+    return Line2D([0], [0], color="k", lw=0.6, marker="^", markersize=4, label=label)

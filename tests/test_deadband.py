@@ -1,0 +1,170 @@
+"""The deadband study (hpu.analysis.deadband, hpu.analysis.deadband_basin) against independent computations.
+
+* the deadband cycle at one gamma from shooting against a long direct integration that reaches it
+  on its own, and against SciPy's DOP853 over one period;
+* the offset convergence of the unstable-manifold starts: from offsets 1e-5 and 1e-6 the runs
+  follow one curve (the 1e-6 run, delayed by ln(10)/lambda, is where the 1e-5 run is);
+* the fold of cycles from the continuation against a local bisection on shooting;
+* the fold refinement against a parabola with a known vertex.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from hpu.analysis.cycles import Orbit, Solver, continue_branch, newton_orbit, orbit_at_gamma
+from hpu.analysis.deadband import DeadbandSettings, close_loop, deadband_solver, folds, grazing_margin, respected
+from hpu.analysis.deadband_basin import MANIFOLD
+from hpu.analysis.hidden import hidden_initial_conditions
+from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
+from hpu.analysis.transient import equilibria
+from hpu.model.equations import jacobian, pack, rhs
+from hpu.model.params import build_parameters
+
+GAMMA = 0.88
+
+
+@pytest.fixture(scope="module")
+def setting(base_config):
+    p = respected(build_parameters(base_config))
+    st = DeadbandSettings.from_config(base_config["analysis"]["deadband"])
+    solver = Solver.from_config(base_config["analysis"]["solver"])
+    return p, st, solver
+
+
+@pytest.fixture(scope="module")
+def long_run(setting):
+    """An 8000 s run at GAMMA from the operating equilibrium with s offset by 0.05: it settles on the cycle."""
+    p, st, solver = setting
+    op = operating_point(GAMMA, p)
+    x0 = op.x.copy()
+    x0[1] += 0.05
+    P = pack(p)
+    x_mid, _, info = integrate(x0, 8000.0, op.U, op.mu_0, P, 1e-9, 1e-9 * solver.scale)
+    assert info["status"] == 0
+    t = np.linspace(0.0, 8.0, 8001)
+    _, X, _ = integrate(x_mid, 8.0, op.U, op.mu_0, P, 1e-9, 1e-9 * solver.scale, t_out=t)
+    return x_mid, X
+
+
+@pytest.fixture(scope="module")
+def cycle(setting, long_run) -> Orbit:
+    p, st, solver = setting
+    o = newton_orbit(long_run[0], 0.4237, GAMMA, p, deadband_solver(solver, st))
+    assert o.status == "ok", o.reason
+    return o
+
+
+def test_fold_refinement_recovers_a_known_vertex():
+    """folds(): a family gamma = g0 - c (A - A0)^2 (both sides) gives back the vertex (g0, A0)."""
+    g0, a0, c = 0.9, 0.05, 3.0
+    a = np.concatenate([np.linspace(0.2, 0.03, 40), np.linspace(0.03, 0.2, 40)[1:]])
+    # the upper half of a loop: gamma rises to g0 at A0 and falls again; a lower turning point at 0.8
+    g = g0 - c * (a - a0) ** 2
+    orbits = [Orbit(float(gi), np.zeros(9), 0.4, 1.0, 0.5, amplitude_s=float(ai)) for gi, ai in zip(g, a, strict=True)]
+    hi = next(f for f in folds(orbits) if f["side"] == "max")
+    assert hi["gamma"] == pytest.approx(g0, abs=1e-12)
+    assert hi["amplitude_s"] == pytest.approx(a0, rel=1e-9)
+
+
+def test_close_loop_cuts_at_the_first_return():
+    """A family that goes round twice is cut after one turn (it has visited the lower part once)."""
+    phi = np.linspace(0.0, 4 * np.pi, 161)
+    orbits = [
+        Orbit(0.88 + 0.02 * np.sin(f), np.zeros(9), 0.4, 1.0, 0.5, amplitude_s=0.12 + 0.1 * np.cos(f)) for f in phi
+    ]
+    cut = close_loop(orbits)
+    assert len(cut) == pytest.approx(81, abs=2)
+
+
+@pytest.mark.e2e
+def test_shooting_cycle_is_the_cycle_a_long_run_reaches(setting, long_run, cycle):
+    """The deadband cycle by shooting against the run that reached it: peak-to-peak s and period."""
+    p, st, solver = setting
+    X = long_run[1]
+    s = X[:, 1]
+    assert np.ptp(s) == pytest.approx(cycle.amplitude_s, rel=5e-3)
+    # the period from the upward zero crossings of s - mean over the 8 s window
+    v = s - s.mean()
+    up = np.flatnonzero((v[:-1] < 0) & (v[1:] >= 0))
+    t = np.linspace(0.0, 8.0, 8001)
+    t_up = t[up] - v[up] * (t[up + 1] - t[up]) / (v[up + 1] - v[up])
+    assert np.mean(np.diff(t_up)) == pytest.approx(cycle.T, rel=1e-4)
+    assert cycle.stable and cycle.max_abs_floquet > 0.99  # weakly attracting, as the slow approach shows
+    assert grazing_margin(cycle, p, deadband_solver(solver, st)) > 0  # it crosses the deadband
+
+
+@pytest.mark.e2e
+def test_shooting_cycle_closes_under_scipy(setting, cycle):
+    """SciPy's DOP853 (an independent integrator) over one period returns to the shooting point."""
+    p, _, solver = setting
+    P = pack(p)
+    sol = solve_ivp(lambda t, x: rhs(x, cycle.U, cycle.mu_0, P), (0.0, cycle.T), cycle.x0, method="DOP853",
+                    rtol=1e-12, atol=1e-12 * solver.scale)  # fmt: skip
+    assert np.max(np.abs((sol.y[:, -1] - cycle.x0) / solver.scale)) < 1e-6
+
+
+def test_smallest_offsets_lie_on_one_manifold_curve(setting):
+    """From offsets 1e-5 and 1e-6 along a saddle's unstable eigenvector the runs follow one curve.
+
+    In the linear regime the run from eps/10 reaches, after t + ln(10)/lambda, the state the run
+    from eps reaches after t: checked at t = 15 s, when both have left the saddle by O(1).
+    """
+    p, st, solver = setting
+    P = pack(p)
+    op = operating_point(GAMMA, p)
+    sc = solver.scale
+    hc = {"s_offsets": [], "state_scale": sc}
+    eq = next(e for e in equilibria(GAMMA, p, P) if e["max_re"] > 0)
+    lam = np.linalg.eigvals(jacobian(eq["x"], op.U, op.mu_0, P))
+    lam = float(np.max(lam.real[np.abs(lam.imag) < 1e-12]))
+    ends = {}
+    for off in (1e-5, 1e-6):
+        ics = hidden_initial_conditions(GAMMA, p, hc | {"manifold_offset": off}, np.zeros(9), [])
+        x0 = next(x for n, _, x in ics if n.startswith(f"{MANIFOLD}_theta{eq['theta']:.4f}_+"))
+        t_end = 15.0 + (np.log(10.0) / lam if off < 1e-5 else 0.0)
+        ends[off], _, info = integrate(x0, t_end, op.U, op.mu_0, P, 1e-10, 1e-10 * sc)
+        assert info["status"] == 0
+    moved = np.max(np.abs((ends[1e-5] - eq["x"]) / sc))
+    assert moved > 0.1  # left the saddle
+    assert np.max(np.abs((ends[1e-6] - ends[1e-5]) / sc)) < 1e-3 * moved
+
+
+@pytest.mark.e2e
+def test_upper_fold_against_local_bisection(setting, cycle):
+    """The upper fold from pseudo-arclength + parabola against a bisection on shooting's existence.
+
+    Below the fold shooting from the nearby stable cycle converges to a stable cycle; above it there is none.
+    """
+    p, st, solver = setting
+    sv = deadband_solver(solver, st)
+    o = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, 0.894, p, sv, n_sub=8)
+    assert o.status == "ok"
+    o2 = newton_orbit(o.x0, o.T, 0.8942, p, sv)
+    br = continue_branch(o, o2, p, sv, 0.05, 60, (0.85, 0.9), 0.0, st.weight_gamma)
+    fold = next(f for f in folds(br) if f["side"] == "max")
+
+    def exists(g):
+        r = newton_orbit(o.x0, o.T, g, p, sv)
+        return r.status == "ok" and r.stable and r.amplitude_s > 0.03
+
+    lo, hi = 0.894, 0.8975
+    assert exists(lo) and not exists(hi)
+    for _ in range(12):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if exists(mid) else (lo, mid)
+    # Newton from the one start loses the cycle slightly before the fold: lo is a lower bound
+    assert lo <= fold["gamma"] + 1e-5
+    assert fold["gamma"] - lo < 2e-4
+
+
+def test_settings_from_the_config(config):
+    st = DeadbandSettings.from_config(config["analysis"]["deadband"])
+    assert len(st.gammas) >= 30 and st.gammas[0] == pytest.approx(0.80) and st.gammas[-1] == pytest.approx(0.95)
+    assert sorted(st.offsets, reverse=True) == [1e-3, 1e-4, 1e-5, 1e-6]
+    assert dataclasses.replace(st).rtol < Solver.from_config(config["analysis"]["solver"]).rtol

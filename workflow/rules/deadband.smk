@@ -1,0 +1,123 @@
+# Issue 13 item 3: the deadband system (model.reading.deadband = respected) as the nonsmooth
+# system it is: the cycle family over gamma, its folds, the bistability interval, the saddles'
+# unstable manifolds at four offsets (hidden / self-excited) and a basin map. Optional target
+# (about 30-60 min on 2 cores, mostly the basin map):
+#   snakemake --cores 2 deadband
+# With analysis.deadband.in_report = true the report depends on it; with "auto" (the default)
+# the report uses its results when they are built, and its section says so when they are not.
+
+import os
+
+from hpu.crosscheck.optional import report_includes
+
+DEADBAND = f"{RESULTS}/deadband"
+DEADBAND_TEX = [f"{TEX}/macros_deadband.tex", f"{TEX}/deadband_fates.tex"]
+DEADBAND_FIGURES = ["deadband_family", "deadband_basin"]
+
+
+rule deadband_family:
+    input:
+        orbits=f"{RESULTS}/cycles/orbits.parquet",
+    output:
+        **{t: f"{DEADBAND}/{t}.csv" for t in ("family", "folds", "grid", "floor")},
+    log:
+        f"{RESULTS}/logs/deadband_family.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/deadband_family.tsv",
+    params:
+        config=view("analysis.deadband", "analysis.solver", "model"),
+        parameters=PARAMETERS,
+    script:
+        "../scripts/deadband_family.py"
+
+
+rule deadband_manifolds:
+    input:
+        grid=f"{DEADBAND}/grid.csv",
+    output:
+        **{t: f"{DEADBAND}/{t}.csv" for t in ("manifold_runs", "manifold_fates", "classes")},
+    log:
+        f"{RESULTS}/logs/deadband_manifolds.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/deadband_manifolds.tsv",
+    threads: 2
+    params:
+        config=view("analysis.deadband", "analysis.solver", "analysis.transients.classify", "analysis.transients.initial_state", "analysis.cycles.hidden.events", "model"),
+        parameters=PARAMETERS,
+    script:
+        "../scripts/deadband_manifolds.py"
+
+
+rule deadband_basin:
+    input:
+        grid=f"{DEADBAND}/grid.csv",
+    output:
+        basin=f"{DEADBAND}/basin.csv",
+        manifolds=f"{DEADBAND}/manifolds.csv",
+    log:
+        f"{RESULTS}/logs/deadband_basin.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/deadband_basin.tsv",
+    threads: 2
+    params:
+        config=view("analysis.deadband", "analysis.solver", "analysis.transients.classify", "analysis.cycles.hidden.events", "model"),
+        parameters=PARAMETERS,
+    script:
+        "../scripts/deadband_basin.py"
+
+
+rule deadband_tex:
+    input:
+        **{t: f"{DEADBAND}/{t}.csv" for t in ("family", "folds", "grid", "floor", "manifold_fates", "classes", "basin")},
+        amplitude=f"{RESULTS}/cycles/amplitude.csv",
+    output:
+        macros=f"{TEX}/macros_deadband.tex",
+        fates=f"{TEX}/deadband_fates.tex",
+    log:
+        f"{RESULTS}/logs/deadband_tex.log",
+    params:
+        config=view("analysis.deadband"),
+    script:
+        "../scripts/deadband_tex.py"
+
+
+rule fig_deadband_family:
+    input:
+        family=f"{DEADBAND}/family.csv",
+        folds=f"{DEADBAND}/folds.csv",
+        amplitude=f"{RESULTS}/cycles/amplitude.csv",
+    output:
+        figure("deadband_family"),
+    log:
+        f"{RESULTS}/logs/fig_deadband_family.log",
+    script:
+        "../scripts/fig_deadband_family.py"
+
+
+rule fig_deadband_basin:
+    input:
+        basin=f"{DEADBAND}/basin.csv",
+        manifolds=f"{DEADBAND}/manifolds.csv",
+    output:
+        figure("deadband_basin"),
+    log:
+        f"{RESULTS}/logs/fig_deadband_basin.log",
+    params:
+        config=view("analysis.deadband.basin"),
+    script:
+        "../scripts/fig_deadband_basin.py"
+
+
+rule deadband:
+    input:
+        rules.deadband_tex.output,
+        rules.fig_deadband_family.output,
+        rules.fig_deadband_basin.output,
+
+
+if report_includes(
+    config["analysis"]["deadband"]["in_report"],
+    lambda: None if os.path.exists(f"{TEX}/macros_deadband.tex") else "results/deadband not built",
+):
+    REPORT_INPUTS.extend(DEADBAND_TEX)
+    REPORT_INPUTS.extend(f"{FIG}/{name}.pdf" for name in DEADBAND_FIGURES)
