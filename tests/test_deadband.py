@@ -18,8 +18,7 @@ from scipy.integrate import solve_ivp
 
 from hpu.analysis.cycles import Orbit, Solver, continue_branch, newton_orbit, orbit_at_gamma
 from hpu.analysis.deadband import DeadbandSettings, close_loop, deadband_solver, folds, grazing_margin, respected
-from hpu.analysis.deadband_basin import MANIFOLD
-from hpu.analysis.hidden import hidden_initial_conditions
+from hpu.analysis.deadband_basin import MANIFOLD, saddle_starts
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
 from hpu.analysis.transient import equilibria
@@ -113,26 +112,46 @@ def test_smallest_offsets_lie_on_one_manifold_curve(setting):
     """From offsets 1e-5 and 1e-6 along a saddle's unstable eigenvector the runs follow one curve.
 
     In the linear regime the run from eps/10 reaches, after t + ln(10)/lambda, the state the run
-    from eps reaches after t: checked at t = 15 s, when both have left the saddle by O(1).
+    from eps reaches after t: checked at t = ln(0.3 / 1e-5) / lambda, when both have left the saddle by O(0.1).
     """
     p, st, solver = setting
     P = pack(p)
     op = operating_point(GAMMA, p)
     sc = solver.scale
-    hc = {"s_offsets": [], "state_scale": sc}
     eq = next(e for e in equilibria(GAMMA, p, P) if e["max_re"] > 0)
     lam = np.linalg.eigvals(jacobian(eq["x"], op.U, op.mu_0, P))
     lam = float(np.max(lam.real[np.abs(lam.imag) < 1e-12]))
     ends = {}
+    starts = saddle_starts(GAMMA, p, (1e-5, 1e-6), sc)
     for off in (1e-5, 1e-6):
-        ics = hidden_initial_conditions(GAMMA, p, hc | {"manifold_offset": off}, np.zeros(9), [])
-        x0 = next(x for n, _, x in ics if n.startswith(f"{MANIFOLD}_theta{eq['theta']:.4f}_+"))
-        t_end = 15.0 + (np.log(10.0) / lam if off < 1e-5 else 0.0)
+        x0 = next(x for o, n, x in starts if o == off and n == f"{MANIFOLD}_theta{eq['theta']:.4f}_+")
+        t_end = np.log(0.3 / 1e-5) / lam + (np.log(10.0) / lam if off < 1e-5 else 0.0)
         ends[off], _, info = integrate(x0, t_end, op.U, op.mu_0, P, 1e-10, 1e-10 * sc)
         assert info["status"] == 0
     moved = np.max(np.abs((ends[1e-5] - eq["x"]) / sc))
     assert moved > 0.1  # left the saddle
     assert np.max(np.abs((ends[1e-6] - ends[1e-5]) / sc)) < 1e-3 * moved
+
+
+def test_saddle_starts_lie_on_the_unstable_eigenvector_at_the_scaled_offset(setting):
+    """Each start is x_e + offset * v (scaled max-norm offset) with v the unstable eigenvector (numpy's eig)."""
+    p, st, solver = setting
+    P = pack(p)
+    op = operating_point(GAMMA, p)
+    sc = solver.scale
+    saddles = [e for e in equilibria(GAMMA, p, P) if e["max_re"] > 0]
+    starts = saddle_starts(GAMMA, p, st.offsets, sc)
+    assert len(starts) == 2 * len(saddles) * len(st.offsets)
+    for e in saddles:
+        ev, V = np.linalg.eig(jacobian(e["x"], op.U, op.mu_0, P))
+        v = V[:, int(np.argmax(ev.real))].real / sc
+        for off, name, x0 in starts:
+            if not name.startswith(f"{MANIFOLD}_theta{e['theta']:.4f}"):
+                continue
+            d = (x0 - e["x"]) / sc
+            assert np.max(np.abs(d)) == pytest.approx(off, rel=1e-6)
+            cos = abs(d @ v) / (np.linalg.norm(d) * np.linalg.norm(v))
+            assert cos == pytest.approx(1.0, abs=1e-6)
 
 
 @pytest.mark.e2e

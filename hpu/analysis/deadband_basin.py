@@ -31,14 +31,33 @@ MANIFOLD = "unstable_manifold"
 CYCLE_REL = 0.1
 
 
-def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle) -> list[tuple]:
-    """(offset, name, near_eq, x0) of one gamma: the manifold starts per offset, then the on-cycle start."""
+def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
+    """(offset, name, x0): both sides of the unstable eigenvector of each unstable equilibrium, per offset.
+
+    The saddles (Newton-refined by :func:`hpu.analysis.equilibria.find_equilibria`) and their
+    unstable directions come from :func:`hidden_initial_conditions` called with unit scales and
+    offset 1, which puts its start at x_e +- v / max|v| along the eigenvector itself (with the
+    state scales it multiplies v by them component by component, which turns the start off the
+    eigenvector and makes its size offset * scale_i^2 / max|v / scale| in state i: a flux start
+    of about ten state scales at offset 1e-3). Each direction is then set to the scaled size
+    ``offset``: x0 = x_e + offset * d / max|d / scale|.
+    """
+    S = np.asarray(scale, float)
+    hc = {"s_offsets": [], "manifold_offset": 1.0, "state_scale": np.ones_like(S)}
+    eqs = {f"{MANIFOLD}_theta{e['theta']:.4f}": e["x"] for e in equilibria(gamma, p)}
     out = []
-    for off in st.offsets:
-        hc = {"s_offsets": [], "manifold_offset": off, "state_scale": scale}
-        for name, near, x0 in hidden_initial_conditions(gamma, p, hc, paper_start, []):
-            if name.startswith(MANIFOLD):
-                out.append((off, name, near, x0))
+    for name, _, x in hidden_initial_conditions(gamma, p, hc, np.zeros_like(S), []):
+        if not name.startswith(MANIFOLD):
+            continue
+        x_e = eqs[name[:-2]]
+        d = x - x_e
+        out += [(off, name, x_e + off * d / np.max(np.abs(d / S))) for off in offsets]
+    return out
+
+
+def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle) -> list[tuple]:
+    """(offset, name, near_eq, x0) of one gamma: the saddle starts per offset, then the on-cycle start."""
+    out = [(off, name, True, x0) for off, name, x0 in saddle_starts(gamma, p, st.offsets, scale)]
     if cycle is not None:
         hc = {"s_offsets": [], "manifold_offset": st.offsets[0], "state_scale": scale}
         ics = hidden_initial_conditions(gamma, p, hc, paper_start, [cycle])
@@ -211,7 +230,8 @@ def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 4000) -> list[d
 
 
 def manifold_tables(p, solver: Solver, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> dict:
-    """The offset study's tables (manifold_runs, manifold_fates, classes) from the config's ``analysis`` block and grid.csv."""
+    """The offset study's tables (manifold_runs, manifold_fates, classes) and the manifold curves at ``basin_gamma``
+    (manifolds), from the config's ``analysis`` block and grid.csv."""
     import pandas as pd
 
     from hpu.analysis.deadband import stable_cycles
@@ -221,11 +241,12 @@ def manifold_tables(p, solver: Solver, st: DeadbandSettings, an: dict, grid, thr
                                       an["transients"]["initial_state"], stable_cycles(grid.to_dict("records")),
                                       threads=threads))  # fmt: skip
     fates, classes = converged_classes(runs, st.offsets)
-    return {"manifold_runs": runs, "manifold_fates": pd.DataFrame(fates), "classes": pd.DataFrame(classes)}
+    return {"manifold_runs": runs, "manifold_fates": pd.DataFrame(fates), "classes": pd.DataFrame(classes),
+            "manifolds": pd.DataFrame(manifold_curves(p, st, scale))}  # fmt: skip
 
 
 def basin_tables(p, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> dict:
-    """The basin map and the manifold curves (basin.csv, manifolds.csv) at ``basin_gamma``."""
+    """The basin map (basin.csv) at ``basin_gamma``."""
     import pandas as pd
 
     scale = np.asarray(an["solver"]["state_scale"], float)
@@ -234,4 +255,4 @@ def basin_tables(p, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> d
         raise ValueError(f"analysis.deadband.basin.gamma: {st.basin_gamma!r} has no stable deadband cycle on the grid")
     rows = basin_map(p, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
                      float(g["amplitude_s"].iloc[0]), threads=threads)  # fmt: skip
-    return {"basin": pd.DataFrame(rows), "manifolds": pd.DataFrame(manifold_curves(p, st, scale))}
+    return {"basin": pd.DataFrame(rows)}

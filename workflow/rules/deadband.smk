@@ -35,7 +35,7 @@ rule deadband_manifolds:
     input:
         grid=f"{DEADBAND}/grid.csv",
     output:
-        **{t: f"{DEADBAND}/{t}.csv" for t in ("manifold_runs", "manifold_fates", "classes")},
+        **{t: f"{DEADBAND}/{t}.csv" for t in ("manifold_runs", "manifold_fates", "classes", "manifolds")},
     log:
         f"{RESULTS}/logs/deadband_manifolds.log",
     benchmark:
@@ -53,7 +53,6 @@ rule deadband_basin:
         grid=f"{DEADBAND}/grid.csv",
     output:
         basin=f"{DEADBAND}/basin.csv",
-        manifolds=f"{DEADBAND}/manifolds.csv",
     log:
         f"{RESULTS}/logs/deadband_basin.log",
     benchmark:
