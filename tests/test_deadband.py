@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
@@ -156,30 +157,32 @@ def test_saddle_starts_lie_on_the_unstable_eigenvector_at_the_scaled_offset(sett
 
 @pytest.mark.e2e
 def test_upper_fold_against_local_bisection(setting, cycle):
-    """The upper fold from pseudo-arclength + parabola against a bisection on shooting's existence.
+    """The upper fold from pseudo-arclength + parabola against a bisection on the cycle's existence.
 
-    Below the fold shooting from the nearby stable cycle converges to a stable cycle; above it there is none.
+    The bisection continues the stable cycle in gamma by natural-parameter shooting from the last
+    gamma where it exists; beyond the fold there is no cycle to converge to. Newton loses the
+    cycle slightly before the fold (the Jacobian becomes singular there), so the bisection's
+    bound lies just below the fold.
     """
     p, st, solver = setting
     sv = deadband_solver(solver, st)
     o = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, 0.894, p, sv, n_sub=8)
     assert o.status == "ok"
     o2 = newton_orbit(o.x0, o.T, 0.8942, p, sv)
-    br = continue_branch(o, o2, p, sv, 0.05, 60, (0.85, 0.9), 0.0, st.weight_gamma)
+    br = continue_branch(o, o2, p, sv, 0.05, 150, (0.85, 0.9), 0.0, st.weight_gamma)
+    assert any(b.status == "ok" and not b.stable for b in br)  # passed the fold onto the unstable side
     fold = next(f for f in folds(br) if f["side"] == "max")
 
-    def exists(g):
-        r = newton_orbit(o.x0, o.T, g, p, sv)
-        return r.status == "ok" and r.stable and r.amplitude_s > 0.03
-
-    lo, hi = 0.894, 0.8975
-    assert exists(lo) and not exists(hi)
-    for _ in range(12):
+    lo, hi, last = 0.894, 0.8975, o
+    for _ in range(14):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if exists(mid) else (lo, mid)
-    # Newton from the one start loses the cycle slightly before the fold: lo is a lower bound
-    assert lo <= fold["gamma"] + 1e-5
-    assert fold["gamma"] - lo < 2e-4
+        r = newton_orbit(last.x0, last.T, mid, p, sv)
+        if r.status == "ok" and r.stable and r.amplitude_s > 0.02:
+            lo, last = mid, r
+        else:
+            hi = mid
+    assert lo <= fold["gamma"] + 1e-6
+    assert fold["gamma"] - lo < 1e-4
 
 
 def test_settings_from_the_config(config):
@@ -187,3 +190,27 @@ def test_settings_from_the_config(config):
     assert len(st.gammas) >= 30 and st.gammas[0] == pytest.approx(0.80) and st.gammas[-1] == pytest.approx(0.95)
     assert sorted(st.offsets, reverse=True) == [1e-3, 1e-4, 1e-5, 1e-6]
     assert dataclasses.replace(st).rtol < Solver.from_config(config["analysis"]["solver"]).rtol
+
+
+def test_deadband_figures_are_legible_in_print(tmp_path):
+    """Both figures, drawn from small tables, have no font below the minimum at their printed width."""
+    from hpu.report.deadband import basin_figure, family_figure
+    from hpu.report.plots import MIN_PRINTED_PT, save_figure
+    from tests.test_figure_style import includes, printed_min_pt
+
+    phi = np.linspace(0.0, 2 * np.pi, 60)
+    family = pd.DataFrame({"gamma": 0.877 + 0.018 * np.cos(phi), "amplitude_s": 0.03 * np.exp(2 * np.sin(phi)),
+                           "status": "ok", "branch": np.where(np.sin(phi) > 0, "stable", "unstable")})  # fmt: skip
+    folds_df = pd.DataFrame({"side": ["min", "max"], "gamma": [0.859, 0.895], "amplitude_s": [0.03, 0.03],
+                             "bistable_lo": 0.859, "bistable_hi": 0.895})  # fmt: skip
+    amp = pd.DataFrame({"gamma": [0.857, 0.877, 0.897], "amplitude_s": [1e-3, 0.24, 1e-3], "deadband": "neglected",
+                        "method": "continuation", "status": "ok"})  # fmt: skip
+    th, s = np.meshgrid(np.linspace(-1, 1, 10), np.linspace(-0.15, 0.15, 10))
+    basin = pd.DataFrame({"theta_D0": th.ravel(), "s_0": s.ravel(),
+                          "attractor": np.where(np.abs(s.ravel()) < 0.01, "operating equilibrium", "cycle")})  # fmt: skip
+    man = pd.DataFrame({"start": "a", "theta_D": np.linspace(0.7, -0.5, 50), "s": 0.1 * np.sin(np.linspace(0, 9, 50))})
+    for name, fig in (("deadband_family", family_figure(family, folds_df, amp)),
+                      ("deadband_basin", basin_figure(basin, man, 0.88))):  # fmt: skip
+        pdf = tmp_path / f"{name}.pdf"
+        save_figure(fig, pdf, tmp_path / f"{name}.png")
+        assert printed_min_pt(pdf, includes()[name]) >= MIN_PRINTED_PT - 1e-6, name

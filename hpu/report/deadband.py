@@ -18,10 +18,16 @@ def _fold(folds: pd.DataFrame, side: str) -> pd.Series | None:
     return f.iloc[0] if len(f) else None
 
 
-def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude) -> dict[str, object]:
-    """The numbers of the deadband section."""
+def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude, basin_gamma) -> dict[str, object]:
+    """The numbers of the deadband section (``basin_gamma``: where the cycles' multipliers are quoted)."""
     nan = float("nan")
-    m: dict[str, object] = {}
+    m: dict[str, object] = {"db basin gamma": float(basin_gamma)}
+    at = grid[((grid["gamma"] - basin_gamma).abs() < 1e-9) & (grid["status"] == "ok")]
+    st_at, un_at = at[at["branch"] == "stable"], at[at["branch"] == "unstable"]
+    m["db mu stable"] = float(st_at["max_abs_floquet"].iloc[0]) if len(st_at) else nan
+    m["db mu unstable excess"] = float(un_at["max_abs_floquet"].iloc[0] - 1.0) if len(un_at) else nan
+    m["db amp stable at"] = float(st_at["amplitude_s"].iloc[0]) if len(st_at) else nan
+    m["db amp unstable at"] = float(un_at["amplitude_s"].iloc[0]) if len(un_at) else nan
     ok = family[family["status"] == "ok"]
     for side, tag in (("min", "lo"), ("max", "hi")):
         f = _fold(folds, side)
@@ -36,8 +42,6 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     m["db min amp unstable"] = float(un["amplitude_s"].min()) if len(un) else nan
     m["db min grazing"] = float(ok["grazing_margin"].min()) if len(ok) else nan
     m["db max residual"] = float(ok["residual"].max()) if len(ok) else nan
-    m["db max floquet stable"] = float(st["max_abs_floquet"].max()) if len(st) else nan
-    m["db min floquet unstable"] = float(un["max_abs_floquet"].min()) if len(un) else nan
     gq = grid[grid["status"] == "ok"]
     m["db n grid"] = int(grid["gamma"].nunique())
     m["db grid lo"], m["db grid hi"] = float(grid["gamma"].min()), float(grid["gamma"].max())

@@ -12,7 +12,15 @@ t = {
     k: read_table(i[k]) for k in ("family", "folds", "grid", "floor", "manifold_fates", "classes", "basin", "amplitude")
 }
 m = deadband_macros(
-    t["family"], t["folds"], t["grid"], t["floor"], t["manifold_fates"], t["classes"], t["basin"], t["amplitude"]
+    t["family"],
+    t["folds"],
+    t["grid"],
+    t["floor"],
+    t["manifold_fates"],
+    t["classes"],
+    t["basin"],
+    t["amplitude"],
+    cfg["analysis"]["deadband"]["basin"]["gamma"],
 )
 write_text(macros(m), sm.output.macros)
 write_text(fates_table(t["manifold_fates"], t["classes"], cfg["analysis"]["deadband"]["offsets"]), sm.output.fates)
