@@ -246,11 +246,11 @@ analysis:
       gamma: 0.88              # inside the bistability interval
       n_s: 100
       n_theta_D: 100
-      s_range: [-0.15, 0.15]   # s_0 (the cycle's s spans about +-0.12)
-      theta_D_range: [-1.0, 1.0]   # rad, theta_D0 (the saddle nearest theta_0 sits at theta_D ~ 0.72)
+      s_range: [-0.03, 0.03]   # s_0 (the stable cycle's s spans about +-0.12, the unstable one's +-0.003)
+      theta_D_range: [-0.3, 1.0]   # rad, theta_D0: the operating equilibrium (0) and the saddle nearest it (~0.72)
       t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
       rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
-      manifold_t: 40.0         # s of each unstable-manifold curve drawn on the map
+      manifold_t: 600.0        # s of each unstable-manifold curve drawn on the map
   start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
     readings:
       printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes

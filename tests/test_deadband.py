@@ -166,13 +166,15 @@ def test_upper_fold_against_local_bisection(setting, cycle):
     """
     p, st, solver = setting
     sv = deadband_solver(solver, st)
-    o = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, 0.894, p, sv, n_sub=8)
-    assert o.status == "ok"
-    o2 = newton_orbit(o.x0, o.T, 0.8942, p, sv)
-    br = continue_branch(o, o2, p, sv, 0.05, 150, (0.85, 0.9), 0.0, st.weight_gamma)
-    assert any(b.status == "ok" and not b.stable for b in br)  # passed the fold onto the unstable side
+    o2 = newton_orbit(cycle.x0, cycle.T, GAMMA + 5e-4, p, sv)
+    br = continue_branch(cycle, o2, p, sv, st.ds, 60, (0.85, 0.9), 0.0, st.weight_gamma)
+    last = br[-1]
+    # passed the fold onto the unstable side
+    assert any(b.status == "ok" and not b.stable for b in br), (len(br), last.gamma, last.status, last.reason)
     fold = next(f for f in folds(br) if f["side"] == "max")
 
+    o = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, 0.894, p, sv, n_sub=8)
+    assert o.status == "ok"
     lo, hi, last = 0.894, 0.8975, o
     for _ in range(14):
         mid = 0.5 * (lo + hi)

@@ -55,6 +55,17 @@ def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
     return out
 
 
+def hidden_search_start_size(gamma, p, offset, scale) -> float:
+    """The largest scaled displacement, max|(x0 - x_e) / scale|, of the unstable-manifold starts of
+    :func:`hidden_initial_conditions` at ``offset`` (as the hidden search calls it, with the state scales)."""
+    S = np.asarray(scale, float)
+    hc = {"s_offsets": [], "manifold_offset": float(offset), "state_scale": S}
+    eqs = {f"{MANIFOLD}_theta{e['theta']:.4f}": e["x"] for e in equilibria(gamma, p)}
+    sizes = [float(np.max(np.abs((x - eqs[n[:-2]]) / S)))
+             for n, _, x in hidden_initial_conditions(gamma, p, hc, np.zeros_like(S), []) if n.startswith(MANIFOLD)]  # fmt: skip
+    return max(sizes) if sizes else float("nan")
+
+
 def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle) -> list[tuple]:
     """(offset, name, near_eq, x0) of one gamma: the saddle starts per offset, then the on-cycle start."""
     out = [(off, name, True, x0) for off, name, x0 in saddle_starts(gamma, p, st.offsets, scale)]
@@ -162,21 +173,28 @@ def basin_starts(p, st: DeadbandSettings) -> tuple[np.ndarray, np.ndarray, np.nd
     return TH.ravel(), S.ravel(), X0
 
 
-def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp: float, threads: int = 1) -> list[dict]:
+def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp: float, separatrix_ptp: float,
+              threads: int = 1) -> list[dict]:  # fmt: skip
     """The attractor reached from each start of :func:`basin_starts` (results/deadband/basin.csv).
 
-    Batched runs with event termination (:func:`run_to_answer`, up to ``basin_t_end``). A run
-    that settled is labelled by its equilibrium (theta mod 2 pi, nearest by scaled distance); one
-    whose oscillation converged or that stopped at t_end is "cycle" when its section peak-to-peak of s
-    is within ``CYCLE_REL`` (relative) of the stable cycle's ``cycle_ptp`` (the cycle attracts slowly:
-    multiplier about 0.9987 per period); a run at t_end within ``eq_tol`` of a stable equilibrium,
-    with the window's peak-to-peak of s below ``osc_tol``, is labelled by it; else the stop
-    criterion ("t_end": undecided).
+    Batched runs with event termination (:func:`run_to_answer`, up to ``basin_t_end``). Both
+    attractors are approached slowly (the cycle's multiplier and the equilibrium's least damped
+    eigenvalue are within a few 1e-3 of neutral), so each run is labelled, in this order
+    (column ``decided_by``):
+
+    * "settled": stopped as settled, or at t_end within ``eq_tol`` of a stable equilibrium with the
+      window's peak-to-peak of s below ``osc_tol``: that equilibrium;
+    * "cycle": the section peak-to-peak of s within ``CYCLE_REL`` of the stable cycle's ``cycle_ptp``;
+    * "trend": the peak-to-peak of s over the last window against the window 500 s earlier and
+      against the unstable cycle's ``separatrix_ptp`` (the separatrix on the way in): smaller than
+      both and shrinking -> the nearest stable equilibrium; larger than both and growing -> the cycle;
+    * otherwise "undecided".
     """
     p = respected(p)
     P = pack(p)
     op = operating_point(st.basin_gamma, p)
     eqs = equilibria(st.basin_gamma, p, P)
+    stable_eqs = [e for e in eqs if e["max_re"] < 0]
     th, s, X0 = basin_starts(p, st)
     S = np.asarray(scale, float)
     res = run_to_answer(X0, st.basin_t_end, op.U, op.mu_0, P, st.basin_rtol, st.basin_rtol * S,
@@ -186,19 +204,25 @@ def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp:
     for k, out in enumerate(res):
         x = out["X"][-1].copy()
         x[0] = np.mod(p.theta_0 + x[0], 2 * np.pi) - p.theta_0
-        d = [float(np.max(np.abs((x - e["x"]) / S))) for e in eqs]
-        near = eqs[int(np.argmin(d))]
-        attractor = out["criterion"]
-        calm = float(np.ptp(out["X"][-WINDOW_SAMPLES:, 1])) < classify["osc_tol"]
-        settled = out["criterion"] == "settled" or (calm and min(d) < classify["eq_tol"] and near["max_re"] < 0)
-        if settled:
-            attractor = "operating equilibrium" if near["operating"] else f"equilibrium theta = {near['theta']:.4f}"
+        d = [float(np.max(np.abs((x - e["x"]) / S))) for e in stable_eqs]
+        near = stable_eqs[int(np.argmin(d))]
+        near_label = "operating equilibrium" if near["operating"] else f"equilibrium theta = {near['theta']:.4f}"
+        before, now = out["X"][:WINDOW_SAMPLES, 1], out["X"][-WINDOW_SAMPLES:, 1]
+        ptp_b, ptp_n = float(np.ptp(before)), float(np.ptp(now))
+        ptp_sec = section_ptp(now)
+        if out["criterion"] == "settled" or (ptp_n < classify["osc_tol"] and min(d) < classify["eq_tol"]):
+            attractor, by = near_label, "settled"
+        elif abs(ptp_sec - cycle_ptp) <= CYCLE_REL * cycle_ptp:
+            attractor, by = "cycle", "cycle"
+        elif ptp_n < separatrix_ptp and ptp_n < ptp_b:
+            attractor, by = near_label, "trend"
+        elif ptp_n > separatrix_ptp and ptp_n > ptp_b:
+            attractor, by = "cycle", "trend"
         else:
-            ptp = section_ptp(out["X"][-WINDOW_SAMPLES:, 1])
-            if abs(ptp - cycle_ptp) <= CYCLE_REL * cycle_ptp:
-                attractor = "cycle"
-        rows.append({"theta_D0": th[k], "s_0": s[k], "attractor": attractor, "criterion": out["criterion"],
-                     "t_stop": out["t_stop"], "pole_slip_t": out["pole_slip_t"]})  # fmt: skip
+            attractor, by = "undecided", "undecided"
+        rows.append({"theta_D0": th[k], "s_0": s[k], "attractor": attractor, "decided_by": by,
+                     "criterion": out["criterion"], "t_stop": out["t_stop"], "ptp_s_end": ptp_n,
+                     "ptp_s_before": ptp_b, "pole_slip_t": out["pole_slip_t"]})  # fmt: skip
     return rows
 
 
@@ -241,6 +265,10 @@ def manifold_tables(p, solver: Solver, st: DeadbandSettings, an: dict, grid, thr
                                       an["transients"]["initial_state"], stable_cycles(grid.to_dict("records")),
                                       threads=threads))  # fmt: skip
     fates, classes = converged_classes(runs, st.offsets)
+    off = an["cycles"]["hidden"]["manifold_offset"]
+    for c in classes:
+        c["hidden_search_offset"] = off
+        c["hidden_search_start_size"] = hidden_search_start_size(c["gamma"], respected(p), off, scale)
     return {"manifold_runs": runs, "manifold_fates": pd.DataFrame(fates), "classes": pd.DataFrame(classes),
             "manifolds": pd.DataFrame(manifold_curves(p, st, scale))}  # fmt: skip
 
@@ -250,9 +278,13 @@ def basin_tables(p, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> d
     import pandas as pd
 
     scale = np.asarray(an["solver"]["state_scale"], float)
-    g = grid[(grid["branch"] == "stable") & ((grid["gamma"] - st.basin_gamma).abs() < 1e-9)]
-    if not len(g):
-        raise ValueError(f"analysis.deadband.basin.gamma: {st.basin_gamma!r} has no stable deadband cycle on the grid")
+    at = grid[((grid["gamma"] - st.basin_gamma).abs() < 1e-9) & (grid["status"] == "ok")]
+    g, u = at[at["branch"] == "stable"], at[at["branch"] == "unstable"]
+    if not len(g) or not len(u):
+        raise ValueError(
+            f"analysis.deadband.basin.gamma: {st.basin_gamma!r} is not a grid gamma with a stable and an unstable "
+            "deadband cycle (choose one inside the bistability interval, on analysis.deadband.gamma_grid)"
+        )
     rows = basin_map(p, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
-                     float(g["amplitude_s"].iloc[0]), threads=threads)  # fmt: skip
+                     float(g["amplitude_s"].iloc[0]), float(u["amplitude_s"].iloc[0]), threads=threads)  # fmt: skip
     return {"basin": pd.DataFrame(rows)}

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from hpu.analysis.ensemble import WINDOW_GAP
 from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
 from hpu.report.tex import count_word, tabular
 
@@ -66,8 +67,14 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     m["db n not converged"] = m["db n manifold starts"] - m["db n converged"]
     changed = fates[[c for c in fates.columns if c.startswith("fate_")]].nunique(axis=1) > 1 if len(fates) else []
     m["db n fate changes"] = int(np.sum(changed))
+    conv = fates[fates["converged"].astype(bool)] if len(fates) else fates
+    m["db n fate cycle"] = int((conv["converged_fate"] == "cycle").sum()) if len(conv) else 0
+    m["db n fate eq"] = int(conv["converged_fate"].astype(str).str.startswith("equilibrium").sum()) if len(conv) else 0
     for label, key in (("self-excited", "self"), ("hidden", "hidden"), ("no stable cycle", "none")):
         m[f"db n class {key}"] = int((classes["class"] == label).sum()) if len(classes) else 0
+    at_c = classes[(classes["gamma"] - basin_gamma).abs() < 1e-9] if len(classes) else classes
+    m["db hidden start size"] = float(at_c["hidden_search_start_size"].iloc[0]) if len(at_c) else nan
+    m["db hidden offset"] = float(at_c["hidden_search_offset"].iloc[0]) if len(at_c) else nan
     m["db n class self word"] = count_word(m["db n class self"])
     m["db n class hidden word"] = count_word(m["db n class hidden"])
     offs = sorted((float(c[5:]) for c in fates.columns if c.startswith("fate_")), reverse=True) if len(fates) else []
@@ -75,9 +82,11 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     m["db offsets small"] = "$" + " and ".join(_power(o) for o in offs[-2:]) + "$" if offs else "none"
     # basin
     m["db basin n"] = int(len(basin))
-    for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("t_end", "undecided")):
+    for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("undecided", "undecided")):
         m[f"db basin frac {key}"] = float((basin["attractor"] == label).mean()) if len(basin) else nan
-    other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "t_end"]) if len(basin) else []
+    m["db window gap"] = WINDOW_GAP
+    m["db basin frac trend"] = float((basin["decided_by"] == "trend").mean()) if len(basin) else nan
+    other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "undecided"]) if len(basin) else []
     m["db basin frac other"] = float(np.mean(other)) if len(basin) else nan
     return m
 
@@ -129,7 +138,7 @@ def family_figure(family: pd.DataFrame, folds: pd.DataFrame, amplitude: pd.DataF
     return fig
 
 
-BASIN_COLOURS = {"operating equilibrium": "tab:blue", "cycle": "tab:orange", "t_end": "0.85"}
+BASIN_COLOURS = {"operating equilibrium": "tab:blue", "cycle": "tab:orange", "undecided": "0.85"}
 
 
 def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
@@ -153,7 +162,7 @@ def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
     ax.set_ylim(s[0], s[-1])
     ax.set_xlabel(r"$\theta_{\Delta,0}$ [rad]")
     ax.set_ylabel(r"$s_0$")
-    names = {"t_end": "undecided at $t_\\mathrm{end}$"}
+    names = {"undecided": "undecided at $t_\\mathrm{end}$"}
     handles = [Patch(color=c, label=names.get(lab, lab)) for lab, c in zip(labels, colours, strict=True)
                if (basin["attractor"] == lab).any()]  # fmt: skip
     handles.append(plt_line("unstable manifolds (projection)"))

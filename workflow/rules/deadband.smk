@@ -42,7 +42,7 @@ rule deadband_manifolds:
         f"{RESULTS}/benchmarks/deadband_manifolds.tsv",
     threads: 2
     params:
-        config=view("analysis.deadband", "analysis.solver", "analysis.transients.classify", "analysis.transients.initial_state", "analysis.cycles.hidden.events", "model"),
+        config=view("analysis.deadband", "analysis.solver", "analysis.transients.classify", "analysis.transients.initial_state", "analysis.cycles.hidden.events", "analysis.cycles.hidden.manifold_offset", "model"),
         parameters=PARAMETERS,
     script:
         "../scripts/deadband_manifolds.py"
