@@ -156,35 +156,38 @@ def test_saddle_starts_lie_on_the_unstable_eigenvector_at_the_scaled_offset(sett
 
 
 @pytest.mark.e2e
-def test_upper_fold_against_local_bisection(setting, cycle):
-    """The upper fold from pseudo-arclength + parabola against a bisection on the cycle's existence.
+def test_fold_against_local_bisection(setting, cycle):
+    """The first fold the continuation passes (pseudo-arclength + parabola) against a bisection on the
+    cycle's existence.
 
     The bisection continues the stable cycle in gamma by natural-parameter shooting from the last
     gamma where it exists; beyond the fold there is no cycle to converge to. Newton loses the
     cycle slightly before the fold (the Jacobian becomes singular there), so the bisection's
-    bound lies just below the fold.
+    bound lies just inside the fold.
     """
     p, st, solver = setting
     sv = deadband_solver(solver, st)
     o2 = newton_orbit(cycle.x0, cycle.T, GAMMA + 5e-4, p, sv)
-    br = continue_branch(cycle, o2, p, sv, st.ds, 60, (0.85, 0.9), 0.0, st.weight_gamma)
-    last = br[-1]
-    # passed the fold onto the unstable side
-    assert any(b.status == "ok" and not b.stable for b in br), (len(br), last.gamma, last.status, last.reason)
-    fold = next(f for f in folds(br) if f["side"] == "max")
+    br = continue_branch(cycle, o2, p, sv, st.ds, 150, (0.85, 0.9), 0.0, st.weight_gamma)
+    unstable = [b for b in br if b.status == "ok" and not b.stable]
+    assert unstable, (len(br), br[-1].gamma, br[-1].status, br[-1].reason)  # passed a fold
+    upper = unstable[0].gamma > GAMMA
+    passed = br[: br.index(unstable[0]) + 10]
+    fold = next(f for f in folds(passed) if f["side"] == ("max" if upper else "min"))
 
-    o = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, 0.894, p, sv, n_sub=8)
-    assert o.status == "ok"
-    lo, hi, last = 0.894, 0.8975, o
+    inner, outer = (0.894, 0.8975) if upper else (0.861, 0.856)
+    last = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, inner, p, sv, n_sub=8)
+    assert last.status == "ok"
     for _ in range(14):
-        mid = 0.5 * (lo + hi)
+        mid = 0.5 * (inner + outer)
         r = newton_orbit(last.x0, last.T, mid, p, sv)
         if r.status == "ok" and r.stable and r.amplitude_s > 0.02:
-            lo, last = mid, r
+            inner, last = mid, r
         else:
-            hi = mid
-    assert lo <= fold["gamma"] + 1e-6
-    assert fold["gamma"] - lo < 1e-4
+            outer = mid
+    sign = 1.0 if upper else -1.0
+    assert sign * (inner - fold["gamma"]) <= 1e-6  # inside the fold
+    assert sign * (fold["gamma"] - inner) < 1e-4
 
 
 def test_settings_from_the_config(config):

@@ -11,7 +11,7 @@ import pandas as pd
 
 from hpu.analysis.ensemble import WINDOW_GAP
 from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
-from hpu.report.tex import count_word, tabular
+from hpu.report.tex import count_noun, tabular
 
 
 def _fold(folds: pd.DataFrame, side: str) -> pd.Series | None:
@@ -75,8 +75,10 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     at_c = classes[(classes["gamma"] - basin_gamma).abs() < 1e-9] if len(classes) else classes
     m["db hidden start size"] = float(at_c["hidden_search_start_size"].iloc[0]) if len(at_c) else nan
     m["db hidden offset"] = float(at_c["hidden_search_offset"].iloc[0]) if len(at_c) else nan
-    m["db n class self word"] = count_word(m["db n class self"])
-    m["db n class hidden word"] = count_word(m["db n class hidden"])
+    for key, noun in (("db n class self", ("grid value", "grid values")), ("db n class hidden", ("grid value", "grid values")),
+                      ("db n not converged", ("start", "starts")), ("db n fate changes", ("start", "starts")),
+                      ("db n eq unstable", ("grid point", "grid points"))):  # fmt: skip
+        m[f"{key} phrase"] = count_noun(m[key], *noun)
     offs = sorted((float(c[5:]) for c in fates.columns if c.startswith("fate_")), reverse=True) if len(fates) else []
     m["db offsets"] = "$" + ", ".join(_power(o) for o in offs) + "$" if offs else "none"
     m["db offsets small"] = "$" + " and ".join(_power(o) for o in offs[-2:]) + "$" if offs else "none"
