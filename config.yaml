@@ -241,6 +241,27 @@ analysis:
       mu_min: {keys: {parameters.governor.mu_min: 1.0}, range: [0.0, 0.05], unit: p.u., source: "assumption: fully closed vanes to a 5 % minimum opening; the paper prints none"}
       z: {keys: {parameters.governor.z: 1.0}, range: [0.0006, 0.002], unit: p.u., source: "Sec. governor: the text's 30 mHz (0.0006 of 50 Hz) against the printed z = 0.002"}
     joint: {values: [T_c, sigma], num: 9}   # both governor values together on a num x num grid of their ranges
+  deadband:                    # issue 13 item 3: the deadband cycle family, bistability, unstable manifolds, basin (hpu.analysis.deadband); optional target `snakemake --cores 2 deadband`
+    in_report: auto            # true: the report depends on the deadband results; false: its section says they were not built; auto: included when results/deadband/ holds them
+    gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # where the family, the equilibrium and the manifold runs are reported
+    rtol: 1.0e-12              # shooting tolerance of the deadband cycles: at the shared 1e-10 the residual's floor across |s| = z/2 lies above newton_tol (floor.csv)
+    start_gamma: 0.88          # the first deadband cycle: shooting from the nearest neglected-deadband cycle (results/cycles/orbits.parquet)
+    ds: 0.1                    # arclength step of hpu.analysis.cycles.continue_branch (scaled unknowns)
+    weight_gamma: 0.01
+    max_points: 400            # enough for one turn round the closed family (about 200 points)
+    floor_gammas: [0.865, 0.88, 0.89]   # shooting at the shared and at the deadband rtol (what stops the cycles stage's continuation)
+    offsets: [1.0e-3, 1.0e-4, 1.0e-5, 1.0e-6]   # scaled offsets along the saddles' unstable eigenvectors; fate converged when equal at the two smallest
+    t_end: 6000.0              # s, longest manifold run (event termination, analysis.cycles.hidden.events)
+    run_rtol: 1.0e-8           # DOPRI5 tolerance of the manifold and basin runs
+    basin:
+      gamma: 0.88              # inside the bistability interval
+      n_s: 100
+      n_theta_D: 100
+      s_range: [-0.03, 0.03]   # s_0 (the stable cycle's s spans about +-0.12, the unstable one's +-0.003)
+      theta_D_range: [-0.3, 1.0]   # rad, theta_D0: the operating equilibrium (0) and the saddle nearest it (~0.72)
+      t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
+      rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
+      manifold_t: 600.0        # s of each unstable-manifold curve drawn on the map
   start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector)
     readings:
       printed: {state: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], angle: deviation}    # as printed (Sec. 9, item 1): s = 1 (100 % overspeed), zero fluxes
