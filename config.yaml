@@ -246,11 +246,11 @@ analysis:
       gamma: 0.88              # inside the bistability interval
       n_s: 100
       n_theta_D: 100
-      s_range: [-0.03, 0.03]   # s_0 (the stable cycle's s spans about +-0.12, the unstable one's +-0.003)
-      theta_D_range: [-0.3, 1.0]   # rad, theta_D0: the operating equilibrium (0) and the saddle nearest it (~0.72)
+      s_range: [-0.006, 0.006]   # s_0: about twice the unstable cycle's s (+-0.0027 at gamma 0.88; the stable one's +-0.12): the equilibrium's basin
+      theta_D_range: [-0.006, 0.006]   # rad, theta_D0: about twice the unstable cycle's theta_D (+-0.0027); a wider slice (s +-0.03, theta_D -0.3..1) goes to the cycle at every start
       t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
       rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
-      manifold_t: 600.0        # s of each unstable-manifold curve drawn on the map
+      manifold_t: 3000.0       # s of each unstable-manifold curve drawn on the map (long enough to reach the equilibrium)
   start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
     readings:
       printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes

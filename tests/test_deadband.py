@@ -4,20 +4,22 @@
   on its own, and against SciPy's DOP853 over one period;
 * the offset convergence of the unstable-manifold starts: from offsets 1e-5 and 1e-6 the runs
   follow one curve (the 1e-6 run, delayed by ln(10)/lambda, is where the 1e-5 run is);
-* the fold of cycles from the continuation against a local bisection on shooting;
+* the folds of cycles of the built family against a local bisection on shooting;
 * the fold refinement against a parabola with a known vertex.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import os
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
-from hpu.analysis.cycles import Orbit, Solver, continue_branch, newton_orbit, orbit_at_gamma
+from hpu.analysis.cycles import Orbit, Solver, newton_orbit, orbit_at_gamma
 from hpu.analysis.deadband import DeadbandSettings, close_loop, deadband_solver, folds, grazing_margin, respected
 from hpu.analysis.deadband_basin import MANIFOLD, saddle_starts
 from hpu.analysis.integrator import integrate
@@ -155,39 +157,39 @@ def test_saddle_starts_lie_on_the_unstable_eigenvector_at_the_scaled_offset(sett
             assert cos == pytest.approx(1.0, abs=1e-6)
 
 
-@pytest.mark.e2e
-def test_fold_against_local_bisection(setting, cycle):
-    """The first fold the continuation passes (pseudo-arclength + parabola) against a bisection on the
-    cycle's existence.
+BUILT = Path(os.environ.get("HPU_RESULTS", Path(__file__).resolve().parents[1] / "results")) / "deadband"
 
-    The bisection continues the stable cycle in gamma by natural-parameter shooting from the last
-    gamma where it exists; beyond the fold there is no cycle to converge to. Newton loses the
-    cycle slightly before the fold (the Jacobian becomes singular there), so the bisection's
+
+@pytest.mark.e2e
+@pytest.mark.skipif(not (BUILT / "folds.csv").exists(), reason=f"no deadband build in {BUILT} (set HPU_RESULTS)")
+@pytest.mark.parametrize("side, inner", [("max", 0.894), ("min", 0.861)])
+def test_built_folds_against_local_bisection(setting, cycle, side, inner):
+    """The folds of the built family (pseudo-arclength + parabola) against a bisection on the cycle's existence.
+
+    The stable cycle is continued outwards in gamma by natural-parameter shooting, the step halved
+    at each failure down to 1e-6 (a bisection of where the cycle is lost); beyond the fold there is
+    no cycle to converge to. Newton loses the cycle slightly before the fold (the Jacobian becomes singular there), so the bisection's
     bound lies just inside the fold.
     """
+    from hpu.io import read_table
+
     p, st, solver = setting
     sv = deadband_solver(solver, st)
-    o2 = newton_orbit(cycle.x0, cycle.T, GAMMA + 5e-4, p, sv)
-    br = continue_branch(cycle, o2, p, sv, st.ds, 150, (0.85, 0.9), 0.0, st.weight_gamma)
-    unstable = [b for b in br if b.status == "ok" and not b.stable]
-    assert unstable, (len(br), br[-1].gamma, br[-1].status, br[-1].reason)  # passed a fold
-    upper = unstable[0].gamma > GAMMA
-    passed = br[: br.index(unstable[0]) + 10]
-    fold = next(f for f in folds(passed) if f["side"] == ("max" if upper else "min"))
-
-    inner, outer = (0.894, 0.8975) if upper else (0.861, 0.856)
+    folds_df = read_table(BUILT / "folds.csv")
+    fold = float(folds_df.loc[folds_df["side"] == side, "gamma"].iloc[0])
     last = orbit_at_gamma(cycle.x0, cycle.T, GAMMA, inner, p, sv, n_sub=8)
     assert last.status == "ok"
-    for _ in range(14):
-        mid = 0.5 * (inner + outer)
-        r = newton_orbit(last.x0, last.T, mid, p, sv)
+    step = 5e-4 if side == "max" else -5e-4
+    while abs(step) > 1e-6:  # march outwards; halve the step at each loss of the cycle (a bisection of the edge)
+        r = newton_orbit(last.x0, last.T, last.gamma + step, p, sv)
         if r.status == "ok" and r.stable and r.amplitude_s > 0.02:
-            inner, last = mid, r
+            last = r
         else:
-            outer = mid
-    sign = 1.0 if upper else -1.0
-    assert sign * (inner - fold["gamma"]) <= 1e-6  # inside the fold
-    assert sign * (fold["gamma"] - inner) < 1e-4
+            step /= 2
+    inner = last.gamma
+    sign = 1.0 if side == "max" else -1.0
+    assert sign * (inner - fold) <= 1e-6  # inside the fold
+    assert sign * (fold - inner) < 1e-4
 
 
 def test_settings_from_the_config(config):

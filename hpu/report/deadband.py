@@ -158,7 +158,7 @@ def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
     fig, ax = figure(width=0.8, height=3.6)
     ax.pcolormesh(th, s, Z, shading="nearest", cmap=ListedColormap(colours), vmin=-0.5, vmax=len(labels) - 0.5)
     for _, grp in manifolds.groupby("start", sort=True):
-        ax.plot(grp["theta_D"], grp["s"], color="k", lw=0.6)
+        ax.plot(grp["theta_D"], grp["s"], ".", color="k", markersize=0.8, alpha=0.6)  # samples: the orbit winds fast
         ax.plot(grp["theta_D"].iloc[0], grp["s"].iloc[0], "k^", markersize=4)
     ax.set_xlim(th[0], th[-1])
     ax.set_ylim(s[0], s[-1])
@@ -167,7 +167,7 @@ def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
     names = {"undecided": "undecided at $t_\\mathrm{end}$"}
     handles = [Patch(color=c, label=names.get(lab, lab)) for lab, c in zip(labels, colours, strict=True)
                if (basin["attractor"] == lab).any()]  # fmt: skip
-    handles.append(plt_line("unstable manifolds (projection)"))
+    handles.append(plt_line("saddles' unstable manifolds (samples, projection)"))
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=7)
     ax.set_title(rf"$\gamma = {gamma:g}$, deadband kept", fontsize=8)
     fig.tight_layout()
@@ -178,4 +178,4 @@ def plt_line(label: str):
     """A legend handle for the manifold curves."""
     from matplotlib.lines import Line2D
 
-    return Line2D([0], [0], color="k", lw=0.6, marker="^", markersize=4, label=label)
+    return Line2D([0], [0], color="k", linestyle="none", marker=".", markersize=4, label=label)
