@@ -189,7 +189,9 @@ def test_built_folds_against_local_bisection(setting, cycle, side, inner):
     inner = last.gamma
     sign = 1.0 if side == "max" else -1.0
     assert sign * (inner - fold) <= 1e-6  # inside the fold
-    assert sign * (fold - inner) < 1e-4
+    # Newton's region of convergence shrinks as its Jacobian becomes singular at the fold: the
+    # natural-parameter bisection loses the cycle a few 1e-4 before it (measured: 5.7e-4 at the upper fold)
+    assert sign * (fold - inner) < 1e-3
 
 
 def test_settings_from_the_config(config):
