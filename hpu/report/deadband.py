@@ -77,11 +77,11 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     m["db hidden offset"] = float(at_c["hidden_search_offset"].iloc[0]) if len(at_c) else nan
     for key, noun in (("db n class self", ("grid value", "grid values")), ("db n class hidden", ("grid value", "grid values")),
                       ("db n not converged", ("start", "starts")), ("db n fate changes", ("start", "starts")),
-                      ("db n eq unstable", ("grid point", "grid points"))):  # fmt: skip
+                      ("db n eq unstable", ("grid point", "grid points")), ("db n fate cycle", ("start", "starts"))):  # fmt: skip
         m[f"{key} phrase"] = count_noun(m[key], *noun)
     offs = sorted((float(c[5:]) for c in fates.columns if c.startswith("fate_")), reverse=True) if len(fates) else []
     m["db offsets"] = "$" + ", ".join(_power(o) for o in offs) + "$" if offs else "none"
-    m["db offsets small"] = "$" + " and ".join(_power(o) for o in offs[-2:]) + "$" if offs else "none"
+    m["db offsets small"] = " and ".join(f"${_power(o)}$" for o in offs[-2:]) if offs else "none"
     # basin
     m["db basin n"] = int(len(basin))
     for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("undecided", "undecided")):
