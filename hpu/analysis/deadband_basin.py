@@ -226,7 +226,7 @@ def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp:
     return rows
 
 
-def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 20000) -> list[dict]:
+def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 30000) -> list[dict]:
     """The saddles' unstable manifolds at ``basin_gamma``: (theta_D, s) samples of runs from both sides.
 
     Starts from :func:`hidden_initial_conditions` at the smallest offset; ``manifold_t`` seconds

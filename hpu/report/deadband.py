@@ -167,7 +167,7 @@ def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
     names = {"undecided": "undecided at $t_\\mathrm{end}$"}
     handles = [Patch(color=c, label=names.get(lab, lab)) for lab, c in zip(labels, colours, strict=True)
                if (basin["attractor"] == lab).any()]  # fmt: skip
-    handles.append(plt_line("saddles' unstable manifolds (samples, projection)"))
+    handles.append(plt_line("unstable manifolds (projection)"))
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=7)
     ax.set_title(rf"$\gamma = {gamma:g}$, deadband kept", fontsize=8)
     fig.tight_layout()
