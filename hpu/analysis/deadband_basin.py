@@ -229,18 +229,12 @@ def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp:
 def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 30000) -> list[dict]:
     """The saddles' unstable manifolds at ``basin_gamma``: (theta_D, s) samples of runs from both sides.
 
-    Starts from :func:`hidden_initial_conditions` at the smallest offset; ``manifold_t`` seconds
-    of each run (results/deadband/manifolds.csv, one row per sample).
+    Starts from :func:`saddle_starts` at the smallest offset; ``manifold_t`` seconds of each run (results/deadband/manifolds.csv, one row per sample).
     """
     p = respected(p)
     P = pack(p)
     op = operating_point(st.basin_gamma, p)
-    hc = {"s_offsets": [], "manifold_offset": min(st.offsets), "state_scale": np.asarray(scale, float)}
-    ics = [
-        (n, x0)
-        for n, _, x0 in hidden_initial_conditions(st.basin_gamma, p, hc, np.zeros(9), [])
-        if n.startswith(MANIFOLD)
-    ]
+    ics = [(n, x0) for _, n, x0 in saddle_starts(st.basin_gamma, p, [min(st.offsets)], scale)]
     if not ics:
         return []
     t = np.linspace(0.0, st.manifold_t, n_out)
