@@ -250,7 +250,7 @@ analysis:
       theta_D_range: [-0.006, 0.006]   # rad, theta_D0: about twice the unstable cycle's theta_D (+-0.0027); a wider slice (s +-0.03, theta_D -0.3..1) goes to the cycle at every start
       t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
       rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
-      manifold_t: 6000.0       # s of each unstable-manifold curve drawn on the map (long enough to wind into the equilibrium)
+      manifold_t: 6000.0       # s of each unstable-manifold curve drawn on the map (long enough to reach the equilibrium)
   start_vector:                # issue 13 item 4: readings of the start of phase A (optional target start_vector); the operating-equilibrium start is the transients stage's scenario_operating
     readings:
       printed: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # as printed: s = 1 (100 % overspeed), zero fluxes
