@@ -436,6 +436,6 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         },
         align="llllrrllrrl",
         digits=3,
-        raw_cols=("point",),
+        raw_cols=("point", "inertia"),
     )
     return texts
