@@ -16,6 +16,7 @@ only in this command.
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import subprocess
 import sys
@@ -43,10 +44,11 @@ def _copy(src: Path, dst: Path) -> None:
 def run(copy: Path) -> float:
     shutil.rmtree(copy / "results", ignore_errors=True)
     snakemake = str(Path(sys.executable).with_name("snakemake"))
-    env = {"PYTHONPATH": str(copy), "PATH": str(Path(sys.executable).parent) + ":/usr/bin:/bin"}
+    env = dict(os.environ, PYTHONPATH=str(copy))
     t0 = time.perf_counter()
-    subprocess.run([snakemake, "--cores", "2", "--quiet", TARGET], cwd=copy, env=env, check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
+    res = subprocess.run([snakemake, TARGET, "--cores", "2", "--quiet"], cwd=copy, env=env, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise SystemExit(f"bench_map2d: snakemake in {copy} failed:\n{res.stderr[-3000:]}")
     return time.perf_counter() - t0
 
 
