@@ -171,8 +171,8 @@ analysis:
       gammas: [0.85, 0.8775, 0.895, 0.92]
       deadbands: [neglected, respected]
       s_offsets: [1.0e-3, 1.0e-2, 5.0e-2, 1.0e-1]   # offsets of s from the operating equilibrium
-      manifold_offset: 1.0e-3  # scaled offset along the unstable eigenvector of each unstable equilibrium
-      t_end: 6000.0
+      manifold_offset: 1.0e-3  # offset along the unstable eigenvector of each unstable equilibrium (max-norm over analysis.solver.state_scale)
+      t_end: 20000.0           # s; near gamma_2 the cycle grows slowly: at gamma = 0.895, 6000 s left the saddles' manifold runs short of it (runs stop earlier once their answer is known)
       rtol: 1.0e-8
       chunks: 4
       events: {check: 100.0, settle_margin: 0.1, rel_change: 3.0e-5}   # stop a run when its answer is known (hpu.analysis.ensemble.run_to_answer): checks every `check` s; settled within settle_margin * eq_tol of a stable equilibrium; section peak-to-peak changing < rel_change; omit for the fixed t_end

@@ -450,14 +450,14 @@ claims:
   - id: no_hidden
     group: transients
     claim_kind: result
-    conditions: 'deadband neglected (the paper''s model); with the deadband kept a stable cycle coexists with the stable equilibrium, and it is self-excited'
+    conditions: 'deadband neglected (the paper''s model); with the deadband kept a stable cycle coexists with the stable equilibrium, a new result under that reading (the deadband study)'
     evidence: [tab:hidden]
     claim: "hidden oscillations are not found numerically"
     location: "Sec. 9, text and footnote"
     value: 0
     unit: "hidden attractors"
     tolerance: exact
-    check: {function: no_hidden, inputs: {attractors: results/cycles/hidden_search.csv}}
+    check: {function: no_hidden, inputs: {attractors: results/cycles/hidden_search.csv}, args: {where: {deadband: neglected}}}
   # ---------------------------------------------------------------- input parameters (config must hold them)
   - id: param_r
     group: parameters

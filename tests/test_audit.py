@@ -471,6 +471,7 @@ def test_no_hidden_derived_from_runs(manifest, config, tmp_path):
             "operating_locally_stable": [False, True],
             "settled": ["oscillation", "equilibrium"],
             "status": "ok",
+            "deadband": "neglected",
         }
     )
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
@@ -481,9 +482,10 @@ def test_no_hidden_derived_from_runs(manifest, config, tmp_path):
 
 
 def test_no_hidden(manifest, config, tmp_path):
-    df = pd.DataFrame({"gamma": [0.8, 0.88], "class": ["none", "self-excited"]})
+    df = pd.DataFrame({"gamma": [0.8, 0.88, 0.88], "class": ["none", "self-excited", "hidden"],
+                       "deadband": ["neglected", "neglected", "respected"]})  # fmt: skip
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
-    assert evaluate(c, config).status == "reproduced"
+    assert evaluate(c, config).status == "reproduced"  # the claim is about the deadband-neglected model
     df.loc[0, "class"] = "hidden"
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
     assert evaluate(c, config).status == "deviates"

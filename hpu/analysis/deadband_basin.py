@@ -36,11 +36,8 @@ def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
 
     The saddles (Newton-refined by :func:`hpu.analysis.equilibria.find_equilibria`) and their
     unstable directions come from :func:`hidden_initial_conditions` called with unit scales and
-    offset 1, which puts its start at x_e +- v / max|v| along the eigenvector itself (with the
-    state scales it multiplies v by them component by component, which turns the start off the
-    eigenvector and makes its size offset * scale_i^2 / max|v / scale| in state i: a flux start
-    of about ten state scales at offset 1e-3). Each direction is then set to the scaled size
-    ``offset``: x0 = x_e + offset * d / max|d / scale|.
+    offset 1, which puts its start at x_e +- v / max|v| along the eigenvector. Each direction is
+    then set to the scaled size ``offset``: x0 = x_e + offset * d / max|d / scale|.
     """
     S = np.asarray(scale, float)
     hc = {"s_offsets": [], "manifold_offset": 1.0, "state_scale": np.ones_like(S)}
@@ -53,17 +50,6 @@ def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
         d = x - x_e
         out += [(off, name, x_e + off * d / np.max(np.abs(d / S))) for off in offsets]
     return out
-
-
-def hidden_search_start_size(gamma, p, offset, scale) -> float:
-    """The largest scaled displacement, max|(x0 - x_e) / scale|, of the unstable-manifold starts of
-    :func:`hidden_initial_conditions` at ``offset`` (as the hidden search calls it, with the state scales)."""
-    S = np.asarray(scale, float)
-    hc = {"s_offsets": [], "manifold_offset": float(offset), "state_scale": S}
-    eqs = {f"{MANIFOLD}_theta{e['theta']:.4f}": e["x"] for e in equilibria(gamma, p)}
-    sizes = [float(np.max(np.abs((x - eqs[n[:-2]]) / S)))
-             for n, _, x in hidden_initial_conditions(gamma, p, hc, np.zeros_like(S), []) if n.startswith(MANIFOLD)]  # fmt: skip
-    return max(sizes) if sizes else float("nan")
 
 
 def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle) -> list[tuple]:
@@ -262,7 +248,6 @@ def manifold_tables(p, solver: Solver, st: DeadbandSettings, an: dict, grid, thr
     off = an["cycles"]["hidden"]["manifold_offset"]
     for c in classes:
         c["hidden_search_offset"] = off
-        c["hidden_search_start_size"] = hidden_search_start_size(c["gamma"], respected(p), off, scale)
     return {"manifold_runs": runs, "manifold_fates": pd.DataFrame(fates), "classes": pd.DataFrame(classes),
             "manifolds": pd.DataFrame(manifold_curves(p, st, scale))}  # fmt: skip
 

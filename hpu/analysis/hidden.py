@@ -100,8 +100,10 @@ def hidden_initial_conditions(
     (name, near_equilibrium, x0): the paper's initial data; the operating equilibrium with
     s offset by each of ``s_offsets``, and displaced along its least stable eigenvector by the
     same amounts in s (the smallest of each counts as a start in the equilibrium's
-    neighbourhood); both directions of the unstable eigenvectors of every unstable
-    equilibrium (offset ``manifold_offset``, scaled by state_scale: the standard
+    neighbourhood when the operating equilibrium is unstable: every small enough neighbourhood of
+    a stable one lies in its own basin, so a start near it says nothing of self-excitation); both directions of the unstable eigenvectors of every unstable
+    equilibrium (offset ``manifold_offset`` along the eigenvector, in the max-norm over the state
+    scales, max|(x0 - x_e) / state_scale| = manifold_offset: the standard
     procedure for self-excited oscillations); and points on computed cycles of the
     neglected-deadband model (``cycle_points``: (gamma_c, period_c, x_c), from the amplitude branch).
     ``hc`` is a :class:`HiddenSettings` or a mapping with ``s_offsets``, ``manifold_offset`` and
@@ -119,16 +121,17 @@ def hidden_initial_conditions(
     op = next((e for e in eqs if e["operating"]), None)
     ics = [("paper_start", False, np.asarray(paper_start, float))]
     if op is not None:
+        unstable_op = bool(op["max_re"] > 0)  # a stable equilibrium's small neighbourhood lies in its own basin
         for k, ds in enumerate(sorted(s_offsets)):
             x = op["x"].copy()
             x[1] += ds
-            ics.append((f"operating_s+{ds:g}", k == 0, x))
+            ics.append((f"operating_s+{ds:g}", k == 0 and unstable_op, x))
         # along the least stable eigenvector of the operating equilibrium, same sizes in s
         ev, V = np.linalg.eig(jacobian(op["x"], U, mu_0, P))
         v = V[:, int(np.argmax(ev.real))].real
         if abs(v[1]) > 0:
             for k, ds in enumerate(sorted(s_offsets)):
-                ics.append((f"operating_eigvec_s+{ds:g}", k == 0, op["x"] + ds * v / v[1]))
+                ics.append((f"operating_eigvec_s+{ds:g}", k == 0 and unstable_op, op["x"] + ds * v / v[1]))
     for e in eqs:
         ev, V = np.linalg.eig(jacobian(e["x"], U, mu_0, P))
         for j in np.flatnonzero(ev.real > 0):
@@ -139,7 +142,7 @@ def hidden_initial_conditions(
                     (
                         f"unstable_manifold_theta{e['theta']:.4f}_{'+' if sign > 0 else '-'}",
                         True,
-                        e["x"] + sign * manifold_offset * v * scale,
+                        e["x"] + sign * manifold_offset * v,
                     )
                 )
             if abs(ev[j].imag) > 1e-12:

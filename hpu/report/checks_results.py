@@ -355,12 +355,13 @@ def check_cycle_stable(claim, inputs, config) -> Outcome:
 def check_no_hidden(claim, inputs, config) -> Outcome:
     """'hidden oscillations are not found numerically'.
 
+    Over the rows ``args: {where: ...}`` selects (the paper's deadband-neglected model).
     With a ``classification`` column: no row says ``hidden``. Otherwise (the transient
     stage's search) an oscillation is hidden by the paper's definition when it is reached
     while the operating equilibrium is locally stable (``operating_locally_stable``) and
     the run ends in an oscillation (``settled``).
     """
-    df = _ok_rows(read_table(inputs["attractors"], required=("gamma",)))
+    df = _where(_ok_rows(read_table(inputs["attractors"], required=("gamma",))), claim["check"].get("args", {}).get("where"))
     cls = next((c for c in ("classification", "class") if c in df.columns), None)
     if cls:
         hidden = df[cls].astype(str) == "hidden"

@@ -42,8 +42,16 @@ def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
         else f"this branch has {count_noun(n_st, 'stable cycle', 'stable cycles')} and "
         f"{count_noun(n_un, 'unstable cycle', 'unstable cycles')}"
     )
-    kept = hidden[(hidden["deadband"] == "respected") & (hidden["class"] == "self-excited")]
+    kept = hidden[(hidden["deadband"] == "respected") & hidden["class"].isin(CYCLE_CLASSES)]
     v["resp search gamma max"] = float(kept["gamma"].max()) if len(kept) else float("nan")
+    parts = []
+    for cls in CYCLE_CLASSES:
+        gs = sorted(float(g) for g in kept.loc[kept["class"] == cls, "gamma"])
+        if gs:
+            vals = [f"${g:g}$" for g in gs]
+            at = vals[0] if len(vals) == 1 else ", ".join(vals[:-1]) + " and " + vals[-1]
+            parts.append(rf"\emph{{{cls}}} at $\gamma =$ {at}")
+    v["resp search class phrase"] = " and ".join(parts) if parts else r"at no tested $\gamma$"
     return macros(v)
 
 
@@ -53,6 +61,8 @@ def hidden_table(hidden: pd.DataFrame) -> str:
     return tabular(df, HIDDEN_COLUMNS, align="lrlp{0.42\\linewidth}rr", raw_cols=("class",))
 
 
+#: the classes of a confirmed oscillation (hpu.analysis.hidden.classify_hidden)
+CYCLE_CLASSES = ("self-excited", "hidden")
 AMPLITUDE_LABELS = {"amplitude_s": r"peak-to-peak $s$", "amplitude_theta": r"peak-to-peak $\theta_\Delta$ [rad]"}
 DEADBAND_COLORS = {"neglected": "tab:blue", "respected": "tab:green"}
 
@@ -80,7 +90,7 @@ def amplitude_figure(amp: pd.DataFrame, hidden: pd.DataFrame):
         b = amp[(amp["method"] == "brute_force") & (amp["status"] == "ok")]
         ax.plot(b["gamma"], b[col], "o", mfc="none", color="tab:orange", ms=7, label="long transients")
         if col == "amplitude_s" and "ptp_s" in hidden.columns:
-            found = hidden[(hidden["deadband"] == "respected") & (hidden["class"] == "self-excited")]
+            found = hidden[(hidden["deadband"] == "respected") & hidden["class"].isin(CYCLE_CLASSES)]
             ax.plot(found["gamma"], found["ptp_s"].astype(float), "^", ms=6, mfc="none", color="tab:green",
                     zorder=4, label="deadband cycles of the search")  # fmt: skip
         ax.set_xlabel(r"$\gamma = U/U_{nom}$")

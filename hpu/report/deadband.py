@@ -73,7 +73,6 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     for label, key in (("self-excited", "self"), ("hidden", "hidden"), ("no stable cycle", "none")):
         m[f"db n class {key}"] = int((classes["class"] == label).sum()) if len(classes) else 0
     at_c = classes[(classes["gamma"] - basin_gamma).abs() < 1e-9] if len(classes) else classes
-    m["db hidden start size"] = float(at_c["hidden_search_start_size"].iloc[0]) if len(at_c) else nan
     m["db hidden offset"] = float(at_c["hidden_search_offset"].iloc[0]) if len(at_c) else nan
     for key, noun in (("db n class self", ("grid value", "grid values")), ("db n class hidden", ("grid value", "grid values")),
                       ("db n not converged", ("start", "starts")), ("db n fate changes", ("start", "starts")),
