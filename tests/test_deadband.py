@@ -203,7 +203,7 @@ def test_settings_from_the_config(config):
 
 def test_deadband_figures_are_legible_in_print(tmp_path):
     """Both figures, drawn from small tables, have no font below the minimum at their printed width."""
-    from hpu.report.deadband import basin_figure, family_figure
+    from hpu.report.deadband import deadband_basin_figure, family_figure
     from hpu.report.plots import MIN_PRINTED_PT, save_figure
     from tests.test_figure_style import includes, printed_min_pt
 
@@ -219,7 +219,7 @@ def test_deadband_figures_are_legible_in_print(tmp_path):
                           "attractor": np.where(np.abs(s.ravel()) < 0.01, "operating equilibrium", "cycle")})  # fmt: skip
     man = pd.DataFrame({"start": "a", "theta_D": np.linspace(0.7, -0.5, 50), "s": 0.1 * np.sin(np.linspace(0, 9, 50))})
     for name, fig in (("deadband_family", family_figure(family, folds_df, amp)),
-                      ("deadband_basin", basin_figure(basin, man, 0.88))):  # fmt: skip
+                      ("deadband_basin", deadband_basin_figure(basin, man, 0.88))):  # fmt: skip
         pdf = tmp_path / f"{name}.pdf"
         save_figure(fig, pdf, tmp_path / f"{name}.png")
         assert printed_min_pt(pdf, includes()[name]) >= MIN_PRINTED_PT - 1e-6, name

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from hpu.analysis.operating import operating_point
 from hpu.analysis.ensemble import integrate_batch, resume_batch, run_to_answer, section_ptp
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import integrate
+from hpu.analysis.operating import operating_point
 from hpu.analysis.transient import classify_end, equilibria
 from hpu.config import load_config
 from hpu.model.equations import jacobian, pack

@@ -13,7 +13,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from hpu.analysis.operating import operating_point
-from hpu.analysis.start_vector import basin_map, start_state
+from hpu.analysis.start_vector import phase_a_basin_map, start_state
 from hpu.analysis.transient import ScenarioSettings, equilibria, equilibria_at_mu_0
 from hpu.config import ConfigError, load_config
 from hpu.model.equations import jacobian, pack, rhs
@@ -61,7 +61,7 @@ def test_a_basin_point_agrees_with_a_direct_lsoda_run(model, theta_D0, s0):
     assert sol.status == 0
     theta_lsoda = float(np.mod(p.theta_0 + sol.y[0, -1], 2 * np.pi))
     point = {"start": theta_D0, "stop": theta_D0, "num": 1}
-    row = basin_map(p, scale, sc, {"theta_D": point, "s": {"start": s0, "stop": s0, "num": 1}}).iloc[0]
+    row = phase_a_basin_map(p, scale, sc, {"theta_D": point, "s": {"start": s0, "stop": s0, "num": 1}}).iloc[0]
     assert row["settled"] == "equilibrium"
     assert row["equilibrium_theta"] == pytest.approx(theta_lsoda, abs=1e-5)
     assert row["operating"] == (abs(theta_lsoda - p.theta_0) < 1e-3)
@@ -71,7 +71,7 @@ def test_a_start_at_or_below_zero_speed_is_refused(model):
     config, p, sc = model
     grid = {"theta_D": {"start": 0.0, "stop": 1.0, "num": 2}, "s": {"start": -1.0, "stop": 0.0, "num": 2}}
     with pytest.raises(ValueError, match=r"analysis\.start_vector\.basin\.s"):
-        basin_map(p, config["analysis"]["solver"]["state_scale"], sc, grid)
+        phase_a_basin_map(p, config["analysis"]["solver"]["state_scale"], sc, grid)
 
 
 def test_equilibria_at_a_kept_mu_0_solve_the_model(model):
@@ -122,11 +122,11 @@ def test_basin_figure_is_legible_at_its_printed_width(tmp_path):
     from test_figure_style import MIN_PRINTED_PT, includes, printed_min_pt
 
     from hpu.report.plots import save_figure
-    from hpu.report.start_vector import basin_figure
+    from hpu.report.start_vector import phase_a_basin_figure
 
     th, ss = np.meshgrid(np.linspace(-3.1, 3.1, 7), np.linspace(-0.5, 1.5, 5), indexing="ij")
     basin = pd.DataFrame({"theta_D0": th.ravel(), "s0": ss.ravel(), "settled": "equilibrium",
                           "operating": (th.ravel() + ss.ravel()) < 0.5})  # fmt: skip
     pdf = tmp_path / "start_vector_basin.pdf"
-    save_figure(basin_figure(basin, {"printed": (0.0, 1.0), "s_zero": (0.0, 0.0)}), pdf, tmp_path / "b.png")
+    save_figure(phase_a_basin_figure(basin, {"printed": (0.0, 1.0), "s_zero": (0.0, 0.0)}), pdf, tmp_path / "b.png")
     assert printed_min_pt(pdf, includes()["start_vector_basin"]) >= MIN_PRINTED_PT - 1e-6

@@ -9,7 +9,7 @@
 * :func:`converged_classes`: the fate of each manifold start is *converged* when it is the same at
   the two smallest offsets; :func:`hpu.analysis.hidden.classify_hidden` then classifies the
   cycle from the smallest offset's runs of the converged starts;
-* :func:`basin_map` and :func:`manifold_curves`: the attractor reached from a grid of
+* :func:`deadband_basin_map` and :func:`manifold_curves`: the attractor reached from a grid of
   (theta_D0, s_0) (the other states at the operating equilibrium), and the saddles' unstable
   manifolds as curves to draw on it.
 """
@@ -159,7 +159,7 @@ def basin_starts(p, st: DeadbandSettings) -> tuple[np.ndarray, np.ndarray, np.nd
     return TH.ravel(), S.ravel(), X0
 
 
-def basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp: float, separatrix_ptp: float,
+def deadband_basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp: float, separatrix_ptp: float,
               threads: int = 1) -> list[dict]:  # fmt: skip
     """The attractor reached from each start of :func:`basin_starts` (results/deadband/basin.csv).
 
@@ -264,6 +264,6 @@ def basin_tables(p, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> d
             f"analysis.deadband.basin.gamma: {st.basin_gamma!r} is not a grid gamma with a stable and an unstable "
             "deadband cycle (choose one inside the bistability interval, on analysis.deadband.gamma_grid)"
         )
-    rows = basin_map(p, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
+    rows = deadband_basin_map(p, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
                      float(g["amplitude_s"].iloc[0]), float(u["amplitude_s"].iloc[0]), threads=threads)  # fmt: skip
     return {"basin": pd.DataFrame(rows)}

@@ -8,7 +8,7 @@ absolute``), or the operating equilibrium at phase A's voltage (``state: operati
 through the scenario's phases (:func:`hpu.analysis.transient.scenario`, the stage's integrator)
 under every reading of ``model.reading.mu_0_phase`` listed in ``mu_0_phases``.
 
-:func:`basin_map` answers why the printed start lands where it does: phase A (gamma and duration
+:func:`phase_a_basin_map` answers why the printed start lands where it does: phase A (gamma and duration
 of the scenario's first phase) from every start of a (theta_D, s) grid, the other states as
 printed (zero), as one batched ensemble (:func:`hpu.analysis.ensemble.run_to_answer`), each run
 classified by where it settled (:func:`hpu.analysis.transient.classify_end`).
@@ -75,7 +75,7 @@ def start_outcomes(p: Parameters, solver, sc: ScenarioSettings, sv: dict) -> lis
     return rows
 
 
-def basin_map(p: Parameters, scale, sc: ScenarioSettings, basin: dict, threads: int = 1) -> pd.DataFrame:
+def phase_a_basin_map(p: Parameters, scale, sc: ScenarioSettings, basin: dict, threads: int = 1) -> pd.DataFrame:
     """Where phase A goes from each start (theta_D, s, 0, ..., 0) of the grid ``basin`` (``theta_D``, ``s``).
 
     Each run is phase A (the scenario's first gamma and duration, mu_0 from the balance) by the

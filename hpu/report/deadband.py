@@ -1,7 +1,7 @@
 """Report pieces of the deadband study (functions of results/deadband/*.csv and results/cycles/amplitude.csv).
 
 :func:`deadband_macros` (the numbers of paper/sections/deadband.tex), :func:`fates_table` (the
-unstable-manifold fates per offset), :func:`family_figure` and :func:`basin_figure`.
+unstable-manifold fates per offset), :func:`family_figure` and :func:`deadband_basin_figure`.
 """
 
 from __future__ import annotations
@@ -142,7 +142,7 @@ def family_figure(family: pd.DataFrame, folds: pd.DataFrame, amplitude: pd.DataF
 BASIN_COLOURS = {"operating equilibrium": "tab:blue", "cycle": "tab:orange", "undecided": "0.85"}
 
 
-def basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
+def deadband_basin_figure(basin: pd.DataFrame, manifolds: pd.DataFrame, gamma: float):
     """The attractor reached from each (theta_D0, s_0), with the saddles' unstable manifolds projected on the plane."""
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch

@@ -119,7 +119,7 @@ def basin_macros(basin: pd.DataFrame) -> dict[str, object]:
     }
 
 
-def basin_figure(basin: pd.DataFrame, starts: dict[str, tuple[float, float]]):
+def phase_a_basin_figure(basin: pd.DataFrame, starts: dict[str, tuple[float, float]]):
     """The (theta_D, s) plane of starts, coloured by where phase A settles; the readings' starts marked."""
     from matplotlib.colors import ListedColormap
 

@@ -2,7 +2,7 @@
 
 from hpu.io import read_table, write_text
 from hpu.report.plots import save_figure
-from hpu.report.start_vector import basin_figure, basin_macros
+from hpu.report.start_vector import basin_macros, phase_a_basin_figure
 from hpu.report.tex import macros
 from hpu.workflow import script_config
 
@@ -13,4 +13,4 @@ starts = read_table(inp.outcomes, ("reading", "start"))
 vectors = [(r.reading, [float(v) for v in r.start.split()]) for r in starts.drop_duplicates("reading").itertuples()]
 marks = {name: (x[0], x[1]) for name, x in vectors if not any(x[2:])}  # the starts that lie in the plane
 write_text(macros(basin_macros(basin)), out.macros)
-save_figure(basin_figure(basin, marks), out.pdf, out.png)
+save_figure(phase_a_basin_figure(basin, marks), out.pdf, out.png)
