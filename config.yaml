@@ -57,7 +57,7 @@ parameters:
   base:                 # per-unit bases the paper leaves open
     S_b:     {value: 711.111e+6, unit: VA, source: "assumption: rated apparent power P_rated / cos theta_0 = 640 MW / 0.9 (ours; GenModel.m of renatyv/hydropower-model has S_base = 640e6 W, not 640/0.9)", note: "The paper defines T_J = J omega_0^2 / S_b but never gives S_b."}
     P_rated: {value: 640.0e+6, unit: W, source: "assumption: renatyv/hydropower-model GenModel.m, rated active power"}
-  consistent:           # model.variant = consistent (issue 7): per-unit bases, rated point, typical governor (hpu.model.consistent)
+  consistent:           # model.variant = consistent: per-unit bases, rated point, typical governor (hpu.model.consistent)
     cos_phi_rated: {value: 0.9, unit: "1", source: "paper Sec. 3: nominal power factor cos = 0.8 ... 0.9 (Karapetyan), 0.9 for the Sayano-Shushenskaya generators", note: "Used as a power factor (S_b = P_rated / 0.9, Q_rated = P_rated tan(phi)), not as the load angle theta_0 the paper makes of it; theta_0 and E_r then follow from the rated point."}
     R_p:     {value: 0.04, unit: p.u., source: "IEEE Working Group, Hydraulic turbine and turbine control models for system dynamic studies, IEEE Trans. PWRS 7(1), 1992 (typical permanent droop R = 0.04, as carried into the IEC CIM GovHydro1 model)", note: "sigma = 1/R_p: the rigid feedback of the paper's governor is the permanent droop."}
     T_g:     {value: 0.5, unit: s, source: "IEEE Working Group 1992 (typical gate-servo time constant T_g = 0.5 s of the PI hydro governor)", note: "T_c of the paper's governor: with the unit rigid feedback, T_c mu' = -sigma s - mu is a first-order lag of time constant T_c from speed to gate."}
@@ -78,13 +78,13 @@ model:
     penstock_length: list      # list | table: l = 192 m (parameter list) or 212 m (Table 2)
     governor_form: derivation  # derivation | printed: mu' = (rho - xi_rho)/T_c, or xi_rho inside chi_rho as in the final printed equation
     mg_form: currents          # currents | printed: M_G of the balance equation from the steady-state currents, or the paper's closed form
-    mu_0_phase: resolved       # resolved | kept: the scenario's mu_0 re-solved from the balance at each phase's U, or kept from phase A (issue 13 item 4)
+    mu_0_phase: resolved       # resolved | kept: the scenario's mu_0 re-solved from the balance at each phase's U, or kept from phase A
 
 analysis:
   balance:                     # Sec. "Operating modes": Figs. pic_statics, mu_0U, pic_static, PU
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
-  consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side (issue 7)
+  consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants
     spectrum_gammas: [0.4, 0.877, 1.0]               # full spectra with participation factors
     em_band_Hz: [0.5, 2.0]     # range expected for the local electromechanical mode of such a unit
@@ -92,7 +92,7 @@ analysis:
       sigma: [1.0, 2.0, 3.333, 5.0, 10.0, 15.0, 25.0, 35.0, 50.0]
       T_c: [0.2, 0.3, 0.5, 1.0, 2.0, 4.0, 8.0]
       gamma_grid: {start: 0.05, stop: 1.5, num: 59}
-  audit:                       # the reproduction audit (paper/published.yaml against the results), issue 5
+  audit:                       # the reproduction audit (paper/published.yaml against the results)
     manifest: paper/published.yaml
     require_all: true          # true: the audit rule fails if any claim is 'not computed' (every stage is in the DAG)
   stability:                   # Sec. "Local analysis": equilibria, linearization, Hopf points, readings map
@@ -177,7 +177,7 @@ analysis:
       chunks: 4
       events: {check: 100.0, settle_margin: 0.1, rel_change: 3.0e-5}   # stop a run when its answer is known (hpu.analysis.ensemble.run_to_answer): checks every `check` s; settled within settle_margin * eq_tol of a stable equilibrium; section peak-to-peak changing < rel_change; omit for the fixed t_end
   auto07p:                     # cross-check against AUTO-07p; optional target `snakemake auto07p` (needs apt packages auto-07p, gfortran)
-    in_report: false           # true: the report depends on the cross-check and the codim-2 AUTO curves (and so needs AUTO-07p); false (default, issue 15: not in `all`, for the rebuild time): their sections say they were not run, `snakemake --cores 2 crosschecks` builds them; auto: true when AUTO-07p and gfortran are installed
+    in_report: false           # true: the report depends on the cross-check and the codim-2 AUTO curves (and so needs AUTO-07p); false (default: not in `all`, for the rebuild time): their sections say they were not run, `snakemake --cores 2 crosschecks` builds them; auto: true when AUTO-07p and gfortran are installed
     readings:                  # name -> dotted config overrides of each reading cross-checked (the ones with an unstable interval)
       default: {}
       penstock_table: {model.reading.penstock_length: table}
@@ -197,9 +197,9 @@ analysis:
   map2d:                       # optional target `snakemake --cores 2 map2d`: stability and cycle amplitude over (gamma, T_c), the case for a cluster
     gamma_grid: {start: 0.80, stop: 0.95, num: 121}
     T_c_grid: {start: 3.0, stop: 12.0, num: 100}   # s; sigma = parameters.governor.sigma fixed
-    chunks: 4                  # Snakemake chunk jobs, each a block of consecutive T_c rows (the first row of a block starts cold, the next warm, issue 15)
-  andes:                       # issue 17: the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
-    in_report: false           # true: the report depends on the cross-check; false (default, issue 15: not in `all`, for the rebuild time): its section says it was not run, `snakemake --cores 2 crosschecks` builds it; auto: true when ANDES imports
+    chunks: 4                  # Snakemake chunk jobs, each a block of consecutive T_c rows (the first row of a block starts cold, the next warm)
+  andes:                       # the consistent model against ANDES (GENROU + HYGOV); optional target `snakemake --cores 2 andes` (pip install andes, in the test extra)
+    in_report: false           # true: the report depends on the cross-check; false (default: not in `all`, for the rebuild time): its section says it was not run, `snakemake --cores 2 crosschecks` builds it; auto: true when ANDES imports
     gammas: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1]   # small-signal comparison (mu_0 reaches mu_max = 1 near gamma = 1.2)
     pflow_grid: {start: 0.02, stop: 1.6, num: 80}   # where ANDES's power flow converges at hpu's operating point
     x_line: 1.0e-3             # p.u. on S_b: reactance between the machine bus and the slack (infinite) bus, in both tools
@@ -212,10 +212,10 @@ analysis:
     tds_tol: 1.0e-8            # ANDES TDS Newton tolerance (its default 1e-4)
     crossing_xtol: 1.0e-4      # Brent tolerance of the gammas where the swing damping changes sign
     step: {gamma_0: 1.0, gamma_1: 0.9, t_step: 1.0, t_end: 30.0, dt_out: 0.001, andes_tstep: 0.005, rtol: 1.0e-9, settle_window: 1.0}   # infinite-bus voltage step
-  attribution:                 # issue 13 item 1: each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
+  attribution:                 # each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
     gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
     readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants
-  codim2:                      # issue 13 item 2: Hopf curves in (gamma, T_c) and (gamma, sigma), pseudo-arclength on the extended system (hpu.analysis.codim2)
+  codim2:                      # Hopf curves in (gamma, T_c) and (gamma, sigma), pseudo-arclength on the extended system (hpu.analysis.codim2)
     readings:                  # name -> dotted config overrides
       default: {}
       derived_recomputed: {model.reading.derived: recomputed}
@@ -227,10 +227,10 @@ analysis:
     max_points: 2000
     gamma_bounds: [0.05, 1.5]
     bounds: {T_c: [0.05, 30.0], sigma: [0.05, 100.0]}   # s and 1; the curve stops where it leaves them
-    uncertainty:               # plausible ranges of the unpublished governor values (issue 13 item 5), each alone, the other nominal
+    uncertainty:               # plausible ranges of the unpublished governor values, each alone, the other nominal
       T_c: {range: [3.0, 12.0], unit: s, source: "assumption: the range of the 2-D map (analysis.map2d.T_c_grid), about a factor 2 either side of the calibrated 5.94 s; the paper prints no T_c"}
       sigma: {range: [0.5, 2.0], unit: "1", source: "assumption: a factor 2 either side of |sigma| = 1, which the paper's Jacobian entry j_92 = 1/T_c implies (the readings map's sigma list)"}
-  uncertainty:                 # issue 13 item 5: the default reading's Hopf interval at the ends of the plausible range of each unpublished or contradictory value (the others nominal)
+  uncertainty:                 # the default reading's Hopf interval at the ends of the plausible range of each unpublished or contradictory value (the others nominal)
     gamma_grid: {start: 0.80, stop: 0.96, num: 33}   # brackets of the Hopf points (the Hopf search's grid)
     xtol: 1.0e-8
     values:                    # keys: config entries set to factor * value; T_c and sigma: their ranges in analysis.codim2.uncertainty (parameters.governor.T_c, .sigma)
@@ -241,7 +241,7 @@ analysis:
       mu_min: {keys: {parameters.governor.mu_min: 1.0}, range: [0.0, 0.05], unit: p.u., source: "assumption: fully closed vanes to a 5 % minimum opening; the paper prints none"}
       z: {keys: {parameters.governor.z: 1.0}, range: [0.0006, 0.002], unit: p.u., source: "Sec. governor: the text's 30 mHz (0.0006 of 50 Hz) against the printed z = 0.002"}
     joint: {values: [T_c, sigma], num: 9}   # both governor values together on a num x num grid of their ranges
-  deadband:                    # issue 13 item 3: the deadband cycle family, bistability, unstable manifolds, basin (hpu.analysis.deadband); optional target `snakemake --cores 2 deadband`
+  deadband:                    # the deadband cycle family, bistability, unstable manifolds, basin (hpu.analysis.deadband); optional target `snakemake --cores 2 deadband`
     in_report: auto            # true: the report depends on the deadband results; false: its section says they were not built; auto: included when results/deadband/ holds them
     gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # where the family, the equilibrium and the manifold runs are reported
     rtol: 1.0e-12              # shooting tolerance of the deadband cycles: at the shared 1e-10 the residual's floor across |s| = z/2 lies above newton_tol (floor.csv)

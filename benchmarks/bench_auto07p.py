@@ -1,4 +1,4 @@
-"""Wall time of AUTO-07p's cycle continuation from one Hopf point to the other (issue 8).
+"""Wall time of AUTO-07p's cycle continuation from one Hopf point to the other.
 
 Prints the time of the IPS=2 run that starts at the upper Hopf point of the default
 reading and stops at the lower one, with the discretisation and tolerances of

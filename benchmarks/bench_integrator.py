@@ -1,4 +1,4 @@
-"""In-loop speed of the compiled DOPRI5 against a plain C reference harness (issue 15, item 1).
+"""In-loop speed of the compiled DOPRI5 against a plain C reference harness.
 
 The harness (``benchmarks/harness/dopri5.c``) is a C99 Dormand-Prince 5(4) driver with the step
 control of :mod:`hpu.analysis.integrator` around the right-hand side that

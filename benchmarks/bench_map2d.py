@@ -1,4 +1,4 @@
-"""The whole 2-D map (12,100 points) before and after issue 15, and the two maps compared point by point.
+"""The whole 2-D map (12,100 points) before and after the warm start, batching and event termination, and the two maps compared point by point.
 
 Each checkout (``--before``, e.g. ``git archive`` of the anchor into a directory, and this one) is
 copied to a scratch directory and runs ``snakemake --cores 2 results/map2d/map.csv`` there (the

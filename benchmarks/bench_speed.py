@@ -1,8 +1,8 @@
-"""Speed benchmark of the transients / cycles stage (issue 4, item 5).
+"""Speed benchmark of the transients / cycles stage.
 
 Prints, in one run on the same machine:
 
-(The per-call RHS ratio of issue 4 is gone: it measured Python's call overhead, not the model;
+(The per-call RHS ratio is gone: it measured Python's call overhead, not the model;
 the in-loop speed against a C harness is ``bench_integrator.py``.)
 (b) wall time of the amplitude curve by continuation against brute-force long transients
     at the same gammas to the same accuracy (target >= 50x). Brute force is measured at

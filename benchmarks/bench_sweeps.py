@@ -1,4 +1,4 @@
-"""The sweeps before and after issue 15, side by side in one run (issue 15, item 5).
+"""The sweeps before and after the warm start, batching and event termination, side by side in one run.
 
 "Before" is another checkout of hpu (``--before``, e.g. a worktree of ``main``), "after" this
 one. Each workload runs in a fresh process of each checkout (numba caches warmed by a short

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Re-times every row of the issue-15 table in benchmarks/README.md, side by side with the anchor.
 # Run it on the quiet machine from the repository root:  sh benchmarks/retime_all.sh [anchor]
-# anchor: the commit "before" (default 46d4992, main before issue 15). Takes about 30 min quiet.
+# anchor: the commit "before" (default 46d4992, main before the speed work). Takes about 30 min quiet.
 set -eu
 ANCHOR=${1:-46d4992}
 ROOT=$(pwd)

@@ -77,7 +77,7 @@ def stability(config, threads: int) -> dict:
 def map2d(config, threads: int, n_rows: int) -> dict:
     """``n_rows`` consecutive rows of the 2-D map from the middle of the T_c grid (``n_rows = 0``: the whole map).
 
-    Consecutive, as a chunk of the map after issue 15 holds them (each row warm-starts the next);
+    Consecutive, as a chunk of the map after the warm start holds them (each row warm-starts the next);
     before it, each row is computed alone whatever the order.
     """
     from hpu.analysis import map2d as m

@@ -1,4 +1,4 @@
-"""The ANDES cross-check (issue 17): the case builder's mapping against hand values from the data
+"""The ANDES cross-check: the case builder's mapping against hand values from the data
 sheets, and the swing mode against ANDES where it is installed."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Attribution (issue 13 item 1): the named changes of the consistent mapping, each alone.
+"""Attribution: the named changes of the consistent mapping, each alone.
 
 Independent checks: the unit change of U is a symmetry (same eigenvalues), the frame change of
 omega_0 keeps the compiled turbine torque, each change touches only its declared fields, and the

@@ -1,4 +1,4 @@
-"""Codim-2 Hopf curves (issue 13 item 2) against independent computations.
+"""Codim-2 Hopf curves against independent computations.
 
 * grid root finding: :func:`hpu.analysis.hopf.find_hopf_points` (rightmost complex pair of the
   refined equilibrium on a gamma grid, Brent) at fixed T_c against the continued curve;

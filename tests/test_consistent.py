@@ -1,4 +1,4 @@
-"""The dimensionally consistent per-unit model (model.variant = consistent, issue 7).
+"""The dimensionally consistent per-unit model (model.variant = consistent).
 
 Each test compares with an independent computation: pint for the units, the phasor
 diagram of the salient-pole machine for the rated point, the compiled model functions for

@@ -1,4 +1,4 @@
-"""Start-vector readings, the mu_0 reading of the scenario and the basin map (issue 13 item 4).
+"""Start-vector readings, the mu_0 reading of the scenario and the basin map.
 
 Against independent computations: a basin point by a direct SciPy LSODA run, the equilibria at a
 kept mu_0 by the residual of the model and by the balance's own equilibria, and the per-reading

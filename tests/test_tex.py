@@ -36,7 +36,7 @@ def test_macros_file():
     assert "\\newcommand{\\hpuName}{closed\\_form}" in text
 
 
-#: template leftovers a referee flags in generated text (issue 14, items 4 and 7): a count of zero
+#: template leftovers a referee flags in generated text: a count of zero
 #: printed as a number, "(s)" plurals, yes/no slots, and digits padded beyond what the value says
 LEFTOVERS = {
     "zero count": re.compile(r"(?<![\d.,])0 (?:points?|cases?|rows?|Bautin|oscillations?|intervals?|equilibri)"

@@ -1,4 +1,4 @@
-"""The uncertainty statement (issue 13 item 5) against independent computations.
+"""The uncertainty statement against independent computations.
 
 A range end by a direct Hopf-point computation (Brent's method on the largest real part of the
 Jacobian's eigenvalues at the operating point, not hpu.analysis.hopf), and the values that cannot

@@ -1,4 +1,4 @@
-"""The Hopf boundary as a continued curve in two parameters (issue 13 item 2).
+"""The Hopf boundary as a continued curve in two parameters.
 
 Pseudo-arclength continuation of the extended (standard) Hopf system, Kuznetsov,
 *Elements of Applied Bifurcation Theory* (3rd ed., 2004), Sec. 10.2.2, in the unknowns

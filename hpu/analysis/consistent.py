@@ -1,4 +1,4 @@
-"""Analyses of the consistent variant beside the faithful one (issue 7): the comparison stage.
+"""Analyses of the consistent variant beside the faithful one: the comparison stage.
 
 Equilibria over gamma with the critical mode and its eigenvector participation, instability
 intervals refined by Brent's method, full spectra and a scan over the governor values

@@ -17,7 +17,7 @@ close, mu -> 0 makes the Q equation fast), :mod:`hpu.analysis.transient` uses th
 LSODA/Radau of SciPy with the compiled RHS and Jacobian. Every result records
 its status: 0 ok, 1 step budget exhausted, 2 step size underflow, 3 non-finite state.
 
-Speed (issue 15). The kernel is compiled once per right-hand side
+Speed. The kernel is compiled once per right-hand side
 (:func:`hpu.model.equations.rhs_into`, :func:`rhs_aug_into`), which numba inlines into the loop; the stage vectors are allocated once per call and the stage sums are explicit loops
 that do the operations of the array form in the same order, so the results are bit for bit
 those of the array form (and of the C harness in ``benchmarks/harness``, which takes the same

@@ -5,7 +5,7 @@ stability of the operating equilibrium (largest real part of its eigenvalues, Se
 analysis") and, where it is unstable, the peak-to-peak amplitudes of the cycle there, computed
 by shooting at that very gamma (:func:`hpu.analysis.cycles.newton_orbit`).
 
-The shooting is warm-started (issue 15): each orbit starts from the orbit at the same gamma in
+The shooting is warm-started: each orbit starts from the orbit at the same gamma in
 the previous row (extrapolated linearly in T_c from the two previous rows when it has them), or
 else from the orbit at the neighbouring gamma of the same row (the row is swept outwards from its
 middle). A row without any start (the first row of a chunk) or whose warm starts fail at some

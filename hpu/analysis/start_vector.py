@@ -1,4 +1,4 @@
-"""Readings of the paper's start vector for the scenario A -> B -> C (issue 13 item 4).
+"""Readings of the paper's start vector for the scenario A -> B -> C.
 
 The paper (Sec. 9, item 1) starts phase A from (theta_D, s, Q, psi_d, ..., mu_D) = (0, 1, 0, ..., 0):
 s = 1 is 100 % overspeed with zero fluxes, which may be a misprint. Each reading of

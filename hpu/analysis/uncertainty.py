@@ -1,4 +1,4 @@
-"""Uncertainty of the default reading's Hopf interval over the unpublished values (issue 13 item 5).
+"""Uncertainty of the default reading's Hopf interval over the unpublished values.
 
 Each entry of :func:`uncertainty_values` names a value the paper does not publish or states
 twice (T_c, sigma, T_q'', S_b, the rate limits rho_o/rho_c, the stroke limits, z), the config keys

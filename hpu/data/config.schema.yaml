@@ -464,7 +464,7 @@ properties:
               num: {$ref: '#/$defs/grid_num'}
           chunks: {type: integer, minimum: 1, maximum: 1000}
       attribution:
-        description: "issue 13 item 1: each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
+        description: "each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
         type: object
         additionalProperties: false
         required: [gamma_grid, readings]
@@ -478,7 +478,7 @@ properties:
               deadband: {enum: [respected, neglected]}
               derived: {enum: [published, recomputed]}
       uncertainty:
-        description: "issue 13 item 5: the Hopf interval at the ends of the plausible ranges of the unpublished values (hpu.analysis.uncertainty)"
+        description: "the Hopf interval at the ends of the plausible ranges of the unpublished values (hpu.analysis.uncertainty)"
         type: object
         additionalProperties: false
         required: [gamma_grid, xtol, values, joint]
@@ -505,7 +505,7 @@ properties:
               values: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
               num: {type: integer, minimum: 2, maximum: 20}
       deadband:
-        description: "issue 13 item 3: the deadband system (hpu.analysis.deadband, hpu.analysis.deadband_basin)"
+        description: "the deadband system (hpu.analysis.deadband, hpu.analysis.deadband_basin)"
         type: object
         additionalProperties: false
         required: [in_report, gamma_grid, rtol, start_gamma, ds, weight_gamma, max_points, floor_gammas, offsets, t_end, run_rtol, basin]
@@ -535,7 +535,7 @@ properties:
               rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-4}
               manifold_t: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
       start_vector:
-        description: "issue 13 item 4: readings of the scenario's start vector (hpu.analysis.start_vector)"
+        description: "readings of the scenario's start vector (hpu.analysis.start_vector)"
         type: object
         additionalProperties: false
         required: [readings, mu_0_phases, method, basin, basin_in_report]
@@ -571,7 +571,7 @@ properties:
                   num: {$ref: '#/$defs/grid_num'}
               s: *start_grid
       codim2:
-        description: "issue 13 item 2: Hopf curves in two parameters (hpu.analysis.codim2)"
+        description: "Hopf curves in two parameters (hpu.analysis.codim2)"
         type: object
         additionalProperties: false
         required: [readings, parameters, gamma_grid, ds, ds_max, max_points, gamma_bounds, bounds]

@@ -1,4 +1,4 @@
-"""The dimensionally consistent per-unit model (``model.variant: consistent``, issue 7).
+"""The dimensionally consistent per-unit model (``model.variant: consistent``).
 
 The equations are those of :func:`hpu.model.equations.rhs` (system (model) of the paper); only the
 parameter set differs. The mapping is a list of named changes (:data:`CHANGES`), each

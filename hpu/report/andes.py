@@ -1,4 +1,4 @@
-"""Figures, macros and tables of the ANDES cross-check (issue 17), from its results files.
+"""Figures, macros and tables of the ANDES cross-check, from its results files.
 
 The numbers come from :mod:`hpu.crosscheck.andes` (results/andes/*.csv); this module only
 formats and plots them.

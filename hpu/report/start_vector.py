@@ -1,4 +1,4 @@
-"""Report pieces of the start-vector readings (issue 13 item 4).
+"""Report pieces of the start-vector readings.
 
 Functions of ``results/start_vector/outcomes.csv`` (the scenario A -> B -> C per start reading and
 mu_0 reading), of the manifest's scenario claims, and of ``results/start_vector/basin.csv``.

@@ -1,4 +1,4 @@
-"""Report pieces of the uncertainty statement (issue 13 item 5): functions of
+"""Report pieces of the uncertainty statement: functions of
 ``results/uncertainty/ends.csv`` and ``results/uncertainty/joint.csv``."""
 
 from __future__ import annotations

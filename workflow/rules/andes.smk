@@ -1,4 +1,4 @@
-# Optional stage (issue 17): the consistent model against ANDES (GENROU + HYGOV, EIG and TDS).
+# Optional stage: the consistent model against ANDES (GENROU + HYGOV, EIG and TDS).
 # Not part of `rule all`: run `snakemake --cores 2 andes` where ANDES is installed (pip
 # install andes; it is in the `test` extra). With analysis.andes.in_report = true the report
 # depends on it; with "auto" (the default) it does when ANDES imports; otherwise the report's

@@ -1,4 +1,4 @@
-# Issue 13 item 1: which change of the consistent mapping (hpu.model.consistent.CHANGES)
+# Which change of the consistent mapping (hpu.model.consistent.CHANGES)
 # creates or removes the instability window; each change alone, applied to the faithful
 # model and removed from the consistent one, and each reading switched on both (~10 s).
 

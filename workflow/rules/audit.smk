@@ -1,5 +1,5 @@
 # The reproduction audit (paper/published.yaml against the results), the figure index,
-# the inconsistencies with evidence, and the provenance block. Issue 5.
+# the inconsistencies with evidence, and the provenance block.
 #
 # This file is included after every analysis stage and before report.smk: the audit takes
 # as inputs the manifest's results files that some rule of the workflow can produce (an

@@ -1,4 +1,4 @@
-# Optional stage (issue 8): cross-check of the equilibria, Hopf points and cycle family against
+# Optional stage: cross-check of the equilibria, Hopf points and cycle family against
 # AUTO-07p. Not part of `rule all`: run `snakemake --cores 2 auto07p` where AUTO-07p and gfortran
 # are installed (apt packages auto-07p, gfortran). With analysis.auto07p.in_report = true the
 # report depends on it; with "auto" (the default) it does when AUTO-07p and gfortran are

@@ -1,4 +1,4 @@
-# Issue 13 item 2: the Hopf boundary as a continued curve in (gamma, T_c) and (gamma, sigma),
+# The Hopf boundary as a continued curve in (gamma, T_c) and (gamma, sigma),
 # pseudo-arclength on the extended Hopf system (hpu.analysis.codim2), for the readings of
 # analysis.codim2 (~1 min). The AUTO-07p cross-check of the curves is in the optional
 # target codim2_auto07p (workflow/rules/codim2.smk, needs AUTO-07p and gfortran).

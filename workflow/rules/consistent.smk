@@ -1,4 +1,4 @@
-# Beyond the paper (issue 7): the dimensionally consistent per-unit model beside the
+# Beyond the paper: the dimensionally consistent per-unit model beside the
 # faithful reading. The analyses run for BOTH variants whatever model.variant is; the
 # rest of the DAG follows model.variant through hpu.model.params.build_parameters.
 

@@ -1,4 +1,4 @@
-# Issue 13 item 3: the deadband system (model.reading.deadband = respected) as the nonsmooth
+# The deadband system (model.reading.deadband = respected) as the nonsmooth
 # system it is: the cycle family over gamma, its folds, the bistability interval, the saddles'
 # unstable manifolds at four offsets (hidden / self-excited) and a basin map. Optional target
 # (about 30-60 min on 2 cores, mostly the basin map):

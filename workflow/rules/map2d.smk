@@ -1,4 +1,4 @@
-# Optional stage (issue 6): a 2-D stability and amplitude map over (gamma, T_c), at least
+# Optional stage: a 2-D stability and amplitude map over (gamma, T_c), at least
 # 10,000 points, in chunk jobs gathered by one rule. Not part of `rule all`:
 #   snakemake --cores 2 map2d            (locally; the time is stated in the README)
 #   snakemake --profile profiles/slurm map2d
@@ -37,7 +37,7 @@ rule map2d_gather:
 rule fig_map2d:
     input:
         f"{MAP2D}/map.csv",
-        curves=f"{RESULTS}/codim2/curves.csv",  # the continued Hopf curve drawn on the map (issue 13)
+        curves=f"{RESULTS}/codim2/curves.csv",  # the continued Hopf curve drawn on the map
     output:
         figure("map2d"),
     log:

@@ -1,4 +1,4 @@
-# Issue 13 item 4: the scenario A -> B -> C from readings of the paper's start vector and of mu_0
+# The scenario A -> B -> C from readings of the paper's start vector and of mu_0
 # between the phases (~15 s; in the report), and the basin map of phase A over the start's
 # (theta_D, s) plane (optional, ~2 min on one core: snakemake --cores 1 start_vector_basin; the
 # report includes it with analysis.start_vector.basin_in_report: true, else it says it is not built).

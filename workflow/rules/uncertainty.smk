@@ -1,4 +1,4 @@
-# Issue 13 item 5: the default reading's Hopf interval at the ends of the plausible ranges of the
+# The default reading's Hopf interval at the ends of the plausible ranges of the
 # unpublished or contradictory values (analysis.uncertainty), each alone and (T_c, sigma) jointly
 # (~10 s). Table and macros in the codim-2 section.
 

@@ -1,4 +1,4 @@
-"""Attribution (issue 13 item 1): each change of the consistent mapping alone, both directions. Thin: calls hpu."""
+"""Attribution: each change of the consistent mapping alone, both directions. Thin: calls hpu."""
 
 import pandas as pd
 

@@ -1,4 +1,4 @@
-"""Hopf curves in two parameters (issue 13 item 2). Thin: calls hpu."""
+"""Hopf curves in two parameters. Thin: calls hpu."""
 
 import pandas as pd
 

@@ -1,4 +1,4 @@
-"""Both variants side by side (issue 7): equilibria, intervals, spectra, governor scan. Thin: calls hpu."""
+"""Both variants side by side: equilibria, intervals, spectra, governor scan. Thin: calls hpu."""
 
 import pandas as pd
 

@@ -1,5 +1,5 @@
 """The Hopf interval at the ends of the plausible ranges of the unpublished values, each alone and
-(T_c, sigma) jointly (issue 13 item 5). Thin: calls hpu.analysis.uncertainty."""
+(T_c, sigma) jointly. Thin: calls hpu.analysis.uncertainty."""
 
 import pandas as pd
 

@@ -1,4 +1,4 @@
-"""The consistent model against ANDES (GENROU + HYGOV / HYGOVDB), issue 17.
+"""The consistent model against ANDES (GENROU + HYGOV / HYGOVDB).
 
 ANDES (Cui, Li, Tomsovic, "Hybrid symbolic-numeric framework for power system modeling
 and analysis", IEEE Trans. PWRS 36(2), 2021) is a phasor-domain power-system tool. Its
