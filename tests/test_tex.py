@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from hpu.report.tex import fmt, macro_name, macros
+from hpu.report.tex import TeX, fmt, macro_name, macros
 
 
 def test_macro_names_are_letters_only():
@@ -92,3 +92,9 @@ BUILT = Path(os.environ.get("HPU_RESULTS", Path(__file__).resolve().parents[1] /
 def test_generated_tex_of_a_default_build_has_no_template_leftovers():
     """The same over a default build's results/tex (the stages the small config leaves out)."""
     assert leftovers(_generated_text(BUILT)) == []
+
+
+def test_macros_escape_text_but_pass_tex_through():
+    text = macros({"phrase": TeX(r"\emph{hidden} at $\gamma =$ $0.88$"), "plain": r"a_b \emph{x}"})
+    assert r"\newcommand{\hpuPhrase}{\emph{hidden} at $\gamma =$ $0.88$}" in text
+    assert r"\emph{x}" not in text.split(r"\hpuPlain")[1]  # ordinary strings are escaped

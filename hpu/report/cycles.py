@@ -11,7 +11,7 @@ import pandas as pd
 
 from hpu.report.plots import figure
 from hpu.report.tables import texify
-from hpu.report.tex import count_noun, count_phrases, macros, tabular
+from hpu.report.tex import TeX, count_noun, count_phrases, macros, tabular
 
 HIDDEN_COLUMNS = {
     "deadband": "deadband",
@@ -51,7 +51,7 @@ def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
             vals = [f"${g:g}$" for g in gs]
             at = vals[0] if len(vals) == 1 else ", ".join(vals[:-1]) + " and " + vals[-1]
             parts.append(rf"\emph{{{cls}}} at $\gamma =$ {at}")
-    v["resp search class phrase"] = " and ".join(parts) if parts else r"at no tested $\gamma$"
+    v["resp search class phrase"] = TeX(" and ".join(parts) if parts else r"at no tested $\gamma$")
     return macros(v)
 
 
