@@ -39,12 +39,13 @@ T_Q_PP_READERS = {
     "audit",  # checks the derived parameters (and reads the derived-parameter table)
     "attribution",  # switches `derived: recomputed` on both variants
     "codim2",  # its reading derived_recomputed
+    "readings_map_chunk",  # the map's `derived` axis: `recomputed` at analysis.stability.readings_map.derived_points
     "consistent_comparison",  # prints the damper resistances r_rd, r_rq recomputed with omega_b
     "provenance",  # the record of the whole configuration
 }
 #: the rules downstream of those (the DAG of the rule files: tex, figures, the report)
 T_Q_PP_DEPENDANTS = {"attribution_tex", "fig_attribution", "codim2_tex", "fig_codim2", "consistent_tex",
-                     "consistent_figure", "report"}  # fmt: skip
+                     "consistent_figure", "readings_map", "fig_stability", "stability_tex", "report"}  # fmt: skip
 #: S_b enters the model only through T_J = J omega_0^2 / S_b (`inertia: base_power`), which no analysis of the
 #: small build runs (readings map: inertia J; attribution and codim-2 do not switch the inertia; the consistent
 #: mapping uses its own S_b = P_rated / cos(phi_rated)); it is printed by the assumptions table and by the
@@ -153,8 +154,9 @@ def test_parameter_unused_by_the_active_readings_plans_no_analysis(e2e_build):
 def test_T_q_pp_reruns_exactly_the_rules_that_read_it(e2e_build):
     """T_q'' (unused under `derived: published`) re-runs the rules that recompute or print it, and nothing else.
 
-    It is not unused by the build: the attribution and the codim-2 curves switch `derived:
-    recomputed`, which computes r_rq from it, and three tables print or recompute it.
+    It is not unused by the build: the attribution, the codim-2 curves and the readings map's
+    `derived` axis switch `derived: recomputed`, which computes r_rq from it, and three tables
+    print or recompute it.
     """
     jobs = rebuild_plan(e2e_build, "--config", "set=parameters.generator.T_q_pp=0.25")
     expected = T_Q_PP_READERS | T_Q_PP_DEPENDANTS
