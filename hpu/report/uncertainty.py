@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from hpu.report.tables import texify
 from hpu.report.tex import fmt, num, tabular
 
 #: how the table names each value (LaTeX)
@@ -28,11 +29,11 @@ def uncertainty_table(ends: pd.DataFrame, sources: dict[str, str]) -> str:
                      "range": f"$[{fmt(lo['x'], 3)}, {fmt(hi['x'], 3)}]$" + ("" if lo["unit"] == "1" else f" {lo['unit']}"),
                      "at_lo": _interval_cell(lo["gamma_1"], lo["gamma_2"]), "at_hi": _interval_cell(hi["gamma_1"], hi["gamma_2"]),
                      "shift": "window closes" if np.isnan(shift) else f"${num(shift, 2)}$",
-                     "source": sources[name]})  # fmt: skip
+                     "source": texify(sources[name])})  # fmt: skip
     cols = {"value": "value", "range": "range", "at_lo": r"$[\gamma_1,\gamma_2]$ at low end",
             "at_hi": "at high end", "shift": r"max.\ $|\Delta\gamma|$", "source": "source of the range"}
     return tabular(pd.DataFrame(rows), cols, align="lllllp{0.3\\linewidth}",
-                   raw_cols=("value", "range", "at_lo", "at_hi", "shift"))  # fmt: skip
+                   raw_cols=("value", "range", "at_lo", "at_hi", "shift", "source"))  # fmt: skip
 
 
 def uncertainty_end_macros(ends: pd.DataFrame, joint: pd.DataFrame) -> dict[str, object]:
