@@ -29,7 +29,7 @@ _spec.loader.exec_module(localcluster)
 
 CHUNKS = 4
 CANCELLED_CHUNK = 2
-# 4 chunks of one case each (T_c in {5.94, 8} x two point sets); 33 gammas make a chunk's
+# 4 chunks of the small config's 6 cases (2, 2, 1, 1: T_c in {5.94, 8} x two point sets, plus the recomputed derived reading at the refined point); 33 gammas make a chunk's
 # computation last several seconds after its log opens, long enough to cancel it mid-way.
 SETTINGS = f"set=analysis.stability.readings_map.chunks={CHUNKS};analysis.stability.readings_map.gamma_grid.num=33"
 TARGETS = ["results/stability/readings_map.csv"]
