@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.analysis.cycles import Orbit, Solver, continue_branch, cycle_near_hopf, newton_orbit
+from hpu.analysis.hidden import CYCLE_CLASSES, HIDDEN, SELF_EXCITED
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
@@ -326,10 +327,10 @@ def cycle_macros(amp, conv, hidden, runs) -> dict:
         out["conv max rel"] = float(max(conv["rel_change_s"].max(), conv["rel_change_theta"].max()))
         out["conv rtol"] = float(conv["rtol"].iloc[0])
     out["hidden n runs"] = int(len(runs))
-    out["hidden n hidden"] = int((hidden["class"] == "hidden").sum())
-    out["hidden n self"] = int((hidden["class"] == "self-excited").sum())
+    out["hidden n hidden"] = int((hidden["class"] == HIDDEN).sum())
+    out["hidden n self"] = int((hidden["class"] == SELF_EXCITED).sum())
     stable_osc = hidden[
-        (hidden["class"].isin(["hidden", "self-excited"])) & (hidden["operating_locally_stable"].astype(str) == "True")
+        (hidden["class"].isin(CYCLE_CLASSES)) & (hidden["operating_locally_stable"].astype(str) == "True")
     ]
     out["hidden n coexist"] = int(len(stable_osc))
     return out

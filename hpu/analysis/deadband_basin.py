@@ -21,7 +21,7 @@ import numpy as np
 from hpu.analysis.cycles import Solver
 from hpu.analysis.deadband import DeadbandSettings, deadband_solver, respected
 from hpu.analysis.ensemble import WINDOW_SAMPLES, integrate_batch, run_to_answer, section_ptp
-from hpu.analysis.hidden import classify_hidden, hidden_initial_conditions
+from hpu.analysis.hidden import CYCLE_CLASSES, classify_hidden, hidden_initial_conditions
 from hpu.analysis.operating import operating_point
 from hpu.analysis.transient import NO_CYCLE, classify_end, confirm_cycle, equilibria
 from hpu.model.equations import pack
@@ -137,7 +137,7 @@ def converged_classes(runs, offsets) -> tuple[list[dict], list[dict]]:
         ]
         n_man = int((fdf["gamma"] == g).sum()) if len(fdf) else 0
         cls = classify_hidden(keep) if len(keep) else pd.DataFrame()
-        cycles = cls[cls["class"].isin(["hidden", "self-excited"])] if len(cls) else cls
+        cycles = cls[cls["class"].isin(CYCLE_CLASSES)] if len(cls) else cls
         label = "no stable cycle"
         if len(cycles):
             label = ", ".join(sorted(set(cycles["class"])))

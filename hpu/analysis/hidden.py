@@ -22,6 +22,10 @@ from hpu.analysis.transient import NO_CYCLE, classify_end, confirm_cycle, equili
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters, build_parameters
 
+#: the classes of a confirmed oscillation by the paper's footnote (:func:`classify_hidden`)
+SELF_EXCITED, HIDDEN = "self-excited", "hidden"
+CYCLE_CLASSES = (SELF_EXCITED, HIDDEN)
+
 
 @dataclass(frozen=True)
 class HiddenEvents:
@@ -271,7 +275,7 @@ def classify_hidden(df):
                     "ptp_s": float(np.mean(gr)),
                     "n_starts": int(len(members)),
                     "operating_locally_stable": bool(grp["operating_locally_stable"].iloc[0]),
-                    "class": "self-excited" if self_exc else "hidden",
+                    "class": SELF_EXCITED if self_exc else HIDDEN,
                     "starts": ";".join(members["start"].tolist()),
                 }
             )

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from hpu.analysis.hidden import CYCLE_CLASSES, HIDDEN
 from hpu.report.plots import figure
 from hpu.report.tables import texify
 from hpu.report.tex import TeX, count_noun, count_phrases, macros, tabular
@@ -34,7 +35,7 @@ def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
     v["hidden coexist cases"] = count_noun(v["hidden n coexist"], "case", "cases")
     v["hidden hidden oscillations"] = count_noun(v["hidden n hidden"], "oscillation", "oscillations")
     v["hidden self oscillations"] = count_noun(v["hidden n self"], "oscillation", "oscillations")
-    n_neglected = int(((hidden["deadband"] == "neglected") & (hidden["class"] == "hidden")).sum()) if len(hidden) else 0
+    n_neglected = int(((hidden["deadband"] == "neglected") & (hidden["class"] == HIDDEN)).sum()) if len(hidden) else 0
     v["hidden neglected hidden"] = ("no oscillation is hidden" if n_neglected == 0 else
                                     f"{count_noun(n_neglected, 'oscillation', 'oscillations')} {'is' if n_neglected == 1 else 'are'} hidden")  # fmt: skip
     v.update(count_phrases(v, ("n cont failed",), ("failure", "failures")))
@@ -64,8 +65,6 @@ def hidden_table(hidden: pd.DataFrame) -> str:
     return tabular(df, HIDDEN_COLUMNS, align="lrlp{0.42\\linewidth}rr", raw_cols=("class",))
 
 
-#: the classes of a confirmed oscillation (hpu.analysis.hidden.classify_hidden)
-CYCLE_CLASSES = ("self-excited", "hidden")
 AMPLITUDE_LABELS = {"amplitude_s": r"peak-to-peak $s$", "amplitude_theta": r"peak-to-peak $\theta_\Delta$ [rad]"}
 DEADBAND_COLORS = {"neglected": "tab:blue", "respected": "tab:green"}
 

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.analysis.ensemble import WINDOW_GAP
+from hpu.analysis.hidden import HIDDEN, SELF_EXCITED
 from hpu.report.plots import STABLE_STYLE, UNSTABLE_STYLE, figure
 from hpu.report.tex import count_noun, tabular
 
@@ -70,7 +71,7 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     conv = fates[fates["converged"].astype(bool)] if len(fates) else fates
     m["db n fate cycle"] = int((conv["converged_fate"] == "cycle").sum()) if len(conv) else 0
     m["db n fate eq"] = int(conv["converged_fate"].astype(str).str.startswith("equilibrium").sum()) if len(conv) else 0
-    for label, key in (("self-excited", "self"), ("hidden", "hidden"), ("no stable cycle", "none")):
+    for label, key in ((SELF_EXCITED, "self"), (HIDDEN, "hidden"), ("no stable cycle", "none")):
         m[f"db n class {key}"] = int((classes["class"] == label).sum()) if len(classes) else 0
     at_c = classes[(classes["gamma"] - basin_gamma).abs() < 1e-9] if len(classes) else classes
     m["db hidden offset"] = float(at_c["hidden_search_offset"].iloc[0]) if len(at_c) else nan
