@@ -37,8 +37,8 @@ class ConfigError(ValueError):
 # --- YAML ------------------------------------------------------------------------------
 
 
-class StrictLoader(yaml.SafeLoader):
-    """PyYAML's safe loader with YAML 1.2 floats and duplicate keys refused."""
+class _Strict:
+    """YAML 1.2 floats and duplicate keys refused (mixed into PyYAML's safe loaders below)."""
 
     def construct_mapping(self, node, deep=False):
         if isinstance(node, yaml.MappingNode):
@@ -58,13 +58,24 @@ class StrictLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
 
+class StrictLoader(_Strict, yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2 floats and duplicate keys refused."""
+
+
+#: the same with libyaml's parser, about 10x faster, when PyYAML has it (the constructor and the
+#: resolver are the Python ones in both, so a file reads the same); errors are reported by
+#: :class:`StrictLoader`, whose messages name the line of the problem, not of the parser's stop
+FastStrictLoader = type("FastStrictLoader", (_Strict, yaml.CSafeLoader), {}) if hasattr(yaml, "CSafeLoader") else None
+
+
 # YAML 1.2 (core schema) floats with an exponent: 1e-9, 25.5e6, -3E+2, .5e3 (YAML 1.1 needs a dot
 # and a signed exponent, and reads these as strings).
-StrictLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
-)
+for _loader in filter(None, (StrictLoader, FastStrictLoader)):
+    _loader.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)[eE][-+]?[0-9]+$"),
+        list("-+0123456789."),
+    )
 
 
 def _yaml_problem(exc: yaml.YAMLError) -> str:
@@ -76,6 +87,11 @@ def _yaml_problem(exc: yaml.YAMLError) -> str:
 
 def load_yaml(text: str, what: str):
     """Parse YAML ``text`` with :class:`StrictLoader`; ``what`` names it in the one-line error."""
+    if FastStrictLoader is not None:
+        try:
+            return yaml.load(text, Loader=FastStrictLoader)  # noqa: S506 (a CSafeLoader subclass)
+        except yaml.YAMLError:
+            pass  # read it again below, for StrictLoader's message
     try:
         return yaml.load(text, Loader=StrictLoader)  # noqa: S506 (a SafeLoader subclass)
     except yaml.YAMLError as exc:

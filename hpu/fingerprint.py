@@ -17,8 +17,10 @@ its dependants), which is safe.
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import importlib.util
+import json
 import os
 import sys
 from collections.abc import Iterable
@@ -77,8 +79,9 @@ class CodeIndex:
         The package directory (default: the importable hpu).
     """
 
-    def __init__(self, root: str | os.PathLike | None = None):
+    def __init__(self, root: str | os.PathLike | None = None, imports_cache: str | os.PathLike | None = None):
         self.root = Path(root) if root is not None else package_root()
+        self.imports_cache = Path(imports_cache) if imports_cache is not None else None
         self.files: dict[str, Path] = {}
         for path in sorted(self.root.rglob("*.py")):
             rel = path.relative_to(self.root).with_suffix("")
@@ -90,17 +93,62 @@ class CodeIndex:
             p for p in self.root.rglob("*") if p.is_file() and p.suffix not in (".py", ".pyc") and "__pycache__" not in p.parts
         )
         self.source_sha: dict[str, str] = {}
-        self.edges: dict[str, set[str]] = {}
+        self._text: dict[str, str] = {}
         for name, path in self.files.items():
             raw = path.read_bytes()
-            text = raw.decode()
-            is_pkg = path.name == "__init__.py"
+            self._text[name] = raw.decode()
             self.source_sha[name] = _sha(raw)
-            deps = {m for m in imported_names(text, name, is_pkg) if m in self.files}
-            deps |= {f"data:{d.relative_to(self.root).as_posix()}" for d in self.data if d.name in text}
-            self.edges[name] = deps
         for d in self.data:
             self.source_sha[f"data:{d.relative_to(self.root).as_posix()}"] = _sha(d.read_bytes())
+
+    def data_of(self, name: str) -> set[str]:
+        """The package data a module names by file name (``data:<path>``)."""
+        text = self._text[name]
+        return {f"data:{d.relative_to(self.root).as_posix()}" for d in self.data if d.name in text}
+
+    @functools.cached_property
+    def edges(self) -> dict[str, set[str]]:
+        """The import graph: each module's hpu imports and the package data it names.
+
+        Built on first use only: a results file's record (:func:`hpu.io.code_record`) needs the
+        sources' hashes and :meth:`data_of`, not the graph, and parsing every module with ``ast``
+        is most of the cost of an index (about 0.5 s per process). With ``imports_cache`` (a JSON
+        file) the imports of each module are kept by its source hash, so only edited modules are
+        parsed again.
+        """
+        cached = self._read_imports_cache()
+        imports, edges = {}, {}
+        for name, path in self.files.items():
+            key = f"{name}:{self.source_sha[name]}"
+            names = cached.get(key)
+            if names is None:
+                names = sorted(imported_names(self._text[name], name, path.name == "__init__.py"))
+            imports[key] = names
+            edges[name] = {m for m in names if m in self.files} | self.data_of(name)
+        if imports != cached:
+            self._write_imports_cache(imports)
+        return edges
+
+    def _read_imports_cache(self) -> dict:
+        """The imports of each (module, source hash) parsed before, from ``imports_cache`` ({} if none or unreadable)."""
+        if self.imports_cache is None:
+            return {}
+        try:
+            data = json.loads(self.imports_cache.read_text())
+        except (OSError, ValueError):
+            return {}
+        return data if isinstance(data, dict) else {}
+
+    def _write_imports_cache(self, imports: dict) -> None:
+        if self.imports_cache is None:
+            return
+        try:
+            self.imports_cache.parent.mkdir(parents=True, exist_ok=True)
+            tmp = self.imports_cache.with_name(f".{self.imports_cache.name}.{os.getpid()}")
+            tmp.write_text(json.dumps(imports, sort_keys=True))
+            os.replace(tmp, self.imports_cache)  # atomic: concurrent invocations never read half a file
+        except OSError:
+            pass  # a cache only: without it the graph is parsed again next time
 
     def _with_parents(self, name: str) -> set[str]:
         """A module and the packages above it (importing hpu.a.b runs hpu/__init__ and hpu/a/__init__)."""
@@ -154,21 +202,33 @@ def numba_modules(index: CodeIndex) -> list[str]:
 def numba_cache_dir(index: CodeIndex, base: str | os.PathLike) -> Path:
     """A NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and everything it calls.
 
-    numba's ``cache=True`` checks only the timestamp of the file that defines a function, not
-    of the modules it calls (the integrator calls the RHS, which calls the governor), so the
-    cache directory itself changes with any of them.
+    numba's ``cache=True`` checks only the source of the file that defines a function, not of
+    the modules it calls (the integrator calls the RHS, which calls the governor), so the cache
+    directory itself changes with any of them.
     """
     return Path(base) / index.of_modules(numba_modules(index))
+
+
+#: numba's cache locators, first hpu's (:mod:`hpu.numba_cache`, by the name numba imports it under; it
+#: needs NUMBA_CACHE_DIR), then numba's own defaults after its UserProvidedCacheLocator, in their order
+NUMBA_LOCATORS = ",".join(
+    ["hpu.numba_cache.PackageRelativeLocator", "InTreeCacheLocator", "UserWideCacheLocator", "IPythonCacheLocator",
+     "ZipCacheLocator"]  # fmt: skip
+)
 
 
 def use_keyed_numba_cache(index: CodeIndex, default_root: str | os.PathLike = ".snakemake/numba") -> Path:
     """Set ``NUMBA_CACHE_DIR`` (for this process and the jobs it starts) to :func:`numba_cache_dir`.
 
-    The root is ``$HPU_NUMBA_CACHE_ROOT`` if set, else ``default_root`` (made absolute).
+    The root is ``$HPU_NUMBA_CACHE_ROOT`` if set, else ``default_root`` (made absolute). The
+    cached code is filed by its path inside the package (``NUMBA_CACHE_LOCATOR_CLASSES``,
+    :mod:`hpu.numba_cache`), so copies of the same tree under one root share it. Takes effect
+    in processes that import numba after the call.
     """
     root = os.path.abspath(os.environ.get("HPU_NUMBA_CACHE_ROOT", default_root))
     path = numba_cache_dir(index, root)
     os.environ["NUMBA_CACHE_DIR"] = str(path)
+    os.environ["NUMBA_CACHE_LOCATOR_CLASSES"] = NUMBA_LOCATORS
     return path
 
 

@@ -79,7 +79,7 @@ def code_record() -> dict | None:
     if index is None:
         return None
     mods = [m for m in loaded_modules() if m in index.files]
-    names = sorted(set(mods) | {d for m in mods for d in index.edges[m] if d.startswith("data:")})
+    names = sorted(set(mods) | {d for m in mods for d in index.data_of(m)})
     return {"fingerprint": index.digest(names), "modules": names, "rule": os.environ.get(RULE_FINGERPRINT_ENV)}
 
 

@@ -8,14 +8,16 @@ from pathlib import Path
 
 import pytest
 
-from hpu.fingerprint import CodeIndex, numba_cache_dir
+from hpu.fingerprint import CodeIndex, use_keyed_numba_cache
 
 ROOT = Path(__file__).resolve().parents[1]
 # numba's on-disk cache outside the checkout (tests never write into it), keyed by the compiled
-# code and its callees, so a cache from another version of the code is never used
+# code and its callees, so a cache from another version of the code is never used; the e2e builds
+# (scratch copies of the tree) share it (tests/e2e.py), as their code is the same
 if "NUMBA_CACHE_DIR" not in os.environ:
     _cache_home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    os.environ["NUMBA_CACHE_DIR"] = str(numba_cache_dir(CodeIndex(), _cache_home / "hpu" / "numba"))
+    os.environ.setdefault("HPU_NUMBA_CACHE_ROOT", str(_cache_home / "hpu" / "numba"))
+    use_keyed_numba_cache(CodeIndex())
 
 from hpu.config import load_config  # noqa: E402  (after NUMBA_CACHE_DIR)
 from hpu.model.params import build_parameters  # noqa: E402
@@ -82,6 +84,13 @@ def repo_copy(tmp_path_factory) -> Path:
     from .e2e import copy_repo
 
     return copy_repo(tmp_path_factory.mktemp("repo"))
+
+
+def pytest_collection_modifyitems(items):
+    """With pytest-xdist (``-n 2``), every test of the shared build runs on one worker, so it is built once."""
+    for item in items:
+        if "e2e_build" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("e2e_build"))
 
 
 @pytest.fixture(scope="session")

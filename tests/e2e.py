@@ -38,14 +38,15 @@ def copy_build(build: Path, dest: Path) -> Path:
 def env_for(workdir: Path) -> dict:
     """Environment of a run: the copy's hpu first on the path, fixed dates, no user matplotlib config.
 
-    numba's cache is the workflow's own (``.snakemake/numba/<fingerprint>`` of the copy).
+    numba's cache is the test session's (``$HPU_NUMBA_CACHE_ROOT``, set by conftest outside the
+    checkout): the workflow keys it by the fingerprint of its compiled code, and numba files it by
+    the path inside the package (hpu.numba_cache), so copies of the same code compile once.
     """
     env = dict(os.environ)
     env["PYTHONPATH"] = str(workdir) + os.pathsep + env.get("PYTHONPATH", "")
     env["SOURCE_DATE_EPOCH"] = "0"
     env["MPLBACKEND"] = "Agg"
-    for var in ("NUMBA_CACHE_DIR", "HPU_NUMBA_CACHE_ROOT"):
-        env.pop(var, None)
+    env.pop("NUMBA_CACHE_DIR", None)  # the workflow sets it, keyed by the copy's code
     return env
 
 

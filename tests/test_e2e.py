@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from .e2e import SNAKEMAKE, TEST_CONFIG, copy_build, copy_repo, env_for, rebuild_plan, result_files, snakemake
+from .e2e import SNAKEMAKE, TEST_CONFIG, copy_build, env_for, rebuild_plan, result_files, snakemake
 
 pytestmark = pytest.mark.e2e
 
@@ -200,52 +200,63 @@ def test_report_module_edit_plans_only_report_rules(e2e_build, tmp_path):
 
 
 def _servo_factor(tree: Path) -> None:
-    """The edit of the researcher: a factor 1.25 in the governor's servo rate (hpu/model/governor.py)."""
-    _edit(tree / "hpu" / "model" / "governor.py", "return (rho - stop) / T_c", "return 1.25 * (rho - stop) / T_c")
+    """The edit of the researcher: a factor 1.1 in the governor's servo rate (hpu/model/governor.py)."""
+    _edit(tree / "hpu" / "model" / "governor.py", "return (rho - stop) / T_c", "return 1.1 * (rho - stop) / T_c")
+
+
+#: the cycles' macros: their jobs are the cycle branch, the amplitude curve, the brute-force runs and the
+#: hidden search (an ensemble), each of which integrates the model
+CYCLES_MACROS = "results/tex/macros_cycles.tex"
 
 
 def _interrupted_build(work: Path) -> None:
-    """A clean build killed part-way (SIGKILL), unlocked and resumed with --rerun-incomplete."""
+    """A plain ``snakemake`` killed (SIGKILL) once its first job has written a results file, then
+    unlocked and resumed with --rerun-incomplete (as after a power loss)."""
     cmd = [*SNAKEMAKE, "--cores", "2", "--configfile", TEST_CONFIG]
+    started = time.time()
     proc = subprocess.Popen(cmd, cwd=work, env=env_for(work), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)  # fmt: skip
-    deadline = time.time() + 300
-    while time.time() < deadline and not any((work / "results" / "tables").glob("*.csv")):
-        time.sleep(0.05)
+    deadline = started + 300
+    written = False
+    while time.time() < deadline and not written and proc.poll() is None:
+        time.sleep(0.1)
+        written = any(f.stat().st_mtime > started for f in (work / "results").rglob("*.meta.json"))
+    assert proc.poll() is None, "the run ended before it could be interrupted"
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    snakemake(work, "--unlock")  # a killed run leaves its lock, as after a power loss
+    snakemake(work, "--unlock")  # a killed run leaves its lock
     snakemake(work, "--rerun-incomplete")
 
 
 def test_governor_edit_rebuilds_without_F(e2e_build, tmp_path):
-    """Edit the servo rate in a copy of the build, run plain snakemake: the cycle amplitude follows.
+    """Edit the servo rate in a copy of the build: plain snakemake plans every model stage and no
+    schematic, and the cycles' macros follow the edit.
 
-    The incremental rebuild must give exactly what a clean build of the edited tree gives
-    (here built with an interruption and a resume), file by file; the outputs that do not
-    depend on the edit keep their timestamps; afterwards nothing is planned.
+    Then undo the edit and run plain snakemake on the whole DAG, killed once part-way and resumed:
+    it re-runs what the edited run changed, and every results file is then exactly the clean
+    build's (the shared build), byte for byte; the schematics kept their timestamps throughout,
+    and nothing is left to do.
     """
     work = copy_build(e2e_build, tmp_path / "incremental")
+    governor = work / "hpu" / "model" / "governor.py"
+    original = governor.read_text()
     _servo_factor(work)
     kept = {f: f.stat().st_mtime_ns for lab in SCHEMATIC_LABELS for f in (work / "results" / "figures").glob(f"{lab}.p*")}
     plan = rebuild_plan(work)
-    snakemake(work)  # no -F
-    assert "Nothing to be done" in snakemake(work, "-n").stdout
-
-    clean = copy_repo(tmp_path / "clean")
-    _servo_factor(clean)
-    _interrupted_build(clean)
-
-    before = _macros(e2e_build / "results" / "tex" / "macros_cycles.tex")
-    after = _macros(work / "results" / "tex" / "macros_cycles.tex")
-    fresh = _macros(clean / "results" / "tex" / "macros_cycles.tex")
+    assert MODEL_STAGES <= set(plan) and not set(plan) & SCHEMATICS
+    snakemake(work, CYCLES_MACROS)  # no -F
+    assert "Nothing to be done" in snakemake(work, "-n", CYCLES_MACROS).stdout
     peak = "hpuPeakAmpS"  # peak-to-peak s at the amplitude peak of the cycle branch
-    assert after[peak] == fresh[peak] != before[peak]
-    a, b = result_files(work), result_files(clean)
+    clean = _macros(e2e_build / "results" / "tex" / "macros_cycles.tex")
+    assert _macros(work / "results" / "tex" / "macros_cycles.tex")[peak] != clean[peak]
+
+    governor.write_text(original)  # undo the edit: the results must come back to the clean build's
+    _interrupted_build(work)
+    assert "Nothing to be done" in snakemake(work, "-n").stdout
+    a, b = result_files(work), result_files(e2e_build)
     assert a.keys() == b.keys()
-    assert [k for k in a if a[k] != b[k]] == [], "incremental and clean builds of the edited tree differ"
+    assert [k for k in a if a[k] != b[k]] == [], "the incremental rebuilds and the clean build differ"
     assert kept and all(f.stat().st_mtime_ns == t for f, t in kept.items())
-    assert not set(plan) & SCHEMATICS and MODEL_STAGES <= set(plan)
 
 
 # ----------------------------------------------------------------- damaged results files

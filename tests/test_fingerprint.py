@@ -89,3 +89,17 @@ def test_the_governor_reaches_the_integrating_scripts_not_the_schematics():
     index = CodeIndex()
     assert "hpu.model.governor" in index.modules_of_script(scripts / "scenario.py")
     assert "hpu.model.governor" not in index.modules_of_script(scripts / "compile_schematic.py")
+
+
+def test_imports_cache_follows_an_edited_module(tmp_path):
+    """The cached import graph (keyed by each module's source hash) sees a new import at once."""
+    _package(tmp_path, FILES)
+    cache = tmp_path / "imports.json"
+    assert "hpu.other" not in CodeIndex(tmp_path / "hpu", imports_cache=cache).modules_of_script(tmp_path / "script.py")
+    assert cache.exists()
+    (tmp_path / "hpu/sub/c.py").write_text("from hpu import other\n\ndef h():\n    return other.X\n")
+    cached = CodeIndex(tmp_path / "hpu", imports_cache=cache).modules_of_script(tmp_path / "script.py")
+    assert cached == CodeIndex(tmp_path / "hpu").modules_of_script(tmp_path / "script.py")
+    assert "hpu.other" in cached
+    cache.write_text("{not json")  # a damaged cache is ignored
+    assert CodeIndex(tmp_path / "hpu", imports_cache=cache).modules_of_script(tmp_path / "script.py") == cached

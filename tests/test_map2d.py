@@ -1,5 +1,7 @@
 """The (gamma, T_c) map: one row against the Hopf points found independently."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -35,6 +37,9 @@ def test_warm_started_row_equals_the_cold_one(base_config, params):
     gammas = np.linspace(0.85, 0.905, 5)  # both Hopf points inside, as on the map's grid
     an = base_config["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an["cycles"])
+    # a cold row's branch only gives the starts of the shooting at the grid gammas, so a coarse one
+    # will do (ds 0.1, at most 60 orbits: 14 s; the default ds = 0.025 takes 90 s at T_c + 0.1)
+    cont = dataclasses.replace(cont, ds=0.1, max_points=60)
     T_cs = [params.T_c, params.T_c + 0.1]
     warm = map_rows(params, T_cs, gammas, solver, cont)[len(gammas) :]
     cold = map_row(params, T_cs[1], gammas, solver, cont)

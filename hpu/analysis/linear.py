@@ -20,14 +20,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from hpu.analysis.operating import critical_mode
 from hpu.model.equations import N_STATES, STATE_NAMES, pack, rhs
 from hpu.model.flux import paper_closed_form_inverse
 from hpu.model.params import Parameters, _with_flux
+
+if TYPE_CHECKING:
+    import control
 
 # --------------------------------------------------------------------------------------
 # python-control wrapper
@@ -75,6 +78,8 @@ def make_nlsys(p: Parameters, mu_0: float, scale: np.ndarray | None = None) -> c
         If given, the system is written in scaled states z = x / scale (outputs are the
         physical states x), so that a finite-difference step is relative to each state.
     """
+    import control  # here, not at the top: it imports scipy.signal and matplotlib (about 1 s per process)
+
     params = model_params(p, mu_0)
     if scale is None:
         return control.nlsys(
@@ -116,6 +121,8 @@ def linearize_control(p: Parameters, x_eq, U: float, mu_0: float, eps: float = 1
     With ``scaled=True`` the system is linearized in z = x / :func:`state_scale` (x_eq) and
     the result is transformed back, A = S A_z S^-1, B = S B_z.
     """
+    import control  # see make_nlsys
+
     x_eq = np.asarray(x_eq, dtype=float)
     if not scaled:
         sys = make_nlsys(p, mu_0)

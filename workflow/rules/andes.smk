@@ -4,7 +4,7 @@
 # depends on it; with "auto" (the default) it does when ANDES imports; otherwise the report's
 # ANDES section says that it was not run.
 
-from hpu.crosscheck.andes import andes_in_report
+from hpu.crosscheck.optional import andes_in_report
 
 ANDES = f"{RESULTS}/andes"
 ANDES_TEX = [f"{TEX}/macros_andes.tex", f"{TEX}/andes_comparison.tex", f"{TEX}/andes_mapping.tex"]

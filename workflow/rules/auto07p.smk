@@ -4,7 +4,7 @@
 # report depends on it; with "auto" (the default) it does when AUTO-07p and gfortran are
 # present; otherwise the report's AUTO-07p section says that it was not run.
 
-from hpu.crosscheck.auto07p import auto07p_in_report
+from hpu.crosscheck.optional import auto07p_in_report
 
 AUTO07P = f"{RESULTS}/auto07p"
 AUTO07P_TABLES = ["hopf_points", "auto_cycles", "hpu_cycles", "differences", "timing"]

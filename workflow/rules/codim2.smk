@@ -3,7 +3,7 @@
 # analysis.codim2 (~1 min). The AUTO-07p cross-check of the curves is in the optional
 # target codim2_auto07p (workflow/rules/codim2.smk, needs AUTO-07p and gfortran).
 
-from hpu.crosscheck.auto07p import auto07p_in_report
+from hpu.crosscheck.optional import auto07p_in_report
 
 CODIM2 = f"{RESULTS}/codim2"
 

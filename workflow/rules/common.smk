@@ -48,7 +48,7 @@ from hpu.fingerprint import CodeIndex, use_keyed_numba_cache
 from hpu.rule_params import attribution_digest, comparison_digest, config_view, parameters_digest, table_entries
 
 PARAMETERS = parameters_digest(config)  # the active readings
-CODE = CodeIndex()  # the hpu package's sources and import graph, read once per invocation
+CODE = CodeIndex(imports_cache=".snakemake/hpu-imports.json")  # hpu's sources and import graph, read once per invocation
 use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and all it calls
 
 

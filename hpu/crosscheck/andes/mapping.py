@@ -15,7 +15,7 @@ import pandas as pd
 from hpu.analysis.balance import turbine_torque_st
 from hpu.analysis.operating import operating_point
 from hpu.config import parameter_values
-from hpu.crosscheck.optional import report_includes
+from hpu.crosscheck.optional import andes_in_report, andes_missing_reason  # noqa: F401  (the package's interface)
 from hpu.model.consistent import variant_config
 from hpu.model.equations import STATE_NAMES, steady_currents
 from hpu.model.params import Parameters, build_parameters
@@ -39,25 +39,6 @@ HPU_VARIANTS = (
 
 class AndesMissing(RuntimeError):
     """ANDES is not installed."""
-
-
-def andes_missing_reason() -> str | None:
-    """Why the ANDES cross-check cannot run here (``None`` if ANDES is installed; found without importing it)."""
-    from importlib.util import find_spec
-
-    if find_spec("andes") is None:
-        return "ANDES is not installed; pip install 'andes>=2.0' (it is in the 'test' extra)"
-    return None
-
-
-def andes_in_report(setting: bool | str) -> bool:
-    """Whether the report includes the cross-check: ``analysis.andes.in_report`` (``"auto"``: if ANDES is installed)."""
-    return report_includes(setting, andes_missing_reason)
-
-
-#: the former names, kept for this session (branches merged later may still use them)
-missing_reason = andes_missing_reason
-in_report = andes_in_report
 
 
 # ---------------------------------------------------------------------------

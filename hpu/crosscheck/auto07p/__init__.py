@@ -53,7 +53,6 @@ from hpu.crosscheck.auto07p.tool import (
     auto07p_in_report,
     auto_dir,
     constants_file,
-    in_report,
     missing_reason,
     run,
 )
@@ -64,7 +63,7 @@ __all__ = [
     "AutoSettings", "CrossCheck", "auto07p_in_report", "ModelLibrary", "Scaling", "ShootingOrbit", "Solution", "auto_dir", "build",
     "collocation_peak_to_peak", "compare_amplitude", "compile_model_library", "constants_file",
     "continue_cycles", "continue_equilibria", "critical_eigenvalue", "critical_scaling", "crosscheck",
-    "crosscheck_tables", "equations_file", "governor_margin", "in_report", "missing_reason", "nontrivial_floquet",
+    "crosscheck_tables", "equations_file", "governor_margin", "missing_reason", "nontrivial_floquet",
     "operating_equilibrium", "parse_fort7", "parse_fort8", "parse_fort9", "reference_hopf_points",
     "reference_orbit", "run",
 ]  # fmt: skip

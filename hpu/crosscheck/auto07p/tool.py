@@ -9,7 +9,6 @@ constants file ``fort.2`` (and ``fort.3`` for a restart), runs the compiled exec
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 import time
 from dataclasses import dataclass, field
@@ -19,44 +18,16 @@ import numpy as np
 import pandas as pd
 
 from hpu.crosscheck.auto07p.parsing import Solution, parse_fort7, parse_fort8, parse_fort9
-from hpu.crosscheck.optional import report_includes
+from hpu.crosscheck.optional import DEFAULT_AUTO_DIR, auto07p_in_report, auto_dir  # noqa: F401  (the package's interface)
+from hpu.crosscheck.optional import auto07p_missing_reason as missing_reason
 from hpu.model.params import Parameters
 
-#: Debian's location of AUTO-07p (package auto-07p); $AUTO_DIR overrides it.
-DEFAULT_AUTO_DIR = "/usr/lib/auto-07p"
 #: the apt packages the cross-check needs
 APT_PACKAGES = ("auto-07p", "gfortran")
 
+
 class AutoError(RuntimeError):
     """AUTO-07p or gfortran is missing, failed, or wrote output that cannot be parsed."""
-
-
-
-def auto_dir() -> Path:
-    """AUTO-07p's installation directory: $AUTO_DIR, else Debian's /usr/lib/auto-07p."""
-    return Path(os.environ.get("AUTO_DIR", DEFAULT_AUTO_DIR))
-
-
-def missing_reason() -> str | None:
-    """Why the cross-check cannot run here (``None`` if AUTO-07p and gfortran are present)."""
-    if shutil.which("gfortran") is None:
-        return "gfortran is not on PATH (apt-get install gfortran)"
-    libs = sorted((auto_dir() / "lib").glob("*.o"))
-    if not libs:
-        return f"AUTO-07p's library objects are not in {auto_dir() / 'lib'} (apt-get install auto-07p, or set AUTO_DIR)"
-    return None
-
-
-def auto07p_in_report(setting: bool | str) -> bool:
-    """Whether the report includes the cross-check: ``analysis.auto07p.in_report``.
-
-    ``True``/``False`` as given; ``"auto"`` when AUTO-07p and gfortran are installed.
-    """
-    return report_includes(setting, missing_reason)
-
-
-#: the former name, kept for this session (branches merged later may still use it)
-in_report = auto07p_in_report
 
 
 def require_auto() -> None:
