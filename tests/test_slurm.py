@@ -83,8 +83,7 @@ def runs(cluster, tmp_path_factory):
     local_s = time.time() - t0
 
     remote = copy_repo(tmp_path_factory.mktemp("remote"))
-    env = cluster.env(env_for(remote))
-    env["NUMBA_CACHE_DIR"] = str(local / ".numba-cache")  # compiled once, by the local run
+    env = cluster.env(env_for(remote))  # numba's cache: the session's, filled by the local run (tests/e2e.py)
     cmd = [*SNAKEMAKE, "--profile", "profiles/slurm", "--configfile", TEST_CONFIG, "--config", SETTINGS,
            "--slurm-init-seconds-before-status-checks", "5",  # first status poll after 5 s, not 40 s
            "--", *TARGETS]  # fmt: skip

@@ -48,7 +48,6 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import fsolve
 
 from hpu.config import ConfigError, parameter_values
 from hpu.model.units import (
@@ -137,6 +136,8 @@ def rated_operating_point(r: float, x_d: float, x_q: float, P: float, cos_phi: f
         theta, E_r = z
         i_d, i_q = _currents(U, theta, E_r, r, x_d, x_q)
         return [electrical_power(U, theta, i_d, i_q) - P, reactive_power(U, theta, i_d, i_q) - Q]
+
+    from scipy.optimize import fsolve  # here: every job builds parameters, few need the rated point (0.4 s)
 
     sol, info, ier, msg = fsolve(residual, [theta_guess, E_guess], xtol=1e-14, full_output=True)
     theta_0, E_r = float(sol[0]), float(sol[1])
