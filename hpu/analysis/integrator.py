@@ -208,7 +208,7 @@ def _specialise(rhs_func, name: str):
     fn = types.FunctionType(_dopri_template.__code__, dict(globals(), _RHS=rhs_func), name)
     fn.__qualname__ = name
     fn.__doc__ = _dopri_template.__doc__
-    return njit(cache=True, nogil=True)(fn)  # nogil: the ensembles run it on several threads
+    return njit(cache=True)(fn)
 
 
 #: the kernel for system (model) and for system (model) with its variational equations
