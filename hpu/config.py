@@ -62,10 +62,15 @@ class StrictLoader(_Strict, yaml.SafeLoader):
     """PyYAML's safe loader with YAML 1.2 floats and duplicate keys refused."""
 
 
-#: the same with libyaml's parser, about 10x faster, when PyYAML has it (the constructor and the
-#: resolver are the Python ones in both, so a file reads the same); errors are reported by
-#: :class:`StrictLoader`, whose messages name the line of the problem, not of the parser's stop
-FastStrictLoader = type("FastStrictLoader", (_Strict, yaml.CSafeLoader), {}) if hasattr(yaml, "CSafeLoader") else None
+if hasattr(yaml, "CSafeLoader"):  # PyYAML built with libyaml
+
+    class FastStrictLoader(_Strict, yaml.CSafeLoader):
+        """The same with libyaml's parser, about 10x faster (the constructor and the resolver are
+        the Python ones in both, so a file reads the same). Its errors are reported again by
+        :class:`StrictLoader`, whose messages name the line of the problem, not of the parser's stop."""
+
+else:
+    FastStrictLoader = None
 
 
 # YAML 1.2 (core schema) floats with an exponent: 1e-9, 25.5e6, -3E+2, .5e3 (YAML 1.1 needs a dot

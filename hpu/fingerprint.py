@@ -93,17 +93,17 @@ class CodeIndex:
             p for p in self.root.rglob("*") if p.is_file() and p.suffix not in (".py", ".pyc") and "__pycache__" not in p.parts
         )
         self.source_sha: dict[str, str] = {}
-        self._text: dict[str, str] = {}
+        self.text: dict[str, str] = {}  # the source of each module, read once
         for name, path in self.files.items():
             raw = path.read_bytes()
-            self._text[name] = raw.decode()
+            self.text[name] = raw.decode()
             self.source_sha[name] = _sha(raw)
         for d in self.data:
             self.source_sha[f"data:{d.relative_to(self.root).as_posix()}"] = _sha(d.read_bytes())
 
     def data_of(self, name: str) -> set[str]:
         """The package data a module names by file name (``data:<path>``)."""
-        text = self._text[name]
+        text = self.text[name]
         return {f"data:{d.relative_to(self.root).as_posix()}" for d in self.data if d.name in text}
 
     @functools.cached_property
@@ -122,7 +122,7 @@ class CodeIndex:
             key = f"{name}:{self.source_sha[name]}"
             names = cached.get(key)
             if names is None:
-                names = sorted(imported_names(self._text[name], name, path.name == "__init__.py"))
+                names = sorted(imported_names(self.text[name], name, path.name == "__init__.py"))
             imports[key] = names
             edges[name] = {m for m in names if m in self.files} | self.data_of(name)
         if imports != cached:
@@ -196,7 +196,7 @@ class CodeIndex:
 
 def numba_modules(index: CodeIndex) -> list[str]:
     """The modules that define numba-compiled functions with an on-disk cache (``cache=True``)."""
-    return sorted(n for n, p in index.files.items() if "cache=True" in p.read_text())
+    return sorted(n for n, text in index.text.items() if "cache=True" in text)
 
 
 def numba_cache_dir(index: CodeIndex, base: str | os.PathLike) -> Path:
