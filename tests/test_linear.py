@@ -14,6 +14,7 @@ from hpu.analysis.linear import (
     model_params,
     printed_jacobian,
     routh_hurwitz,
+    routh_unstable_rows,
     sign_similarity,
     updfcn,
 )
@@ -112,6 +113,26 @@ def test_routh_hurwitz_matches_roots():
         rh = routh_hurwitz([Fraction(float(v)) for v in c])
         assert rh.stable == bool(np.all(roots.real < 0))
         assert rh.sign_changes == int(np.sum(roots.real > 0))
+
+
+def test_routh_rows_match_the_roots_and_the_scalar_test():
+    """The batched verdict against the roots (independent) and routh_hurwitz row by row, with
+    degenerate rows: a zero pivot (s^4 + s^3 + s^2 + s + 1 has one), a zero or negative
+    coefficient, a nan."""
+    rng = np.random.default_rng(3)
+    rows, truth = [], []
+    for _ in range(300):
+        roots = rng.normal(size=4) * 10.0 ** rng.uniform(-3, 2, size=4) + 1j * rng.normal(size=4)
+        roots = np.concatenate([roots, roots.conj(), [-rng.uniform(0.1, 10)]])  # degree 9, as the model
+        rows.append(np.real(np.poly(roots)))
+        truth.append(bool(np.any(roots.real >= 0)))
+    degenerate = [[1, 1, 1, 1, 1, 0, 0, 0, 0, 0], [1, 2, 0, 3, 1, 1, 1, 1, 1, 1], [1, 2, -3, 4, 5, 6, 7, 8, 9, 1],
+                  [1, np.nan, 1, 1, 1, 1, 1, 1, 1, 1]]  # fmt: skip
+    got = routh_unstable_rows(np.array(rows + degenerate, dtype=float))
+    scalar = [not routh_hurwitz(list(c), with_minors=False).stable for c in rows + degenerate]
+    assert got.tolist() == scalar
+    assert got[: len(truth)].tolist() == truth
+    assert all(got[len(truth) :])
 
 
 def test_routh_hurwitz_on_model(p, eq88):

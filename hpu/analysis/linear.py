@@ -239,6 +239,30 @@ def routh_first_column(coeffs) -> list:
     return [r[0] for r in rows]
 
 
+def routh_unstable_rows(coeffs: np.ndarray) -> np.ndarray:
+    """The Routh--Hurwitz verdict "unstable" of :func:`routh_hurwitz` (``with_minors=False``) for
+    each row a_0 ... a_n of ``coeffs`` (floats), with the same arithmetic as
+    :func:`routh_first_column` on every row at once.
+
+    A row is stable iff all its coefficients and its whole Routh first column are positive; a
+    zero pivot (where :func:`routh_first_column` stops with nan) or a nan makes it unstable.
+    """
+    a = np.asarray(coeffs, dtype=float)
+    n_rows, n = a.shape[0], a.shape[1] - 1
+    width = (n + 2) // 2
+    p, q = np.zeros((n_rows, width)), np.zeros((n_rows, width))
+    p[:, : len(range(0, n + 1, 2))] = a[:, 0::2]
+    q[:, : len(range(1, n + 1, 2))] = a[:, 1::2]
+    stable = np.all(a > 0, axis=1) & (p[:, 0] > 0) & (q[:, 0] > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for _ in range(n - 1):
+            new = np.zeros_like(p)
+            new[:, :-1] = (q[:, :1] * p[:, 1:] - p[:, :1] * q[:, 1:]) / q[:, :1]
+            stable &= new[:, 0] > 0
+            p, q = q, new
+    return ~stable
+
+
 @dataclass(frozen=True)
 class RouthHurwitz:
     """Outcome of the Routh--Hurwitz test on one characteristic polynomial."""

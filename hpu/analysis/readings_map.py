@@ -31,7 +31,7 @@ import itertools
 import numpy as np
 
 from hpu.analysis.equilibria import putative_state
-from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian, routh_hurwitz
+from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian, routh_hurwitz, routh_unstable_rows
 from hpu.analysis.operating import instability_intervals, operating_point
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
@@ -70,24 +70,28 @@ def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, n
     """Over ``gammas``: max Re lambda (eig) and the Routh--Hurwitz verdict (float char. poly).
 
     Returns arrays ``alpha`` (max real part of the eigenvalues), ``rh_unstable`` (bool),
-    ``omega`` (Im of the rightmost eigenvalue) and ``status`` (per point).
+    ``omega`` (Im of the rightmost eigenvalue) and ``status`` (per point). The operating points
+    and Jacobians are built point by point; the eigenvalues, characteristic polynomials and
+    Routh arrays of all points at once.
     """
     P = pack(p)
     n = len(gammas)
     alpha, omega = np.full(n, np.nan), np.full(n, np.nan)
     rh_unstable = np.zeros(n, dtype=bool)
-    status = []
+    status, ok, mats = [], [], []
     for i, g in enumerate(gammas):
         x, U, mu_0, st = evaluation_point(float(g), p, point)
         status.append(st)
-        if st != "ok":
-            continue
-        A = jacobian(x, U, mu_0, P)
-        ev = np.linalg.eigvals(A)
-        j = int(np.argmax(ev.real))
-        alpha[i], omega[i] = ev.real[j], abs(ev.imag[j])
+        if st == "ok":
+            ok.append(i)
+            mats.append(jacobian(x, U, mu_0, P))
+    if ok:
+        ev = np.linalg.eigvals(np.array(mats))
+        j = np.argmax(ev.real, axis=1)
+        rightmost = ev[np.arange(len(ok)), j]
+        alpha[ok], omega[ok] = rightmost.real, np.abs(rightmost.imag)
         # np.poly(A) is poly(eigvals(A)); reuse the eigenvalues (the same coefficients, MATLAB-like)
-        rh_unstable[i] = not routh_hurwitz(list(np.real(np.poly(ev))), with_minors=False).stable
+        rh_unstable[ok] = routh_unstable_rows(np.array([np.real(np.poly(e)) for e in ev]))
     return {"alpha": alpha, "omega": omega, "rh_unstable": rh_unstable, "status": np.array(status)}
 
 
