@@ -115,6 +115,21 @@ def test_routh_hurwitz_matches_roots():
         assert rh.sign_changes == int(np.sum(roots.real > 0))
 
 
+def test_exact_charpoly_equals_sympy_on_the_model_jacobian(p, eq88):
+    """Exact, so equal (not close) to an independent exact computation: sympy's charpoly of
+    the same binary values, on the model's Jacobian (entries from 1e-3 to 1e4) and on a
+    matrix with entries over 12 decades and a zero."""
+    import sympy
+
+    rng = np.random.default_rng(4)
+    wide = rng.normal(size=(5, 5)) * 10.0 ** rng.uniform(-6, 6, size=(5, 5))
+    wide[2, 3] = 0.0
+    for A in (jacobian(eq88.x, eq88.U, eq88.mu_0, pack(p)), wide):
+        M = sympy.Matrix([[sympy.Rational(*float(v).as_integer_ratio()) for v in row] for row in A])
+        expected = [Fraction(int(c.p), int(c.q)) for c in M.charpoly().all_coeffs()]
+        assert charpoly_exact(A) == expected
+
+
 def test_routh_rows_match_the_roots_and_the_scalar_test():
     """The batched verdict against the roots (independent) and routh_hurwitz row by row, with
     degenerate rows: a zero pivot (s^4 + s^3 + s^2 + s + 1 has one), a zero or negative

@@ -167,23 +167,29 @@ def eigenvalue_error_at(A_test: np.ndarray, A_ref: np.ndarray) -> dict:
 def charpoly_exact(A: np.ndarray) -> list[Fraction]:
     """Characteristic polynomial det(s I - A) of the exact binary values of ``A``.
 
-    Faddeev--LeVerrier recursion in rational arithmetic: the coefficients (leading 1
-    first) are exact for the floating-point matrix and independent of any eigenvalue
-    computation (``numpy.poly`` and MATLAB's ``poly`` use the eigenvalues).
+    Exact, and independent of any eigenvalue computation (``numpy.poly`` and MATLAB's
+    ``poly`` use the eigenvalues): every entry of ``A`` is a dyadic rational, so
+    B = 2^e A is an integer matrix for the largest denominator 2^e of its entries, and
+    c_k(A) = c_k(B) / 2^(e k). The coefficients c_k(B) (leading 1 first) come from the
+    Faddeev--LeVerrier recursion M_k = B M_(k-1) + c_(k-1) I, c_k = -tr(B M_k) / k in
+    Python integers, where each division by k is exact (c_k(B) is an integer).
     """
-    M0 = [[Fraction(float(v)) for v in row] for row in np.asarray(A)]
-    n = len(M0)
-    coeffs = [Fraction(1)]
-    Mk = [[Fraction(0)] * n for _ in range(n)]
+    ratios = [[float(v).as_integer_ratio() for v in row] for row in np.asarray(A)]
+    den = max(d for row in ratios for _, d in row)  # a power of two: the others divide it
+    B = [[num * (den // d) for num, d in row] for row in ratios]
+    n = len(B)
+    coeffs = [1]
+    Mk = [[0] * n for _ in range(n)]
     for k in range(1, n + 1):
-        # M_k = A M_{k-1} + c_{k-1} I ;  c_k = -tr(A M_k) / k
-        prod = [[sum(M0[i][m] * Mk[m][j] for m in range(n)) for j in range(n)] for i in range(n)]
+        prod = [[sum(B[i][m] * Mk[m][j] for m in range(n)) for j in range(n)] for i in range(n)]
         for i in range(n):
             prod[i][i] += coeffs[-1]
         Mk = prod
-        tr = sum(sum(M0[i][m] * Mk[m][i] for m in range(n)) for i in range(n))
-        coeffs.append(-tr / k)
-    return coeffs
+        tr = sum(sum(B[i][m] * Mk[m][i] for m in range(n)) for i in range(n))
+        c, rem = divmod(-tr, k)
+        assert rem == 0, "Faddeev--LeVerrier: an integer matrix has integer coefficients"
+        coeffs.append(c)
+    return [Fraction(c, den**k) for k, c in enumerate(coeffs)]
 
 
 def hurwitz_minors(coeffs) -> list:
