@@ -39,8 +39,9 @@ from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.operating import operating_point
 from hpu.analysis.transient import simulate
 from hpu.config import LIFT_ENV, ConfigError, load_config_with_overlay, load_schema
-from hpu.model.equations import STATE_NAMES, pack
+from hpu.model.equations import pack
 from hpu.model.params import build_parameters, derivation_table
+from hpu.model.states import STATE_NAMES
 from hpu.report.plots import figure, save_figure
 
 COMMANDS: dict[str, Callable] = {}

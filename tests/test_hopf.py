@@ -15,8 +15,8 @@ from hpu.analysis.hopf import (
     predicted_amplitude,
 )
 from hpu.config import load_config
-from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters
+from hpu.model.states import STATE_NAMES
 from hpu.report.audit import published_claims
 
 PUBLISHED = Path(__file__).resolve().parents[1] / "paper" / "published.yaml"

@@ -7,7 +7,6 @@ import pytest
 
 from hpu.analysis.balance import solve_balance
 from hpu.model.equations import (
-    N_STATES,
     d_rhs_d_U,
     jacobian,
     pack,
@@ -17,6 +16,7 @@ from hpu.model.equations import (
     steady_state,
 )
 from hpu.model.params import build_parameters
+from hpu.model.states import N_STATES
 
 from .conftest import with_reading
 

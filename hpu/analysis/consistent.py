@@ -17,8 +17,9 @@ from hpu.analysis.operating import instability_intervals, operating_point, parti
 from hpu.config import parameter_values
 from hpu.model import readings
 from hpu.model.consistent import consistent_targets
-from hpu.model.equations import STATE_NAMES, pack, rhs
+from hpu.model.equations import pack, rhs
 from hpu.model.params import derive_generator_parameters
+from hpu.model.states import STATE_NAMES
 
 
 def damper_resistances(gen: dict[str, float], omega_b: float) -> dict[str, float]:

@@ -21,8 +21,9 @@ from hpu.analysis.hidden import CYCLE_CLASSES, HIDDEN, SELF_EXCITED
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
-from hpu.model.equations import STATE_NAMES, pack
+from hpu.model.equations import pack
 from hpu.model.params import Parameters
+from hpu.model.states import STATE_NAMES
 
 AMPLITUDE_COLUMNS = [
     "gamma",

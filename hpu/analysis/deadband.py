@@ -29,8 +29,9 @@ import numpy as np
 from hpu.analysis.cycles import Orbit, Solver, continue_branch, newton_orbit
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point
-from hpu.model.equations import STATE_NAMES, pack
+from hpu.model.equations import pack
 from hpu.model.params import Parameters
+from hpu.model.states import STATE_NAMES
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit, prange
 
 from hpu.analysis.integrator import STATUS_TEXT, _dopri_model
-from hpu.model.equations import N_STATES
+from hpu.model.states import N_STATES
 
 
 @njit(cache=True, parallel=True)

@@ -30,8 +30,9 @@ from hpu.analysis.operating import (
     relative_residual,
     sorted_eigenvalues,
 )
-from hpu.model.equations import STATE_NAMES, jacobian, pack, steady_currents, steady_currents_printed, steady_state
+from hpu.model.equations import jacobian, pack, steady_currents, steady_currents_printed, steady_state
 from hpu.model.params import Parameters
+from hpu.model.states import STATE_NAMES
 
 TWO_PI = 2.0 * np.pi
 

@@ -37,8 +37,9 @@ from scipy.optimize import brentq
 
 from hpu.analysis.linear import charpoly_exact, routh_hurwitz
 from hpu.analysis.operating import critical_mode, operating_point
-from hpu.model.equations import STATE_NAMES, jacobian, pack
+from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
+from hpu.model.states import STATE_NAMES
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,8 @@ import types
 import numpy as np
 from numba import njit
 
-from hpu.model.equations import N_STATES, jacobian, jacobian_into, rhs_into
+from hpu.model.equations import jacobian, jacobian_into, rhs_into
+from hpu.model.states import N_STATES
 
 STATUS_TEXT = {0: "ok", 1: "step budget exhausted", 2: "step size underflow", 3: "non-finite state"}
 

@@ -25,9 +25,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from hpu.analysis.operating import critical_mode
-from hpu.model.equations import N_STATES, STATE_NAMES, pack, rhs
+from hpu.model.equations import pack, rhs
 from hpu.model.flux import paper_closed_form_inverse
 from hpu.model.params import Parameters, _with_flux
+from hpu.model.states import N_STATES, STATE_NAMES
 
 if TYPE_CHECKING:
     import control

@@ -43,8 +43,9 @@ from hpu.analysis.linear import (
 from hpu.analysis.operating import critical_mode, operating_point, participation_factors
 from hpu.analysis.readings_map import sign_flip_candidates
 from hpu.analysis.sweeps import gamma_grid as grid
-from hpu.model.equations import STATE_NAMES, jacobian, pack
+from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
+from hpu.model.states import STATE_NAMES
 
 
 def reading_labels(config: dict, p: Parameters | None = None) -> dict:

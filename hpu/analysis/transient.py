@@ -29,9 +29,10 @@ from hpu.analysis.equilibria import find_equilibria, theta_roots
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import operating_point, refine, sorted_eigenvalues
 from hpu.analysis.sweeps import chunk_indices, gamma_grid
-from hpu.model.equations import STATE_NAMES, jacobian, pack, rhs, steady_state
+from hpu.model.equations import jacobian, pack, rhs, steady_state
 from hpu.model.params import Parameters
 from hpu.model.readings import reading as _reading
+from hpu.model.states import STATE_NAMES
 
 METHODS = ("lsoda", "radau", "bdf", "dopri5")
 #: an oscillation whose peak-to-peak shrinks by more than this factor from one window to

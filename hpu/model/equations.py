@@ -18,21 +18,6 @@ from numba import njit
 from hpu.model.governor import DEADBAND_CODES, FORM_CODES, servo_rate
 from hpu.model.params import Parameters
 
-STATE_NAMES = ("theta_D", "s", "Q", "psi_d", "psi_q", "psi_r", "psi_rd", "psi_rq", "mu_D")
-STATE_UNITS = ("rad", "p.u.", "m^3/s", "p.u.", "p.u.", "p.u.", "p.u.", "p.u.", "p.u.")
-STATE_TEX = (
-    r"\theta_\Delta",
-    "s",
-    "Q",
-    r"\Psi_d",
-    r"\Psi_q",
-    r"\Psi_r",
-    r"\Psi_{rd}",
-    r"\Psi_{rq}",
-    r"\mu_\Delta",
-)
-N_STATES = 9
-
 # Layout of the packed parameter array (compile-time constants for numba).
 _SCALARS = (
     "omega_0", "r", "T_r", "T_rd", "T_rq", "T_J", "E_r", "theta_0", "C", "S", "l", "rho",

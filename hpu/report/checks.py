@@ -15,7 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from hpu.analysis.balance import solve_balance
 from hpu.io import ResultsFileError, read_table
 from hpu.model.params import build_parameters
 from hpu.report.tex import num
@@ -264,6 +263,8 @@ def check_operating_power(claim, inputs, config) -> Outcome:
     mu_0 solves the balance equation at U = U_nom (hpu.analysis.balance); Q^st = C mu_0 sqrt(p_u - p_l).
     Also reports the hydraulic power rho g H Q_nom at the printed head.
     """
+    from hpu.analysis.balance import solve_balance  # here, not at the top: the report's other checks need no solver
+
     p = build_parameters(config)
     sol = solve_balance(p.U_nom, p)
     Q = p.C * sol.mu_0 * math.sqrt(p.p_u - p.p_l)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hpu.model.equations import STATE_NAMES, STATE_TEX
+from hpu.model.states import STATE_NAMES, STATE_TEX
 from hpu.report.plots import figure
 
 #: units of the states on the axes: the fluxes are in the model's mixed units, not p.u.

@@ -3,7 +3,7 @@
 import math
 
 from hpu.io import read_table
-from hpu.model.equations import STATE_NAMES
+from hpu.model.states import STATE_NAMES
 from hpu.report.plots import save_figure
 from hpu.report.transients_figures import scenario_figure
 from hpu.workflow import script_config

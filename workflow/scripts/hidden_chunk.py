@@ -5,7 +5,7 @@ import pandas as pd
 from hpu.analysis.cycle_branch import nearest_cycle
 from hpu.analysis.hidden import hidden_chunk, hidden_tasks
 from hpu.io import read_table, write_csv
-from hpu.model.equations import STATE_NAMES
+from hpu.model.states import STATE_NAMES
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

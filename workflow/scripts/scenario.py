@@ -7,9 +7,9 @@ from hpu.analysis.cycle_branch import nearest_cycle
 from hpu.analysis.cycles import Solver
 from hpu.analysis.transient import ScenarioSettings, run_scenario
 from hpu.io import read_table, write_csv, write_parquet
-from hpu.model.equations import STATE_NAMES
 from hpu.model.params import build_parameters
 from hpu.model.readings import default_reading
+from hpu.model.states import STATE_NAMES
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # noqa: F821

@@ -31,8 +31,9 @@ from hpu.crosscheck.andes.mapping import (
     smib_operating_point,
     with_line,
 )
-from hpu.model.equations import STATE_NAMES, jacobian, pack
+from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters, build_parameters
+from hpu.model.states import STATE_NAMES
 
 logger = logging.getLogger(__name__)
 

@@ -17,8 +17,9 @@ from hpu.analysis.operating import operating_point
 from hpu.config import parameter_values
 from hpu.crosscheck.optional import andes_in_report, andes_missing_reason  # noqa: F401  (the package's interface)
 from hpu.model.consistent import variant_config
-from hpu.model.equations import STATE_NAMES, steady_currents
+from hpu.model.equations import steady_currents
 from hpu.model.params import Parameters, build_parameters
+from hpu.model.states import STATE_NAMES
 
 logger = logging.getLogger(__name__)
 
