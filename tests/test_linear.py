@@ -8,6 +8,7 @@ import pytest
 
 from hpu.analysis.linear import (
     charpoly_exact,
+    charpoly_from_eigenvalues,
     compare_printed_jacobian,
     linearize_control,
     make_nlsys,
@@ -128,6 +129,20 @@ def test_exact_charpoly_equals_sympy_on_the_model_jacobian(p, eq88):
         M = sympy.Matrix([[sympy.Rational(*float(v).as_integer_ratio()) for v in row] for row in A])
         expected = [Fraction(int(c.p), int(c.q)) for c in M.charpoly().all_coeffs()]
         assert charpoly_exact(A) == expected
+
+
+def test_charpoly_from_eigenvalues_against_numpy_and_a_known_polynomial(p, eq88):
+    """Exact on integer roots ((s-1)(s-2)(s-3) = s^3 - 6 s^2 + 11 s - 6, a conjugate pair gives real
+    coefficients), and numpy.poly's coefficients to round-off on the model's spectrum and random ones."""
+    got = charpoly_from_eigenvalues(np.array([[1.0, 2.0, 3.0], [1 + 2j, 1 - 2j, 0.0]]))
+    assert got.tolist() == [[1.0, -6.0, 11.0, -6.0], [1.0, -2.0, 5.0, 0.0]]
+    rng = np.random.default_rng(5)
+    mats = [jacobian(eq88.x, eq88.U, eq88.mu_0, pack(p)), *rng.normal(size=(50, 9, 9))]
+    ev = np.linalg.eigvals(np.array(mats))
+    ref = np.array([np.real(np.poly(e)) for e in ev])
+    # per coefficient, the size of the terms that cancel in it: e_k(|lambda_1|, ..., |lambda_n|)
+    scale = np.array([np.abs(np.poly(-np.abs(e))) for e in ev])
+    assert np.all(np.abs(charpoly_from_eigenvalues(ev) - ref) <= 1e-13 * scale)
 
 
 def test_routh_rows_match_the_roots_and_the_scalar_test():

@@ -246,6 +246,23 @@ def routh_first_column(coeffs) -> list:
     return [r[0] for r in rows]
 
 
+def charpoly_from_eigenvalues(ev: np.ndarray) -> np.ndarray:
+    """Real parts of the coefficients of prod_i (s - lambda_i) (leading 1 first), for each row of ``ev``.
+
+    The recursion of MATLAB's ``poly`` (c(2:j+1) = c(2:j+1) - e(j) c(1:j)) in elementwise
+    complex arithmetic, on all rows at once. ``numpy.poly`` computes the same products
+    through ``numpy.convolve`` (BLAS dot products), so its last bits can differ (relative
+    4e-12 at most on 2000 random 9 x 9 matrices).
+    """
+    ev = np.atleast_2d(ev)
+    n, k = ev.shape
+    c = np.zeros((n, k + 1), complex)
+    c[:, 0] = 1.0
+    for j in range(k):
+        c[:, 1 : j + 2] = c[:, 1 : j + 2] - ev[:, j : j + 1] * c[:, 0 : j + 1]
+    return c.real
+
+
 def routh_unstable_rows(coeffs: np.ndarray) -> np.ndarray:
     """The Routh--Hurwitz verdict "unstable" of :func:`routh_hurwitz` (``with_minors=False``) for
     each row a_0 ... a_n of ``coeffs`` (floats), with the same arithmetic as

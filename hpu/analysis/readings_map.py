@@ -31,7 +31,13 @@ import itertools
 import numpy as np
 
 from hpu.analysis.equilibria import putative_state
-from hpu.analysis.linear import PRINTED_ENTRIES, printed_jacobian, routh_hurwitz, routh_unstable_rows
+from hpu.analysis.linear import (
+    PRINTED_ENTRIES,
+    charpoly_from_eigenvalues,
+    printed_jacobian,
+    routh_hurwitz,
+    routh_unstable_rows,
+)
 from hpu.analysis.operating import instability_intervals, operating_point
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import Parameters
@@ -90,8 +96,8 @@ def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, n
         j = np.argmax(ev.real, axis=1)
         rightmost = ev[np.arange(len(ok)), j]
         alpha[ok], omega[ok] = rightmost.real, np.abs(rightmost.imag)
-        # np.poly(A) is poly(eigvals(A)); reuse the eigenvalues (the same coefficients, MATLAB-like)
-        rh_unstable[ok] = routh_unstable_rows(np.array([np.real(np.poly(e)) for e in ev]))
+        # MATLAB's poly(A) is poly(eig(A)): the characteristic polynomial from the eigenvalues
+        rh_unstable[ok] = routh_unstable_rows(charpoly_from_eigenvalues(ev))
     return {"alpha": alpha, "omega": omega, "rh_unstable": rh_unstable, "status": np.array(status)}
 
 
