@@ -4,7 +4,16 @@ import numpy as np
 import pytest
 
 from hpu.analysis.operating import instability_intervals
-from hpu.analysis.readings_map import POINTS, case_overrides, map_cases, run_case, summarize
+from hpu.analysis.readings_map import (
+    DYNAMICS_ONLY,
+    POINTS,
+    case_overrides,
+    evaluation_point,
+    map_cases,
+    run_case,
+    run_cases,
+    summarize,
+)
 from hpu.config import load_config
 
 SPEC = {
@@ -115,3 +124,28 @@ def test_printed_closed_forms_give_one_wide_interval_by_both_methods():
         assert row["gamma_1"] < raw["value"][1] and row["gamma_2"] > raw["value"][0]
     assert abs(rows[0]["gamma_1"] - rows[1]["gamma_1"]) <= step
     assert abs(rows[0]["gamma_2"] - rows[1]["gamma_2"]) <= step
+
+
+def test_unrefined_points_do_not_read_the_dynamics_only_parameters():
+    """What lets the map share its unrefined evaluation points: changing T_c, sigma and the inertia
+    reading (T_J) changes none of them, bit for bit, at gammas inside and outside the balance's range."""
+    from hpu.config import apply_overrides
+    from hpu.model.params import build_parameters
+
+    cfg = load_config()
+    p = build_parameters(cfg)
+    q = build_parameters(apply_overrides(cfg, {"parameters.governor.T_c": 1.0, "parameters.governor.sigma": 2.0,
+                                               "model.reading.inertia": "base_power"}))  # fmt: skip
+    assert {k for k, v in p.to_dict().items() if q.to_dict()[k] != v} == set(DYNAMICS_ONLY)
+    for point in set(POINTS) - {"refined"}:
+        for g in (0.3, 0.6, 0.88, 1.0, 1.25, 2.0):
+            (x, U, mu_0, st), (y, V, nu_0, su) = evaluation_point(g, p, point), evaluation_point(g, q, point)
+            assert (st, U, mu_0) == (su, V, nu_0) and x.tobytes() == y.tobytes(), (point, g)
+
+
+def test_shared_evaluation_points_give_the_rows_of_separate_cases():
+    cfg = load_config()
+    cases = map_cases(SPEC)
+    g = np.linspace(0.8, 1.0, 9)
+    separate = [row for case in cases for row in run_case(case, g, _parameters_of(cfg))]
+    assert repr(run_cases(cases, g, _parameters_of(cfg))) == repr(separate)

@@ -72,21 +72,37 @@ def evaluation_point(gamma: float, p: Parameters, point: str) -> tuple[np.ndarra
     return x, op.U, op.mu_0, "ok"
 
 
-def stability_scan(gammas, p: Parameters, point: str = "refined") -> dict[str, np.ndarray]:
+#: parameters of the dynamics only: the unrefined evaluation points (s = 0, mu_D = 0, closed forms)
+#: do not read them (tests/test_readings.py checks it bit for bit), so one computation serves all their values
+DYNAMICS_ONLY = ("T_c", "sigma", "T_J", "inertia")
+
+
+def evaluation_points(gammas, p: Parameters, point: str, cache: dict | None = None) -> list[tuple]:
+    """:func:`evaluation_point` at each of ``gammas``; unrefined points are shared through ``cache``
+    (a dict kept by the caller) between parameters that differ only in :data:`DYNAMICS_ONLY`."""
+    if cache is None or point == "refined":  # Newton on the full rhs: T_c, sigma and T_J enter its rounding
+        return [evaluation_point(float(g), p, point) for g in gammas]
+    key = (point, tuple(np.asarray(gammas, float)), tuple(sorted((k, v) for k, v in p.to_dict().items()
+                                                                if k not in DYNAMICS_ONLY)))  # fmt: skip
+    if key not in cache:
+        cache[key] = [evaluation_point(float(g), p, point) for g in gammas]
+    return cache[key]
+
+
+def stability_scan(gammas, p: Parameters, point: str = "refined", cache: dict | None = None) -> dict[str, np.ndarray]:
     """Over ``gammas``: max Re lambda (eig) and the Routh--Hurwitz verdict (float char. poly).
 
     Returns arrays ``alpha`` (max real part of the eigenvalues), ``rh_unstable`` (bool),
     ``omega`` (Im of the rightmost eigenvalue) and ``status`` (per point). The operating points
-    and Jacobians are built point by point; the eigenvalues, characteristic polynomials and
-    Routh arrays of all points at once.
+    (:func:`evaluation_points`, ``cache``) and Jacobians are built point by point; the
+    eigenvalues, characteristic polynomials and Routh arrays of all points at once.
     """
     P = pack(p)
     n = len(gammas)
     alpha, omega = np.full(n, np.nan), np.full(n, np.nan)
     rh_unstable = np.zeros(n, dtype=bool)
     status, ok, mats = [], [], []
-    for i, g in enumerate(gammas):
-        x, U, mu_0, st = evaluation_point(float(g), p, point)
+    for i, (x, U, mu_0, st) in enumerate(evaluation_points(gammas, p, point, cache)):
         status.append(st)
         if st == "ok":
             ok.append(i)
@@ -155,15 +171,22 @@ def case_overrides(case: dict) -> dict:
     }
 
 
-def run_case(case: dict, gammas: np.ndarray, parameters_of) -> list[dict]:
+def run_cases(cases: list[dict], gammas: np.ndarray, parameters_of) -> list[dict]:
+    """Rows of :func:`run_case` for ``cases``, which share their unrefined evaluation points (:func:`evaluation_points`)."""
+    cache: dict = {}
+    return [row for case in cases for row in run_case(case, gammas, parameters_of, cache)]
+
+
+def run_case(case: dict, gammas: np.ndarray, parameters_of, cache: dict | None = None) -> list[dict]:
     """Rows (one per stability method) of one case of the map.
 
     ``parameters_of(case)`` builds the case's :class:`Parameters` (the config with
     :func:`case_overrides`); a case whose parameters or scan fail gives rows with status "failed".
+    ``cache``: see :func:`evaluation_points`.
     """
     try:
         p = parameters_of(case)
-        scan = stability_scan(gammas, p, case["point"])
+        scan = stability_scan(gammas, p, case["point"], cache)
     except (ValueError, np.linalg.LinAlgError) as exc:
         return [dict(case, method=m, status="failed", reason=f"{type(exc).__name__}: {exc}") for m in METHODS]
     n_bad = int((scan["status"] != "ok").sum())

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from hpu.analysis.readings_map import case_overrides, map_cases, run_case
+from hpu.analysis.readings_map import case_overrides, map_cases, run_cases
 from hpu.analysis.sweeps import chunk_indices, gamma_grid
 from hpu.config import apply_overrides
 from hpu.io import write_csv
@@ -19,5 +19,5 @@ def parameters_of(case):
     return build_parameters(apply_overrides(cfg, case_overrides(case)))
 
 
-rows = [row for i in mine for row in run_case(cases[i], gammas, parameters_of)]
+rows = run_cases([cases[i] for i in mine], gammas, parameters_of)
 write_csv(pd.DataFrame(rows), snakemake.output[0])  # noqa: F821
