@@ -120,7 +120,7 @@ analysis:
       T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
       sigma: [0.5, 1.0, 2.0]
       points: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]
-      chunks: 4                # number of Snakemake chunk jobs of the map
+      chunks: 2                # number of Snakemake chunk jobs of the map (about 10 s each on 2 cores; more would mostly repeat the start-up)
     calibration:
       T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed
   solver:                      # shared integration and Newton settings (hpu.analysis.integrator, hpu.analysis.cycles, hpu.analysis.transient)
