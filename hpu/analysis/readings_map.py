@@ -15,7 +15,8 @@ A *case* is one combination of the reading axes of the registry
 * the evaluation point of the Jacobian (:data:`POINTS`): the refined equilibrium, or an
   unrefined putative equilibrium built from the paper's printed closed forms,
 * the stability test (:data:`METHODS`): eigenvalues, or Routh--Hurwitz on the
-  characteristic polynomial computed from the matrix in floating point.
+  characteristic polynomial formed from the eigenvalues in floating point, as MATLAB's
+  ``poly(A)`` does (:func:`hpu.analysis.linear.charpoly_from_eigenvalues`).
 
 For each case the operating equilibrium (theta = theta_0, mu_0 from the balance
 equation) is linearized on a gamma grid, and the set where it is unstable is
