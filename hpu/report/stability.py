@@ -274,7 +274,7 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
     parts = []
     for (fl, db, inn), d in other.groupby(["flux", "deadband", "inertia"]):
         r = d["T_c"] / d["sigma"]
-        intervals = re.sub(r"\d+\.\d+", lambda m: fmt(float(m.group())), str(d["intervals"].iloc[0])).replace("; ", " and ")
+        intervals = re.sub(r"\d+\.\d+", lambda m: fmt(float(m.group())), str(d["intervals"].iloc[0])).replace("; ", r" \cup ")
         parts.append(
             rf"$\text{{{FLUX_WORDS.get(fl, fl)} flux, deadband {db}, }}T_J={INERTIA_TEX.get(inn, inn)}$ only at "
             rf"$T_c/\sigma\le {r.max():g}$\,s (unstable on $\gamma\in{intervals}$, "
