@@ -18,7 +18,7 @@ from hpu.io import read_table
 from hpu.report.manifest import published_claims
 from hpu.report.stability_figures import INERTIA_TEX, METHOD_WORDS
 from hpu.report.tables import texify
-from hpu.report.tex import count_noun, escape, fmt, macros, tabular
+from hpu.report.tex import TeX, count_noun, escape, fmt, macros, tabular
 
 #: the flux readings in words (the codes are config.yaml's)
 FLUX_WORDS = {"closed_form": "closed-form", "printed": "printed"}
@@ -235,6 +235,10 @@ def stability_tex(inputs: dict, cfg: dict) -> dict[str, str]:
         float(bd[["diff_rh_float_vs_eig", "diff_rh_exact_vs_eig"]].to_numpy().max()) if len(bd) else float("nan")
     )
     v["rh_boundary_eig_vs_brent_max"] = float(bd["diff_eig_vs_brent"].max()) if len(bd) else float("nan")
+    d = v["rh_boundary_diff_max"]
+    v["rh_boundary_placement"] = TeX(
+        r"at the same $\gamma$, bit for bit" if d == 0 else rf"within {fmt(d)} of each other in $\gamma$"
+    )
     # sign-flip candidates
     ce = cand[cand["method"] == "eig"]
     v["cand_n"] = int((ce["flipped_entry"] != "none").sum())
