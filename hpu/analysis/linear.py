@@ -251,8 +251,8 @@ def charpoly_from_eigenvalues(ev: np.ndarray) -> np.ndarray:
 
     The recursion of MATLAB's ``poly`` (c(2:j+1) = c(2:j+1) - e(j) c(1:j)) in elementwise
     complex arithmetic, on all rows at once. ``numpy.poly`` computes the same products
-    through ``numpy.convolve`` (BLAS dot products), so its last bits can differ (relative
-    4e-12 at most on 2000 random 9 x 9 matrices).
+    through ``numpy.convolve`` (BLAS dot products), so its last bits can differ: by at most
+    4e-16 of the size of the terms that cancel in a coefficient (tests/test_linear.py).
     """
     ev = np.atleast_2d(ev)
     n, k = ev.shape
@@ -274,9 +274,9 @@ def routh_unstable_rows(coeffs: np.ndarray) -> np.ndarray:
     a = np.asarray(coeffs, dtype=float)
     n_rows, n = a.shape[0], a.shape[1] - 1
     width = (n + 2) // 2
+    even, odd = a[:, 0::2], a[:, 1::2]  # the first two rows of the array, zero-padded to one width
     p, q = np.zeros((n_rows, width)), np.zeros((n_rows, width))
-    p[:, : len(range(0, n + 1, 2))] = a[:, 0::2]
-    q[:, : len(range(1, n + 1, 2))] = a[:, 1::2]
+    p[:, : even.shape[1]], q[:, : odd.shape[1]] = even, odd
     stable = np.all(a > 0, axis=1) & (p[:, 0] > 0) & (q[:, 0] > 0)
     with np.errstate(divide="ignore", invalid="ignore"):
         for _ in range(n - 1):
