@@ -1,5 +1,6 @@
 # Validation of the configuration and the paths shared by all stages.
 import glob
+import os
 import sys
 from pathlib import Path
 
@@ -50,10 +51,20 @@ from hpu.rule_params import attribution_digest, comparison_digest, config_view, 
 PARAMETERS = parameters_digest(config)  # the active readings
 CODE = CodeIndex(imports_cache=".snakemake/hpu-imports.json")  # hpu's sources and import graph, read once per invocation
 use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and all it calls
+# HPU_BENCHMARKS=1: the heavy rules write Snakemake's benchmark files (results/benchmarks/<rule>.tsv),
+# which measure a job's own process tree, so those jobs then start fresh interpreters (below).
+BENCHMARKS = os.environ.get("HPU_BENCHMARKS") == "1"
+# Jobs this process runs itself start their scripts in one pre-started interpreter per invocation
+# (workflow/scripts/warm_start.py); jobs run by a spawned Snakemake (a cluster's) start fresh. HPU_WARM=0: never.
+if workflow.remote_exec or workflow.subprocess_exec or os.environ.get("HPU_WARM") == "0":
+    os.environ.pop("HPU_WARM_OWNER", None)
+else:
+    os.environ.update(HPU_WARM_OWNER=str(os.getpid()))  # set for the jobs (read by warm_start, not here)
 
 
 def add_code_fingerprints(rules):
-    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule.
+    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule;
+    without HPU_BENCHMARKS=1, drop the rules' ``benchmark:`` files.
 
     Called at the end of the Snakefile, so that every rule of every stage has one.
     """
@@ -61,6 +72,8 @@ def add_code_fingerprints(rules):
         if r.script and "code" not in r.params.keys():
             script = r.basedir.join(r.script).get_path_or_uri(secret_free=True)
             r.set_params(code=CODE.of_script(script))
+        if not BENCHMARKS:
+            r._benchmark = None  # what Snakemake holds when no benchmark is declared (it has no switch; tests/test_warm_start.py)
 
 
 def view(*paths, notes=False):

@@ -1,5 +1,7 @@
 """results/cycles/amplitude.csv: continuation rows and brute-force rows in one table."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycle_branch import AMPLITUDE_COLUMNS

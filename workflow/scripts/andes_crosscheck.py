@@ -1,5 +1,7 @@
 """The consistent model against ANDES: mapping, case, swing mode over gamma, damping crossings, governor sensitivity."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.crosscheck import andes
 from hpu.io import write_csv
 from hpu.workflow import script_config, stdout_to_log

@@ -1,5 +1,7 @@
 """Figures andes_swing and andes_step from results/andes. Thin: calls hpu.report.andes."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report import andes
 from hpu.workflow import script_config

@@ -1,5 +1,7 @@
 """The infinite-bus voltage step in ANDES TDS and in hpu, and its first-swing and final-value metrics."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.crosscheck import andes
 from hpu.io import write_csv, write_parquet
 from hpu.workflow import script_config, stdout_to_log

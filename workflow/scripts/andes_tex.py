@@ -1,5 +1,7 @@
 """Macros and tables of the ANDES section from results/andes. Thin: calls hpu.report.andes."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report import andes
 from hpu.report.tex import macros

@@ -1,5 +1,7 @@
 """Attribution: each change of the consistent mapping alone, both directions. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.attribution import Attribution, attribution_table, case_parameters, cases

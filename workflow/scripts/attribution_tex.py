@@ -1,5 +1,7 @@
 """Macros and the table of the attribution section. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.attribution import attribution_macros, table
 from hpu.report.tex import macros, tabular

@@ -1,5 +1,7 @@
 """Evaluate the published-values manifest against the results; write the audit CSV, tables and macros."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import write_csv, write_text
 from hpu.report.audit import load_manifest, require_all, run_audit
 from hpu.report.audit_tex import audit_macros, audit_tex, claims_tex, transcription_tex

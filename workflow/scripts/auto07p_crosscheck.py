@@ -1,5 +1,7 @@
 """Cross-check against AUTO-07p for each configured reading. Thin: calls hpu.crosscheck.auto07p."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from pathlib import Path
 
 from hpu.config import apply_overrides

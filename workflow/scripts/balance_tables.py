@@ -1,5 +1,7 @@
 """Balance equation over the gamma grid, Fig. pic_statics data, M_G cross-check, macros. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import numpy as np
 
 from hpu.analysis.balance import balance_macros, balance_table, statics_curves

@@ -1,5 +1,7 @@
 """One brute-force long transient of the amplitude cross-check. Thin: calls hpu.analysis.transient."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.operating import operating_point

@@ -1,5 +1,7 @@
 """Calibrate T_c (sigma fixed) to the published interval [0.86, 0.90]. Thin: calls hpu.analysis.readings_map."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.readings_map import calibration_table
 from hpu.analysis.sweeps import gamma_grid
 from hpu.io import write_csv

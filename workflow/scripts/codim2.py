@@ -1,5 +1,7 @@
 """Hopf curves in two parameters. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.codim2 import codim2_tables

@@ -1,5 +1,7 @@
 """AUTO-07p two-parameter HB continuation against hpu's Hopf curves (optional target codim2_auto07p). Thin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import tempfile
 
 import pandas as pd

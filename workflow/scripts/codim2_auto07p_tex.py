@@ -1,5 +1,7 @@
 """Macros of the AUTO-07p cross-check of the Hopf curves. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.codim2 import auto_macros
 from hpu.report.tex import macros

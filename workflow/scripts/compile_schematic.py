@@ -1,5 +1,7 @@
 """Compile one TikZ schematic standalone to PDF, and render it to PNG. Thin: calls hpu.report.latex."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.report.latex import compile_standalone, pdf_to_png
 from hpu.workflow import script_config
 

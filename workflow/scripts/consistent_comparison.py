@@ -1,5 +1,7 @@
 """Both variants side by side: equilibria, intervals, spectra, governor scan. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.consistent import Comparison, comparison_tables, consistent_summary

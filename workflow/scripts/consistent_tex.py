@@ -1,5 +1,7 @@
 """Macros and the parameter table of the consistent-model section. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.consistent import report_macros, summary_table
 from hpu.report.tex import macros, tabular

@@ -1,5 +1,7 @@
 """The limit cycle at point B sampled for its portrait (results/cycles/cycle_B.csv). Thin: calls hpu.analysis.cycle_branch."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.cycle_branch import orbit_samples
 from hpu.analysis.cycles import Solver
 from hpu.io import read_table, write_csv

@@ -1,5 +1,7 @@
 """The cycle branch by continuation, the deadband-respected cycles, and the tolerance check. Thin: calls hpu.analysis.cycle_branch."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycle_branch import Continuation, amplitude_branch, convergence_rows, orbits_table, respected_branch

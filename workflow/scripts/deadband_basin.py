@@ -1,5 +1,7 @@
 """Basin map at one gamma and the saddles' unstable manifolds. Thin: calls hpu.analysis.deadband_basin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.deadband import DeadbandSettings
 from hpu.analysis.deadband_basin import basin_tables
 from hpu.io import read_table, write_csv

@@ -1,5 +1,7 @@
 """The deadband cycle family, its folds, the gamma grid and the Newton floor. Thin: calls hpu.analysis.deadband."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.cycles import Solver
 from hpu.analysis.deadband import DeadbandSettings, family_tables
 from hpu.io import read_table, write_csv

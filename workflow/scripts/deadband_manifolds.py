@@ -1,5 +1,7 @@
 """Unstable-manifold runs at four offsets and the hidden/self-excited class. Thin: calls hpu.analysis.deadband_basin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.cycles import Solver
 from hpu.analysis.deadband import DeadbandSettings
 from hpu.analysis.deadband_basin import manifold_tables

@@ -1,5 +1,7 @@
 """Macros and the offset table of the deadband section. Thin: calls hpu.report.deadband."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.deadband import deadband_macros, fates_table
 from hpu.report.tex import macros

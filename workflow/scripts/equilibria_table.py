@@ -1,5 +1,7 @@
 """All equilibria per gamma (results/stability/equilibria.csv). Thin: calls hpu.analysis.stability_tables."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.stability_tables import equilibria_table, reading_labels
 from hpu.analysis.sweeps import gamma_grid
 from hpu.io import write_csv

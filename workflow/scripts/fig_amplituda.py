@@ -1,5 +1,7 @@
 """Fig. amplituda: peak-to-peak amplitude of the cycles against gamma. Thin: calls hpu.report.cycles."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.cycles import amplitude_figure
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """Figure attribution: unstable intervals per change, both directions. Thin: reads results, calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.attribution import attribution_figure
 from hpu.report.plots import save_figure

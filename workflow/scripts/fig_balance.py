@@ -1,5 +1,7 @@
 """Figures pic_statics, mu_0U, pic_static, PU from the balance results. Thin: calls hpu.report.balance_figures."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import math
 
 from hpu.io import read_table

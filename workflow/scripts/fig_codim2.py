@@ -1,5 +1,7 @@
 """Figure codim2: the continued Hopf curves per reading and parameter. Thin: reads results, calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.codim2 import codim2_figure
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """Figure consistent_comparison: faithful vs consistent variant. Thin: reads results, calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.consistent import comparison_figure
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """Figure cycle_B: the limit cycle at point B, over a few periods and projected. Thin: calls hpu.report.transients_figures."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.plots import save_figure
 from hpu.report.transients_figures import cycle_B_figure

@@ -1,5 +1,7 @@
 """Figure deadband_basin: the attractor reached over (theta_D0, s_0), with the unstable manifolds. Thin: calls hpu.report.deadband."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.deadband import deadband_basin_figure
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """Figure deadband_family: the deadband cycle family against gamma. Thin: calls hpu.report.deadband."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.deadband import family_figure
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """Figure map2d: largest real part and cycle amplitude over (gamma, T_c), from results/map2d/map.csv."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import numpy as np
 
 from hpu.io import read_table

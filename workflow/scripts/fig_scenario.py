@@ -1,5 +1,7 @@
 """Figs. U2, 0.9U2, 0.8U2 (states against time) and U3, 0.9U3, 0.8U3 (projection). Thin: calls hpu.report.transients_figures."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import math
 
 from hpu.io import read_table

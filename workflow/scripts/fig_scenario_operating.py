@@ -1,5 +1,7 @@
 """The scenario A -> B -> C started from the operating equilibrium. Thin: calls hpu.report.transients_figures."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.plots import save_figure
 from hpu.report.transients_figures import operating_scenario_figure

@@ -1,5 +1,7 @@
 """Figures eq_lsqnonlin, readings_map and hopf_alpha. Thin: reads the tables, calls hpu.report.stability_figures."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table
 from hpu.report.manifest import published_claims
 from hpu.report.plots import save_figure

@@ -1,5 +1,7 @@
 """The index of the paper's 18 figures (manifest `figures`), with the status of each in this build."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import write_csv, write_text
 from hpu.report.audit import load_manifest
 from hpu.report.audit_tex import figure_index, figure_index_tex

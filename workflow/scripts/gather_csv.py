@@ -1,5 +1,7 @@
 """Gather chunk CSVs into one table, sorted by params.sort."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.io import read_table, write_csv

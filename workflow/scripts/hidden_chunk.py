@@ -1,5 +1,7 @@
 """One chunk of the search for coexisting (hidden) attractors. Thin: calls hpu.analysis.hidden."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycle_branch import nearest_cycle

@@ -1,5 +1,7 @@
 """Gather the hidden-oscillation runs and classify each oscillation (paper's footnote)."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.hidden import classify_hidden

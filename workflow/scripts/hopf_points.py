@@ -1,5 +1,7 @@
 """Hopf points of the operating equilibrium and the critical real part over gamma. Thin: calls hpu.analysis.stability_tables."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.cycles import Solver
 from hpu.analysis.stability_tables import hopf_table, reading_labels
 from hpu.io import write_csv

@@ -1,5 +1,7 @@
 """The paper's inconsistencies with evidence from our computations (CSV, table, macros)."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import write_csv, write_text
 from hpu.report.inconsistencies import evidence, evidence_macros, evidence_tex
 from hpu.workflow import script_config

@@ -3,6 +3,8 @@
 Thin: calls hpu.analysis.stability_tables.
 """
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.stability_tables import linearization_tables
 from hpu.io import write_csv
 from hpu.model.params import build_parameters

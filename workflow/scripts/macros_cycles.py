@@ -1,5 +1,7 @@
 """Macros and the hidden-search table of the cycles section. Thin: calls hpu.analysis.cycles, hpu.report.cycles."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.cycle_branch import cycle_macros
 from hpu.io import read_table, write_text
 from hpu.report.cycles import cycles_macros, hidden_table

@@ -1,5 +1,7 @@
 """Macros of the transients section (results/tex/macros_transients.tex). Thin: calls hpu.analysis.transient."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.transient import StabilityTest, transient_macros
 from hpu.io import read_table, write_text
 from hpu.report.tex import count_phrases, macros

@@ -1,5 +1,7 @@
 """One chunk of the (gamma, T_c) map (rows of T_c). Thin: calls hpu.analysis.map2d."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycle_branch import Continuation

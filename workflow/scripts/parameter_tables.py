@@ -1,5 +1,7 @@
 """Write one parameter table (CSV + LaTeX tabular) from the config. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import write_csv, write_text
 from hpu.report.tables import derived_parameters, derived_tex, group_table, group_tex
 from hpu.workflow import script_config

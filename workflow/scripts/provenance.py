@@ -1,5 +1,7 @@
 """The provenance block of the report: commit, versions, solvers and tolerances, config hash, date."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import json
 
 from hpu.io import write_text

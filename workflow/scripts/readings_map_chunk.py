@@ -1,5 +1,7 @@
 """One chunk of the readings map (results/stability/readings_map/chunk_{i}.csv). Thin: calls hpu.analysis.readings_map."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.readings_map import case_overrides, map_cases, run_cases

@@ -1,5 +1,7 @@
 """Gather the readings-map chunks into results/stability/readings_map.csv, sorted by case."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.io import read_table, write_csv

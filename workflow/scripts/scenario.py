@@ -1,6 +1,8 @@
 """Scenario A -> B -> C (Sec. "Analysis of transient processes"), from the paper's initial data and
 from the operating equilibrium. Thin: calls hpu.analysis.transient."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycle_branch import nearest_cycle

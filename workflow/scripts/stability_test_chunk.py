@@ -1,5 +1,7 @@
 """One chunk of the paper's transient test of stability. Thin: calls hpu.analysis.transient."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.transient import StabilityTest, stability_chunk

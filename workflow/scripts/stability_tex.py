@@ -1,5 +1,7 @@
 """Macros and tables of the stability sections. Thin: calls hpu.report.stability."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import write_text
 from hpu.report.stability import stability_tex
 

@@ -1,5 +1,7 @@
 """Scenario A -> B -> C from each reading of the start vector and of mu_0 between the phases. Thin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.cycles import Solver

@@ -1,5 +1,7 @@
 """Basin map of phase A over the start's (theta_D, s) plane (optional target start_vector_basin). Thin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.start_vector import phase_a_basin_map
 from hpu.analysis.transient import ScenarioSettings
 from hpu.io import write_csv

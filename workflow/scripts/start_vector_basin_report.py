@@ -1,5 +1,7 @@
 """Figure and macros of the basin map of phase A (optional target start_vector_basin). Thin."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.plots import save_figure
 from hpu.report.start_vector import basin_macros, phase_a_basin_figure

@@ -1,5 +1,7 @@
 """Macros and the per-reading audit table of the start-vector section. Thin: calls hpu."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.io import read_table, write_text
 from hpu.report.audit import load_manifest
 from hpu.report.start_vector import start_audit, start_audit_table, start_macros

@@ -1,6 +1,8 @@
 """The Hopf interval at the ends of the plausible ranges of the unpublished values, each alone and
 (T_c, sigma) jointly. Thin: calls hpu.analysis.uncertainty."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 import pandas as pd
 
 from hpu.analysis.uncertainty import interval_at_ends, joint_interval

@@ -1,5 +1,7 @@
 """Table and macros of the uncertainty statement (codim-2 section). Thin: calls hpu.report.uncertainty."""
 
+import warm_start  # noqa: F401 (first: runs this job in the pre-started interpreter)
+
 from hpu.analysis.uncertainty import uncertainty_values
 from hpu.io import read_table, write_text
 from hpu.report.tex import macros
