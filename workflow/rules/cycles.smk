@@ -7,6 +7,7 @@ HIDDEN_CHUNKS = range(config["analysis"]["cycles"]["hidden"]["chunks"])
 
 
 rule cycle_branch:
+    priority: 1  # first when ready (it has no inputs): the long hidden-search chunks wait for its orbits
     output:
         branch=f"{RESULTS}/cycles/branch.csv",
         orbits=f"{RESULTS}/cycles/orbits.parquet",
@@ -53,6 +54,7 @@ rule amplitude:
 
 
 rule hidden_chunk:
+    priority: 1  # the longest chain of the rebuild (cycle_branch -> chunks -> Fig. amplituda): started first
     input:
         orbits=f"{RESULTS}/cycles/orbits.parquet",
     output:

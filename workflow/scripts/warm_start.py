@@ -11,8 +11,9 @@ process), ``import warm_start`` at the top of a script instead
 3. the server forks a child, which runs the whole script file (Snakemake's preamble included)
    exactly as ``python script`` would, and the job process exits with the child's status.
 
-The child is a copy of an interpreter that has only imported modules, so the script computes
-what it would in a fresh process (tests/test_warm_start.py runs scripts both ways). Not used, and
+The child is a copy of an interpreter that has only imported libraries and built what any
+process builds on their first use (``_warm_up``), so the script computes what it would in a
+fresh process (tests/test_warm_start.py runs scripts both ways). Not used, and
 the import does nothing, when ``HPU_WARM_OWNER`` is unset (jobs on a cluster, scripts run by
 hand), when ``HPU_WARM=0``, for a rule with a ``benchmark:`` file (Snakemake measures the job's
 own process tree, which the child is not part of), in the child itself, or when the server
@@ -55,9 +56,28 @@ PRELOAD = (
     "matplotlib.pyplot",
     "numba",
     "control",
+    "jsonschema",
+    "fontTools.subset",
+    "matplotlib.backends.backend_agg",
+    "matplotlib.backends.backend_pdf",
+    "pyarrow.pandas_compat",
+    "pandas.io.formats.csvs",
+    "PIL.PngImagePlugin",
     "snakemake.script",
     "snakemake.logging",
 )
+
+
+def _warm_up() -> None:
+    """Build what every process builds on first use: numba's typing and target contexts (loaded
+    before the first compiled function is called or read from the cache) and matplotlib's
+    mathtext parser (built at the first formula); neither depends on the job."""
+    from matplotlib import mathtext
+    from numba.core.registry import cpu_target
+
+    cpu_target.typing_context.refresh()
+    cpu_target.target_context.refresh()
+    mathtext.MathTextParser("path").parse(r"$x_1$")
 
 
 def _address(env: dict[str, str]) -> str:
@@ -252,6 +272,14 @@ def serve(address: str, owner: int, idle_s: float = 600.0) -> None:
             importlib.import_module(name)
         except Exception as err:  # noqa: BLE001 -- the child imports it again, and fails as a fresh process would
             print(f"warm_start: preload {name}: {err!r}", file=sys.stderr)
+    try:
+        _warm_up()
+    except Exception as err:  # noqa: BLE001 -- a child then builds them itself, as a fresh process would
+        print(f"warm_start: warm-up: {err!r}", file=sys.stderr)
+    import gc
+
+    gc.collect()
+    gc.freeze()  # the preloaded objects: out of the collector's sight, so that a child's collections stay as short as a fresh process's (and leave the shared pages unwritten)
     listener.listen(16)
     uid = os.getuid()
     running: dict[int, tuple[int, socket.socket]] = {}  # pidfd -> (pid, connection to its job process)
