@@ -20,14 +20,6 @@ if [ "${HPU_AUTO07P:-1}" = "1" ]; then
   ls /usr/lib/auto-07p/lib/*.o >/dev/null 2>&1 || apt_packages+=(auto-07p)
   command -v gfortran >/dev/null || apt_packages+=(gfortran)
 fi
-# The venv's interpreter: $PYTHON if set, else Debian's own python3 (with python3-venv, so that it
-# can make a venv). Debian builds it with profile-guided optimisation; on our 2-core machine the
-# clean rebuild runs about 20 % faster under it than under a source-built python3 that PATH may
-# find first (benchmarks/README.md, "The clean rebuild, third pass").
-if [ -z "${PYTHON:-}" ] && [ -x /usr/bin/python3 ] && command -v dpkg >/dev/null; then
-  PYTHON=/usr/bin/python3
-  dpkg -s python3-venv >/dev/null 2>&1 || apt_packages+=(python3-venv)
-fi
 if [ ${#apt_packages[@]} -gt 0 ]; then
   echo "setup: installing Debian packages: ${apt_packages[*]}"
   as_root apt-get update -qq
