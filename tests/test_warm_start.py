@@ -117,6 +117,20 @@ def test_switched_off_runs_in_the_job_process(tmp_path, owner, env):
     assert json.loads(out.read_text())["child"] is None
 
 
+def test_a_server_that_dies_at_start_leaves_the_job_to_its_own_process(tmp_path, owner):
+    """No wait for the time-out: the job says why in one line and runs as a fresh process would."""
+    fake = tmp_path / "fake"
+    fake.mkdir()
+    (fake / "numpy.py").write_text("import os\nos._exit(3)\n")  # the server's first preload ends it
+    out = tmp_path / "report.json"
+    started = time.monotonic()
+    proc = _run(tmp_path, owner, "report", str(out), extra_env={"PYTHONPATH": f"{fake}{os.pathsep}{SCRIPTS}"})
+    assert proc.returncode == 0, proc.stderr
+    assert time.monotonic() - started < 30
+    assert json.loads(out.read_text())["child"] is None
+    assert "warm_start: no server (exit status 3" in proc.stderr
+
+
 def test_benchmarked_job_runs_in_its_own_process(tmp_path, owner):
     """Snakemake's benchmark measures the job's process tree, which the child is not part of."""
     out = tmp_path / "report.json"

@@ -13,7 +13,8 @@ process), ``import warm_start`` at the top of a script instead
 
 The child is a copy of an interpreter that has only imported libraries and built what any
 process builds on their first use (``_warm_up``), so the script computes what it would in a
-fresh process (tests/test_warm_start.py runs scripts both ways). Not used, and
+fresh process (tests/test_warm_start.py; the whole default build was compared byte for byte
+both ways, benchmarks/README.md). Not used, and
 the import does nothing, when ``HPU_WARM_OWNER`` is unset (jobs on a cluster, scripts run by
 hand), when ``HPU_WARM=0``, for a rule with a ``benchmark:`` file (Snakemake measures the job's
 own process tree, which the child is not part of), in the child itself, or when the server
@@ -22,7 +23,8 @@ cannot be reached (then the job runs as usual after one line on stderr).
 Lifetime: the server is keyed by the owner's PID, the interpreter and the job's environment
 (thread counts included), listens on an abstract Unix socket (Linux; peers of another uid are
 refused), and exits with its children once the owner has ended. A child ends itself when its job
-process does (Snakemake cancelling a job, Ctrl-C).
+process does (Snakemake cancelling a job, Ctrl-C). The server runs one thread of its own (the
+other is pyarrow's jemalloc background thread, which jemalloc's fork handlers account for).
 """
 
 from __future__ import annotations
@@ -133,11 +135,12 @@ def _connect(address: str) -> socket.socket | None:
         return None
 
 
-def _start_server(address: str, owner: str) -> None:
+def _start_server(address: str, owner: str) -> subprocess.Popen:
+    """Start a server for ``address`` (its stderr in .snakemake/warm/server-<key>.log)."""
     log_dir = os.path.join(".snakemake", "warm")
     os.makedirs(log_dir, exist_ok=True)
     with open(os.path.join(log_dir, f"server-{address[10:22]}.log"), "ab") as log:
-        subprocess.Popen(
+        return subprocess.Popen(
             [sys.executable, os.path.abspath(__file__), "serve", address[1:], owner],
             stdin=subprocess.DEVNULL,
             stdout=log,
@@ -158,13 +161,16 @@ def delegate() -> None:
     address = _address(env)
     sock = _connect(address)
     if sock is None:
-        _start_server(address, owner)
+        server = _start_server(address, owner)
         deadline = time.monotonic() + START_TIMEOUT_S
         while sock is None and time.monotonic() < deadline:
+            if server.poll() not in (None, 0):  # 0: another job's server took the address first
+                break
             time.sleep(0.02)
             sock = _connect(address)
         if sock is None:
-            print(f"warm_start: no server after {START_TIMEOUT_S:.0f} s; running in this process", file=sys.stderr)
+            why = f"exit status {server.returncode}" if server.returncode else f"none after {START_TIMEOUT_S:.0f} s"
+            print(f"warm_start: no server ({why}, .snakemake/warm/); running in this process", file=sys.stderr)
             return
     try:
         _send(sock, {"argv": sys.argv, "cwd": os.getcwd(), "env": env}, fds=(0, 1, 2))
