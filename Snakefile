@@ -46,5 +46,7 @@ rule crosschecks:  # optional: AUTO-07p (cycle branch and codim-2 curves) and AN
         rules.andes.input,
 
 
-# every rule that runs a script depends on the hpu code it imports (common.smk); keep this last
+# every rule that runs a script depends on the hpu code it imports; benchmark files only under
+# HPU_BENCHMARKS=1 (common.smk); keep these last
 add_code_fingerprints(workflow.rules)
+drop_benchmarks_unless_asked(workflow.rules)

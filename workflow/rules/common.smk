@@ -55,16 +55,16 @@ use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the c
 # which measure a job's own process tree, so those jobs then start fresh interpreters (below).
 BENCHMARKS = os.environ.get("HPU_BENCHMARKS") == "1"
 # Jobs this process runs itself start their scripts in one pre-started interpreter per invocation
-# (workflow/scripts/warm_start.py); jobs run by a spawned Snakemake (a cluster's) start fresh. HPU_WARM=0: never.
-if workflow.remote_exec or workflow.subprocess_exec or os.environ.get("HPU_WARM") == "0":
+# (workflow/scripts/warm_start.py, which also reads HPU_WARM=0: never); jobs run by a spawned
+# Snakemake (a cluster's) start fresh.
+if workflow.remote_exec or workflow.subprocess_exec:
     os.environ.pop("HPU_WARM_OWNER", None)
 else:
     os.environ.update(HPU_WARM_OWNER=str(os.getpid()))  # set for the jobs (read by warm_start, not here)
 
 
 def add_code_fingerprints(rules):
-    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule;
-    without HPU_BENCHMARKS=1, drop the rules' ``benchmark:`` files.
+    """Add ``params.code``, the fingerprint of the hpu code its script imports, to each script rule.
 
     Called at the end of the Snakefile, so that every rule of every stage has one.
     """
@@ -72,7 +72,12 @@ def add_code_fingerprints(rules):
         if r.script and "code" not in r.params.keys():
             script = r.basedir.join(r.script).get_path_or_uri(secret_free=True)
             r.set_params(code=CODE.of_script(script))
-        if not BENCHMARKS:
+
+
+def drop_benchmarks_unless_asked(rules):
+    """Without HPU_BENCHMARKS=1, drop the benchmark files of all rules (called at the end of the Snakefile)."""
+    if not BENCHMARKS:
+        for r in rules:
             r._benchmark = None  # what Snakemake holds when no benchmark is declared (it has no switch; tests/test_warm_start.py)
 
 

@@ -43,6 +43,7 @@ import time
 OWNER = "HPU_WARM_OWNER"  # pid of the Snakemake process whose jobs may use the server
 CHILD = "HPU_WARM_CHILD"  # set in the forked child: the import then does nothing
 SWITCH = "HPU_WARM"  # "0": never use the server
+SOCKET_PREFIX = "\0hpu-warm-"  # + the server's key: an abstract Unix socket (no file to clean up)
 START_TIMEOUT_S = 60.0
 #: what the server imports before it accepts jobs: libraries only. A job imports the hpu modules
 #: it needs itself, so that the modules its results record having been computed with
@@ -82,10 +83,10 @@ def _warm_up() -> None:
     mathtext.MathTextParser("path").parse(r"$x_1$")
 
 
-def _address(env: dict[str, str]) -> str:
-    """The abstract socket of the server for this owner, interpreter and environment."""
+def _server_key(env: dict[str, str]) -> str:
+    """The key of the server for this owner, interpreter and environment (its socket: ``SOCKET_PREFIX + key``)."""
     text = json.dumps([sys.executable, sorted(env.items())])
-    return "\0hpu-warm-" + hashlib.sha256(text.encode()).hexdigest()[:32]
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
 def _send(sock: socket.socket, obj, fds=()) -> None:
@@ -135,13 +136,13 @@ def _connect(address: str) -> socket.socket | None:
         return None
 
 
-def _start_server(address: str, owner: str) -> subprocess.Popen:
-    """Start a server for ``address`` (its stderr in .snakemake/warm/server-<key>.log)."""
+def _start_server(key: str, owner: str) -> subprocess.Popen:
+    """Start the server ``key`` (its stderr in .snakemake/warm/server-<key>.log)."""
     log_dir = os.path.join(".snakemake", "warm")
     os.makedirs(log_dir, exist_ok=True)
-    with open(os.path.join(log_dir, f"server-{address[10:22]}.log"), "ab") as log:
+    with open(os.path.join(log_dir, f"server-{key[:12]}.log"), "ab") as log:
         return subprocess.Popen(
-            [sys.executable, os.path.abspath(__file__), "serve", address[1:], owner],
+            [sys.executable, os.path.abspath(__file__), "serve", key, owner],
             stdin=subprocess.DEVNULL,
             stdout=log,
             stderr=log,
@@ -158,10 +159,11 @@ def delegate() -> None:
     job = getattr(sys.modules["__main__"], "snakemake", None)
     if job is None or getattr(job, "bench_iteration", None) is not None:
         return  # not a Snakemake job, or one with a `benchmark:` file, which must measure this process
-    address = _address(env)
+    key = _server_key(env)
+    address = SOCKET_PREFIX + key
     sock = _connect(address)
     if sock is None:
-        server = _start_server(address, owner)
+        server = _start_server(key, owner)
         deadline = time.monotonic() + START_TIMEOUT_S
         while sock is None and time.monotonic() < deadline:
             if server.poll() not in (None, 0):  # 0: another job's server took the address first
@@ -175,7 +177,7 @@ def delegate() -> None:
     try:
         _send(sock, {"argv": sys.argv, "cwd": os.getcwd(), "env": env}, fds=(0, 1, 2))
         reply, _ = _recv(sock)
-    except (OSError, ConnectionError, ValueError) as err:
+    except (OSError, ValueError) as err:
         print(f"warm_start: the server did not take the job ({err}); running in this process", file=sys.stderr)
         sock.close()
         return
@@ -192,7 +194,7 @@ def delegate() -> None:
     try:
         reply, _ = _recv(sock)
         status = int(reply["status"])
-    except (OSError, ConnectionError, ValueError) as err:
+    except (OSError, ValueError) as err:
         print(f"warm_start: lost the server while it ran the job ({err})", file=sys.stderr)
         status = 1
     os._exit(status)
@@ -234,11 +236,12 @@ def _run_child(conn: socket.socket, job: dict, fds: list[int]) -> None:
         try:
             runpy.run_path(sys.argv[0], run_name="__main__")
             status = 0
-        except SystemExit as exc:
-            code = exc.code
-            status = code if isinstance(code, int) else (0 if code is None else 1)
-            if not isinstance(code, int) and code is not None:
-                print(code, file=sys.stderr)
+        except SystemExit as exc:  # as the interpreter treats it: None is 0, a non-integer is printed, then 1
+            if exc.code is None or isinstance(exc.code, int):
+                status = exc.code or 0
+            else:
+                print(exc.code, file=sys.stderr)
+                status = 1
         except BaseException as exc:
             import traceback
 
@@ -310,7 +313,7 @@ def serve(address: str, owner: int, idle_s: float = 600.0) -> None:
                     conn.settimeout(5.0)
                     job, fds = _recv(conn, with_fds=3)
                     conn.settimeout(None)
-                except (OSError, ConnectionError, ValueError):
+                except (OSError, ValueError):
                     conn.close()
                     continue
                 sys.stdout.flush()  # nothing of the server's may reach the job's streams
@@ -352,8 +355,8 @@ def serve(address: str, owner: int, idle_s: float = 600.0) -> None:
 
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "serve":
-        serve("\0" + sys.argv[2], int(sys.argv[3]))
+        serve(SOCKET_PREFIX + sys.argv[2], int(sys.argv[3]))
     else:
-        raise SystemExit("usage: python warm_start.py serve ADDRESS OWNER_PID (started by `import warm_start`)")
+        raise SystemExit("usage: python warm_start.py serve KEY OWNER_PID (started by `import warm_start`)")
 else:
     delegate()
