@@ -162,3 +162,17 @@ def test_andes_leaves_sympy_piecewise_alone(config):
     b = A.base_values(config)
     A.andes_system(A.case_records(config, 1.0), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]))
     assert sympy.Piecewise is Piecewise
+
+
+def test_andes_system_leaves_no_directory_in_the_temporary_directory(config, tmp_path, monkeypatch):
+    """Setting up a case creates no log directory: ANDES's logger set-up makes an empty
+    ``<tmp>/andes-*`` on every call unless it is given a log path, and the build calls it once per
+    case, so /tmp filled with hundreds of empty directories."""
+    pytest.importorskip("andes", reason="ANDES is not installed (pip install andes; it is in the 'test' extra)")
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    a = config["analysis"]["andes"]
+    b = A.base_values(config)
+    A.andes_system(A.case_records(config, 1.0), b["S_b"], b["f"], (a["pflow_tol"], a["tds_tol"]))
+    assert sorted(p.name for p in tmp_path.iterdir()) == []

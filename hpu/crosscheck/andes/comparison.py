@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 import logging
 import math
+import os
 
 import numpy as np
 import pandas as pd
@@ -63,7 +64,9 @@ def andes_system(
         raise AndesMissing(andes_missing_reason()) from err
     sympy.Piecewise = FixPiecewise
     try:
-        andes.config_logger(stream_level=logging.ERROR)
+        # No log file, and a log path given: with log_path=None ANDES makes an empty <tmp>/andes-*
+        # directory on every call (andes/utils/paths.py, get_log_dir), one per case of the build.
+        andes.config_logger(stream_level=logging.ERROR, file=False, log_path=os.devnull)
         logging.getLogger("andes").setLevel(logging.WARNING)  # its debug records would flood the rule logs
         ss = andes.System(default_config=True, config_option=[f"System.mva={S_b}", f"System.freq={f}"])
         for model, devices in records.items():
