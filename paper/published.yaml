@@ -136,9 +136,10 @@ families:
     conditions: 'under no reading; some single sign slips in the printed Jacobian produce it'
     evidence: [sec:local]
   - id: accident
-    verdict: accident_window
+    # no verdict member: the combination rule makes the family not checkable (the placement on the
+    # chart cannot be checked), whatever its member accident_window, the power band, gives
     claim: 'the instability interval corresponds to the interval $[S_1,S_2]$ of the operational zones, where unit~2 ran at 475\,MW before the accident; A, B, C lie on that chart'
-    conditions: 'as power of the unit (power $\propto\mu_0$ at $\theta_0$, rated power taken at $\gamma=1$) the window contains the 475\,MW; the zone boundaries are not public, so $[S_1,S_2]$ itself cannot be compared'
+    conditions: 'not checkable: the chart and its boundaries $S_1$, $S_2$ are not public. Read as a power band (power $\propto\mu_0$ at $\theta_0$, rated power put at $\gamma=1$, our choice) the window touches the 475\,MW only at the lower end that the fit of $T_c$ placed; on the model''s own power scale it lies far below'
     evidence: [sec:accident, fig:zones_1]
   - id: full_scale_tests
     claim: 'the results are consistent with the full-scale tests of 1988'

@@ -564,3 +564,38 @@ def test_score_sentence_reads_well_with_zero_counts(counts, sentence):
 
     full = {s: counts.get(s, 0) for s in STATUSES}
     assert count_sentence(full, ("result", "results")) == sentence
+
+
+def test_transcription_table_calls_inputs_transcribed_and_gives_field_facts_no_verdict(real_audit):
+    """A transcribed input is not a reproduced result, and a field fact the paper quotes (the 475 MW
+    before the accident) is not a claim of the model: the transcription table says "transcribed" and
+    "field fact", never a verdict of the score, for those rows."""
+    from hpu.report.audit_tex import transcription_tex
+
+    tex = transcription_tex(real_audit)
+    rows = real_audit[real_audit["claim_kind"].isin(("input", "context")) & (real_audit["slip"].astype(str) == "")]
+    assert (rows["claim_kind"] == "context").any() and (rows["status"] == "reproduced").any()
+    assert "transcribed" in tex and "field fact" in tex
+    assert "{reproduced}" not in tex
+    inputs = rows[rows["claim_kind"] == "input"]
+    if not inputs["status"].isin(("depends on reading", "deviates")).any():
+        assert "{deviates}" not in tex and "{depends on reading}" not in tex
+
+
+@pytest.mark.parametrize("mu_min, status", [(0.0, "depends on reading"), (0.05, "reproduced")])
+def test_mu0_saturates_small_depends_on_the_unpublished_stop(manifest, config, tmp_path, mu_min, status):
+    """'mu_0 falls on the saturation for sufficiently small U': the balance mu_0(U) falls to 0 with U,
+    so it meets any minimum opening mu_min > 0 (then the balance marks saturated points and the claim
+    is reproduced); at the assumed fully closed stop mu_min = 0, which the paper does not print, it
+    holds only under another reading, never 'deviates'."""
+    from hpu.analysis.balance import balance_table
+    from hpu.model.params import build_parameters
+    from hpu.report.checks_results import check_mu0_saturates_small
+
+    cfg = copy.deepcopy(config)
+    cfg["parameters"]["governor"]["mu_min"]["value"] = mu_min
+    gammas = np.linspace(0.02, 0.5, 25)
+    path = tmp_path / "balance.csv"
+    write_csv(pd.DataFrame(balance_table(gammas, build_parameters(cfg))), path)
+    c = claim(manifest, "mu0_saturates_small")
+    assert check_mu0_saturates_small(c, {"mu_0": path}, cfg).status == status

@@ -58,7 +58,21 @@ def _tex_row(cells: list[str]) -> str:
     return "{}" + " & ".join(cells) + r" \\"
 
 
-def _audit_longtable(rows: pd.DataFrame, caption: str, label: str) -> list[str]:
+#: the status cell of the transcription checks: an input that config.yaml holds as printed is
+#: transcribed, not reproduced (nothing was computed), and a field fact the paper quotes gets no
+#: verdict (our number beside it is the model's, for comparison)
+_TRANSCRIBED = r"\textcolor[HTML]{0072B2}{transcribed}"
+_FIELD_FACT = r"\textcolor{black!55}{field fact}"
+
+
+def transcription_status(claim_kind: str, status: str) -> str:
+    """The status cell of a transcription check (:data:`_TRANSCRIBED`, :data:`_FIELD_FACT`, else the status)."""
+    if claim_kind == "context":
+        return _FIELD_FACT
+    return _TRANSCRIBED if status == "reproduced" else STATUS_TEX[status]
+
+
+def _audit_longtable(rows: pd.DataFrame, caption: str, label: str, status_cell=None) -> list[str]:
     head = (
         r"\textbf{claim} & \textbf{published} & \textbf{ours} & \textbf{tol.} & \textbf{status} & "
         r"\textbf{reason} \\"
@@ -78,7 +92,7 @@ def _audit_longtable(rows: pd.DataFrame, caption: str, label: str) -> list[str]:
                     _esc(r["published"]) + unit,
                     _esc(r["ours"]),
                     _esc(r["tolerance"]),
-                    STATUS_TEX[r["status"]],
+                    status_cell(r["claim_kind"], r["status"]) if status_cell else STATUS_TEX[r["status"]],
                     _esc(r["reason"]),
                 ]
             )
@@ -109,14 +123,16 @@ def transcription_tex(df: pd.DataFrame) -> str:
     rest = rows.drop(plain.index)
     lines = _audit_longtable(
         rest,
-        r"Transcription checks: the printed inputs and the field facts the paper quotes (not part of the score).",
+        r"Transcription checks: the printed inputs (transcribed into \texttt{config.yaml}, not reproduced) "
+        r"and the field facts the paper quotes, with the model's value beside them (no verdict; not part of the score).",
         "tab:transcription",
+        transcription_status,
     )
     if len(plain):
         names = ", ".join(SYMBOLS.get(i[len("param_") :], _esc(i[len("param_") :])) for i in plain["id"])
         lines.append(r"\multicolumn{6}{@{}l}{\emph{printed inputs}} \\")
         lines.append(
-            rf"{count_word(len(plain)).capitalize()} printed inputs ({names}) & & & & {STATUS_TEX['reproduced']} & "
+            rf"{count_word(len(plain)).capitalize()} printed inputs ({names}) & & & & {_TRANSCRIBED} & "
             r"\texttt{config.yaml} holds the printed value \\"
         )
     lines.append(r"\end{longtable}")

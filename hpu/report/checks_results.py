@@ -266,7 +266,7 @@ def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
     df = _ok_rows(read_table(inputs["mu_0"], required=("gamma", "mu_0", "saturated")))
     # 1e-12: the window's ends included against round-off, not a setting
     sel = df[(df["gamma"] >= a["gamma_min"] - 1e-12) & (df["gamma"] <= a["gamma_max"] + 1e-12)]
-    sat = sel["saturated"].fillna("").astype(str).str.strip()
+    sat = sel["saturated"].astype(object).fillna("").astype(str).str.strip()
     n_sat = int((sat != "").sum())
     rng = f"mu_0 in [{num(sel['mu_0'].min(), 3)}, {num(sel['mu_0'].max(), 3)}]" if len(sel) else "no rows"
     ok = len(sel) > 0 and n_sat == 0
@@ -398,14 +398,24 @@ def check_mu0_saturates_small(claim, inputs, config) -> Outcome:
     df = read_table(inputs["mu_0"], required=("gamma", "mu_0", "saturated"))
     g_max = float(claim["check"]["args"]["gamma_max"])
     small = df[df["gamma"].astype(float) <= g_max]
-    sat = small["saturated"].fillna("").astype(str).str.len() > 0
+    sat = small["saturated"].astype(object).fillna("").astype(str).str.len() > 0
     n = int(sat.sum())
     ours = f"{n} of {len(small)} saturated"
     reason = (
         f"gamma in [{num(float(small['gamma'].min()), 3)}, {num(g_max, 3)}]: mu_0 in "
         f"[{num(float(small['mu_0'].min()), 3)}, {num(float(small['mu_0'].max()), 3)}]"
     )
-    return Outcome(ours, "reproduced" if n > 0 else "deviates", reason, float(n))
+    if n > 0:
+        return Outcome(ours, "reproduced", reason, float(n))
+    mu = small.sort_values("gamma")["mu_0"].to_numpy(dtype=float)
+    mu_min = float(config["parameters"]["governor"]["mu_min"]["value"])
+    if mu_min == 0.0 and mu.size > 1 and np.all(np.diff(mu) > 0) and mu[0] > 0:
+        # mu_0 falls monotonically towards 0 as U -> 0: it meets any stop mu_min > 0, and the
+        # paper prints no mu_min; only our assumed fully closed stop (mu_min = 0) avoids it
+        return Outcome(ours, "depends on reading",
+                       f"{reason}, falling towards 0 as U -> 0: it meets any minimum opening mu_min > 0, "
+                       "not the assumed mu_min = 0 (the paper prints none)", float(n))  # fmt: skip
+    return Outcome(ours, "deviates", reason, float(n))
 
 
 def check_scenario_family(claim, inputs, config) -> Outcome:
