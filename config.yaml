@@ -272,6 +272,14 @@ analysis:
   attribution:                 # each change of the consistent mapping (hpu.model.consistent.CHANGES) alone, applied to faithful and removed from consistent
     gamma_grid: {start: 0.05, stop: 1.5, num: 291}   # step 0.005; equilibria at theta_0; crossings refined by Brent (hpu.analysis.consistent.instability_intervals)
     readings: {deadband: respected, flux: printed, derived: recomputed}   # each switched alone on both variants
+    # the attribution over the plausible governor box (hpu.analysis.attribution.governor_box): T_c and sigma each on
+    # num points over its range of analysis.codim2.uncertainty ([3, 12] s, [0.5, 2]), the faithful model and each
+    # change that removes the window at the fitted point, Hopf points on gamma_grid above. log: both ranges are a
+    # factor 2 either side of a nominal value, so geometric steps (2^(1/3) with 7 points) treat the two sides alike
+    # and put sigma = 1 and T_c = 6 s (next to the fitted 5.98 s) on the grid; with equal factors on both axes the
+    # points of one diagonal share T_c/sigma (13 ratios, 1.5 to 24 s, each at several magnitudes); 7 x 7 x 4 cases
+    # (faithful and three changes) cost about 10 s of CPU
+    governor_box: {num: 7, spacing: log}
   homotopy:                    # each change that removes the window (attribution.csv, applied alone), made gradually: h = 0 the paper's reading, h = 1 the physical value (hpu.analysis.homotopy)
     log_span: 10.0             # a change whose fields span this ratio or more is interpolated geometrically (T_J, omega_0 with k), else linearly (theta_0)
     start_grid: {start: 0.05, stop: 1.5, num: 146}   # where the Hopf points of h = 0 are searched, and the grid check at each h

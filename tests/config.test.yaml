@@ -116,6 +116,7 @@ analysis:
   attribution:
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}
     readings: {deadband: respected, flux: printed, derived: recomputed}
+    governor_box: {num: 3, spacing: log}   # the box's corners and centre (tests/test_attribution.py)
   amplitude_definitions:
     max_orbits: 10
     samples: 256

@@ -8,6 +8,8 @@ rightmost complex pair, another root finder).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -72,3 +74,60 @@ def test_unknown_change_is_named():
     with pytest.raises(KeyError, match="nope"):
         apply_changes({}, {}, ["nope"])
     assert len(set(CHANGE_NAMES)) == len(CHANGES)
+
+
+@pytest.fixture(scope="module")
+def small():
+    from hpu.config import load_config_with_overlay
+
+    return load_config_with_overlay(Path(__file__).parent / "config.test.yaml")
+
+
+def test_governor_box_matches_a_hand_built_point(small):
+    """The box (small config: 3 x 3 over T_c in [3, 12] s, sigma in [0.5, 2]) against find_hopf_points on
+    Parameters built by hand with T_c and sigma replaced: at the corner T_c = 3 s, sigma = 2, where the faithful
+    model and theta_0 rated applied alone have different windows, and T_c and sigma swapped give another one."""
+    from hpu.analysis.attribution import governor_box, governor_box_values
+
+    s = Attribution.from_config(small["analysis"]["attribution"])
+    st = small["analysis"]["stability"]
+    xtol, tol = st["hopf"]["xtol"], st["residual_tol"]
+    values = governor_box_values(
+        small["analysis"]["attribution"]["governor_box"], small["analysis"]["codim2"]["uncertainty"]
+    )
+    assert values["T_c"] == pytest.approx([3.0, 6.0, 12.0]) and values["sigma"] == pytest.approx([0.5, 1.0, 2.0])
+    box = governor_box(small, ["load_angle_rated"], s, xtol, tol)
+    assert len(box) == 9 * 2 and {r["case"] for r in box} == {"faithful", "load_angle_rated"}
+    row = {(r["T_c"], r["sigma"], r["case"]): r for r in box}
+
+    def by_hand(changes, T_c, sigma):
+        p = case_parameters(small, changes).replace(T_c=T_c, sigma=sigma)
+        return [h.gamma for h in find_hopf_points(p, s.gammas, xtol, residual_tol=tol)]
+
+    for case, changes in (("faithful", []), ("load_angle_rated", ["load_angle_rated"])):
+        hand = by_hand(changes, 3.0, 2.0)
+        r = row[(3.0, 2.0, case)]
+        assert len(hand) == r["n_hopf"] == 2, case
+        assert [r["gamma_1"], r["gamma_2"]] == pytest.approx(hand, abs=1e-8), case
+        swapped = by_hand(changes, 2.0, 3.0)  # what a box that mixed up T_c and sigma would have computed
+        assert abs(swapped[0] - hand[0]) > 1e-3, case
+    assert abs(row[(3.0, 2.0, "faithful")]["gamma_1"] - row[(3.0, 2.0, "load_angle_rated")]["gamma_1"]) > 1e-3
+    # the slow, weak-feedback corner: no window for the faithful model, by hand and in the box
+    assert by_hand([], 12.0, 0.5) == [] and row[(12.0, 0.5, "faithful")]["n_hopf"] == 0
+    assert all(r["stable_at_ends"] for r in box)
+
+
+def test_box_counts_classify_each_point():
+    """removes / keeps / unstable throughout / creates, counted against the faithful model point by point."""
+    import pandas as pd
+
+    from hpu.report.attribution import box_counts
+
+    pts = [(3.0, 0.5), (3.0, 2.0), (12.0, 0.5), (12.0, 2.0)]
+    rows = [{"T_c": a, "sigma": b, "case": "faithful", "n_hopf": n, "stable_at_ends": True}
+            for (a, b), n in zip(pts, (2, 2, 0, 2), strict=True)]  # fmt: skip
+    rows += [{"T_c": a, "sigma": b, "case": "inertia_2H", "n_hopf": n, "stable_at_ends": st}
+             for (a, b), n, st in zip(pts, (0, 2, 1, 0), (True, True, True, False), strict=True)]  # fmt: skip
+    c = box_counts(pd.DataFrame(rows)).iloc[0]
+    assert (c["n_points"], c["n_window"], c["removes"], c["keeps"], c["unstable"], c["creates"]) == (4, 3, 1, 1, 1, 1)
+    assert c["ratio_keeps_min"] == c["ratio_keeps_max"] == pytest.approx(1.5)

@@ -124,6 +124,27 @@ def test_hidden_search_ran_its_grid_with_speed_starts(e2e_build):
     assert (classes["class"] == POLE_SLIP).sum() == runs.loc[rotating, ["deadband", "gamma"]].drop_duplicates().shape[0]
 
 
+def test_governor_box_covers_its_grid_and_the_removing_changes(e2e_build):
+    """The attribution over the governor box: one row per grid point of ``analysis.attribution.governor_box``
+    and case, the cases the faithful model and each change that removes the window in attribution.csv."""
+    import numpy as np
+    import pandas as pd
+
+    from hpu.analysis.attribution import governor_box_values, removing_changes
+    from hpu.config import load_config_with_overlay
+
+    ana = load_config_with_overlay(e2e_build / TEST_CONFIG)["analysis"]
+    values = governor_box_values(ana["attribution"]["governor_box"], ana["codim2"]["uncertainty"])
+    names = removing_changes(pd.read_csv(e2e_build / "results" / "attribution" / "attribution.csv"))
+    box = pd.read_csv(e2e_build / "results" / "attribution" / "governor_box.csv")
+    assert names and list(dict.fromkeys(box["case"])) == ["faithful", *names]
+    assert len(box) == len(values["T_c"]) * len(values["sigma"]) * (1 + len(names))
+    assert np.allclose(sorted(box["T_c"].unique()), values["T_c"])
+    assert np.allclose(sorted(box["sigma"].unique()), values["sigma"])
+    assert (box["n_hopf"] >= 0).all() and (box["gamma_1"].isna() == (box["n_hopf"] == 0)).all()
+    assert (e2e_build / "results" / "tex" / "attribution_box_table.tex").exists()
+
+
 def test_dry_run_after_build_is_empty(e2e_build):
     out = snakemake(e2e_build, "-n").stdout
     assert "Nothing to be done" in out

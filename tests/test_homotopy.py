@@ -13,13 +13,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hpu.analysis.attribution import case_parameters
+from hpu.analysis.attribution import case_parameters, removing_changes
 from hpu.analysis.homotopy import (
     Homotopy,
     homotopy_branches,
     homotopy_settings,
     interpolation,
-    removing_changes,
     vanishing_row,
 )
 from hpu.analysis.hopf import find_hopf_points

@@ -14,6 +14,12 @@ directions:
 
 The readings of ``analysis.attribution.readings`` (deadband, flux, derived) are switched
 alone on both variants (``reading_faithful``, ``reading_consistent``).
+
+:func:`governor_box` repeats the question of the changes that remove the window
+(:func:`removing_changes`) over the plausible box of the two unpublished governor values
+(``analysis.codim2.uncertainty``: T_c and sigma) on the grid ``analysis.attribution.governor_box``:
+at each grid point the Hopf points (:func:`hpu.analysis.hopf.find_hopf_points`) of the faithful
+model and of each such change applied alone, on the attribution's gamma grid.
 """
 
 from __future__ import annotations
@@ -22,10 +28,13 @@ import copy
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from hpu.analysis.consistent import equilibrium_scan, instability_interval_rows
-from hpu.analysis.hopf import hopf_point_at
+from hpu.analysis.hopf import find_hopf_points, hopf_point_at
+from hpu.analysis.operating import operating_point
 from hpu.analysis.sweeps import gamma_grid
+from hpu.config import apply_overrides
 from hpu.model.consistent import CHANGE_NAMES, CHANGES, apply_changes, consistent_targets
 from hpu.model.params import Parameters, build_parameters, faithful_parameters
 
@@ -136,3 +145,63 @@ def attribution_table(
 ) -> list[dict]:
     """:func:`attribution_case` for every (case, its parameters) of :func:`cases`."""
     return [row for case, p in case_params for row in attribution_case(p, case, s, xtol, residual_tol)]
+
+
+def removing_changes(attribution: pd.DataFrame) -> list[str]:
+    """The changes that remove the faithful window when applied alone (rows of
+    ``results/attribution/attribution.csv`` with direction "applied" and no interval), in the order of
+    :data:`hpu.model.consistent.CHANGES`."""
+    rows = attribution[(attribution["direction"] == "applied") & (attribution["status"] == "ok")]
+    gone = set(rows.loc[rows["n_intervals"] == 0, "change"])
+    return [c.name for c in CHANGES if c.name in gone]
+
+
+#: the spacings of the governor box's grid (config ``analysis.attribution.governor_box.spacing``)
+SPACINGS = {"log": np.geomspace, "linear": np.linspace}
+#: the governor values of the box and their parameter entries
+BOX_KEYS = {"T_c": "parameters.governor.T_c", "sigma": "parameters.governor.sigma"}
+
+
+def governor_box_values(box: dict, ranges: dict) -> dict[str, np.ndarray]:
+    """The grid values of T_c and sigma: ``box["num"]`` points over each one's range (``ranges``: config
+    ``analysis.codim2.uncertainty``), spaced as ``box["spacing"]`` (config ``analysis.attribution.governor_box``)."""
+    space = SPACINGS[box["spacing"]]
+    return {k: space(*(float(v) for v in ranges[k]["range"]), int(box["num"])) for k in BOX_KEYS}
+
+
+def box_parameters(config: dict, changes, T_c: float, sigma: float) -> Parameters:
+    """:func:`case_parameters` of ``config`` with the paper's (faithful) T_c and sigma set to the given values."""
+    return case_parameters(apply_overrides(config, {BOX_KEYS["T_c"]: T_c, BOX_KEYS["sigma"]: sigma}), changes)
+
+
+def box_window(p: Parameters, gammas: np.ndarray, xtol: float, hopf: dict, residual_tol: float) -> dict:
+    """The Hopf points of the operating equilibrium of ``p`` on ``gammas`` (:func:`find_hopf_points`, Brent to
+    ``xtol``; ``hopf``: config ``analysis.stability.hopf``, its difference steps): their number, the first and the
+    last (the window's ends, NaN without one), and whether the equilibrium is stable at both ends of the grid."""
+    pts = find_hopf_points(p, gammas, xtol, None, hopf["h_transversal"], hopf["h_forms"], residual_tol=residual_tol)
+    g = sorted(h.gamma for h in pts)
+    ends = [operating_point(float(x), p, residual_tol=residual_tol) for x in (gammas[0], gammas[-1])]
+    return {
+        "n_hopf": len(g),
+        "gamma_1": g[0] if g else float("nan"),
+        "gamma_2": g[-1] if g else float("nan"),
+        "stable_at_ends": all(e.status == "ok" and e.stable for e in ends),
+    }
+
+
+def governor_box(config: dict, names: list[str], s: Attribution, xtol: float, residual_tol: float) -> list[dict]:
+    """One row per grid point of ``analysis.attribution.governor_box`` (T_c, sigma over their ranges of
+    ``analysis.codim2.uncertainty``) and case: the faithful model, and each change of ``names`` (those that
+    remove the window at the nominal governor, :func:`removing_changes`) applied alone; :func:`box_window` on the
+    attribution's gamma grid. ``xtol``, ``residual_tol``: as :func:`attribution_case`."""
+    values = governor_box_values(config["analysis"]["attribution"]["governor_box"],
+                                 config["analysis"]["codim2"]["uncertainty"])  # fmt: skip
+    hopf = config["analysis"]["stability"]["hopf"]
+    rows = []
+    for T_c in values["T_c"]:
+        for sigma in values["sigma"]:
+            for case, changes in [("faithful", [])] + [(n, [n]) for n in names]:
+                p = box_parameters(config, changes, float(T_c), float(sigma))
+                row = {"T_c": float(T_c), "sigma": float(sigma), "case": case}
+                rows.append(row | box_window(p, s.gammas, xtol, hopf, residual_tol))
+    return rows

@@ -36,7 +36,7 @@ from hpu.analysis.codim2 import Codim2Settings, continue_direction, correct, ref
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.hopf_system import STENCIL_OFFSETS, STENCIL_WEIGHTS, HopfSystem, N, extended_system
 from hpu.analysis.sweeps import gamma_grid
-from hpu.model.consistent import CHANGES, apply_changes, change, consistent_targets
+from hpu.model.consistent import apply_changes, change, consistent_targets
 from hpu.model.equations import T_C, jacobian, pack
 from hpu.model.params import Parameters, faithful_parameters
 
@@ -266,15 +266,6 @@ def vanishing_row(hom: Homotopy, branches: list, n_hopf_h0: int) -> dict:
         row |= {f"{k}_paper": float(hom.d0[k]), f"{k}_physical": float(hom.d1[k]), f"{k}_vanish": vals[k],
                 f"{k}_ratio": vals[k] / float(hom.d0[k])}  # fmt: skip
     return row
-
-
-def removing_changes(attribution: pd.DataFrame) -> list[str]:
-    """The changes that remove the faithful window when applied alone (rows of
-    ``results/attribution/attribution.csv`` with direction "applied" and no interval), in the order of
-    :data:`hpu.model.consistent.CHANGES`."""
-    rows = attribution[(attribution["direction"] == "applied") & (attribution["status"] == "ok")]
-    gone = set(rows.loc[rows["n_intervals"] == 0, "change"])
-    return [c.name for c in CHANGES if c.name in gone]
 
 
 def homotopy_settings(config: dict) -> Codim2Settings:

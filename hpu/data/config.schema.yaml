@@ -616,9 +616,17 @@ properties:
         description: "each change of the consistent mapping alone, both directions (hpu.analysis.attribution)"
         type: object
         additionalProperties: false
-        required: [gamma_grid, readings]
+        required: [gamma_grid, governor_box, readings]
         properties:
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
+          governor_box:
+            description: "the grid of (T_c, sigma) over their ranges of analysis.codim2.uncertainty (hpu.analysis.attribution.governor_box)"
+            type: object
+            additionalProperties: false
+            required: [num, spacing]
+            properties:
+              num: {type: integer, minimum: 2, maximum: 50}
+              spacing: {enum: [log, linear]}
           readings:
             type: object
             additionalProperties: false

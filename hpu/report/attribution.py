@@ -226,3 +226,101 @@ def attribution_figure(df: pd.DataFrame, gamma_min: float, gamma_max: float):
     axes[0].invert_yaxis()
     fig.tight_layout()
     return fig
+
+
+# --------------------------------------------------------------------------------------
+# the attribution over the governor box (results/attribution/governor_box.csv)
+# --------------------------------------------------------------------------------------
+
+
+#: the spacings of config analysis.attribution.governor_box, in words
+SPACING_WORDS = {"log": "geometric", "linear": "equal"}
+
+
+def box_counts(box: pd.DataFrame) -> pd.DataFrame:
+    """One row per change of the governor box (:func:`hpu.analysis.attribution.governor_box`): at how many grid
+    points the faithful model has a window (Hopf points), and of those at how many the change applied alone
+    ``removes`` it (no Hopf point, stable at both grid ends), ``keeps`` one (has Hopf points) or leaves the
+    equilibrium ``unstable`` throughout; ``creates``: grid points without a faithful window where the change has one.
+    ``ratio_keeps``: the smallest and largest T_c/sigma where the change keeps a window (NaN if nowhere)."""
+    key = ["T_c", "sigma"]
+    fa = box[box["case"] == "faithful"].set_index(key)
+    rows = []
+    for name in dict.fromkeys(box.loc[box["case"] != "faithful", "case"]):
+        ch = box[box["case"] == name].set_index(key).reindex(fa.index)
+        win, has = fa["n_hopf"] > 0, ch["n_hopf"] > 0
+        keeps = win & has
+        ratio = (fa.index.get_level_values("T_c") / fa.index.get_level_values("sigma"))[keeps.to_numpy()]
+        rows.append({"change": name, "n_points": len(fa), "n_window": int(win.sum()),
+                     "removes": int((win & ~has & ch["stable_at_ends"].astype(bool)).sum()),
+                     "keeps": int(keeps.sum()), "unstable": int((win & ~has & ~ch["stable_at_ends"].astype(bool)).sum()),
+                     "creates": int((~win & has).sum()),
+                     "ratio_keeps_min": float(ratio.min()) if len(ratio) else float("nan"),
+                     "ratio_keeps_max": float(ratio.max()) if len(ratio) else float("nan")})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def _box_clause(r) -> str:
+    """``"$\\omega_0 = 2\\pi f$ removes it at all 31"`` and what else the change does on the box."""
+    n = int(r.n_window)
+    at = f"all {n}" if r.removes == n else f"{r.removes} of the {n}"
+    text = f"{change(r.change).tex} removes it at {at}"
+    if r.keeps:
+        lo, hi = fmt(r.ratio_keeps_min, 3), fmt(r.ratio_keeps_max, 3)
+        span = f"$T_c/\\sigma = {lo}$~s" if lo == hi else f"$T_c/\\sigma\\in[{lo}, {hi}]$~s"
+        text += f" and keeps one at {count_noun(r.keeps, 'point', 'points')} ({span})"
+    if r.unstable:
+        text += f", leaves the equilibrium unstable throughout at {count_noun(r.unstable, 'point', 'points')}"
+    return text + (f", and creates one at {count_noun(r.creates, 'point', 'points')} without a faithful window"
+                   if r.creates else "")  # fmt: skip
+
+
+def box_macros(box: pd.DataFrame, box_cfg: dict, ranges: dict) -> dict[str, object]:
+    """The macros of the attribution over the governor box: the grid, the faithful model's count and one
+    sentence per change (:func:`box_counts`)."""
+    c = box_counts(box)
+    fa = box[box["case"] == "faithful"]
+    win = fa[fa["n_hopf"] > 0]
+    m: dict[str, object] = {"att_box_num": int(box_cfg["num"]), "att_box_spacing": SPACING_WORDS[box_cfg["spacing"]]}
+    m |= {"att_box_T_c_min": float(ranges["T_c"]["range"][0]), "att_box_T_c_max": float(ranges["T_c"]["range"][1])}
+    m |= {"att_box_sigma_min": float(ranges["sigma"]["range"][0]),
+          "att_box_sigma_max": float(ranges["sigma"]["range"][1])}  # fmt: skip
+    m |= {"att_box_n_points": len(fa), "att_box_n_faithful": len(win)}
+    ratio = fa["T_c"] / fa["sigma"]
+    m["att_box_faithful_ratio_max"] = float(ratio[fa["n_hopf"] > 0].max()) if len(win) else float("nan")
+    m["att_box_none_ratio_min"] = float(ratio[fa["n_hopf"] == 0].min()) if len(win) < len(fa) else float("nan")
+    lo, hi = fmt(m["att_box_faithful_ratio_max"], 3), fmt(m["att_box_none_ratio_min"], 3)
+    if not len(win) or len(win) == len(fa) or m["att_box_faithful_ratio_max"] >= m["att_box_none_ratio_min"]:
+        split = "" if not len(win) or len(win) == len(fa) else " (not separated by $T_c/\\sigma$ alone)"
+        m["att_box_faithful_sentence"] = TeX(f"at {m['att_box_n_faithful']} of the {len(fa)} grid points{split}")
+    else:
+        m["att_box_faithful_sentence"] = TeX(
+            f"at {m['att_box_n_faithful']} of the {len(fa)} grid points: at every one with $T_c/\\sigma\\le {lo}$~s, "
+            f"at none with $T_c/\\sigma\\ge {hi}$~s"
+        )
+    m["att_box_faithful_gamma_min"] = float(win["gamma_1"].min()) if len(win) else float("nan")
+    m["att_box_faithful_gamma_max"] = float(win["gamma_2"].max()) if len(win) else float("nan")
+    m["att_box_n_removes_all"] = int((c["removes"] == c["n_window"]).sum())
+    m["att_box_n_creates"] = int(c["creates"].sum())
+    clauses = [_box_clause(r) for r in c.itertuples()]
+    body = clauses[0] if len(clauses) == 1 else "; ".join(clauses[:-1]) + "; and " + clauses[-1] if clauses else ""
+    m["att_box_sentence"] = TeX(f"Of these, {body}." if clauses else "")
+    m["att_box_creates_sentence"] = (
+        "No change creates a window at a grid point where the faithful model has none."
+        if m["att_box_n_creates"] == 0
+        else "At some grid points without a faithful window a change creates one (above)."
+    )
+    return m
+
+
+def box_table(box: pd.DataFrame) -> pd.DataFrame:
+    """The table of the governor box: one row per change (:func:`box_counts`), its counts among the grid points
+    where the faithful model has a window, the range of T_c/sigma where it keeps one, and where it creates one."""
+    rows = []
+    for r in box_counts(box).itertuples():
+        lo, hi = fmt(r.ratio_keeps_min, 3), fmt(r.ratio_keeps_max, 3)
+        span = "--" if not r.keeps else (f"${lo}$" if lo == hi else f"$[{lo}, {hi}]$")
+        rows.append({"change": change(r.change).tex, "removes": f"{r.removes} of {r.n_window}",
+                     "keeps": str(r.keeps), "ratio": span, "unstable": str(r.unstable),
+                     "creates": f"{r.creates} of {r.n_points - r.n_window}"})  # fmt: skip
+    return pd.DataFrame(rows)

@@ -1,6 +1,7 @@
 """Homotopies of the changes that remove the window: tables, macros, figure. Thin: calls hpu."""
 
-from hpu.analysis.homotopy import homotopy_tables, removing_changes
+from hpu.analysis.attribution import removing_changes
+from hpu.analysis.homotopy import homotopy_tables
 from hpu.io import read_table, write_csv, write_text
 from hpu.report.manifest import published_claims
 from hpu.report.mechanism import TABLE_COLUMNS, homotopy_figure, homotopy_macros, homotopy_table
