@@ -125,7 +125,7 @@ families:
     evidence: [sec:balance]
   - id: mu0_small
     claim: '$\mu_0$ saturates for sufficiently small $U$'
-    conditions: '$\mu_0$ falls with $U$ towards zero and never reaches $\mu_{min}=0$: $i_q^{st}>0$ for every $U>0$'
+    conditions: '$\mu_0$ falls monotonically to zero with $U$: it meets any minimum opening $\mu_{min}>0$ (the paper prints none), never our assumed $\mu_{min}=0$'
     evidence: [sec:balance]
   - id: raw_interval
     claim: 'Routh--Hurwitz on the raw Jacobian gives $[0.84,1.17]$'
@@ -403,19 +403,6 @@ claims:
     tolerance: [0.005, 0.05]
     calibrated: true
     check: {function: hopf_interval, inputs: {hopf: results/stability/hopf_points.csv}}
-  - id: interval_lsq_rh_readings
-    group: stability
-    claim_kind: result
-    family: window
-    conditions: 'closed-form flux, deadband neglected, $T_J=J$, $\sigma=1$ with $T_c$ calibrated, printed $T_{rd}$; the other readings of the map are stable but for the recomputed derived parameters: $[\hpuRmOdOne,\hpuRmOdTwo]$'
-    evidence: [sec:readings, fig:readings]
-    claim: "[0.86, 0.90] under the readings map (least squares + Routh-Hurwitz)"
-    location: "Sec. 8, text"
-    value: [0.86, 0.9]
-    unit: gamma
-    tolerance: [0.005, 0.05]
-    calibrated: true
-    check: {function: readings_interval, inputs: {readings: results/stability/readings_map.csv}, args: {where: {point: refined, method: routh_hurwitz}}}
   - id: interval_rh_raw
     group: stability
     claim_kind: result

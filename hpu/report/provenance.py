@@ -153,6 +153,7 @@ def provenance_tex(facts: dict) -> str:
     lines = [
         r"\section*{Provenance}",
         r"\addcontentsline{toc}{section}{Provenance}",
+        r"\label{sec:provenance}",
         r"\begin{small}",
         r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.22\linewidth}>{\raggedright\arraybackslash}p{0.74\linewidth}@{}}",
         r"\toprule",
