@@ -128,6 +128,7 @@ analysis:
       T_c: [1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
       sigma: [0.5, 1.0, 2.0]
       points: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]
+      edge_xtol: 1.0e-6        # the interval ends at the configured governor (T_c, sigma): bisection on each method's verdict to this bracket in gamma (the other rows: grid midpoints or interpolated, to about half the grid step)
       chunks: 1                # number of Snakemake chunk jobs of the map (about 20 s on one core; more would mostly repeat the start-up)
     calibration:
       T_c_grid: [4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 12.0]   # sigma = parameters.governor.sigma fixed

@@ -156,4 +156,34 @@ def test_shared_evaluation_points_give_the_rows_of_separate_cases():
     cases = map_cases(SPEC)
     g = np.linspace(0.8, 1.0, 9)
     separate = [row for case in cases for row in run_case(case, g, _parameters_of(cfg), RESIDUAL_TOL)]
-    assert repr(run_cases(cases, g, _parameters_of(cfg), RESIDUAL_TOL)) == repr(separate)
+    # no case at the governor (0, 0): no end is refined, as in the separate runs
+    assert repr(run_cases(cases, g, _parameters_of(cfg), RESIDUAL_TOL, (0.0, 0.0), 1e-6)) == repr(separate)
+
+
+def test_refined_ends_at_the_configured_governor_are_the_hopf_points():
+    """At the configured governor the map's ends of the refined point are bisected on each method's
+    verdict; they must agree with the Hopf points that Brent's method finds on the critical real
+    part (hpu.analysis.hopf, an independent root finder), to the bisection's bracket. The other
+    governor keeps the grid's ends, which miss them by up to half a grid step."""
+    from hpu.analysis.hopf import find_hopf_points
+    from hpu.model.params import build_parameters
+
+    cfg = load_config()
+    gov = cfg["parameters"]["governor"]
+    T_c, sigma = float(gov["T_c"]["value"]), float(gov["sigma"]["value"])
+    xtol = float(cfg["analysis"]["stability"]["readings_map"]["edge_xtol"])
+    case = {"flux": "closed_form", "deadband": "neglected", "inertia": "J", "derived": "published",
+            "point": "refined"}  # fmt: skip
+    cases = [dict(case, T_c=T_c, sigma=sigma, case=0), dict(case, T_c=T_c * 1.001, sigma=sigma, case=1)]
+    g = np.linspace(0.80, 0.96, 33)
+    rows = run_cases(cases, g, _parameters_of(cfg), RESIDUAL_TOL, (T_c, sigma), xtol)
+    hopf = sorted(h.gamma for h in find_hopf_points(build_parameters(cfg), g, xtol=1e-12, residual_tol=RESIDUAL_TOL))
+    assert len(hopf) == 2
+    for r in rows:
+        if r["case"] == 0:
+            assert r["edges"] == "bisection"
+            assert r["gamma_1"] == pytest.approx(hopf[0], abs=xtol) and r["gamma_2"] == pytest.approx(hopf[1], abs=xtol)
+        else:
+            assert r["edges"] in ("midpoint", "interpolated")
+    rh = next(r for r in rows if r["case"] == 1 and r["method"] == "routh_hurwitz")
+    assert max(abs(rh["gamma_1"] - hopf[0]), abs(rh["gamma_2"] - hopf[1])) > 10 * xtol

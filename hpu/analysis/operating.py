@@ -290,10 +290,9 @@ def instability_intervals(gammas, unstable, root=None) -> list[tuple[float, floa
         Floats: the largest real part alpha at each gamma (unstable where alpha > 0, nan where
         unknown). Booleans: a verdict (True = unstable), e.g. from Routh--Hurwitz.
     root : callable, optional
-        (gamma_lo, gamma_hi) -> the crossing in that bracket (e.g. Brent's method on alpha).
-        With floats, each endpoint between two grid points is ``root`` of its bracket instead
-        of the linear interpolation of alpha. Ignored for booleans, whose endpoints are grid
-        midpoints.
+        (gamma_lo, gamma_hi) -> the crossing in that bracket (e.g. Brent's method on alpha, or
+        bisection on a verdict). Each endpoint between two grid points is ``root`` of its bracket
+        instead of the linear interpolation of alpha (floats) or the grid midpoint (booleans).
 
     Returns
     -------
@@ -314,10 +313,10 @@ def instability_intervals(gammas, unstable, root=None) -> list[tuple[float, floa
     pos = v if boolean else (np.isfinite(v) & (v > 0))
 
     def edge(i, j):  # the crossing between grid points i and j
-        if boolean:
-            return 0.5 * (g[i] + g[j])
         if root is not None:
             return root(g[i], g[j])
+        if boolean:
+            return 0.5 * (g[i] + g[j])
         return g[i] + (g[j] - g[i]) * (-v[i]) / (v[j] - v[i])
 
     def known(i):

@@ -22,7 +22,8 @@ For each case the operating equilibrium (theta = theta_0, mu_0 from the balance
 equation) is linearized on a gamma grid, and the set where it is unstable is
 reported as intervals. Endpoints are interpolated linearly in the real part of the
 rightmost eigenvalue (method ``eig``) or are grid midpoints (``routh_hurwitz``,
-whose verdict is boolean). Precise Hopf points are in :mod:`hpu.analysis.hopf`.
+whose verdict is boolean); at the configured governor they are refined by bisection on the
+method's verdict (:func:`refined_edge`). Precise Hopf points are in :mod:`hpu.analysis.hopf`.
 """
 
 from __future__ import annotations
@@ -179,20 +180,63 @@ def case_overrides(case: dict) -> dict:
     }
 
 
-def run_cases(cases: list[dict], gammas: np.ndarray, parameters_of, residual_tol: float) -> list[dict]:
-    """Rows of :func:`run_case` for ``cases``, which share their unrefined evaluation points (:func:`evaluation_points`)."""
+def run_cases(cases: list[dict], gammas: np.ndarray, parameters_of, residual_tol: float,
+              edge_governor: tuple[float, float], edge_xtol: float) -> list[dict]:  # fmt: skip
+    """Rows of :func:`run_case` for ``cases``, which share their unrefined evaluation points
+    (:func:`evaluation_points`); the cases at the governor ``edge_governor`` = (T_c, sigma), the
+    configured one, get their interval ends refined to ``edge_xtol`` (:func:`refined_edge`)."""
     cache: dict = {}
-    return [row for case in cases for row in run_case(case, gammas, parameters_of, residual_tol, cache)]
+    rows = []
+    for case in cases:
+        at = (case["T_c"], case["sigma"]) == tuple(float(v) for v in edge_governor)
+        rows += run_case(case, gammas, parameters_of, residual_tol, cache, edge_xtol if at else None)
+    return rows
+
+
+def refined_edge(verdict_at, lo: float, hi: float, xtol: float) -> float:
+    """The end of an instability interval between grid points ``lo`` < ``hi``, where the verdict
+    ``verdict_at(gamma)`` (True = unstable) differs: bisection to a bracket shorter than ``xtol``, its midpoint.
+
+    Bisection on the verdict itself (not Brent's method on a real part): for Routh--Hurwitz the
+    verdict is what the method gives, and for eig it is the sign of the largest real part; a
+    bisection of n steps evaluates the point n times, the same on every machine.
+    """
+    v_lo = verdict_at(lo)
+    if verdict_at(hi) == v_lo:
+        raise ValueError(f"refined_edge: the verdict is {v_lo} at both ends of [{lo}, {hi}]")
+    while hi - lo >= xtol:
+        mid = 0.5 * (lo + hi)
+        if verdict_at(mid) == v_lo:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def point_verdicts(gamma: float, p: Parameters, point: str, residual_tol: float) -> dict[str, bool]:
+    """{method: unstable} at one gamma (:data:`METHODS`), as :func:`stability_scan` decides them."""
+    x, U, mu_0, st = evaluation_point(gamma, p, point, residual_tol)
+    if st != "ok":
+        raise ValueError(f"readings map: no operating point at gamma = {gamma} ({st})")
+    ev = np.linalg.eigvals(jacobian(x, U, mu_0, pack(p)))
+    return {
+        "eig": bool(ev.real.max() > 0),
+        "routh_hurwitz": bool(routh_unstable_rows(charpoly_from_eigenvalues(ev[None, :]))[0]),
+    }
 
 
 def run_case(
-    case: dict, gammas: np.ndarray, parameters_of, residual_tol: float, cache: dict | None = None
-) -> list[dict]:
+    case: dict, gammas: np.ndarray, parameters_of, residual_tol: float, cache: dict | None = None,
+    edge_xtol: float | None = None,
+) -> list[dict]:  # fmt: skip
     """Rows (one per stability method) of one case of the map.
 
     ``parameters_of(case)`` builds the case's :class:`Parameters` (the config with
     :func:`case_overrides`); a case whose parameters or scan fail gives rows with status "failed".
-    ``residual_tol``, ``cache``: see :func:`evaluation_points`.
+    ``residual_tol``, ``cache``: see :func:`evaluation_points`. The interval ends are grid
+    midpoints (Routh--Hurwitz) or linear interpolations of the largest real part (eig); with
+    ``edge_xtol`` each is refined by :func:`refined_edge` on the method's own verdict instead
+    (config ``analysis.stability.readings_map.edge_xtol``; the column ``edges`` says which).
     """
     try:
         p = parameters_of(case)
@@ -203,11 +247,17 @@ def run_case(
     reason = f"{n_bad} of {len(gammas)} gamma points without an operating point" if n_bad else ""
     rows = []
     for method in METHODS:
-        if method == "eig":
-            iv = instability_intervals(gammas, scan["alpha"])
-        else:
-            iv = instability_intervals(gammas, scan["rh_unstable"])
+        root = None
+        if edge_xtol is not None:
+
+            def root(lo, hi, method=method):
+                return refined_edge(
+                    lambda g: point_verdicts(g, p, case["point"], residual_tol)[method], lo, hi, edge_xtol
+                )
+
+        iv = instability_intervals(gammas, scan["alpha"] if method == "eig" else scan["rh_unstable"], root=root)
         row = dict(case, method=method, **summarize(iv, gammas))
+        row["edges"] = "bisection" if edge_xtol is not None else ("interpolated" if method == "eig" else "midpoint")
         finite = np.isfinite(scan["alpha"])
         k = int(np.nanargmax(np.where(finite, scan["alpha"], -np.inf))) if finite.any() else 0
         row.update(

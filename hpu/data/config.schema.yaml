@@ -315,7 +315,7 @@ properties:
           readings_map:
             type: object
             additionalProperties: false
-            required: [gamma_grid, flux, deadband, inertia, derived, derived_points, T_c, sigma, points, chunks]
+            required: [gamma_grid, flux, deadband, inertia, derived, derived_points, T_c, sigma, points, edge_xtol, chunks]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               flux: {type: array, minItems: 1, uniqueItems: true, items: {enum: [printed, closed_form]}}
@@ -333,6 +333,7 @@ properties:
                 minItems: 1
                 uniqueItems: true
                 items: {enum: [refined, printed_mg, printed_currents, printed_both, printed_psi_rq, printed_all]}
+              edge_xtol: {$ref: '#/$defs/positive_number'}
               chunks: {type: integer, minimum: 1, maximum: 1000}
           calibration:
             type: object

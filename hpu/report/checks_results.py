@@ -106,6 +106,7 @@ def _readings(claim, inputs):
         "omega_at_max_alpha",
         "n_gamma",
         "n_failed",
+        "edges",
         "case",
     }
     return df, [c for c in df.columns if c not in skip]

@@ -92,6 +92,7 @@ def _settings_macros(cfg: dict, lsq: tuple, raw: tuple, tol: float) -> dict:
     v["set_rm_gamma_step"] = (
         st["readings_map"]["gamma_grid"]["stop"] - st["readings_map"]["gamma_grid"]["start"]
     ) / max(st["readings_map"]["gamma_grid"]["num"] - 1, 1)
+    v["set_rm_edge_xtol"] = st["readings_map"]["edge_xtol"]
     v["set_Tc"] = cfg["parameters"]["governor"]["T_c"]["value"]
     v["set_sigma"] = cfg["parameters"]["governor"]["sigma"]["value"]
     v["set_chunks"] = st["readings_map"]["chunks"]

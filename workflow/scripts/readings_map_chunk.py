@@ -25,5 +25,6 @@ def parameters_of(case):
     return build_parameters(apply_overrides(cfg, case_overrides(case)))
 
 
-rows = run_cases([cases[i] for i in mine], gammas, parameters_of, cfg["analysis"]["stability"]["residual_tol"])
+rows = run_cases([cases[i] for i in mine], gammas, parameters_of, cfg["analysis"]["stability"]["residual_tol"],
+                 (default["T_c"], default["sigma"]), rm["edge_xtol"])  # fmt: skip
 write_csv(pd.DataFrame(rows), snakemake.output[0])
