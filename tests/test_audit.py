@@ -599,3 +599,17 @@ def test_mu0_saturates_small_depends_on_the_unpublished_stop(manifest, config, t
     write_csv(pd.DataFrame(balance_table(gammas, build_parameters(cfg))), path)
     c = claim(manifest, "mu0_saturates_small")
     assert check_mu0_saturates_small(c, {"mu_0": path}, cfg).status == status
+
+
+def test_claims_table_shows_the_members_verdicts_of_a_family(real_audit, manifest):
+    """A family of several claims shows how its members scored (the rule that combines them is in
+    the caption), counted from the audit's own rows."""
+    from hpu.report.audit_tex import claims_tex
+
+    tex = claims_tex(real_audit, manifest)
+    multi = [f for f in manifest["families"] if (real_audit["family"] == f["id"]).sum() > 1]
+    single = [f for f in manifest["families"] if (real_audit["family"] == f["id"]).sum() == 1]
+    assert multi and single
+    assert tex.count("members:") == len(multi)
+    scen = real_audit[real_audit["family"] == "scenario"]
+    assert f"{len(scen)} members: " in tex

@@ -152,11 +152,22 @@ def claims_tex(df: pd.DataFrame, manifest: dict) -> str:
         r"claim of the paper & verdict & conditions & evidence \\",
         r"\midrule",
     ]
+    status_of = dict(zip(df["id"], df["status"].astype(str), strict=True))
     for _, r in family_verdicts(df, manifest).iterrows():
         ev = ", ".join(_pointer(e) for e in r["evidence"].split(",") if e)
-        lines.append(_tex_row([r["claim"], STATUS_TEX[r["status"]], r["conditions"], ev]))
+        verdict = STATUS_TEX[r["status"]] + member_counts([status_of[m] for m in r["members"].split(",") if m])
+        lines.append(_tex_row([r["claim"], verdict, r["conditions"], ev]))
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
+
+
+def member_counts(statuses: list[str]) -> str:
+    """The members' own verdicts under a family's verdict, for a family of more than one claim
+    (``\\newline 3 members: 2 reproduced, 1 depends on reading``); empty for a single claim."""
+    if len(statuses) < 2:
+        return ""
+    parts = [f"{statuses.count(s)} {s}" for s in STATUSES if statuses.count(s)]
+    return rf"\newline{{\scriptsize {len(statuses)} members: {', '.join(parts)}}}"
 
 
 def _as_list(x) -> list:
