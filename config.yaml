@@ -108,6 +108,7 @@ analysis:
       gammas: [0.5, 0.8, 0.86, 0.87, 0.88, 0.89, 0.9, 1.0, 1.2]   # python-control vs complex step, printed Jacobian
       control_eps: 1.0e-6      # control.linearize step (its default)
       jacobian_gamma: 0.88     # where the printed Jacobian is compared entry by entry
+      jacobian_rtol: 1.0e-9    # an entry of ours and the printed one are equal (or of opposite sign) within this relative difference (hpu.analysis.linear.compare_printed_jacobian's default before issue 30, unchanged)
       routh_grid: {start: 0.8, stop: 0.95, num: 61}   # eig vs Routh-Hurwitz (float and exact)
       candidates_grid: {start: 0.5, stop: 1.3, num: 81}  # single sign flips of the printed Jacobian
       hopf_xtol: 1.0e-12       # Brent tolerance in gamma of the Hopf points on routh_grid that the boundary tests bracket
@@ -209,6 +210,7 @@ analysis:
     nmx_equilibria: 5000       # step limit of the equilibrium run (it stops at gamma_min, RL0, long before)
     stop_margin: 1.0e-3        # the cycle run stops this fraction of the Hopf-to-Hopf distance before the other Hopf point (RL0/RL1): near a Hopf point gamma - gamma_H ~ amplitude^2, so AUTO may step over a narrower window
     start_margin: 1.0e-3       # ... and its window reaches this far in gamma beyond the Hopf point it starts from; these four: the values typed into hpu.crosscheck.auto07p.continuation before issue 30, unchanged
+    match_gamma: 1.0e-9        # an hpu orbit and an AUTO row are the same point when their gammas differ by at most this (hpu shoots at AUTO's gammas; hpu.crosscheck.auto07p.continuation.compare_amplitude's default before issue 30, unchanged)
     agreement: {hopf_gamma: 1.0e-6, period: 1.0e-6, amplitude: 1.0e-4}   # what the cross-check requires: |AUTO - hpu| of the Hopf gammas, and the relative differences of the periods and the amplitudes (hpu.crosscheck.auto07p.crosscheck.TOLERANCES before issue 30, unchanged)
     hopf_curve:                # AUTO's two-parameter Hopf curves (HB, ISW=2; hpu.crosscheck.auto_codim2, rule codim2_auto07p)
       ds: 0.01                 # |DS|, the first step along the curve in AUTO's scaled arclength (each direction)
@@ -231,6 +233,7 @@ analysis:
       consistent: {start: 0.05, stop: 0.90, num: 35}
     xtol: 1.0e-13              # Brent tolerance in gamma of the window's ends
     log_a_xtol: 1.0e-10        # Brent tolerance in ln(a) of the wave speed at which the window opens or closes
+    peak_xatol: 1.0e-9         # tolerance in gamma of the bounded search for the peak of the critical real part (typed into hpu.analysis.elastic.window before issue 30, unchanged)
     mode_band_Hz: 5.0          # the modes listed: 0 < f <= mode_band_Hz
     omega_grid: {start: 0.1, stop: 100.0, num: 241}   # rad/s, log-spaced: the column's frequency response h/q
     auto07p:                   # AUTO-07p's Hopf points of the elastic model (model.elastic.sections), with analysis.auto07p's settings
@@ -350,6 +353,7 @@ analysis:
     # these four: the values typed into hpu.analysis.codim2 before issue 30, moved here unchanged
     newton_tol: 1.0e-11
     newton_max_iter: 8
+    delta: 1.0e-4              # step (times max(1, |u_k|)) of the extended system's five-point second derivatives (hpu.analysis.hopf_system; the homotopy's h column too): about 1e-11 relative error; HopfSystem's default before issue 30, unchanged
     # the events (folds, Bautin, double- and zero-Hopf, nominal crossings; hpu.analysis.codim2.refine_event):
     # bisection on the chord between two branch points until the bracket is shorter than event_tol in the
     # scaled unknowns, each midpoint corrected as above; 60 halvings reach 1e-12 from any chord of length <= 1e6

@@ -30,7 +30,7 @@ import json
 from collections.abc import Iterable, Mapping
 
 from hpu.config import apply_overrides, parameter_values
-from hpu.model.consistent import consistent_targets, variant_config
+from hpu.model.consistent import consistent_inputs, variant_config
 from hpu.model.params import build_parameters, faithful_parameters
 from hpu.workflow import values_only
 
@@ -75,6 +75,15 @@ def _digest(obj) -> str:
     return hashlib.sha256(blob).hexdigest()[:16]
 
 
+def _built(config: dict) -> dict:
+    """What the Parameters of ``config`` are: the built faithful Parameters, or for the consistent variant
+    what it is built from (the faithful dict and :func:`hpu.model.consistent.consistent_inputs`; building it
+    solves for the rated point, which would import SciPy at every `snakemake -n`)."""
+    if config["model"].get("variant", "faithful") == "consistent":
+        return {"faithful": faithful_parameters(config), "consistent": consistent_inputs(config)}
+    return build_parameters(config).to_dict()
+
+
 def parameters_digest(
     config: dict, sweep: Mapping[str, Iterable] | None = None, cases: Mapping[str, Mapping] | None = None
 ) -> dict[str, str]:
@@ -84,17 +93,18 @@ def parameters_digest(
     map's ``{"model.reading.flux": [...], ...}``); every combination is built. ``cases``
     names sets of dotted overrides (the AUTO-07p readings). Only the
     built numbers and readings enter a digest, so a change that ``build_parameters`` does
-    not see (a ``note``, an unused value) leaves it unchanged.
+    not see (a ``note``, an unused value) leaves it unchanged; a consistent case's digest is
+    that of what it is built from (:func:`_built`).
     """
-    out = {"active": _digest(build_parameters(config).to_dict())}
+    out = {"active": _digest(_built(config))}
     if sweep:
         keys = list(sweep)
         for combo in itertools.product(*(list(sweep[k]) for k in keys)):
             case = dict(zip(keys, combo, strict=True))
             label = ";".join(f"{k}={v}" for k, v in case.items())
-            out[label] = _digest(build_parameters(apply_overrides(config, case)).to_dict())
+            out[label] = _digest(_built(apply_overrides(config, case)))
     for name, overrides in (cases or {}).items():
-        out[f"case {name}"] = _digest(build_parameters(apply_overrides(config, dict(overrides))).to_dict())
+        out[f"case {name}"] = _digest(_built(apply_overrides(config, dict(overrides))))
     return out
 
 
@@ -103,8 +113,9 @@ def attribution_digest(config: dict) -> dict[str, str]:
 
     Each case is the faithful Parameters of a reading (none, or one of ``analysis.attribution.readings``)
     with changes of the consistent mapping applied (:func:`hpu.model.consistent.apply_changes`): its
-    inputs are, per reading, the built Parameters, the faithful parameter dict and the consistent
-    targets. Which changes each case applies is the analysis's code.
+    inputs are, per reading, the built Parameters, the faithful parameter dict and what the consistent
+    targets are computed from (:func:`hpu.model.consistent.consistent_inputs`). Which changes each case
+    applies is the analysis's code.
     """
     out = {}
     extra = config["analysis"]["attribution"]["readings"]
@@ -115,7 +126,7 @@ def attribution_digest(config: dict) -> dict[str, str]:
         built = {
             "parameters": build_parameters(cfg).to_dict(),
             "faithful": faithful_parameters(cfg),
-            "targets": consistent_targets(cfg),
+            "targets": consistent_inputs(cfg),
         }
         out[f"reading {label}"] = _digest(built)
     return out
@@ -123,12 +134,12 @@ def attribution_digest(config: dict) -> dict[str, str]:
 
 def comparison_digest(config: dict) -> dict[str, str]:
     """Digests of what the comparison of the variants builds: both Parameters and the inputs of the
-    consistent summary (:func:`hpu.analysis.consistent.consistent_summary`: the consistent targets,
+    consistent summary (:func:`hpu.analysis.consistent.consistent_summary`: the consistent targets' inputs,
     the generator's and the derived values, the ``derived`` reading)."""
-    out = {v: _digest(build_parameters(variant_config(config, v)).to_dict()) for v in ("faithful", "consistent")}
+    out = {v: _digest(_built(variant_config(config, v))) for v in ("faithful", "consistent")}
     cfg = variant_config(config, "consistent")
     summary = {
-        "targets": consistent_targets(cfg),
+        "targets": consistent_inputs(cfg),
         "generator": parameter_values(cfg, "generator"),
         "derived": parameter_values(cfg, "derived"),
         "reading": cfg["model"]["reading"]["derived"],

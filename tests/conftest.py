@@ -85,6 +85,9 @@ def params(base_config):
 
 #: the relative residual of a refined operating equilibrium, from config.yaml (``analysis.stability.residual_tol``)
 RESIDUAL_TOL = float(load_config()["analysis"]["stability"]["residual_tol"])
+#: the central-difference steps of a Hopf point's transversality and l1, from config.yaml
+#: (``analysis.stability.hopf.h_transversal`` and ``h_forms``): ``find_hopf_points(..., **HOPF_STEPS)``
+HOPF_STEPS = {k: float(load_config()["analysis"]["stability"]["hopf"][k]) for k in ("h_transversal", "h_forms")}
 
 
 def with_reading(config: dict, **reading) -> dict:

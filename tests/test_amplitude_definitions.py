@@ -13,7 +13,7 @@ from hpu.analysis.cycles import Solver, cycle_near_hopf
 from hpu.analysis.hopf import find_hopf_points
 from hpu.model.states import STATE_NAMES
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 def test_peaks_recovers_the_vertex_of_a_parabola():
@@ -25,7 +25,7 @@ def test_peaks_recovers_the_vertex_of_a_parabola():
 
 def test_the_definitions_of_one_orbit(base_config, params):
     solver = Solver.from_config(base_config["analysis"]["solver"])
-    hp = find_hopf_points(params, np.linspace(0.85, 0.87, 5), xtol=1e-10, residual_tol=RESIDUAL_TOL)[0]
+    hp = find_hopf_points(params, np.linspace(0.85, 0.87, 5), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)[0]
     o = cycle_near_hopf(hp.gamma, params, solver, 1.0)
     assert o.status == "ok"
     row = {"gamma": o.gamma, "period": o.T} | dict(zip(STATE_NAMES, o.x0, strict=True))

@@ -21,7 +21,7 @@ from hpu.model.consistent import CHANGE_NAMES, CHANGES, apply_changes, consisten
 from hpu.model.equations import pack, turbine_torque
 from hpu.model.params import build_parameters, faithful_parameters
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 @pytest.fixture(scope="module")
@@ -56,7 +56,7 @@ def test_electrical_omega_keeps_the_turbine_torque(config):
 
 
 def test_faithful_crossings_agree_with_find_hopf_points(config):
-    s = Attribution.from_config(config["analysis"]["attribution"])
+    s = Attribution.from_config(config["analysis"]["attribution"], config["analysis"]["stability"]["hopf"])
     rows = attribution_case(
         case_parameters(config, []),
         {"direction": "base", "change": "faithful", "changes": [], "reading": {}},
@@ -65,7 +65,9 @@ def test_faithful_crossings_agree_with_find_hopf_points(config):
         RESIDUAL_TOL,
     )
     assert len(rows) == 1 and rows[0]["kind_1"] == "hopf" and rows[0]["kind_2"] == "hopf"
-    hp = find_hopf_points(build_parameters(config), np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL)
+    hp = find_hopf_points(
+        build_parameters(config), np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS
+    )
     assert [h.gamma for h in hp] == pytest.approx([rows[0]["gamma_1"], rows[0]["gamma_2"]], abs=1e-6)
     assert rows[0]["omega_1"] == pytest.approx(hp[0].omega, rel=1e-6)
 
@@ -89,7 +91,7 @@ def test_governor_box_matches_a_hand_built_point(small):
     model and theta_0 rated applied alone have different windows, and T_c and sigma swapped give another one."""
     from hpu.analysis.attribution import governor_box, governor_box_values
 
-    s = Attribution.from_config(small["analysis"]["attribution"])
+    s = Attribution.from_config(small["analysis"]["attribution"], small["analysis"]["stability"]["hopf"])
     st = small["analysis"]["stability"]
     xtol, tol = st["hopf"]["xtol"], st["residual_tol"]
     values = governor_box_values(
@@ -102,7 +104,7 @@ def test_governor_box_matches_a_hand_built_point(small):
 
     def by_hand(changes, T_c, sigma):
         p = case_parameters(small, changes).replace(T_c=T_c, sigma=sigma)
-        return [h.gamma for h in find_hopf_points(p, s.gammas, xtol, residual_tol=tol)]
+        return [h.gamma for h in find_hopf_points(p, s.gammas, xtol, residual_tol=tol, **HOPF_STEPS)]
 
     for case, changes in (("faithful", []), ("load_angle_rated", ["load_angle_rated"])):
         hand = by_hand(changes, 3.0, 2.0)

@@ -211,7 +211,7 @@ def test_cycles_agree(auto_result):
         assert orb.residual < 1e-10
         rows.append({c: getattr(orb, c) for c in ("gamma", "period", "amplitude_s", "amplitude_theta")}
                     | {"max_abs_floquet": orb.max_abs_floquet, "stable": orb.stable})  # fmt: skip
-    diff = auto07p.compare_amplitude(pd.DataFrame(rows), table)
+    diff = auto07p.compare_amplitude(pd.DataFrame(rows), table, load_config()["analysis"]["auto07p"]["match_gamma"])
     assert (diff["status"] == "ok").all()
     assert (diff["period_rel_diff"] < 1e-6).all(), diff
     assert (diff["amplitude_s_rel_diff"] < 1e-4).all(), diff
@@ -230,11 +230,12 @@ def test_compare_amplitude_matches_by_gamma_and_keeps_unmatched_rows():
     hpu = auto.copy()
     hpu.loc[0, "amplitude_s"] = 1.001
     hpu.loc[1, "gamma"] = 0.885
-    d = auto07p.compare_amplitude(hpu, auto)
+    match = load_config()["analysis"]["auto07p"]["match_gamma"]
+    d = auto07p.compare_amplitude(hpu, auto, match)
     assert d.loc[0, "amplitude_s_rel_diff"] == pytest.approx(1e-3)
     assert d.loc[1, "status"] == "no AUTO point at this gamma"
     with pytest.raises(ValueError, match="period"):
-        auto07p.compare_amplitude(hpu.drop(columns="period"), auto)
+        auto07p.compare_amplitude(hpu.drop(columns="period"), auto, match)
 
 
 def test_missing_tools_give_a_reason(monkeypatch, tmp_path):

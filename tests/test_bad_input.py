@@ -37,7 +37,7 @@ from hpu.analysis.balance import balance_table, solve_balance
 from hpu.config import ConfigError, layered_config, load_yaml
 from hpu.io import ResultsFileError, read_table
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -1306,8 +1306,8 @@ def row_math_safe_report_tex(tmp_path, capsys, monkeypatch):
         for sigma in (0.5, 1.0, 2.0):
             p = base.replace(T_c=T_c, sigma=sigma)
             coarse, fine = (
-                find_hopf_points(p, grid, xtol=xtol, residual_tol=RESIDUAL_TOL),
-                find_hopf_points(p, grid, xtol=xtol * 1e-3, residual_tol=RESIDUAL_TOL),
+                find_hopf_points(p, grid, xtol=xtol, residual_tol=RESIDUAL_TOL, **HOPF_STEPS),
+                find_hopf_points(p, grid, xtol=xtol * 1e-3, residual_tol=RESIDUAL_TOL, **HOPF_STEPS),
             )
             for h, g in zip(coarse, fine, strict=True):
                 row = {"T_c": T_c, "sigma": sigma, "gamma": h.gamma, "omega": h.omega, "dRe": h.dRe_dgamma,

@@ -27,7 +27,7 @@ from hpu.crosscheck import auto07p, auto_codim2
 from hpu.model.params import build_parameters
 from hpu.report.codim2 import interval_range
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 GRID = np.linspace(0.8, 0.95, 31)
 
@@ -40,7 +40,9 @@ def default():
 
 
 def _grid_hopf(p, **change):
-    return find_hopf_points(p.replace(**change), np.linspace(0.8, 0.95, 151), xtol=1e-12, residual_tol=RESIDUAL_TOL)
+    return find_hopf_points(
+        p.replace(**change), np.linspace(0.8, 0.95, 151), xtol=1e-12, residual_tol=RESIDUAL_TOL, **HOPF_STEPS
+    )
 
 
 def test_both_hopf_points_on_one_branch_through_the_fold(default):
@@ -83,6 +85,7 @@ def test_bautin_point_of_the_consistent_variant():
             np.linspace(b["gamma"] - 0.1, b["gamma"] + 0.1, 81),
             xtol=1e-6,
             residual_tol=RESIDUAL_TOL,
+            **HOPF_STEPS,
         )
         l1.append(min(hs, key=lambda h: abs(h.gamma - b["gamma"])).l1)
     assert l1[0] * l1[1] < 0
@@ -173,7 +176,11 @@ def test_consistent_T_c_curve_ends_where_the_vanes_reach_mu_max(consistent_T_c):
         g = c.gamma_at(end["a"] + dT, end["gamma"])
         assert g < end["gamma"]
         grid = find_hopf_points(
-            p.replace(T_c=end["a"] + dT), np.linspace(g - 0.01, g + 0.01, 21), xtol=1e-12, residual_tol=RESIDUAL_TOL
+            p.replace(T_c=end["a"] + dT),
+            np.linspace(g - 0.01, g + 0.01, 21),
+            xtol=1e-12,
+            residual_tol=RESIDUAL_TOL,
+            **HOPF_STEPS,
         )
         assert g == pytest.approx(min((h.gamma for h in grid), key=lambda x: abs(x - g)), abs=1e-8)
 
@@ -190,6 +197,8 @@ def test_every_setting_is_read_from_the_config(config):
     cfg = copy.deepcopy(config)
     cfg["analysis"]["codim2"]["same_event"] *= 3
     cfg["analysis"]["stability"]["hopf"]["h_forms"] *= 3
+    cfg["analysis"]["stability"]["hopf"]["h_transversal"] *= 3
+    cfg["analysis"]["codim2"]["delta"] *= 3
     for block in ("codim2", "homotopy"):
         for k in keys:
             cfg["analysis"][block][k] = cfg["analysis"][block][k] * 3

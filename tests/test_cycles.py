@@ -16,7 +16,7 @@ from hpu.model.equations import pack, rhs
 from hpu.model.params import build_parameters
 from hpu.report.audit import published_claims
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 
@@ -75,7 +75,7 @@ def test_monodromy_against_finite_differences(orbit_B, setup):
 
 def test_hopf_points_are_sign_changes_of_the_critical_real_part(setup):
     _, p, P, _ = setup
-    hopf = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL)
+    hopf = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
     assert len(hopf) == 2
 
     def lam(g):  # the rightmost complex pair at the closed-form operating point, by plain eigvals
@@ -91,7 +91,10 @@ def test_branch_joins_the_two_hopf_points(setup):
     """Continuation from the first Hopf point ends at the second with amplitude -> 0 (the configured steps)."""
     config, p, P, solver = setup
     cc = config["analysis"]["cycles"]
-    g1, g2 = (h.gamma for h in find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL))
+    g1, g2 = (
+        h.gamma
+        for h in find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
+    )
     o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
     br = continue_branch(o1, o2, p, solver, cc["ds"], cc["max_points"], (0.5, 1.3), 1e-4, cc["weight_gamma"])
     ok = [o for o in br if o.status == "ok"]
@@ -120,7 +123,7 @@ NOT_PEAK = (
 @pytest.mark.xfail(strict=True, reason=NOT_PEAK)
 def test_amplitude_peak_gamma_against_published(setup):
     config, p, P, solver = setup
-    g1 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL)[0].gamma
+    g1 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)[0].gamma
     o1, o2 = cycle_near_hopf(g1, p, solver, 0.05), cycle_near_hopf(g1, p, solver, 0.1)
     br = continue_branch(o1, o2, p, solver, 0.025, 300, (0.5, 1.3), 1e-4, 0.01)
     peak = max((o for o in br if o.status == "ok"), key=lambda o: o.amplitude_s)

@@ -12,7 +12,7 @@ from hpu.config import load_config
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import build_parameters
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 CONFIG = load_config()
 SCALE = np.asarray(CONFIG["analysis"]["solver"]["state_scale"], float)
@@ -80,7 +80,7 @@ def _classes(p, gamma, X0, t_end, events):
 def _near_hopf_gammas(p):
     """gamma on both sides of both Hopf points where the critical real part is about +-1e-3."""
     out = []
-    for h in find_hopf_points(p, np.linspace(0.80, 0.96, 33), xtol=1e-6, residual_tol=RESIDUAL_TOL):
+    for h in find_hopf_points(p, np.linspace(0.80, 0.96, 33), xtol=1e-6, residual_tol=RESIDUAL_TOL, **HOPF_STEPS):
         dg = 1e-3 / abs(h.dRe_dgamma)
         out += [h.gamma - dg, h.gamma + dg]
     return out

@@ -20,7 +20,7 @@ from hpu.analysis.hopf import find_hopf_points
 from hpu.config import apply_overrides
 from hpu.model.params import build_parameters
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 GAMMAS = np.linspace(0.05, 1.5, 146)
 
@@ -30,7 +30,7 @@ def test_gd2_quarters_T_J_and_moves_the_hopf_points_as_T_J_over_4(base_config):
     for variant in ("faithful", "consistent"):
         assert rows[(variant, "GD2")]["T_J"] == pytest.approx(rows[(variant, "J")]["T_J"] / 4, rel=1e-14)
         p = build_parameters(apply_overrides(base_config, {"model.variant": variant}))
-        direct = find_hopf_points(p.replace(T_J=p.T_J / 4), GAMMAS, xtol=1e-10, residual_tol=RESIDUAL_TOL)
+        direct = find_hopf_points(p.replace(T_J=p.T_J / 4), GAMMAS, xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
         got = rows[(variant, "GD2")]
         assert (got["gamma_1"], got["gamma_2"]) == pytest.approx((direct[0].gamma, direct[1].gamma), abs=1e-9)
 

@@ -145,3 +145,26 @@ def test_parsing_the_snakefile_is_light_and_writes_nothing_into_the_tree(tmp_pat
     assert proc.stdout.strip().splitlines()[-1] == "[]", proc.stdout
     assert not (work / ".snakemake" / "hpu-imports.json").exists()
     assert (tmp_path / "cache" / "hpu" / "imports.json").exists()
+
+
+DIGESTS = """
+import sys
+from hpu.config import load_config
+from hpu.rule_params import attribution_digest, comparison_digest, parameters_digest
+
+config = load_config()
+parameters_digest(config, cases={"consistent": {"model.variant": "consistent"}})
+attribution_digest(config), comparison_digest(config)
+print(sorted({m.split(".")[0] for m in sys.modules} & {"numba", "scipy", "matplotlib", "control"}))
+"""
+
+
+def test_the_rules_digests_import_no_scipy():
+    """The digests that Snakemake computes while it builds the DAG (every `snakemake -n`), a consistent case's
+    among them, import no SciPy: they digest what the rated point is solved from, not its solution."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-c", DIGESTS], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout.strip().splitlines()[-1] == "[]", proc.stdout

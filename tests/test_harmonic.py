@@ -12,7 +12,7 @@ from hpu.config import load_config
 from hpu.model.governor import DEADBAND_RESPECTED, chi_s
 from hpu.model.params import build_parameters
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 def _first_harmonic_gain(phi, A, n=20000):
@@ -38,7 +38,10 @@ def test_saturation_df_is_the_first_harmonic(A):
 def test_prediction_lives_inside_the_hopf_interval():
     """A gain in (0, 1) balances exactly where the neglected model is unstable; k -> 1 at the Hopf points."""
     p = build_parameters(load_config())
-    g1, g2 = (h.gamma for h in find_hopf_points(p, np.linspace(0.84, 0.92, 17), xtol=1e-10, residual_tol=RESIDUAL_TOL))
+    g1, g2 = (
+        h.gamma
+        for h in find_hopf_points(p, np.linspace(0.84, 0.92, 17), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
+    )
     assert H.prediction(p, g1 - 1e-3, RESIDUAL_TOL).status == "none"
     assert H.prediction(p, g2 + 1e-3, RESIDUAL_TOL).status == "none"
     inner = [H.prediction(p, g, RESIDUAL_TOL) for g in (g1 + 1e-4, 0.5 * (g1 + g2), g2 - 1e-4)]

@@ -25,7 +25,7 @@ from hpu.analysis.hopf import find_hopf_points
 from hpu.model.consistent import apply_changes, consistent_targets
 from hpu.model.params import faithful_parameters
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 def _homotopy(config, name):
@@ -57,15 +57,20 @@ def test_the_interpolation_of_each_change(base_config):
 @pytest.mark.parametrize("name", ["inertia_2H", "load_angle_rated"])
 def test_the_window_closes_at_the_fold_found_on_a_grid(base_config, name):
     hom = _homotopy(base_config, name)
-    hps = find_hopf_points(hom.base, np.linspace(0.05, 1.5, 146), xtol=1e-12, residual_tol=RESIDUAL_TOL)
+    hps = find_hopf_points(hom.base, np.linspace(0.05, 1.5, 146), xtol=1e-12, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
     settings = homotopy_settings(base_config)
     row = vanishing_row(hom, homotopy_branches(hom, hps, settings, hom.base.mg_form), len(hps))
     assert row["status"] == "ok" and row["mechanism"] == "fold"
     h, g = row["h_vanish"], row["gamma_vanish"]
     fine = np.linspace(g - 0.05, g + 0.05, 201)
-    below = find_hopf_points(hom.at(h - 2e-3), fine, xtol=1e-12, residual_tol=RESIDUAL_TOL)
+    below = find_hopf_points(hom.at(h - 2e-3), fine, xtol=1e-12, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
     assert len(below) == 2 and all(abs(x.gamma - g) < 0.05 for x in below)
-    assert find_hopf_points(hom.at(h + 2e-3), np.linspace(0.05, 1.5, 291), xtol=1e-12, residual_tol=RESIDUAL_TOL) == []
+    assert (
+        find_hopf_points(
+            hom.at(h + 2e-3), np.linspace(0.05, 1.5, 291), xtol=1e-12, residual_tol=RESIDUAL_TOL, **HOPF_STEPS
+        )
+        == []
+    )
 
 
 def test_removing_changes_reads_the_applied_rows_without_interval():

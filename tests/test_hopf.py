@@ -19,7 +19,7 @@ from hpu.model.params import build_parameters
 from hpu.model.states import STATE_NAMES
 from hpu.report.audit import published_claims
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 PUBLISHED = Path(__file__).resolve().parents[1] / "paper" / "published.yaml"
 
@@ -133,7 +133,7 @@ def test_predicted_amplitude_exact_for_cubic_normal_form(scaled):
 @pytest.fixture(scope="module")
 def hopf():
     p = build_parameters(load_config())
-    return p, find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-6, residual_tol=RESIDUAL_TOL)
+    return p, find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-6, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
 
 
 def test_default_interval_against_published(hopf):
@@ -164,8 +164,9 @@ def test_l1_is_step_converged(hopf):
 
     p, hps = hopf
     for hp in hps:
-        a = hopf_point_at(hp.gamma, p, h_forms=1e-3, residual_tol=RESIDUAL_TOL).l1
-        b = hopf_point_at(hp.gamma, p, h_forms=1e-4, residual_tol=RESIDUAL_TOL).l1
+        h_transversal = HOPF_STEPS["h_transversal"]
+        a = hopf_point_at(hp.gamma, p, h_transversal=h_transversal, h_forms=1e-3, residual_tol=RESIDUAL_TOL).l1
+        b = hopf_point_at(hp.gamma, p, h_transversal=h_transversal, h_forms=1e-4, residual_tol=RESIDUAL_TOL).l1
         assert a == pytest.approx(b, rel=1e-3)
 
 

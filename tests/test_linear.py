@@ -26,6 +26,9 @@ from hpu.model.params import build_parameters
 
 from .conftest import RESIDUAL_TOL
 
+#: the linearization settings of config.yaml (``analysis.stability.linearization``)
+LIN = load_config()["analysis"]["stability"]["linearization"]
+
 
 @pytest.fixture(scope="module")
 def p():
@@ -67,7 +70,7 @@ def test_nlsys_convention(p, eq88):
 def test_control_linearize_against_complex_step(p, eq88, scaled):
     P = pack(p)
     A = jacobian(eq88.x, eq88.U, eq88.mu_0, P)
-    Al, _ = linearize_control(p, eq88.x, eq88.U, eq88.mu_0, scaled=scaled)
+    Al, _ = linearize_control(p, eq88.x, eq88.U, eq88.mu_0, eps=LIN["control_eps"], scaled=scaled)
     # forward differences with eps = 1e-6: the truncation error is O(eps |f''|)
     assert np.allclose(Al, A, rtol=2e-4, atol=1e-6 * np.abs(A).max())
     ev, evl = np.linalg.eigvals(A), np.linalg.eigvals(Al)
@@ -81,7 +84,7 @@ def test_printed_jacobian_is_similar_to_ours(p, eq88):
     J = printed_jacobian(eq88.x, eq88.U, eq88.mu_0, p)
     S = sign_similarity()
     assert np.allclose(S @ J @ S, A, rtol=1e-9, atol=1e-12 * np.abs(A).max())
-    rows = compare_printed_jacobian(A, J, p)
+    rows = compare_printed_jacobian(A, J, p, rtol=LIN["jacobian_rtol"])
     assert {r["entry"] for r in rows if r["status"] != "equal"} == {"j_2,9", "j_3,9", "j_9,2"}
 
 
@@ -89,7 +92,7 @@ def test_printed_j92_needs_sigma_one(p):
     q = p.replace(sigma=2.0)
     eq = operating_point(0.88, q, residual_tol=RESIDUAL_TOL)
     A = jacobian(eq.x, eq.U, eq.mu_0, pack(q))
-    rows = compare_printed_jacobian(A, printed_jacobian(eq.x, eq.U, eq.mu_0, q), q)
+    rows = compare_printed_jacobian(A, printed_jacobian(eq.x, eq.U, eq.mu_0, q), q, rtol=LIN["jacobian_rtol"])
     j92 = next(r for r in rows if r["entry"] == "j_9,2")
     assert j92["status"] == "differs"
 

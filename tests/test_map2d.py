@@ -10,7 +10,7 @@ from hpu.analysis.cycles import Solver
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.map2d import map_row, map_rows, row_blocks
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 def test_row_is_unstable_exactly_between_the_hopf_points(base_config, params):
@@ -18,7 +18,7 @@ def test_row_is_unstable_exactly_between_the_hopf_points(base_config, params):
     an = base_config["analysis"]
     solver, cont = Solver.from_config(an["solver"]), Continuation.from_config(an)
     rows = map_row(params, params.T_c, gammas, solver, cont)
-    hopf = find_hopf_points(params, np.linspace(0.8, 0.95, 31), xtol=1e-6, residual_tol=RESIDUAL_TOL)
+    hopf = find_hopf_points(params, np.linspace(0.8, 0.95, 31), xtol=1e-6, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
     g1, g2 = sorted(h.gamma for h in hopf)
     for r in rows:
         assert r["status"] == "ok"

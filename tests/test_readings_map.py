@@ -17,7 +17,7 @@ from hpu.analysis.readings_map import (
 )
 from hpu.config import load_config
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 SPEC = {
     "flux": ["printed", "closed_form"],
@@ -99,7 +99,7 @@ def test_default_case_matches_hopf_points():
         "sigma": cfg["parameters"]["governor"]["sigma"]["value"],
     }
     row = next(r for r in run_case(case, g, _parameters_of(cfg), RESIDUAL_TOL) if r["method"] == "eig")
-    hps = find_hopf_points(build_parameters(cfg), g, xtol=1e-6, residual_tol=RESIDUAL_TOL)
+    hps = find_hopf_points(build_parameters(cfg), g, xtol=1e-6, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
     # linear interpolation on a grid of step 0.005 against Brent to 1e-6
     assert row["gamma_1"] == pytest.approx(hps[0].gamma, abs=5e-4)
     assert row["gamma_2"] == pytest.approx(hps[1].gamma, abs=5e-4)
@@ -177,7 +177,9 @@ def test_refined_ends_at_the_configured_governor_are_the_hopf_points():
     cases = [dict(case, T_c=T_c, sigma=sigma, case=0), dict(case, T_c=T_c * 1.001, sigma=sigma, case=1)]
     g = np.linspace(0.80, 0.96, 33)
     rows = run_cases(cases, g, _parameters_of(cfg), RESIDUAL_TOL, (T_c, sigma), xtol)
-    hopf = sorted(h.gamma for h in find_hopf_points(build_parameters(cfg), g, xtol=1e-12, residual_tol=RESIDUAL_TOL))
+    hopf = sorted(
+        h.gamma for h in find_hopf_points(build_parameters(cfg), g, xtol=1e-12, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)
+    )
     assert len(hopf) == 2
     for r in rows:
         if r["case"] == 0:

@@ -15,7 +15,7 @@ import pytest
 from hpu.analysis.hopf import find_hopf_points
 from hpu.analysis.root_locus import root_locus
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,7 @@ def test_tracks_do_not_depend_on_the_step(loci):
 def test_the_critical_track_crosses_at_the_hopf_points(params, loci):
     _, fine = loci
     g, lam = fine["gamma"], fine["eigenvalues"]
-    for h in find_hopf_points(params, np.linspace(0.5, 1.2, 141), xtol=1e-10, residual_tol=RESIDUAL_TOL):
+    for h in find_hopf_points(params, np.linspace(0.5, 1.2, 141), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS):
         k = int(np.searchsorted(g, h.gamma))
         j = fine["critical"][k]
         assert j == fine["critical"][k - 1]

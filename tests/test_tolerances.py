@@ -8,6 +8,7 @@ tolerances were moved to config.yaml; :func:`typed_tolerances` reads them with `
 from __future__ import annotations
 
 import ast
+import sys
 import tokenize
 from pathlib import Path
 
@@ -156,3 +157,96 @@ def test_the_round_off_scan_finds_numbers():
         with path.open() as fh:
             found += [t.string for t in tokenize.generate_tokens(fh.readline) if t.type == tokenize.NUMBER]
     assert {"1e-30", "1e-14"} <= set(found)
+
+
+# ---------------------------------------------------------------------------------------------------------
+# no numeric default in a public signature of the layers that compute (issue 30, "Settings defaults")
+# ---------------------------------------------------------------------------------------------------------
+
+#: the layers whose public functions take every setting from their caller (config.yaml through a stage's view)
+SIGNATURE_SCOPE = ("analysis", "crosscheck", "model")
+
+#: numeric defaults that are not settings: a count of threads (no result depends on it), a position, the
+#: structure or identity of a case, a unit, a sentinel
+NOT_SETTINGS = {
+    "analysis/codim2.py:start_point:index": "the position of the Hopf point a curve starts from",
+    "analysis/codim2.py:hopf_curve:index": "the position of the Hopf point a curve starts from",
+    "analysis/elastic.py:elastic:factor": "the identity: the wave speed of the parameters as given",
+    "analysis/linear.py:state_scale:floor": "the scaling max(|x_k|, 1) of every Newton and form in hpu (a method)",
+    "analysis/integrator.py:integrate:h0": "0 means: the integrator chooses its first step (a sentinel)",
+    "model/consistent.py:rated_operating_point:U": "the network voltage of 1 p.u. (a unit, not a setting)",
+    "model/states.py:n_states:n_sections": "the rigid column's one section (the structure of the default model)",
+    "model/states.py:state_names:n_sections": "the rigid column's one section (the structure of the default model)",
+}
+
+#: issue 30's remainder: settings still held as defaults in code, to move to config.yaml (each entry must still
+#: exist, so that the list shrinks as they move; a default not listed here or in NOT_SETTINGS fails the test)
+REMAINDER = {
+    "analysis/balance.py:statics_curves:n_theta",
+    "analysis/cycle_branch.py:orbit_samples:n_periods",
+    "analysis/cycle_branch.py:orbit_samples:n",
+    "analysis/cycles.py:continue_branch:weight_gamma",
+    "analysis/cycles.py:orbit_at_gamma:n_sub",
+    "analysis/deadband.py:folds:n_fit",
+    "analysis/deadband.py:refolded:n_fit",
+    "analysis/deadband_basin.py:manifold_curves:n_out",
+    "analysis/ensemble.py:resume_batch:max_steps",
+    "analysis/ensemble.py:integrate_batch:max_steps",
+    "analysis/equilibria.py:theta_roots:n_grid",
+    "analysis/equilibria.py:find_equilibria:tol",
+    "analysis/harmonic.py:shoot:max_iter",
+    "analysis/integrator.py:integrate:max_steps",
+    "analysis/integrator.py:flow_and_monodromy:max_steps",
+    "analysis/operating.py:refine:tol",
+    "analysis/operating.py:refine:max_iter",
+    "analysis/transient.py:confirm_cycle:period_guess",
+    "analysis/transient.py:transient_stability:dt_out",
+    "analysis/transient.py:brute_force_amplitude:window_periods",
+    "analysis/transient.py:brute_force_amplitude:period",
+    "crosscheck/auto07p/continuation.py:collocation_peak_to_peak:refine",
+    "crosscheck/auto07p/equations.py:build:gamma_start",
+    "crosscheck/auto07p/tool.py:run:timeout",
+}
+
+
+def numeric_defaults(rel: str) -> list[str]:
+    """``path:function:argument`` of each numeric default (not a boolean) of a public function (its name
+    without a leading underscore, methods included) of ``hpu/<rel>``; ``threads`` aside (a count of workers)."""
+    out = []
+    for fn in ast.walk(_tree(HPU / rel)):
+        if not isinstance(fn, ast.FunctionDef) or fn.name.startswith("_"):
+            continue
+        args = fn.args.posonlyargs + fn.args.args
+        pairs = list(zip(args[len(args) - len(fn.args.defaults) :], fn.args.defaults, strict=True))
+        pairs += [(a, d) for a, d in zip(fn.args.kwonlyargs, fn.args.kw_defaults, strict=True) if d is not None]
+        for arg, d in pairs:
+            v = d.operand if isinstance(d, ast.UnaryOp) else d
+            number = isinstance(v, ast.Constant) and isinstance(v.value, (int, float)) and not isinstance(v.value, bool)
+            if number and arg.arg != "threads":
+                out.append(f"{rel}:{fn.name}:{arg.arg}")
+    return out
+
+
+def signature_defaults() -> set[str]:
+    """:func:`numeric_defaults` of every module of :data:`SIGNATURE_SCOPE`."""
+    files = sorted(p for d in SIGNATURE_SCOPE for p in (HPU / d).rglob("*.py"))
+    return {k for p in files for k in numeric_defaults(str(p.relative_to(HPU)))}
+
+
+def test_no_public_function_has_a_numeric_default():
+    """A setting is read from config.yaml and passed in: a public function of analysis, crosscheck or model with a
+    numeric default is one that is not (issue 30), unless it is listed as no setting or as the known remainder."""
+    found = signature_defaults()
+    assert not found - set(NOT_SETTINGS) - REMAINDER, "numeric defaults: pass the value from config.yaml"
+    assert not (set(NOT_SETTINGS) | REMAINDER) - found, "stale entries: the default is gone, drop it from the list"
+
+
+def test_the_signature_scan_sees_defaults(tmp_path, monkeypatch):
+    """Not vacuous: a numeric default re-introduced into a Hopf search is found (the one issue 30 moved)."""
+    monkeypatch.setattr(sys.modules[__name__], "HPU", tmp_path)
+    (tmp_path / "analysis").mkdir()
+    (tmp_path / "analysis" / "hopf.py").write_text(
+        "def find_hopf_points(p, grid, xtol, *, h_transversal=1e-5, residual_tol):\n    pass\n"
+        "def _private(h=1e-4):\n    pass\n"
+    )
+    assert numeric_defaults("analysis/hopf.py") == ["analysis/hopf.py:find_hopf_points:h_transversal"]

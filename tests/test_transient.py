@@ -13,7 +13,7 @@ from hpu.config import load_config
 from hpu.model.params import build_parameters
 from hpu.report.audit import published_claims
 
-from .conftest import RESIDUAL_TOL
+from .conftest import HOPF_STEPS, RESIDUAL_TOL
 
 CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml")  # the manifest
 # claims scenario_A/B/C: "equilibrium" (stable) or "cycle", in this module's outcome words
@@ -63,7 +63,7 @@ def test_transient_test_grows_only_where_the_equilibrium_is_unstable(p):
 def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
     """The paper's A/B/C narrative, with phase A started at the operating equilibrium."""
     solver = SOLVER
-    g2 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL)[1].gamma
+    g2 = find_hopf_points(p, np.linspace(0.8, 0.95, 31), xtol=1e-10, residual_tol=RESIDUAL_TOL, **HOPF_STEPS)[1].gamma
     near = cycle_near_hopf(g2, p, solver, 0.1)  # a small cycle off the upper Hopf point, to start the shooting check
     x0 = operating_point(1.0, p).x
     _, summary = scenario(

@@ -40,6 +40,10 @@ from hpu.model.params import Parameters, build_parameters, faithful_parameters
 
 #: the change of the consistent mapping that replaces a reading (others keep the config's reading)
 READING_CHANGES = {"flux": "flux_park"}
+#: a crossing is a Hopf point when its critical pair has omega above this (rad/s), else a real eigenvalue's:
+#: a guard against round-off, not a setting (critical_mode gives nan without an oscillatory pair; the model's
+#: crossing pairs are far above 1e-6 rad/s)
+HOPF_OMEGA_FLOOR = 1e-6
 
 
 def case_parameters(config: dict, changes, reading: dict | None = None) -> Parameters:
@@ -55,16 +59,20 @@ def case_parameters(config: dict, changes, reading: dict | None = None) -> Param
 @dataclass(frozen=True)
 class Attribution:
     """Settings of the attribution (config ``analysis.attribution``): the gamma grid of the
-    equilibria and the readings switched alone on both variants (``{"deadband": "respected", ...}``)."""
+    equilibria and the readings switched alone on both variants (``{"deadband": "respected", ...}``);
+    the central-difference steps of the crossings' transversality and l1 (config ``analysis.stability.hopf``)."""
 
     gammas: np.ndarray
     readings: tuple[tuple[str, str], ...]
+    h_transversal: float
+    h_forms: float
 
     @classmethod
-    def from_config(cls, ana: dict) -> "Attribution":
-        """The settings from config ``analysis.attribution``."""
+    def from_config(cls, ana: dict, hopf: dict) -> "Attribution":
+        """The settings from config ``analysis.attribution`` (``ana``) and ``analysis.stability.hopf`` (``hopf``)."""
         g = ana["gamma_grid"]
-        return cls(gamma_grid(g), tuple((k, v) for k, v in ana["readings"].items()))
+        readings = tuple((k, v) for k, v in ana["readings"].items())
+        return cls(gamma_grid(g), readings, float(hopf["h_transversal"]), float(hopf["h_forms"]))
 
 
 def cases(s: Attribution) -> list[dict]:
@@ -87,12 +95,14 @@ def cases(s: Attribution) -> list[dict]:
     return out
 
 
-def _crossing(p: Parameters, gamma: float, bracketed: bool, mg_form: str, side: str, residual_tol: float) -> dict:
+def _crossing(
+    p: Parameters, gamma: float, bracketed: bool, mg_form: str, side: str, s: Attribution, residual_tol: float
+) -> dict:
     """Kind, frequency and l1 of the crossing at one end of an interval."""
     if not bracketed:
         return {f"kind_{side}": "grid_end"}
-    hp = hopf_point_at(gamma, p, mg_form, residual_tol=residual_tol)
-    kind = "hopf" if np.isfinite(hp.omega) and hp.omega > 1e-6 else "real"
+    hp = hopf_point_at(gamma, p, mg_form, h_transversal=s.h_transversal, h_forms=s.h_forms, residual_tol=residual_tol)
+    kind = "hopf" if np.isfinite(hp.omega) and hp.omega > HOPF_OMEGA_FLOOR else "real"
     return {
         f"kind_{side}": kind,
         f"omega_{side}": hp.omega if kind == "hopf" else float("nan"),
@@ -134,8 +144,8 @@ def attribution_case(p: Parameters, case: dict, s: Attribution, xtol: float, res
         row = head | {"n_intervals": len(intervals), "index": i}
         row |= {k: iv[k] for k in ("gamma_1", "gamma_2", "width", "mid_crit_real", "mid_crit_freq_Hz")}
         row |= {"mid_crit_p_em": iv["mid_crit_p_em"], "mid_crit_states": iv["mid_crit_states"]}
-        row |= _crossing(p, iv["gamma_1"], iv["gamma_1_bracketed"], mg_form, "1", residual_tol)
-        row |= _crossing(p, iv["gamma_2"], iv["gamma_2_bracketed"], mg_form, "2", residual_tol)
+        row |= _crossing(p, iv["gamma_1"], iv["gamma_1_bracketed"], mg_form, "1", s, residual_tol)
+        row |= _crossing(p, iv["gamma_2"], iv["gamma_2_bracketed"], mg_form, "2", s, residual_tol)
         out.append(row | {"status": "ok"})
     return out
 
@@ -178,7 +188,9 @@ def box_window(p: Parameters, gammas: np.ndarray, xtol: float, hopf: dict, resid
     """The Hopf points of the operating equilibrium of ``p`` on ``gammas`` (:func:`find_hopf_points`, Brent to
     ``xtol``; ``hopf``: config ``analysis.stability.hopf``, its difference steps): their number, the first and the
     last (the window's ends, NaN without one), and whether the equilibrium is stable at both ends of the grid."""
-    pts = find_hopf_points(p, gammas, xtol, None, hopf["h_transversal"], hopf["h_forms"], residual_tol=residual_tol)
+    pts = find_hopf_points(
+        p, gammas, xtol, h_transversal=hopf["h_transversal"], h_forms=hopf["h_forms"], residual_tol=residual_tol
+    )
     g = sorted(h.gamma for h in pts)
     ends = [operating_point(float(x), p, residual_tol=residual_tol) for x in (gammas[0], gammas[-1])]
     return {

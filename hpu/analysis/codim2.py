@@ -109,9 +109,11 @@ class Codim2Settings:
     xtol: float
     newton_tol: float  # the corrector (:func:`correct`): relative max-norm of its last step
     newton_max_iter: int
+    delta: float  # the extended system's second-derivative step (:class:`HopfSystem`, ``analysis.codim2.delta``)
     event_tol: float  # the event bisection (:func:`refine_event`): length of the bracket on the chord
     event_max_iter: int
     residual_tol: float  # the refined equilibria of the starting Hopf points (``analysis.stability.residual_tol``)
+    h_transversal: float  # the step in gamma of the starting Hopf points' d Re / d gamma (``analysis.stability.hopf``)
     h_forms: float  # the step of the forms B, C of l1 along the curve (:func:`lyapunov`, ``analysis.stability.hopf.h_forms``)
     same_event: (
         float  # two events of one kind closer than this in |gamma| + |a| are one (``analysis.codim2.same_event``)
@@ -124,9 +126,10 @@ class Codim2Settings:
         return cls(ds=a["ds"], ds_min=a["ds_min"], ds_max=a["ds_max"], max_points=a["max_points"],
                    gamma_bounds=tuple(a["gamma_bounds"]), a_bounds=tuple(a["bounds"][parameter]),
                    xtol=config["analysis"]["stability"]["hopf"]["xtol"], newton_tol=a["newton_tol"],
-                   newton_max_iter=a["newton_max_iter"], event_tol=a["event_tol"],
+                   newton_max_iter=a["newton_max_iter"], delta=a["delta"], event_tol=a["event_tol"],
                    event_max_iter=a["event_max_iter"],
                    residual_tol=config["analysis"]["stability"]["residual_tol"],
+                   h_transversal=config["analysis"]["stability"]["hopf"]["h_transversal"],
                    h_forms=config["analysis"]["stability"]["hopf"]["h_forms"], same_event=a["same_event"])  # fmt: skip
 
 
@@ -136,7 +139,15 @@ def start_point(
     """The Hopf points of ``p`` on ``gamma_grid`` (Brent to ``s.xtol``, or ``hps``) and the extended
     system started at the ``index``-th (corrected onto the curve to ``s.newton_tol``)."""
     hps = (
-        find_hopf_points(p, gamma_grid, xtol=s.xtol, mg_form=mg_form, residual_tol=s.residual_tol)
+        find_hopf_points(
+            p,
+            gamma_grid,
+            xtol=s.xtol,
+            mg_form=mg_form,
+            h_transversal=s.h_transversal,
+            h_forms=s.h_forms,
+            residual_tol=s.residual_tol,
+        )  # fmt: skip
         if hps is None
         else hps
     )
@@ -144,7 +155,7 @@ def start_point(
         return hps, None, None
     hp = hps[index]
     sc = np.maximum(np.abs(hp.x0), 1.0)
-    sys = HopfSystem(p, parameter, sc, mg_form, residual_tol=s.residual_tol)
+    sys = HopfSystem(p, parameter, sc, mg_form, delta=s.delta, residual_tol=s.residual_tol)
     P, U, mu_0 = sys._at(hp.gamma, getattr(p, parameter))
     Jz = jacobian(hp.x0, U, mu_0, P) * sc[None, :] / sc[:, None]
     lam, V = np.linalg.eig(Jz)
@@ -368,11 +379,13 @@ def codim2_tables(config: dict) -> dict[str, list[dict]]:
     ana = config["analysis"]["codim2"]
     g, same_hopf = ana["gamma_grid"], ana["same_hopf"]
     gammas = gamma_grid(g)
-    xtol = config["analysis"]["stability"]["hopf"]["xtol"]
+    hs = config["analysis"]["stability"]["hopf"]
+    xtol = hs["xtol"]
     out: dict[str, list[dict]] = {"curves": [], "events": []}
     for reading, overrides in ana["readings"].items():
         p = build_parameters(apply_overrides(config, overrides))
         hps_reading = find_hopf_points(p, gammas, xtol=xtol, mg_form=p.mg_form,  # the same for every parameter
+                                       h_transversal=hs["h_transversal"], h_forms=hs["h_forms"],
                                        residual_tol=config["analysis"]["stability"]["residual_tol"])  # fmt: skip
         for parameter in ana["parameters"]:
             s = Codim2Settings.from_config(config, parameter)

@@ -61,6 +61,11 @@ def consistent_summary(config: dict) -> dict[str, float]:
 
 
 #: electromechanical states (rotor angle and speed)
+#: an eigenvalue is in the upper half plane (one of an oscillatory pair) when Im lambda > UPPER_HALF_PLANE
+#: (1/s): a guard against round-off, not a setting (LAPACK gives a real matrix's real eigenvalues an imaginary
+#: part of exactly 0, its pairs exact conjugates, and the model's modes are far above 1e-9 rad/s)
+UPPER_HALF_PLANE = 1e-9
+
 ELECTROMECHANICAL = ("theta_D", "s")
 #: stator flux linkages (the network-frequency modes)
 STATOR = ("psi_d", "psi_q")
@@ -113,7 +118,7 @@ def stability_row(p, gamma: float, mg_form: str | None = None, *, residual_tol: 
     names = list(STATE_NAMES)
     j_crit = spectral_abscissa(lam)
     row.update(_mode_row(lam, Pm, j_crit, names, "crit"))
-    osc = [j for j in range(len(lam)) if lam[j].imag > 1e-9]
+    osc = [j for j in range(len(lam)) if lam[j].imag > UPPER_HALF_PLANE]
     if osc:
         em = max(osc, key=lambda j: Pm[names.index("theta_D"), j] + Pm[names.index("s"), j])
         row.update(_mode_row(lam, Pm, em, names, "em"))
@@ -242,7 +247,7 @@ def spectrum_rows(p, gamma: float, mg_form: str | None = None) -> list[dict]:
     lam, Pm = participation_factors(op.jacobian())
     rows = []
     for j in np.argsort(-lam.real):
-        if lam[j].imag < -1e-9:
+        if lam[j].imag < -UPPER_HALF_PLANE:
             continue  # one row per conjugate pair
         row = {"gamma": gamma, "real": float(lam[j].real), "imag": float(lam[j].imag),
                "freq_Hz": float(lam[j].imag / (2.0 * math.pi))}  # fmt: skip

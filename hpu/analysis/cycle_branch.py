@@ -57,12 +57,14 @@ class Continuation:
     gamma_bounds: tuple[float, float]
     amplitude_stop: float
     xtol: float
+    h_transversal: float  # the Hopf points' central-difference steps (config ``analysis.stability.hopf``)
+    h_forms: float
     residual_tol: float  # the refined equilibria of the Hopf search (config ``analysis.stability.residual_tol``)
 
     @classmethod
     def from_config(cls, analysis: dict) -> "Continuation":
-        """The settings from the config's ``analysis`` section (``cycles``, ``stability.hopf.xtol`` and
-        ``stability.residual_tol``)."""
+        """The settings from the config's ``analysis`` section (``cycles``, ``stability.hopf.xtol``,
+        ``stability.hopf.h_transversal``, ``stability.hopf.h_forms`` and ``stability.residual_tol``)."""
         cycles_cfg = analysis["cycles"]
         hs = cycles_cfg["hopf_search"]
         return cls(
@@ -74,13 +76,16 @@ class Continuation:
             gamma_bounds=tuple(float(g) for g in cycles_cfg["gamma_bounds"]),
             amplitude_stop=float(cycles_cfg["amplitude_stop"]),
             xtol=float(analysis["stability"]["hopf"]["xtol"]),
+            h_transversal=float(analysis["stability"]["hopf"]["h_transversal"]),
+            h_forms=float(analysis["stability"]["hopf"]["h_forms"]),
             residual_tol=float(analysis["stability"]["residual_tol"]),
         )
 
     def hopf_points(self, p: Parameters) -> list:
         """The Hopf points of the operating equilibrium on ``hopf_search`` (:func:`hpu.analysis.hopf.find_hopf_points`)."""
         start, stop, num = self.hopf_search
-        return find_hopf_points(p, np.linspace(start, stop, num), xtol=self.xtol, residual_tol=self.residual_tol)
+        return find_hopf_points(p, np.linspace(start, stop, num), xtol=self.xtol, h_transversal=self.h_transversal,
+                                h_forms=self.h_forms, residual_tol=self.residual_tol)  # fmt: skip
 
 
 def branches_from_hopf(

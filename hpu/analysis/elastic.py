@@ -34,6 +34,11 @@ from hpu.model.consistent import variant_config
 from hpu.model.params import Parameters, build_parameters
 from hpu.model.units import water_starting_time
 
+#: a mode is listed when its frequency is above this (the upper half plane, real eigenvalues left out):
+#: far above the round-off of a real eigenvalue's imaginary part and far below any mode of the model, so
+#: not a setting (no result depends on it)
+UPPER_HALF_PLANE_HZ = 1e-9
+
 
 @dataclass(frozen=True)
 class ElasticSettings:
@@ -44,6 +49,7 @@ class ElasticSettings:
     gamma_grids: dict  # variant -> (start, stop, num): the scan that brackets the Hopf points
     xtol: float  # Brent tolerance in gamma
     log_a_xtol: float  # Brent tolerance in ln(a) of the closing wave speed
+    peak_xatol: float  # tolerance in gamma of the bounded search for the peak of the critical real part
     mode_band_Hz: float  # the modes listed: 0 < f <= mode_band_Hz
     omega_grid: tuple[float, float, int]  # rad/s, log-spaced, of the frequency response
     residual_tol: float  # relative residual of the refined equilibria (config ``analysis.stability.residual_tol``)
@@ -57,6 +63,7 @@ class ElasticSettings:
             gamma_grids={k: (float(g["start"]), float(g["stop"]), int(g["num"])) for k, g in section["gamma_grid"].items()},
             xtol=float(section["xtol"]),
             log_a_xtol=float(section["log_a_xtol"]),
+            peak_xatol=float(section["peak_xatol"]),
             mode_band_Hz=float(section["mode_band_Hz"]),
             omega_grid=(float(section["omega_grid"]["start"]), float(section["omega_grid"]["stop"]),
                         int(section["omega_grid"]["num"])),
@@ -77,13 +84,13 @@ def column_indices(p: Parameters) -> np.ndarray:
 # --------------------------------------------------------------------------------------
 # the instability window
 # --------------------------------------------------------------------------------------
-def window(p: Parameters, gammas, xtol: float, residual_tol: float) -> dict:
+def window(p: Parameters, gammas, xtol: float, residual_tol: float, peak_xatol: float) -> dict:
     """The instability window of the operating equilibrium on the scan ``gammas``.
 
     Returns gamma_1, gamma_2 (Brent roots of the critical real part, nan when the point is stable on
     the whole scan), the frequencies there [Hz], the number of intervals, and the peak of the critical
     real part over gamma (``peak_alpha``, ``peak_gamma``, refined by a bounded scalar search around the
-    grid's maximum): the margin by which a window is open (> 0) or closed (< 0).
+    grid's maximum, to ``peak_xatol`` in gamma): the margin by which a window is open (> 0) or closed (< 0).
     """
     g = np.asarray(gammas, dtype=float)
     crit = scan_critical(g, p, residual_tol=residual_tol)
@@ -95,7 +102,7 @@ def window(p: Parameters, gammas, xtol: float, residual_tol: float) -> dict:
     intervals = instability_intervals(g, alpha, root=lambda lo, hi: brentq(alpha_of, lo, hi, xtol=xtol))
     i = int(np.nanargmax(alpha))
     lo, hi = g[max(i - 1, 0)], g[min(i + 1, len(g) - 1)]
-    peak = minimize_scalar(lambda x: -alpha_of(x), bounds=(lo, hi), method="bounded", options={"xatol": 1e-9})
+    peak = minimize_scalar(lambda x: -alpha_of(x), bounds=(lo, hi), method="bounded", options={"xatol": peak_xatol})
     row = {"n_intervals": len(intervals), "peak_alpha": float(-peak.fun), "peak_gamma": float(peak.x)}
     if intervals:
         g1, g2 = intervals[0][0], intervals[-1][1]
@@ -138,7 +145,7 @@ def modes(p: Parameters, gamma: float, band_Hz: float, residual_tol: float) -> l
     for k in np.argsort(ev.imag):
         lam = ev[k]
         f = lam.imag / (2 * np.pi)
-        if not (f > 1e-9 and f <= band_Hz):
+        if not (f > UPPER_HALF_PLANE_HZ and f <= band_Hz):
             continue
         p_col = float(pf[col, k].sum())
         is_crit = bool(lam == crit)
@@ -214,7 +221,7 @@ WINDOW_KEYS = ("gamma_1", "gamma_2", "peak_alpha", "crit_real", "crit_freq_Hz")
 
 
 def _study_row(p: Parameters, s: ElasticSettings, gammas, gamma_ref: float) -> dict:
-    return window(p, gammas, s.xtol, s.residual_tol) | critical_at(p, gamma_ref, s.residual_tol)
+    return window(p, gammas, s.xtol, s.residual_tol, s.peak_xatol) | critical_at(p, gamma_ref, s.residual_tol)
 
 
 def convergence_in_n(p: Parameters, s: ElasticSettings, gammas, gamma_ref: float) -> pd.DataFrame:
@@ -260,7 +267,7 @@ def closing_wave_speed(p: Parameters, s: ElasticSettings, gammas, n: int, factor
     f, pk = np.asarray(factors, dtype=float), np.asarray(peaks, dtype=float)
     for i in range(len(f) - 1):
         if pk[i] * pk[i + 1] < 0:
-            u = brentq(lambda lf: window(elastic(p, n, np.exp(lf)), gammas, s.xtol, s.residual_tol)["peak_alpha"],
+            u = brentq(lambda lf: window(elastic(p, n, np.exp(lf)), gammas, s.xtol, s.residual_tol, s.peak_xatol)["peak_alpha"],
                        np.log(f[i]), np.log(f[i + 1]), xtol=s.log_a_xtol)  # fmt: skip
             return float(p.a * np.exp(u))
     return float("nan")
@@ -286,7 +293,7 @@ def elastic_study(config: dict) -> dict[str, pd.DataFrame]:
         cfg["model"]["reading"]["water_column"] = "rigid"
         p = build_parameters(cfg)
         gammas = np.linspace(*s.gamma_grids[variant])
-        rigid = window(p, gammas, s.xtol, s.residual_tol)
+        rigid = window(p, gammas, s.xtol, s.residual_tol, s.peak_xatol)
         g_ref = 0.5 * (rigid["gamma_1"] + rigid["gamma_2"]) if rigid["n_intervals"] else rigid["peak_gamma"]
         cn = convergence_in_n(p, s, gammas, g_ref)
         ct = convergence_in_T_e(p, s, gammas, g_ref, n_cfg)

@@ -29,11 +29,12 @@ VARIANTS = ("faithful", "consistent")
 
 def gd2_rows(config: dict, gammas, xtol: float) -> list[dict]:
     """The Hopf points of each variant under each option of ``model.reading.J_printed``."""
-    rows, tol = [], config["analysis"]["stability"]["residual_tol"]
+    rows, tol, hs = [], config["analysis"]["stability"]["residual_tol"], config["analysis"]["stability"]["hopf"]
     for variant in VARIANTS:
         for option in reading("J_printed").options:
             p = build_parameters(apply_overrides(config, {"model.variant": variant, "model.reading.J_printed": option}))
-            hps = find_hopf_points(p, gammas, xtol=xtol, mg_form=p.mg_form, residual_tol=tol)
+            hps = find_hopf_points(p, gammas, xtol=xtol, mg_form=p.mg_form, h_transversal=hs["h_transversal"],
+                                   h_forms=hs["h_forms"], residual_tol=tol)  # fmt: skip
             row = {"variant": variant, "J_printed": option, "T_J": p.T_J, "n_hopf": len(hps)}
             for k, h in enumerate(hps[:2], start=1):
                 row |= {
@@ -53,7 +54,11 @@ def antipodal_rows(config: dict, gammas, near: float) -> list[dict]:
         p = build_parameters(apply_overrides(config, {"model.variant": variant}))
         target = p.theta_0 + math.pi
         for g in gammas:
-            eqs = [e for e in find_equilibria(float(g), p) if e.status == "ok"]
+            eqs = [
+                e
+                for e in find_equilibria(float(g), p, tol=config["analysis"]["stability"]["residual_tol"])
+                if e.status == "ok"
+            ]
             row = {
                 "variant": variant,
                 "gamma": float(g),

@@ -17,7 +17,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.hopf import hopf_points
 from hpu.analysis.readings_map import peak_real_part
 from hpu.analysis.sweeps import gamma_grid
 from hpu.config import apply_overrides
@@ -39,7 +39,7 @@ def vanishing_value(p: Parameters, parameter: str, stable: float, unstable: floa
 
 
 def _window(p: Parameters, gammas, xtol: float, residual_tol: float) -> tuple[float, float]:
-    g = sorted(h.gamma for h in find_hopf_points(p, gammas, xtol=xtol, residual_tol=residual_tol))
+    g = sorted(hopf_points(p, gammas, xtol, residual_tol=residual_tol))
     return (g[0], g[-1]) if len(g) >= 2 else (math.nan, math.nan)
 
 

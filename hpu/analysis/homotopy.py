@@ -33,7 +33,7 @@ import pandas as pd
 from hpu.analysis.attribution import case_parameters
 from hpu.analysis.balance import generator_torque_of, solve_balance, turbine_torque_st
 from hpu.analysis.codim2 import Codim2Settings, continue_direction, correct, refine_event, tangent
-from hpu.analysis.hopf import find_hopf_points
+from hpu.analysis.hopf import find_hopf_points, hopf_points
 from hpu.analysis.hopf_system import STENCIL_OFFSETS, STENCIL_WEIGHTS, HopfSystem, N, extended_system
 from hpu.analysis.sweeps import gamma_grid
 from hpu.model.consistent import apply_changes, change, consistent_targets
@@ -152,7 +152,7 @@ class HomotopySystem(HopfSystem):
 def _start(hom: Homotopy, hp, mg_form, s: Codim2Settings) -> tuple[HomotopySystem, np.ndarray]:
     """The extended system at a Hopf point ``hp`` of h = 0, corrected onto the curve with h fixed."""
     sc = np.maximum(np.abs(hp.x0), 1.0)
-    sys = HomotopySystem(hom.base, "h", sc, mg_form, homotopy=hom, residual_tol=s.residual_tol)
+    sys = HomotopySystem(hom.base, "h", sc, mg_form, homotopy=hom, delta=s.delta, residual_tol=s.residual_tol)
     P, U, mu_0 = sys._at(hp.gamma, 0.0)
     Jz = jacobian(hp.x0, U, mu_0, P) * sc[None, :] / sc[:, None]
     lam, V = np.linalg.eig(Jz)
@@ -230,14 +230,12 @@ def homotopy_branches(hom: Homotopy, hps, settings: Codim2Settings, mg_form: str
 def grid_windows(
     hom: Homotopy, h_grid, gamma_grid, xtol: float, mg_form: str | None, residual_tol: float
 ) -> list[dict]:
-    """The Hopf points of :func:`hpu.analysis.hopf.find_hopf_points` at each h of ``h_grid``
+    """The Hopf gammas of :func:`hpu.analysis.hopf.hopf_points` at each h of ``h_grid``
     (rows h, n_hopf, gamma_1, gamma_2): an independent check of the curves, and the figure's markers."""
     rows = []
     for h in h_grid:
         q = hom.at(float(h))
-        g = sorted(
-            x.gamma for x in find_hopf_points(q, gamma_grid, xtol=xtol, mg_form=mg_form, residual_tol=residual_tol)
-        )
+        g = sorted(hopf_points(q, gamma_grid, xtol, mg_form, residual_tol=residual_tol))
         rows.append({"h": float(h), "n_hopf": len(g), "gamma_1": g[0] if g else math.nan,
                      "gamma_2": g[-1] if g else math.nan})  # fmt: skip
     return rows
@@ -270,15 +268,18 @@ def vanishing_row(hom: Homotopy, branches: list, n_hopf_h0: int) -> dict:
 
 def homotopy_settings(config: dict) -> Codim2Settings:
     """The continuation settings of config ``analysis.homotopy`` (h bounded to [0, 1]), with the starting
-    Hopf points' equilibria refined to ``analysis.stability.residual_tol``. ``h_forms`` and ``same_event``
-    are codim2's (``analysis.stability.hopf.h_forms``, ``analysis.codim2.same_event``): the homotopy's
-    branches compute neither l1 nor de-duplicated events, the fields complete the shared settings."""
+    Hopf points' equilibria refined to ``analysis.stability.residual_tol`` and completed with the steps
+    ``analysis.stability.hopf.h_transversal`` and ``h_forms``. ``delta`` and ``same_event`` are codim2's
+    (``analysis.codim2.delta``, ``analysis.codim2.same_event``): the homotopy's branches compute neither l1 nor de-duplicated events,
+    the field completes the shared settings."""
     ana, st = config["analysis"]["homotopy"], config["analysis"]["stability"]
     return Codim2Settings(ds=ana["ds"], ds_min=ana["ds_min"], ds_max=ana["ds_max"], max_points=ana["max_points"],
                           gamma_bounds=tuple(ana["gamma_bounds"]), a_bounds=(0.0, 1.0), xtol=ana["xtol"],
                           newton_tol=ana["newton_tol"], newton_max_iter=ana["newton_max_iter"],
+                          delta=config["analysis"]["codim2"]["delta"],
                           event_tol=ana["event_tol"], event_max_iter=ana["event_max_iter"],
-                          residual_tol=st["residual_tol"], h_forms=st["hopf"]["h_forms"],
+                          residual_tol=st["residual_tol"], h_transversal=st["hopf"]["h_transversal"],
+                          h_forms=st["hopf"]["h_forms"],
                           same_event=config["analysis"]["codim2"]["same_event"])  # fmt: skip
 
 
@@ -292,7 +293,8 @@ def homotopy_tables(config: dict, names: list[str]) -> dict[str, pd.DataFrame]:
     targets = consistent_targets(config)
     settings = homotopy_settings(config)
     gammas = gamma_grid(ana["start_grid"])
-    hps = find_hopf_points(base, gammas, xtol=ana["xtol"], mg_form=base.mg_form, residual_tol=settings.residual_tol)
+    hps = find_hopf_points(base, gammas, xtol=ana["xtol"], mg_form=base.mg_form, h_transversal=settings.h_transversal,
+                           h_forms=settings.h_forms, residual_tol=settings.residual_tol)  # fmt: skip
     summary, curves, grid = [], [], []
     for name in names:
         c = change(name)

@@ -138,9 +138,9 @@ def find_hopf_points(
     gamma_grid,
     xtol: float,
     mg_form: str | None = None,
-    h_transversal: float = 1e-5,
-    h_forms: float = 1e-4,
     *,
+    h_transversal: float,
+    h_forms: float,
     residual_tol: float,
 ) -> list[HopfPoint]:
     """All Hopf points of the operating equilibrium on ``gamma_grid``, with their l1.
@@ -151,12 +151,13 @@ def find_hopf_points(
     Parameters
     ----------
     h_transversal, h_forms : float
-        Steps of the central differences for d alpha / d gamma and for B, C.
+        Steps of the central differences for d alpha / d gamma and for B, C (config
+        ``analysis.stability.hopf.h_transversal`` and ``h_forms``).
     residual_tol : float
         Relative residual of the refined equilibria (config ``analysis.stability.residual_tol``).
     """
     return [
-        hopf_point_at(gc, p, mg_form, h_transversal, h_forms, residual_tol=residual_tol)
+        hopf_point_at(gc, p, mg_form, h_transversal=h_transversal, h_forms=h_forms, residual_tol=residual_tol)
         for gc in hopf_points(p, gamma_grid, xtol, mg_form, residual_tol=residual_tol)
     ]
 
@@ -165,13 +166,15 @@ def hopf_point_at(
     gamma: float,
     p: Parameters,
     mg_form: str | None = None,
-    h_transversal: float = 1e-5,
-    h_forms: float = 1e-4,
     *,
+    h_transversal: float,
+    h_forms: float,
     residual_tol: float,
 ) -> HopfPoint:
     """Frequency, transversality and l1 at a crossing gamma (see the module docstring), at the operating
-    equilibrium refined to ``residual_tol`` (config ``analysis.stability.residual_tol``)."""
+    equilibrium refined to ``residual_tol`` (config ``analysis.stability.residual_tol``); the central
+    differences of steps ``h_transversal`` in gamma and ``h_forms`` in scaled coordinates (config
+    ``analysis.stability.hopf.h_transversal`` and ``h_forms``)."""
     eq = operating_point(gamma, p, mg_form, residual_tol=residual_tol)
     _, omega = critical_real_part(gamma, p, mg_form, residual_tol=residual_tol)
     ap = critical_real_part(gamma + h_transversal, p, mg_form, residual_tol=residual_tol)[0]
@@ -258,8 +261,9 @@ def lyapunov_coefficient(A: np.ndarray, B, C) -> tuple[float, np.ndarray, float]
     return float(val.real / (2 * omega)), q, omega
 
 
-def first_lyapunov(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, h: float = 1e-4) -> tuple[float, np.ndarray]:
-    """l1 of system (model) at an equilibrium ``x0`` in scaled coordinates z = x / max(|x0|, 1).
+def first_lyapunov(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, *, h: float) -> tuple[float, np.ndarray]:
+    """l1 of system (model) at an equilibrium ``x0`` in scaled coordinates z = x / max(|x0|, 1), the forms B, C
+    by central differences of step ``h`` (config ``analysis.stability.hopf.h_forms``).
 
     Returns (l1, q_x) with q_x the critical eigenvector mapped to physical coordinates,
     so that x ~ x0 + 2 Re(w q_x) with |w|^2 = -alpha / (omega l1) (the product

@@ -143,7 +143,8 @@ class HopfSystem:
     parameter: str
     sc: np.ndarray
     mg_form: str | None = None
-    delta: float = 1e-4  # the step of the second derivatives' five-point differences (extended_system)
+    # the step of the second derivatives' five-point differences (extended_system; config ``analysis.codim2.delta``)
+    delta: float = field(kw_only=True)
     # the refined operating equilibrium at a stroke limit (config ``analysis.stability.residual_tol``)
     residual_tol: float = field(kw_only=True)
     P: np.ndarray = field(init=False)

@@ -116,8 +116,9 @@ def state_scale(x_eq: np.ndarray, floor: float = 1.0) -> np.ndarray:
     return np.maximum(np.abs(x_eq), floor)
 
 
-def linearize_control(p: Parameters, x_eq, U: float, mu_0: float, eps: float = 1e-6, scaled: bool = False):
-    """A and B matrices from ``control.linearize`` (forward differences, absolute step ``eps``).
+def linearize_control(p: Parameters, x_eq, U: float, mu_0: float, *, eps: float, scaled: bool = False):
+    """A and B matrices from ``control.linearize`` (forward differences, absolute step ``eps``: config
+    ``analysis.stability.linearization.control_eps``).
 
     With ``scaled=True`` the system is linearized in z = x / :func:`state_scale` (x_eq) and
     the result is transformed back, A = S A_z S^-1, B = S B_z.
@@ -416,8 +417,9 @@ def printed_jacobian(x_eq: np.ndarray, U: float, mu_0: float, p: Parameters) -> 
 SIGN_CONVENTION_ENTRIES = {(2, 9), (3, 9), (9, 2)}
 
 
-def compare_printed_jacobian(A: np.ndarray, J_printed: np.ndarray, p: Parameters, rtol: float = 1e-9) -> list[dict]:
-    """Entry-by-entry comparison of our A-matrix with the printed Jacobian.
+def compare_printed_jacobian(A: np.ndarray, J_printed: np.ndarray, p: Parameters, *, rtol: float) -> list[dict]:
+    """Entry-by-entry comparison of our A-matrix with the printed Jacobian, equal within the relative
+    difference ``rtol`` (config ``analysis.stability.linearization.jacobian_rtol``).
 
     Every entry nonzero in either matrix is a row: i, k, ours, printed, rel_diff,
     status (``equal``, ``sign``, ``differs``, ``missing_in_paper``, ``extra_in_paper``)

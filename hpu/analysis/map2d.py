@@ -71,7 +71,12 @@ def map_row(
             rows.append(_point_row(T_c, g, eq.max_real, eq.stable, "ok", ""))
     try:
         hopf = find_hopf_points(
-            q, np.linspace(gammas[0], gammas[-1], len(gammas)), xtol=cont.xtol, residual_tol=cont.residual_tol
+            q,
+            np.linspace(gammas[0], gammas[-1], len(gammas)),
+            xtol=cont.xtol,
+            h_transversal=cont.h_transversal,
+            h_forms=cont.h_forms,
+            residual_tol=cont.residual_tol,
         )
     except Exception as exc:  # a failed row is recorded, not fatal to the sweep
         return [r | {"status": "failed", "reason": f"Hopf search: {type(exc).__name__}: {exc}"} for r in rows]

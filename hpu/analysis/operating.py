@@ -202,11 +202,18 @@ class CriticalMode:
     left: np.ndarray | None = field(default=None, repr=False)  # w^H J = lambda w^H (scipy's convention)
 
 
-def critical_mode(J: np.ndarray, vectors: str = "none", imag_tol: float = 1e-8) -> CriticalMode:
+#: an eigenvalue counts as oscillatory when Im lambda > OSCILLATORY_IMAG_FRACTION max(1, max |lambda|): a guard
+#: against round-off, not a setting (LAPACK gives the real eigenvalues of a real matrix an imaginary part of exactly
+#: 0, and the model's slowest oscillation is many orders above this fraction of its fastest eigenvalue)
+OSCILLATORY_IMAG_FRACTION = 1e-8
+
+
+def critical_mode(J: np.ndarray, vectors: str = "none") -> CriticalMode:
     """The critical mode of a Jacobian: its rightmost eigenvalue with Im lambda > 0.
 
     At a Hopf point (Sec. "Local analysis") this pair crosses the imaginary axis; its real
-    part is the alpha(gamma) whose sign changes bracket the Hopf points.
+    part is the alpha(gamma) whose sign changes bracket the Hopf points. An eigenvalue counts as
+    oscillatory when Im lambda > :data:`OSCILLATORY_IMAG_FRACTION` max(1, max |lambda|).
 
     Parameters
     ----------
@@ -216,8 +223,6 @@ def critical_mode(J: np.ndarray, vectors: str = "none", imag_tol: float = 1e-8) 
         Also return the right eigenvector (``numpy.linalg.eig``), or the left and right ones
         (``scipy.linalg.eig(left=True, right=True)``); "none" uses ``numpy.linalg.eigvals``.
         Needs the matrix.
-    imag_tol : float
-        An eigenvalue counts as oscillatory when Im lambda > imag_tol max(1, max |lambda|).
 
     Returns
     -------
@@ -238,7 +243,7 @@ def critical_mode(J: np.ndarray, vectors: str = "none", imag_tol: float = 1e-8) 
         ev, left, right = scipy.linalg.eig(J, left=True, right=True)
     else:
         raise ValueError(f"critical_mode: vectors {vectors!r} is not one of 'none', 'right', 'both'")
-    osc = np.flatnonzero(ev.imag > imag_tol * max(1.0, np.abs(ev).max()))
+    osc = np.flatnonzero(ev.imag > OSCILLATORY_IMAG_FRACTION * max(1.0, np.abs(ev).max()))
     if osc.size == 0:
         return CriticalMode(complex(np.nan, np.nan), -1, ev)
     i = int(osc[np.argmax(ev.real[osc])])

@@ -34,7 +34,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from hpu.analysis.equilibria import putative_state
-from hpu.analysis.hopf import find_hopf_points, scan_critical
+from hpu.analysis.hopf import hopf_points, scan_critical
 from hpu.analysis.linear import (
     PRINTED_ENTRIES,
     charpoly_from_eigenvalues,
@@ -283,11 +283,11 @@ def interval_error(g1: float, g2: float, target: tuple[float, float]) -> float:
 def hopf_window(p: Parameters, gammas, xtol: float, residual_tol: float) -> tuple[float, float, int]:
     """(gamma_1, gamma_2, n): the first and last Newton-refined Hopf points of ``p`` on ``gammas``.
 
-    The Hopf points are those of :func:`hpu.analysis.hopf.find_hopf_points` (the grid brackets the
+    The Hopf points are those of :func:`hpu.analysis.hopf.hopf_points` (the grid brackets the
     sign changes of the critical real part, Brent's method refines them to ``xtol`` in gamma), so
     the ends do not carry the grid's interpolation error; (nan, nan, 0) without a Hopf point.
     """
-    g = sorted(h.gamma for h in find_hopf_points(p, gammas, xtol=xtol, residual_tol=residual_tol))
+    g = sorted(hopf_points(p, gammas, xtol, residual_tol=residual_tol))
     return (g[0], g[-1], len(g)) if g else (float("nan"), float("nan"), 0)
 
 

@@ -31,6 +31,9 @@ from hpu.model.states import STATE_NAMES
 
 #: weight of the eigenvalue distance (relative to the scale of the spectrum) in the assignment cost
 TIE_WEIGHT = 1e-3
+#: a track is oscillatory when the median of its Im lambda over gamma exceeds this (1/s): a guard against
+#: round-off, not a setting (real eigenvalues have Im exactly 0, the model's slowest pair is far above 1e-6 rad/s)
+OSCILLATORY_TRACK_IMAG = 1e-6
 
 
 def _modes(J: np.ndarray):
@@ -114,7 +117,7 @@ def locus_events(variant: str, locus: dict) -> list[dict]:
                            "track_a": int(crit[k - 1]), "track_b": int(crit[k]),
                            "freq_a_Hz": abs(lam[k, crit[k - 1]].imag) / (2 * np.pi),
                            "freq_b_Hz": abs(lam[k, crit[k]].imag) / (2 * np.pi)})  # fmt: skip
-    osc = [j for j in range(lam.shape[1]) if np.nanmedian(lam[:, j].imag) > 1e-6]
+    osc = [j for j in range(lam.shape[1]) if np.nanmedian(lam[:, j].imag) > OSCILLATORY_TRACK_IMAG]
     for j in osc:
         dom = np.argmax(np.nan_to_num(part[:, :, j], nan=-1.0), axis=1)
         for k in range(1, len(g)):

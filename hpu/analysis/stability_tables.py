@@ -27,6 +27,7 @@ from hpu.analysis.equilibria import (
 from hpu.analysis.hopf import (
     boundary_by_bisection,
     find_hopf_points,
+    hopf_points,
     predicted_amplitude,
     scan_critical,
     unstable_verdicts,
@@ -114,7 +115,9 @@ def linearization_tables(p: Parameters, lin: dict, residual_tol: float) -> dict[
             rows.append({"gamma": g, "method": name, **eigenvalue_error_at(At, A), "status": "ok"})
 
     eq = operating_point(float(lin["jacobian_gamma"]), p, residual_tol=residual_tol)
-    cmp_rows = compare_printed_jacobian(eq.jacobian(), printed_jacobian(eq.x, eq.U, eq.mu_0, p), p)
+    cmp_rows = compare_printed_jacobian(
+        eq.jacobian(), printed_jacobian(eq.x, eq.U, eq.mu_0, p), p, rtol=lin["jacobian_rtol"]
+    )
 
     rh_rows = []
     for g in grid(lin["routh_grid"]):
@@ -147,13 +150,15 @@ def linearization_tables(p: Parameters, lin: dict, residual_tol: float) -> dict[
     # where each test puts the stability boundary near each Hopf point (bisection to boundary_xtol in gamma)
     verdicts = unstable_verdicts(p, residual_tol=residual_tol)
     b_rows = []
-    for hp in find_hopf_points(p, grid(lin["routh_grid"]), xtol=lin["hopf_xtol"], residual_tol=residual_tol):
-        row = {"gamma_hopf_brent": hp.gamma}
+    for gamma_hopf in hopf_points(p, grid(lin["routh_grid"]), lin["hopf_xtol"], residual_tol=residual_tol):
+        row = {"gamma_hopf_brent": gamma_hopf}
         for name, f in verdicts.items():
-            row[f"gamma_{name}"] = boundary_by_bisection(f, hp.gamma - 1e-3, hp.gamma + 1e-3, xtol=lin["boundary_xtol"])
+            row[f"gamma_{name}"] = boundary_by_bisection(
+                f, gamma_hopf - 1e-3, gamma_hopf + 1e-3, xtol=lin["boundary_xtol"]
+            )
         for name in ("rh_float", "rh_exact"):
             row[f"diff_{name}_vs_eig"] = abs(row[f"gamma_{name}"] - row["gamma_eig"])
-        row["diff_eig_vs_brent"] = abs(row["gamma_eig"] - hp.gamma)
+        row["diff_eig_vs_brent"] = abs(row["gamma_eig"] - gamma_hopf)
         b_rows.append(row)
 
     return {

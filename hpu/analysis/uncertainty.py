@@ -24,11 +24,10 @@ from hpu.model.params import build_parameters
 
 def hopf_interval(config: dict, overrides: dict, grid, xtol: float) -> tuple[float, float, int]:
     """(gamma_1, gamma_2, number of Hopf points) of the config with ``overrides`` (NaN without two points)."""
-    from hpu.analysis.hopf import find_hopf_points  # here: the workflow reads end_cases at every invocation
+    from hpu.analysis.hopf import hopf_points  # here: the workflow reads end_cases at every invocation
 
     tol = config["analysis"]["stability"]["residual_tol"]
-    pts = find_hopf_points(build_parameters(apply_overrides(config, overrides)), grid, xtol=xtol, residual_tol=tol)
-    g = sorted(h.gamma for h in pts)
+    g = sorted(hopf_points(build_parameters(apply_overrides(config, overrides)), grid, xtol, residual_tol=tol))
     if len(g) < 2:
         return float("nan"), float("nan"), len(g)
     return float(g[0]), float(g[-1]), len(g)

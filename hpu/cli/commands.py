@@ -179,7 +179,12 @@ def cmd_hopf(args):
     pts = []
     for k in _progress(range(0, args.num - 1, step), "hopf", "grid block", args):
         pts += find_hopf_points(
-            p, grid[k : k + step + 1], xtol=hs["xtol"], residual_tol=args.cfg["analysis"]["stability"]["residual_tol"]
+            p,
+            grid[k : k + step + 1],
+            xtol=hs["xtol"],
+            h_transversal=hs["h_transversal"],
+            h_forms=hs["h_forms"],
+            residual_tol=args.cfg["analysis"]["stability"]["residual_tol"],
         )
     rows = [
         {"gamma": h.gamma, "omega": h.omega, "period": h.period, "dRe_dgamma": h.dRe_dgamma, "l1": h.l1,

@@ -293,11 +293,13 @@ properties:
           linearization:
             type: object
             additionalProperties: false
-            required: [gammas, control_eps, jacobian_gamma, routh_grid, candidates_grid, hopf_xtol, boundary_xtol]
+            required: [gammas, control_eps, jacobian_gamma, jacobian_rtol, routh_grid, candidates_grid, hopf_xtol,
+                       boundary_xtol]
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
               control_eps: {$ref: '#/$defs/tolerance'}
               jacobian_gamma: {$ref: '#/$defs/gamma'}
+              jacobian_rtol: {$ref: '#/$defs/tolerance'}
               routh_grid: {$ref: '#/$defs/gamma_grid'}
               candidates_grid: {$ref: '#/$defs/gamma_grid'}
               hopf_xtol: {$ref: '#/$defs/tolerance'}
@@ -474,7 +476,8 @@ properties:
         description: "the elastic water column against the rigid one (hpu.analysis.elastic)"
         type: object
         additionalProperties: false
-        required: [sections, wave_speed_factors, gamma_grid, xtol, log_a_xtol, mode_band_Hz, omega_grid, auto07p]
+        required: [sections, wave_speed_factors, gamma_grid, xtol, log_a_xtol, peak_xatol, mode_band_Hz, omega_grid,
+                   auto07p]
         properties:
           sections: {type: array, minItems: 3, maxItems: 12, items: {type: integer, minimum: 1, maximum: 200}}
           wave_speed_factors: {type: array, minItems: 3, maxItems: 20, items: {type: number, minimum: 1.0e-2, maximum: 1.0e+4}}
@@ -487,6 +490,7 @@ properties:
               consistent: {$ref: '#/$defs/gamma_grid'}
           xtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
           log_a_xtol: {$ref: '#/$defs/tolerance'}
+          peak_xatol: {$ref: '#/$defs/tolerance'}
           mode_band_Hz: {$ref: '#/$defs/positive_number'}
           omega_grid:
             type: object
@@ -507,7 +511,7 @@ properties:
         additionalProperties: false
         required: [readings, gamma_min, gamma_max, n_gammas, n_shooting, ntst, ncol, eps, epss,
                    ds_equilibria, ds_cycles, dsmax_cycles, nmx_cycles, ds_min, nmx_equilibria, stop_margin,
-                   start_margin, agreement,
+                   start_margin, match_gamma, agreement,
                    hopf_curve, shooting]
         properties:
           readings:
@@ -534,6 +538,7 @@ properties:
           nmx_equilibria: {type: integer, minimum: 1, maximum: 100000}
           stop_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           start_margin: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          match_gamma: {$ref: '#/$defs/tolerance'}
           agreement:
             type: object
             additionalProperties: false
@@ -840,7 +845,7 @@ properties:
         type: object
         additionalProperties: false
         required: [readings, parameters, gamma_grid, ds, ds_min, ds_max, max_points, gamma_bounds, bounds,
-                   newton_tol, newton_max_iter, event_tol, event_max_iter, same_event, same_hopf]
+                   newton_tol, newton_max_iter, delta, event_tol, event_max_iter, same_event, same_hopf]
         properties:
           uncertainty:
             type: object
@@ -858,6 +863,7 @@ properties:
           gamma_bounds: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
           newton_tol: {$ref: '#/$defs/tolerance'}
           newton_max_iter: {type: integer, minimum: 1, maximum: 100}
+          delta: {$ref: '#/$defs/tolerance'}
           event_tol: {$ref: '#/$defs/tolerance'}
           event_max_iter: {type: integer, minimum: 1, maximum: 200}
           same_event: {$ref: '#/$defs/tolerance'}

@@ -120,6 +120,14 @@ class RatedPoint:
     M_G: float  # electrical torque = turbine torque at the rated point
 
 
+#: fsolve's relative step tolerance for the rated point: the solution to round-off (two unknowns of order one),
+#: a method constant, not a setting (MINPACK stops at the last representable improvement on every machine)
+RATED_POINT_XTOL = 1e-14
+#: the largest residual (p.u. of power) a solved rated point may keep: a check that fsolve found the root,
+#: four orders above its round-off, not a setting (it changes no number, only whether one is refused)
+RATED_POINT_RESIDUAL_CHECK = 1e-10
+
+
 def rated_operating_point(r: float, x_d: float, x_q: float, P: float, cos_phi: float, U: float = 1.0) -> RatedPoint:
     """E_r and the load angle theta_0 giving P at voltage U with power factor cos_phi (overexcited).
 
@@ -140,13 +148,26 @@ def rated_operating_point(r: float, x_d: float, x_q: float, P: float, cos_phi: f
 
     from scipy.optimize import fsolve  # here: every job builds parameters, few need the rated point (0.4 s)
 
-    sol, info, ier, msg = fsolve(residual, [theta_guess, E_guess], xtol=1e-14, full_output=True)
+    sol, info, ier, msg = fsolve(residual, [theta_guess, E_guess], xtol=RATED_POINT_XTOL, full_output=True)
     theta_0, E_r = float(sol[0]), float(sol[1])
-    if ier != 1 or max(abs(v) for v in residual(sol)) > 1e-10:
+    if ier != 1 or max(abs(v) for v in residual(sol)) > RATED_POINT_RESIDUAL_CHECK:
         raise RuntimeError(f"rated_operating_point: no solution for P = {P}, cos_phi = {cos_phi}: {msg}")
     i_d, i_q = _currents(U, theta_0, E_r, r, x_d, x_q)
     M_G = (x_d - x_q) * i_d * i_q + E_r * i_q  # = hpu.analysis.balance.generator_torque_st
     return RatedPoint(U, P, Q, E_r, theta_0, float(i_d), float(i_q), float(M_G))
+
+
+def consistent_inputs(config: dict) -> dict:
+    """Everything of ``config`` that :func:`consistent_targets` reads: the readings and the values of the
+    generator, turbine, base and consistent groups (what a rule's parameter digest covers, without
+    solving for the rated point: the workflow computes digests at every invocation, SciPy unimported)."""
+    return {
+        "reading": dict(config["model"]["reading"]),
+        "generator": parameter_values(config, "generator"),
+        "turbine": parameter_values(config, "turbine"),
+        "base": parameter_values(config, "base"),
+        "consistent": consistent_values(config),
+    }
 
 
 def consistent_targets(config: dict) -> dict[str, float]:
@@ -155,13 +176,11 @@ def consistent_targets(config: dict) -> dict[str, float]:
     Bases, the rated point (E_r, theta_0), T_J = 2H, the turbine coefficient k, the
     water-starting time, the governor (sigma = 1/R_p, T_c = T_g, rate limits, stroke, z).
     The single place where these numbers are computed; :data:`CHANGES` reads them and
-    :func:`hpu.analysis.consistent.consistent_summary` adds the derived reactances.
+    :func:`hpu.analysis.consistent.consistent_summary` adds the derived reactances. They are
+    a function of :func:`consistent_inputs` alone.
     """
-    reading = config["model"]["reading"]
-    gen = parameter_values(config, "generator")
-    tur = parameter_values(config, "turbine")
-    base = parameter_values(config, "base")
-    con = consistent_values(config)
+    inputs = consistent_inputs(config)
+    reading, gen, tur, base, con = (inputs[k] for k in ("reading", "generator", "turbine", "base", "consistent"))
     B = bases(base["P_rated"], con["cos_phi_rated"], gen["U_nom"], gen["f"], int(gen["p"]))
     length = {"list": tur["l_list"], "table": tur["l_table"]}.get(reading["penstock_length"])
     if length is None:

@@ -58,6 +58,10 @@ CHECK_NAMES: dict[str, str] = {
     "not_checkable": "checks_results:check_not_checkable",
 }
 
+#: yaml.safe_load's loader, in C where PyYAML has libyaml (the same YAML 1.1 reading, ten times faster:
+#: the audit's rule file reads the manifest at every `snakemake -n`)
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 REQUIRED_KEYS = ("id", "claim", "location", "value", "unit", "tolerance", "claim_kind", "check")
 
 
@@ -69,7 +73,7 @@ def load_manifest(path: str | Path) -> dict:
     """Read and check the manifest at ``path``: every claim has the keys of :data:`REQUIRED_KEYS`,
     a unique id, a claim kind of :data:`CLAIM_KINDS` and a check of :data:`CHECK_NAMES`."""
     with open(path) as fh:
-        manifest = yaml.safe_load(fh)
+        manifest = yaml.load(fh, Loader=SAFE_LOADER)  # noqa: S506 (a SafeLoader)
     if not isinstance(manifest, dict) or "claims" not in manifest:
         raise ManifestError(f"manifest {str(path)!r}: top level must be a mapping with a 'claims' list")
     seen = set()

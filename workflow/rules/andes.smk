@@ -39,7 +39,7 @@ rule andes_crosscheck:
         f"{RESULTS}/benchmarks/andes_crosscheck.tsv"
     params:
         config=ANDES_VIEW,
-        parameters=lazy(comparison_digest, config),  # the faithful and the consistent Parameters
+        parameters=VARIANT_DIGESTS,  # the faithful and the consistent Parameters
         tool=ANDES_TOOL,
     script:
         "../scripts/andes_crosscheck.py"
@@ -65,7 +65,7 @@ rule andes_report:
         f"{RESULTS}/logs/andes_report.log",
     params:
         config=ANDES_VIEW,
-        parameters=lazy(comparison_digest, config),  # the faithful and the consistent Parameters
+        parameters=VARIANT_DIGESTS,  # the faithful and the consistent Parameters
         tool=ANDES_TOOL,
     script:
         "../scripts/andes_report.py"

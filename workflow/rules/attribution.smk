@@ -28,7 +28,7 @@ rule attribution:  # every case, and the section's macros, table and figure
             "analysis.stability.residual_tol",
             "model",
         ),
-        parameters=lazy(attribution_digest, config),  # what the Parameters of every case are built from
+        parameters=ATTRIBUTION_DIGESTS,  # what the Parameters of every case are built from
     script:
         "../scripts/attribution.py"
 

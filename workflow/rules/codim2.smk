@@ -24,6 +24,7 @@ rule codim2:  # the continued Hopf curves, and the section's macros, figure and 
         config=view(
             "analysis.codim2",
             "analysis.stability.hopf.xtol",
+            "analysis.stability.hopf.h_transversal",
             "analysis.stability.hopf.h_forms",
             "analysis.stability.residual_tol",
             "analysis.uncertainty",
@@ -68,6 +69,7 @@ rule codim2_auto07p:
         config=view(
             "analysis.codim2",
             "analysis.stability.hopf.xtol",
+            "analysis.stability.hopf.h_transversal",
             "analysis.stability.hopf.h_forms",
             "analysis.stability.residual_tol",
             "model",

@@ -4,9 +4,7 @@ import os
 import sys
 from pathlib import Path
 
-from snakemake.utils import validate
-
-from hpu.config import ConfigError, layered_config, schema_path
+from hpu.config import ConfigError, layered_config
 
 
 def _strict_config():
@@ -29,8 +27,8 @@ except ConfigError as err:  # one line on stderr, exit status 2 (as the hpu comm
     print(f"hpu: invalid configuration: {err}", file=sys.stderr)
     sys.exit(2)
 config.clear()
-config.update(_checked)
-validate(config, schema=str(schema_path()))
+config.update(_checked)  # validated against hpu/data/config.schema.yaml by layered_config (not again by Snakemake's
+# validate, whose pure-Python YAML read of the schema cost half a second of every `snakemake -n`)
 
 RESULTS = "results"
 TEX = f"{RESULTS}/tex"
@@ -72,6 +70,10 @@ def lazy(compute, *args, **kwargs):
 
 
 PARAMETERS = lazy(parameters_digest, config)  # the active readings
+# the digests of the attribution's cases and of both variants, computed once for all the rules that share them
+# (a consistent Parameters solves for its targets: once per `snakemake -n`, not once per rule)
+ATTRIBUTION_DIGESTS = lazy(attribution_digest, config)
+VARIANT_DIGESTS = lazy(comparison_digest, config)
 # hpu's sources and import graph, read once per invocation; the imports of each module are kept by its
 # source hash in the user's cache (shared by checkouts, never written into one)
 CODE = CodeIndex(imports_cache=user_cache_dir() / "imports.json")

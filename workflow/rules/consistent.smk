@@ -34,7 +34,7 @@ rule consistent_comparison:  # both variants compared, and the section's macros,
             "analysis.stability.residual_tol",
             "model",
         ),
-        parameters=lazy(comparison_digest, config),  # both variants' Parameters and the consistent summary
+        parameters=VARIANT_DIGESTS,  # both variants' Parameters and the consistent summary
     script:
         "../scripts/consistent_comparison.py"
 

@@ -29,7 +29,7 @@ rule convergence:
             "analysis.deadband",
             "model",
         ),
-        parameters=lazy(attribution_digest, config),  # the faithful and consistent base cases
+        parameters=ATTRIBUTION_DIGESTS,  # the faithful and consistent base cases
         default=PARAMETERS,  # the Hopf points, the cycle and the hidden task (the active readings)
         # point B of the paper's scenario (the published gamma of the cycle claim)
         gamma=lambda wc: next(c for c in _MANIFEST["claims"] if c["id"] == "cycle_B_stable")["check"]["args"]["gamma"],

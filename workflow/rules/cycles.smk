@@ -21,6 +21,8 @@ rule cycle_branch:
             "analysis.solver",
             "analysis.cycles",
             "analysis.stability.hopf.xtol",
+            "analysis.stability.hopf.h_transversal",
+            "analysis.stability.hopf.h_forms",
             "analysis.stability.residual_tol",
             "model",
         ),

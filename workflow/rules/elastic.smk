@@ -22,7 +22,7 @@ rule elastic:  # the study's tables, then its figures, table and macros from tho
         f"{RESULTS}/benchmarks/elastic.tsv"
     params:
         config=view("analysis.elastic", "analysis.stability.residual_tol", "model"),
-        parameters=lazy(comparison_digest, config),  # both variants' Parameters (the wave speed among them)
+        parameters=VARIANT_DIGESTS,  # both variants' Parameters (the wave speed among them)
     script:
         "../scripts/elastic.py"
 
@@ -39,7 +39,7 @@ rule elastic_auto07p:  # AUTO-07p's Hopf points of the elastic model, both varia
         f"{RESULTS}/logs/elastic_auto07p.log",
     params:
         config=view("analysis.elastic.auto07p", "analysis.auto07p", "model"),
-        parameters=lazy(comparison_digest, config),
+        parameters=VARIANT_DIGESTS,
         tool=tool_status("auto07p"),  # "available", or what is missing: installing it re-runs the rule
     script:
         "../scripts/elastic_auto07p.py"

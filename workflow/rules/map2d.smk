@@ -19,6 +19,8 @@ rule map2d_chunk:
             "analysis.map2d",
             "analysis.cycles",
             "analysis.stability.hopf.xtol",
+            "analysis.stability.hopf.h_transversal",
+            "analysis.stability.hopf.h_forms",
             "analysis.stability.residual_tol",
             "analysis.solver",
             "model",

@@ -22,11 +22,13 @@ rule homotopy:
         config=view(
             "analysis.homotopy",
             "analysis.stability.residual_tol",
+            "analysis.stability.hopf.h_transversal",
             "analysis.stability.hopf.h_forms",
+            "analysis.codim2.delta",
             "analysis.codim2.same_event",
             "model",
         ),
-        parameters=lazy(attribution_digest, config),  # the faithful case and each change applied alone
+        parameters=ATTRIBUTION_DIGESTS,  # the faithful case and each change applied alone
     script:
         "../scripts/homotopy.py"
 
@@ -57,7 +59,14 @@ rule mechanism:  # the model-only studies: GD^2 reading, theta_0 + pi, T_c/sigma
     benchmark:
         f"{RESULTS}/benchmarks/mechanism.tsv"
     params:
-        config=view("analysis.extra_readings", "analysis.root_locus", "analysis.stability.residual_tol", "model"),
+        config=view(
+            "analysis.extra_readings",
+            "analysis.root_locus",
+            "analysis.stability.residual_tol",
+            "analysis.stability.hopf.h_transversal",
+            "analysis.stability.hopf.h_forms",
+            "model",
+        ),
         parameters=built_cases(
             {
                 f"{v} {o}": {"model.variant": v, "model.reading.J_printed": o}

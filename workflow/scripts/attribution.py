@@ -9,7 +9,7 @@ from hpu.report.sections.attribution import write_section
 from hpu.workflow import script_config
 
 config, out = script_config(snakemake), snakemake.output  # (injected by Snakemake)
-s = att.Attribution.from_config(config["analysis"]["attribution"])
+s = att.Attribution.from_config(config["analysis"]["attribution"], config["analysis"]["stability"]["hopf"])
 case_params = [(c, att.case_parameters(config, c["changes"], c["reading"])) for c in att.cases(s)]
 xtol, tol = config["analysis"]["stability"]["hopf"]["xtol"], config["analysis"]["stability"]["residual_tol"]
 df = pd.DataFrame(att.attribution_table(case_params, s, xtol, tol))

@@ -180,7 +180,7 @@ def continue_cycles(
                                           "mu_minus_mu_min", "mu_max_minus_mu", "status"])  # fmt: skip
 
 
-def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_tol: float = 1e-9) -> pd.DataFrame:
+def compare_amplitude(hpu_table: pd.DataFrame, auto_table: pd.DataFrame, gamma_tol: float) -> pd.DataFrame:
     """Differences between hpu's amplitude table and AUTO-07p's at the same gammas.
 
     Both tables have the columns :data:`AMPLITUDE_COLUMNS` (``results/cycles/amplitude.csv``

@@ -164,6 +164,9 @@ class CrossCheckSettings:
     residual_tol: float  # the refined equilibria of hpu's Hopf search (config ``analysis.stability.residual_tol``)
     agreement: dict  # what the cross-check requires (config ``analysis.auto07p.agreement``): the Hopf gammas'
     # absolute difference (hopf_gamma), the relative differences of the periods and the amplitudes
+    match_gamma: (
+        float  # an hpu orbit and an AUTO row within this in gamma are one point (``analysis.auto07p.match_gamma``)
+    )
 
 
 def crosscheck(p: Parameters, reading: str, s: CrossCheckSettings, workdir: str | os.PathLike) -> CrossCheck:
@@ -224,7 +227,7 @@ def crosscheck(p: Parameters, reading: str, s: CrossCheckSettings, workdir: str 
                      "stable": orb.stable, "residual": orb.residual,
                      "status": "ok" if ok else f"shooting did not converge (residual {orb.residual:.2e})"})  # fmt: skip
     hpu_cycles = pd.DataFrame(rows, columns=["reading", *AMPLITUDE_COLUMNS, "residual", "status"])
-    diff = compare_amplitude(hpu_cycles[hpu_cycles["status"] == "ok"], table[table["status"] == "ok"])
+    diff = compare_amplitude(hpu_cycles[hpu_cycles["status"] == "ok"], table[table["status"] == "ok"], s.match_gamma)
     diff.insert(0, "reading", reading)
     diff["eta_over_limit"] = [
         float(table.loc[np.argmin(np.abs(table["gamma"] - g)), "eta_over_limit"]) for g in diff["gamma"]

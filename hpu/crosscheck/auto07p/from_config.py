@@ -26,5 +26,6 @@ def crosscheck_config(config: dict, work: str | os.PathLike) -> dict[str, pd.Dat
     hopf = config["analysis"]["stability"]["hopf"]
     settings = CrossCheckSettings(AutoSettings.from_config(sec), sec["n_gammas"], sec["n_shooting"],
                                   gamma_grid(hopf["gamma_grid"]), hopf["xtol"], dict(sec["shooting"]),
-                                  config["analysis"]["stability"]["residual_tol"], dict(sec["agreement"]))  # fmt: skip
+                                  config["analysis"]["stability"]["residual_tol"], dict(sec["agreement"]),
+                                  sec["match_gamma"])  # fmt: skip
     return crosscheck_tables(sec["readings"], params, settings, Path(work))
