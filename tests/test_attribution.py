@@ -133,3 +133,9 @@ def test_box_counts_classify_each_point():
     c = box_counts(pd.DataFrame(rows)).iloc[0]
     assert (c["n_points"], c["n_window"], c["removes"], c["keeps"], c["unstable"], c["creates"]) == (4, 3, 1, 1, 1, 1)
     assert c["ratio_keeps_min"] == c["ratio_keeps_max"] == pytest.approx(1.5)
+    from hpu.report.attribution import box_macros
+
+    ranges = {"T_c": {"range": [3.0, 12.0]}, "sigma": {"range": [0.5, 2.0]}}
+    m = box_macros(pd.DataFrame(rows).assign(gamma_1=0.85, gamma_2=0.9), {"num": 2, "spacing": "log"}, ranges)
+    assert (m["att_box_n_faithful"], m["att_box_removes_inertia_2H"], m["att_box_keeps_inertia_2H"]) == (3, 1, 1)
+    assert m["att_box_removes_all_names"] == "none" and m["att_box_n_creates"] == 1

@@ -301,6 +301,12 @@ def box_macros(box: pd.DataFrame, box_cfg: dict, ranges: dict) -> dict[str, obje
     m["att_box_faithful_gamma_min"] = float(win["gamma_1"].min()) if len(win) else float("nan")
     m["att_box_faithful_gamma_max"] = float(win["gamma_2"].max()) if len(win) else float("nan")
     m["att_box_n_removes_all"] = int((c["removes"] == c["n_window"]).sum())
+    for r in c.itertuples():  # per change (for the abstract and the body): its counts among the faithful windows
+        m |= {f"att_box_removes_{r.change}": int(r.removes), f"att_box_keeps_{r.change}": int(r.keeps)}
+    every = [change(n).tex for n in c.loc[(c["removes"] == c["n_window"]) & (c["n_window"] > 0), "change"]]
+    m["att_box_removes_all_names"] = TeX(
+        "none" if not every else every[0] if len(every) == 1 else ", ".join(every[:-1]) + " and " + every[-1]
+    )
     m["att_box_n_creates"] = int(c["creates"].sum())
     clauses = [_box_clause(r) for r in c.itertuples()]
     body = clauses[0] if len(clauses) == 1 else "; ".join(clauses[:-1]) + "; and " + clauses[-1] if clauses else ""
