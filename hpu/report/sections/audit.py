@@ -28,4 +28,4 @@ def write_section(cfg: dict, manifest_path: str, numbers_path: str, available: I
     evid, numbers = evidence(read_numbers(numbers_path), cfg)
     write_csv(evid, out.inconsistencies_csv)
     write_text(evidence_tex(evid), out.inconsistencies_tex)
-    write_text(evidence_macros(numbers), out.inconsistencies_macros)
+    write_text(evidence_macros(numbers | {"n_rows": len(evid)}), out.inconsistencies_macros)
