@@ -105,7 +105,7 @@ families:
     evidence: [fig:amplituda]
   - id: transient_interval
     claim: 'the 1000\,s transients give $[0.85,0.91]$'
-    conditions: 'a 1000\,s test cannot resolve the slow growth near the Hopf points; its verdict depends on the radius of the neighbourhood'
+    conditions: 'under every criterion of the test (the distance growing over the run; leaving a neighbourhood of \hpuStabRadiusFirst{} to \hpuStabRadiusLast{} times the start distance) the unstable set lies inside the Hopf interval, while the published one is wider than it'
     evidence: [sec:transients]
   - id: no_hidden
     claim: 'no hidden oscillations are found'
