@@ -28,8 +28,8 @@ SCHEMATIC_LABELS = re.findall(
     re.search(r"SCHEMATICS = \[(.*?)\]", (REPO / "workflow/rules/schematics.smk").read_text(), flags=re.S).group(1),
 )
 SCHEMATICS = {"schematics"}  # the job that compiles them (fig_<label> are its target rules)
-#: rules that print parameter sources and notes, or hash the whole config (provenance), and the report
-NOTE_RULES = {"parameter_tables", "provenance", "report"}
+#: rules that print parameter sources and notes, and the report (which also hashes the whole config: its provenance)
+NOTE_RULES = {"parameter_tables", "report"}
 #: what each stage computes from T_q'' (written from the science, not from the rules' params):
 #: r_rq = (x_rq x_q - x_aq^2) / (omega_0 x_q T_q'') is used only where the derived parameters are
 #: recomputed, and T_q'' is printed only where the assumptions are (it is not in the paper's Table 1)
@@ -46,7 +46,6 @@ T_Q_PP_READERS = {
     "codim2",  # its reading derived_recomputed
     "readings_map_chunk",  # the map's `derived` axis: `recomputed` at analysis.stability.readings_map.derived_points
     "consistent_comparison",  # prints the damper resistances r_rd, r_rq recomputed with omega_b
-    "provenance",  # the record of the whole configuration
     # the cases of the cross-checks and of the model forms that switch `derived: recomputed`: AUTO-07p's
     # reading derived_recomputed (cycle branch and codim-2 curves), the consistent variant (ANDES, the
     # elastic column: comparison digests), the convergence study (the attribution's readings)
@@ -63,12 +62,12 @@ T_Q_PP_DEPENDANTS = {"stability_report", "report", "andes_report", "elastic_auto
 #: small build runs (readings map: inertia J; attribution and codim-2 do not switch the inertia; the consistent
 #: mapping uses its own S_b = P_rated / cos(phi_rated)); it is printed by the assumptions table and by the
 #: T_J inconsistency (its candidates computed by the balance job, printed by the audit), and recorded by the
-#: provenance and by the accident stage, which turns T_J = J into a physical inertia through S_b (hpu.report.accident)
-S_B_READERS = {"parameter_tables", "balance", "audit", "provenance", "accident"}
+#: report's provenance and by the accident stage, which turns T_J = J into a physical inertia through S_b (hpu.report.accident)
+S_B_READERS = {"parameter_tables", "balance", "audit", "accident"}
 #: analyses that integrate the model (reach hpu.model.governor through their imports)
 MODEL_STAGES = {"stability", "cycle_branch", "scenario", "stability_test_chunk", "hidden_chunk"}
 #: the rules of the report layer (audit.smk, report.smk)
-REPORT_RULES = {"audit", "provenance", "report"}
+REPORT_RULES = {"audit", "report"}
 
 
 def _macros(path: Path) -> dict[str, str]:

@@ -280,7 +280,7 @@ def test_dag_has_every_figure_target_and_lint_is_clean(repo_copy):
         text=True,
         check=True,
     ).stdout
-    for rule in ("schematics", "audit", "provenance", "report"):  # jobs of the DAG
+    for rule in ("schematics", "audit", "report"):  # jobs of the DAG
         assert re.search(rf"\b{rule}\b", out), rule
     names = subprocess.run([snakemake, "--list-rules"], cwd=repo_copy, env=env, capture_output=True, text=True,
                            check=True).stdout.split()  # fmt: skip

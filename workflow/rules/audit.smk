@@ -7,7 +7,6 @@
 # are 'not computed' (with analysis.audit.require_all: true the audit fails instead).
 
 from hpu.report.audit import load_manifest, manifest_inputs
-from hpu.report.provenance import git_state
 
 MANIFEST = config["analysis"]["audit"]["manifest"]
 _MANIFEST = load_manifest(MANIFEST)
@@ -61,19 +60,6 @@ rule inconsistencies:  # target: the inconsistencies with evidence (built with t
         rules.audit.output.inconsistencies_macros,
 
 
-rule provenance:
-    output:
-        tex=f"{TEX}/provenance.tex",
-        json=report(f"{AUDIT_OUT}/provenance.json", caption="../report/provenance.rst", category="Provenance"),
-    log:
-        f"{RESULTS}/logs/provenance.log",
-    params:
-        config=view("parameters", "model", "analysis", notes=True),
-        git=git_state(),
-    script:
-        "../scripts/provenance.py"
-
-
 REPORT_INPUTS.extend(
     f"{TEX}/{name}.tex"
     for name in (
@@ -84,7 +70,6 @@ REPORT_INPUTS.extend(
         "figure_index",
         "inconsistencies_table",
         "macros_inconsistencies",
-        "provenance",
     )
 )
 REPORT_INPUTS.append("paper/references.bib")  # the bibliography (BibTeX, run by latexmk)
