@@ -613,3 +613,17 @@ def test_claims_table_shows_the_members_verdicts_of_a_family(real_audit, manifes
     assert tex.count("members:") == len(multi)
     scen = real_audit[real_audit["family"] == "scenario"]
     assert f"{len(scen)} members: " in tex
+
+
+def test_claims_table_marks_a_verdict_that_rests_on_a_fit():
+    """'Depends on reading' covers two cases of the rubric; where a family holds only because an unpublished
+    value was fitted to it (a member marked calibrated), the table says so."""
+    from hpu.report.audit_tex import claims_tex
+
+    df = pd.DataFrame({"id": ["a", "b"], "family": ["f", "g"], "status": ["depends on reading"] * 2})
+    manifest = {
+        "families": [{"id": "f", "claim": "cf", "conditions": "x"}, {"id": "g", "claim": "cg", "conditions": "y"}],
+        "claims": [{"id": "a", "calibrated": True}, {"id": "b"}],
+    }
+    rows = [line for line in claims_tex(df, manifest).splitlines() if line.startswith("{}c")]
+    assert len(rows) == 2 and "fitted" in rows[0] and "fitted" not in rows[1]

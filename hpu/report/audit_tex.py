@@ -153,9 +153,15 @@ def claims_tex(df: pd.DataFrame, manifest: dict) -> str:
         r"\midrule",
     ]
     status_of = dict(zip(df["id"], df["status"].astype(str), strict=True))
+    fitted = {c["id"] for c in manifest["claims"] if c.get("calibrated")}
     for _, r in family_verdicts(df, manifest).iterrows():
         ev = ", ".join(_pointer(e) for e in r["evidence"].split(",") if e)
-        verdict = STATUS_TEX[r["status"]] + member_counts([status_of[m] for m in r["members"].split(",") if m])
+        members = [m for m in r["members"].split(",") if m]
+        verdict = STATUS_TEX[r["status"]] + member_counts([status_of[m] for m in members])
+        if r["status"] == "depends on reading" and any(
+            m in fitted and status_of[m] == "depends on reading" for m in members
+        ):  # the rubric's second case: it holds because an unpublished value was fitted to it
+            verdict += r"\newline{\scriptsize (a value fitted to it)}"
         lines.append(_tex_row([r["claim"], verdict, r["conditions"], ev]))
     lines += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(lines) + "\n"
