@@ -178,6 +178,7 @@ analysis:
       chunk: 500.0
       rel_change: 3.0e-5        # change between successive chunks; the remaining error is ~1-2x this
       rtol: 1.0e-9
+      window_periods: 3.0       # periods after each chunk over which the peak-to-peak is measured
     convergence_gammas: [0.868, 0.8775, 0.886]
     hidden:                    # search for coexisting attractors where the equilibrium is locally stable
       gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # every 0.005 across the paper's window [0.8571, 0.8974] and beyond it on both sides (contains analysis.convergence.hidden.gamma)

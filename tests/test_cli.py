@@ -60,7 +60,7 @@ def test_bad_arguments(capsys, argv, fragment):
 def test_equilibria_matches_library(capsys, params):
     code, out, _ = run(capsys, "equilibria", "--gamma", "0.89", "--json")
     got = json.loads(out)["equilibria"]
-    ref = find_equilibria(0.89, params)
+    ref = find_equilibria(0.89, params, tol=RESIDUAL_TOL)
     assert code == 0 and [r["theta"] for r in got] == pytest.approx([e.theta for e in ref], abs=1e-12)
     assert [r["stable"] for r in got] == [e.stable for e in ref]
 

@@ -40,6 +40,8 @@ from hpu.model.equations import jacobian, pack, rhs
 from hpu.model.params import build_parameters
 from hpu.model.states import STATE_NAMES
 
+from .conftest import RESIDUAL_TOL
+
 GAMMA = 0.88
 
 
@@ -220,11 +222,11 @@ def test_smallest_offsets_lie_on_one_manifold_curve(setting):
     P = pack(p)
     op = operating_point(GAMMA, p)
     sc = solver.scale
-    eq = next(e for e in equilibria(GAMMA, p, P) if e["max_re"] > 0)
+    eq = next(e for e in equilibria(GAMMA, p, P, residual_tol=RESIDUAL_TOL) if e["max_re"] > 0)
     lam = np.linalg.eigvals(jacobian(eq["x"], op.U, op.mu_0, P))
     lam = float(np.max(lam.real[np.abs(lam.imag) < 1e-12]))
     ends = {}
-    starts = saddle_starts(GAMMA, p, (1e-5, 1e-6), sc)
+    starts = saddle_starts(GAMMA, p, (1e-5, 1e-6), sc, residual_tol=RESIDUAL_TOL)
     for off in (1e-5, 1e-6):
         x0 = next(x for o, n, x in starts if o == off and n == f"{MANIFOLD}_theta{eq['theta']:.4f}_+")
         t_end = np.log(0.3 / 1e-5) / lam + (np.log(10.0) / lam if off < 1e-5 else 0.0)
@@ -241,8 +243,8 @@ def test_saddle_starts_lie_on_the_unstable_eigenvector_at_the_scaled_offset(sett
     P = pack(p)
     op = operating_point(GAMMA, p)
     sc = solver.scale
-    saddles = [e for e in equilibria(GAMMA, p, P) if e["max_re"] > 0]
-    starts = saddle_starts(GAMMA, p, st.offsets, sc)
+    saddles = [e for e in equilibria(GAMMA, p, P, residual_tol=RESIDUAL_TOL) if e["max_re"] > 0]
+    starts = saddle_starts(GAMMA, p, st.offsets, sc, residual_tol=RESIDUAL_TOL)
     assert len(starts) == 2 * len(saddles) * len(st.offsets)
     for e in saddles:
         ev, V = np.linalg.eig(jacobian(e["x"], op.U, op.mu_0, P))

@@ -70,10 +70,11 @@ def test_section_ptp_of_a_sine():
 def _classes(p, gamma, X0, t_end, events):
     P = pack(p)
     op = operating_point(gamma, p)
-    eqs = [(e["x"], e["max_re"]) for e in equilibria(gamma, p)]
+    found = equilibria(gamma, p, residual_tol=RESIDUAL_TOL)
+    eqs = [(e["x"], e["max_re"]) for e in found]
     res = run_to_answer(X0, t_end, op.U, op.mu_0, P, RTOL, RTOL * SCALE, [eqs] * len(X0), SCALE, p.theta_0,
                         CLASSIFY["osc_tol"], CLASSIFY["eq_tol"], events=events, threads=2)  # fmt: skip
-    rows = [classify_end(r["X"], gamma, p, SCALE, 401, CLASSIFY["osc_tol"], CLASSIFY["eq_tol"]) for r in res]
+    rows = [classify_end(r["X"], gamma, p, SCALE, 401, CLASSIFY["osc_tol"], CLASSIFY["eq_tol"], found) for r in res]
     return [(r["settled"], round(float(np.nan_to_num(r["equilibrium_theta"], nan=-1.0)), 6)) for r in rows], res
 
 

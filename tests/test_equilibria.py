@@ -10,6 +10,8 @@ from hpu.config import load_config
 from hpu.model.equations import pack, rhs, steady_state
 from hpu.model.params import build_parameters
 
+from .conftest import RESIDUAL_TOL
+
 
 @pytest.fixture(scope="module")
 def p():
@@ -31,7 +33,7 @@ def _count_by_full_rhs(gamma, p, n=20000):
 
 @pytest.mark.parametrize("gamma", GAMMAS)
 def test_residual_and_count(p, gamma):
-    eqs = find_equilibria(gamma, p)
+    eqs = find_equilibria(gamma, p, tol=RESIDUAL_TOL)
     assert 0 <= len(eqs) <= 4
     assert len(eqs) == _count_by_full_rhs(gamma, p)
     P = pack(p)
@@ -56,7 +58,7 @@ def test_refinement_repairs_a_perturbed_state(p):
     mu_0 = solve_balance(U, p).mu_0
     x_true = steady_state(U, 0.0, mu_0, p)
     x0 = x_true * (1 + 1e-4 * np.arange(1, 10) / 9)
-    x, res, it = refine(x0, U, mu_0, pack(p))
+    x, res, it = refine(x0, U, mu_0, pack(p), tol=RESIDUAL_TOL)
     assert res <= 1e-10 and it >= 1
     # a residual of 1e-10 leaves theta_D within ~cond * 1e-10; iterate to round-off to compare states
     x, res, it = refine(x0, U, mu_0, pack(p), tol=1e-15)
@@ -74,6 +76,6 @@ def test_printed_putative_points(p, gamma):
     assert all(e["residual"] > 1e-3 for e in pts)
     assert all(e["eigenvalues"].real.max() > 0 for e in pts if e["index"] > 0)
     # while at the refined equilibria the one near theta_0 + pi is stable
-    eqs = find_equilibria(gamma, p)
+    eqs = find_equilibria(gamma, p, tol=RESIDUAL_TOL)
     near_pi = min(eqs[1:], key=lambda e: abs(e.theta - (p.theta_0 + np.pi)))
     assert near_pi.stable

@@ -27,7 +27,8 @@ def test_settings_and_mapping_give_the_same_starts(base_config, params):
     """The typed settings and the plain mapping (how other analyses call it) name the same starts."""
     hs = HiddenSettings.from_config(base_config)
     mapping = {"s_offsets": list(hs.s_offsets), "slip_offsets": list(hs.slip_offsets),
-               "manifold_offset": hs.manifold_offset, "state_scale": hs.state_scale}  # fmt: skip
+               "manifold_offset": hs.manifold_offset, "state_scale": hs.state_scale,
+               "residual_tol": hs.residual_tol}  # fmt: skip
     a = hidden_initial_conditions(0.92, params, hs, hs.paper_start, [])
     b = hidden_initial_conditions(0.92, params, mapping, hs.paper_start, [])
     assert [(n, near) for n, near, _ in a] == [(n, near) for n, near, _ in b]
@@ -87,7 +88,7 @@ def test_the_largest_speed_offset_does_not_slip_as_scipy_finds(base_config, para
     g, ds = hs.gammas[0], max(hs.slip_offsets)
     P = pack(params)
     op = operating_point(g, params)
-    eqs = equilibria(g, params, P)
+    eqs = equilibria(g, params, P, residual_tol=hs.residual_tol)
     name, near, x0 = next(
         s
         for s in hidden_initial_conditions(g, params, hs, hs.paper_start, [])
@@ -97,7 +98,7 @@ def test_the_largest_speed_offset_does_not_slip_as_scipy_finds(base_config, para
     res = run_to_answer(x0[None], hs.t_end, op.U, op.mu_0, P, hs.rtol, hs.rtol * hs.state_scale,
                         [[(e["x"], e["max_re"]) for e in eqs]], hs.state_scale, params.theta_0, hs.osc_tol,
                         hs.eq_tol, events=hs.events.as_dict())[0]  # fmt: skip
-    end = classify_end(res["X"], g, params, hs.state_scale, WINDOW_SAMPLES, hs.osc_tol, hs.eq_tol)
+    end = classify_end(res["X"], g, params, hs.state_scale, WINDOW_SAMPLES, hs.osc_tol, hs.eq_tol, eqs)
     assert end["settled"] == "equilibrium" and end["operating"]
     assert np.isnan(res["pole_slip_t"]) and not is_rotating(rotation_turns(res["X"]))
     sol = solve_ivp(lambda _t, x: rhs(x, op.U, op.mu_0, P), (0.0, 600.0), x0, method="LSODA",

@@ -21,11 +21,17 @@ from hpu.model.params import build_parameters
 from hpu.report.audit import load_manifest
 from hpu.report.start_vector import start_audit
 
+from .conftest import RESIDUAL_TOL
+
 
 @pytest.fixture(scope="module")
 def model():
     config = load_config()
-    return config, build_parameters(config), ScenarioSettings.from_config(config["analysis"]["transients"])
+    return (
+        config,
+        build_parameters(config),
+        ScenarioSettings.from_config(config["analysis"]["transients"], RESIDUAL_TOL),
+    )
 
 
 def test_a_start_of_the_wrong_length_is_named(model):
@@ -79,7 +85,7 @@ def test_equilibria_at_a_kept_mu_0_solve_the_model(model):
     _, p, _ = model
     mu_kept = operating_point(1.0, p).mu_0
     U = operating_point(0.89, p).U
-    eqs = equilibria_at_mu_0(0.89, mu_kept, p)
+    eqs = equilibria_at_mu_0(0.89, mu_kept, p, residual_tol=RESIDUAL_TOL)
     assert eqs
     for e in eqs:
         f = rhs(e["x"], U, mu_kept, pack(p))
@@ -90,8 +96,8 @@ def test_equilibria_at_a_kept_mu_0_solve_the_model(model):
 def test_equilibria_at_the_balance_mu_0_are_the_balances(model):
     _, p, _ = model
     op = operating_point(0.89, p)
-    ours = equilibria_at_mu_0(0.89, op.mu_0, p)
-    theirs = equilibria(0.89, p)
+    ours = equilibria_at_mu_0(0.89, op.mu_0, p, residual_tol=RESIDUAL_TOL)
+    theirs = equilibria(0.89, p, residual_tol=RESIDUAL_TOL)
     assert [e["theta"] for e in ours] == pytest.approx([e["theta"] for e in theirs], abs=1e-9)
     assert [e["operating"] for e in ours] == [e["operating"] for e in theirs]
 

@@ -39,17 +39,18 @@ def _outcome(row) -> str:
 def test_classify_end_equilibrium_and_oscillation(p):
     op = operating_point(1.0, p)
     X = np.tile(op.x, (800, 1))
-    assert classify_end(X, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "equilibrium"
+    eqs = equilibria(1.0, p, residual_tol=RESIDUAL_TOL)
+    assert classify_end(X, 1.0, p, SCALE, 400, 1e-5, 1e-3, eqs)["settled"] == "equilibrium"
     Y = X.copy()
     Y[:, 1] += 1e-3 * np.sin(np.arange(800) * 0.3)
-    assert classify_end(Y, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "oscillation"
+    assert classify_end(Y, 1.0, p, SCALE, 400, 1e-5, 1e-3, eqs)["settled"] == "oscillation"
     Z = X.copy()
     Z[:, 1] += 1e-3 * np.exp(-np.arange(800) / 500.0) * np.sin(np.arange(800) * 0.3)
-    assert classify_end(Z, 1.0, p, SCALE, 400, 1e-5, 1e-3)["settled"] == "decaying oscillation"
+    assert classify_end(Z, 1.0, p, SCALE, 400, 1e-5, 1e-3, eqs)["settled"] == "decaying oscillation"
 
 
 def test_equilibria_include_the_operating_one(p):
-    eqs = equilibria(1.0, p)
+    eqs = equilibria(1.0, p, residual_tol=RESIDUAL_TOL)
     op = [e for e in eqs if e["operating"]]
     assert len(op) == 1 and op[0]["max_re"] < 0
     assert abs(op[0]["theta"] - p.theta_0) < 1e-9
@@ -77,6 +78,7 @@ def test_scenario_from_operating_equilibrium_is_stable_cycle_stable(p):
         CLASSIFY,
         solver,
         cycle_points=lambda g: [(near.gamma, near.T, near.x0)],
+        residual_tol=RESIDUAL_TOL,
     )
     got = {r["phase"]: _outcome(r) for r in summary}
     assert got == PUBLISHED_ABC
@@ -101,6 +103,7 @@ def test_scenario_from_paper_initial_data_against_published(p):
         0.05,
         CLASSIFY,
         SOLVER,
+        residual_tol=RESIDUAL_TOL,
     )
     got = {r["phase"]: _outcome(r) for r in summary}
     assert got == PUBLISHED_ABC

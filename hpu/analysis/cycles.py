@@ -400,7 +400,7 @@ def continue_branch(
     max_points: int,
     gamma_bounds: tuple[float, float],
     amplitude_stop: float,
-    weight_gamma: float = 1.0,
+    weight_gamma: float,
     ds_min: float | None = None,
     callback=None,
     corrector_iter: int | None = None,

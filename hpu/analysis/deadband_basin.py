@@ -31,17 +31,19 @@ MANIFOLD = "unstable_manifold"
 CYCLE_REL = 0.1
 
 
-def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
+def saddle_starts(gamma, p, offsets, scale, *, residual_tol: float) -> list[tuple]:
     """(offset, name, x0): both sides of the unstable eigenvector of each unstable equilibrium, per offset.
 
     The saddles (Newton-refined by :func:`hpu.analysis.equilibria.find_equilibria`) and their
     unstable directions come from :func:`hidden_initial_conditions` called with unit scales and
     offset 1, which puts its start at x_e +- v / max|v| along the eigenvector. Each direction is
-    then set to the scaled size ``offset``: x0 = x_e + offset * d / max|d / scale|.
+    then set to the scaled size ``offset``: x0 = x_e + offset * d / max|d / scale|. ``residual_tol``: the
+    saddles' refinement (config ``analysis.stability.residual_tol``).
     """
     S = np.asarray(scale, float)
-    hc = {"s_offsets": [], "slip_offsets": [], "manifold_offset": 1.0, "state_scale": np.ones_like(S)}
-    eqs = {f"{MANIFOLD}_theta{e['theta']:.4f}": e["x"] for e in equilibria(gamma, p)}
+    hc = {"s_offsets": [], "slip_offsets": [], "manifold_offset": 1.0, "state_scale": np.ones_like(S),
+          "residual_tol": residual_tol}  # fmt: skip
+    eqs = {f"{MANIFOLD}_theta{e['theta']:.4f}": e["x"] for e in equilibria(gamma, p, residual_tol=residual_tol)}
     out = []
     for name, _, x in hidden_initial_conditions(gamma, p, hc, np.zeros_like(S), []):
         if not name.startswith(MANIFOLD):
@@ -52,22 +54,26 @@ def saddle_starts(gamma, p, offsets, scale) -> list[tuple]:
     return out
 
 
-def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle) -> list[tuple]:
+def _starts(gamma, p, st: DeadbandSettings, scale, paper_start, cycle, residual_tol: float) -> list[tuple]:
     """(offset, name, near_eq, x0) of one gamma: the saddle starts per offset, then the on-cycle start."""
-    out = [(off, name, True, x0) for off, name, x0 in saddle_starts(gamma, p, st.offsets, scale)]
+    out = [
+        (off, name, True, x0) for off, name, x0 in saddle_starts(gamma, p, st.offsets, scale, residual_tol=residual_tol)
+    ]
     if cycle is not None:
-        hc = {"s_offsets": [], "slip_offsets": [], "manifold_offset": st.offsets[0], "state_scale": scale}
+        hc = {"s_offsets": [], "slip_offsets": [], "manifold_offset": st.offsets[0], "state_scale": scale,
+              "residual_tol": residual_tol}  # fmt: skip
         ics = hidden_initial_conditions(gamma, p, hc, paper_start, [cycle])
         out += [(np.nan, n, near, x0) for n, near, x0 in ics if n.startswith("on_cycle")]
     return out
 
 
 def manifold_runs(p, solver: Solver, st: DeadbandSettings, scale, classify: dict, events, paper_start,
-                  stable_cycles: dict, threads: int = 1) -> list[dict]:  # fmt: skip
+                  stable_cycles: dict, *, residual_tol: float, threads: int = 1) -> list[dict]:  # fmt: skip
     """The runs of the offset study (results/deadband/manifold_runs.csv).
 
     ``stable_cycles`` maps each grid gamma (rounded to 1e-6) to (gamma, period, x0) of the family's
-    stable cycle there (absent where there is none); ``classify`` holds ``osc_tol`` and ``eq_tol``.
+    stable cycle there (absent where there is none); ``classify`` holds ``osc_tol`` and ``eq_tol``;
+    ``residual_tol`` is the equilibria's refinement (config ``analysis.stability.residual_tol``).
     """
     p, sv = respected(p), deadband_solver(solver, st)
     P = pack(p)
@@ -75,9 +81,9 @@ def manifold_runs(p, solver: Solver, st: DeadbandSettings, scale, classify: dict
     for g in st.gammas:
         g = float(g)
         op = operating_point(g, p)
-        eqs = equilibria(g, p, P)
+        eqs = equilibria(g, p, P, residual_tol=residual_tol)
         cyc = stable_cycles.get(round(g, 6))
-        for off, name, near, x0 in _starts(g, p, st, scale, paper_start, cyc):
+        for off, name, near, x0 in _starts(g, p, st, scale, paper_start, cyc, residual_tol):
             runs.append({"g": g, "U": op.U, "mu_0": op.mu_0, "eqs": eqs, "op_re": op.max_real, "cyc": cyc,
                          "offset": off, "start": name, "near": near, "x0": np.asarray(x0, float)})  # fmt: skip
     if not runs:
@@ -90,7 +96,9 @@ def manifold_runs(p, solver: Solver, st: DeadbandSettings, scale, classify: dict
     )  # fmt: skip
     rows = []
     for r, out in zip(runs, res, strict=True):
-        end = classify_end(out["X"], r["g"], p, scale, WINDOW_SAMPLES, classify["osc_tol"], classify["eq_tol"])
+        end = classify_end(
+            out["X"], r["g"], p, scale, WINDOW_SAMPLES, classify["osc_tol"], classify["eq_tol"], r["eqs"]
+        )
         cyc = NO_CYCLE
         if end["settled"] == "oscillation":
             cands = [r["cyc"]] if r["cyc"] is not None else []
@@ -170,7 +178,7 @@ def basin_starts(p, st: DeadbandSettings) -> tuple[np.ndarray, np.ndarray, np.nd
 
 
 def deadband_basin_map(p, st: DeadbandSettings, scale, classify: dict, events, cycle_ptp: float, separatrix_ptp: float,
-              threads: int = 1) -> list[dict]:  # fmt: skip
+              *, residual_tol: float, threads: int = 1) -> list[dict]:  # fmt: skip
     """The attractor reached from each start of :func:`basin_starts` (results/deadband/basin.csv).
 
     Batched runs with event termination (:func:`run_to_answer`, up to ``basin_t_end``). Both
@@ -189,7 +197,7 @@ def deadband_basin_map(p, st: DeadbandSettings, scale, classify: dict, events, c
     p = respected(p)
     P = pack(p)
     op = operating_point(st.basin_gamma, p)
-    eqs = equilibria(st.basin_gamma, p, P)
+    eqs = equilibria(st.basin_gamma, p, P, residual_tol=residual_tol)
     stable_eqs = [e for e in eqs if e["max_re"] < 0]
     th, s, X0 = basin_starts(p, st)
     S = np.asarray(scale, float)
@@ -222,7 +230,7 @@ def deadband_basin_map(p, st: DeadbandSettings, scale, classify: dict, events, c
     return rows
 
 
-def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 30000) -> list[dict]:
+def manifold_curves(p, st: DeadbandSettings, scale, *, residual_tol: float, n_out: int = 30000) -> list[dict]:
     """The saddles' unstable manifolds at ``basin_gamma``: (theta_D, s) samples of runs from both sides.
 
     Starts from :func:`saddle_starts` at the smallest offset; ``manifold_t`` seconds of each run (results/deadband/manifolds.csv, one row per sample).
@@ -230,7 +238,9 @@ def manifold_curves(p, st: DeadbandSettings, scale, n_out: int = 30000) -> list[
     p = respected(p)
     P = pack(p)
     op = operating_point(st.basin_gamma, p)
-    ics = [(n, x0) for _, n, x0 in saddle_starts(st.basin_gamma, p, [min(st.offsets)], scale)]
+    ics = [
+        (n, x0) for _, n, x0 in saddle_starts(st.basin_gamma, p, [min(st.offsets)], scale, residual_tol=residual_tol)
+    ]
     if not ics:
         return []
     t = np.linspace(0.0, st.manifold_t, n_out)
@@ -250,17 +260,17 @@ def manifold_tables(p, solver: Solver, st: DeadbandSettings, an: dict, grid, thr
 
     from hpu.analysis.deadband import stable_cycles
 
-    scale = np.asarray(an["solver"]["state_scale"], float)
+    scale, tol = np.asarray(an["solver"]["state_scale"], float), an["stability"]["residual_tol"]
     cycles = stable_cycles(grid.to_dict("records"))
     runs = pd.DataFrame(manifold_runs(p, solver, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
-                                      an["transients"]["initial_state"], cycles, threads=threads))  # fmt: skip
+                                      an["transients"]["initial_state"], cycles, residual_tol=tol, threads=threads))  # fmt: skip
     failed = {round(float(g), 6) for g in grid.loc[grid["status"] == "failed", "gamma"]} - set(cycles)
     fates, classes = converged_classes(runs, st.offsets, failed)
     off = an["cycles"]["hidden"]["manifold_offset"]
     for c in classes:
         c["hidden_search_offset"] = off
     return {"manifold_runs": runs, "manifold_fates": pd.DataFrame(fates), "classes": pd.DataFrame(classes),
-            "manifolds": pd.DataFrame(manifold_curves(p, st, scale))}  # fmt: skip
+            "manifolds": pd.DataFrame(manifold_curves(p, st, scale, residual_tol=tol))}  # fmt: skip
 
 
 #: the columns of basin.csv (a failed precondition is one row with these empty and its status, reason)
@@ -289,5 +299,6 @@ def basin_tables(p, st: DeadbandSettings, an: dict, grid, threads: int = 1) -> d
         row = dict.fromkeys(BASIN_COLUMNS, np.nan) | {"status": PRECONDITION_FAILED, "reason": reason}
         return {"basin": pd.DataFrame([row])}
     rows = deadband_basin_map(p, st, scale, an["transients"]["classify"], an["cycles"]["hidden"]["events"],
-                     float(g["amplitude_s"].iloc[0]), float(u["amplitude_s"].iloc[0]), threads=threads)  # fmt: skip
+                     float(g["amplitude_s"].iloc[0]), float(u["amplitude_s"].iloc[0]), residual_tol=an["stability"]["residual_tol"],
+                     threads=threads)  # fmt: skip
     return {"basin": pd.DataFrame([r | {"status": "ok", "reason": ""} for r in rows])}

@@ -18,7 +18,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from hpu.analysis.integrator import N_EVENTS, STATUS_TEXT, _dopri_model, _info
+from hpu.analysis.integrator import MAX_STEPS, N_EVENTS, STATUS_TEXT, _dopri_model, _info
 from hpu.model.states import N_STATES
 
 
@@ -66,7 +66,7 @@ def set_threads(threads: int) -> int:
     return n
 
 
-def resume_batch(X0, T0, H0, t_stop, t_end, U, mu_0, P, rtol, atol, t_out=None, max_steps=50_000_000, threads=1):
+def resume_batch(X0, T0, H0, t_stop, t_end, U, mu_0, P, rtol, atol, t_out=None, threads=1):
     """Advance runs from (T0, X0) with proposed steps H0 until the first step reaching ``t_stop``.
 
     Returns (X, Y, H, T, info): states, dense output at ``t_out`` (absolute times; NaN where not
@@ -80,13 +80,13 @@ def resume_batch(X0, T0, H0, t_stop, t_end, U, mu_0, P, rtol, atol, t_out=None, 
     X, Y, H, T, s, cross, gres = _batch(
         X0, _per_run(T0, n), float(t_stop), float(t_end), _per_run(U, n), _per_run(mu_0, n),
         _per_run(P, n, np.shape(P)[-1]), float(rtol), _per_run(atol, n, N_STATES), _per_run(H0, n),
-        t_out, int(max_steps),
+        t_out, MAX_STEPS,
     )  # fmt: skip
     return X, Y, H, T, {"n_steps": s[:, 0], "n_rejected": s[:, 1], "status": s[:, 2], "crossings": cross,
                         "max_event_residual": gres}  # fmt: skip
 
 
-def integrate_batch(X0, t_end, U, mu_0, P, rtol, atol, t_out=None, max_steps=50_000_000, threads=1):
+def integrate_batch(X0, t_end, U, mu_0, P, rtol, atol, t_out=None, threads=1):
     """:func:`hpu.analysis.integrator.integrate` for many runs at once (``numba.prange``).
 
     ``X0`` is (n, 9); ``U``, ``mu_0`` scalars or (n,); ``P`` one packed parameter array or
@@ -95,9 +95,7 @@ def integrate_batch(X0, t_end, U, mu_0, P, rtol, atol, t_out=None, max_steps=50_
     """
     X0 = np.ascontiguousarray(X0, dtype=float)
     n = X0.shape[0]
-    X, Y, _, _, s = resume_batch(
-        X0, 0.0, 0.0, t_end, t_end, U, mu_0, P, rtol, atol, t_out, max_steps=max_steps, threads=threads
-    )
+    X, Y, _, _, s = resume_batch(X0, 0.0, 0.0, t_end, t_end, U, mu_0, P, rtol, atol, t_out, threads=threads)
     infos = [
         _info(a, b, c, nc, 0.0, gr)
         for a, b, c, nc, gr in zip(s["n_steps"], s["n_rejected"], s["status"], s["crossings"],

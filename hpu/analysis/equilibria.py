@@ -101,14 +101,21 @@ class Equilibrium(Spectrum):
     reason: str = ""
 
 
-def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str | None = None, n_grid: int = 4096) -> list[float]:
-    """All theta in [0, 2 pi) with M_G(U, theta) = M_T(mu_0) (eq. balance), by bracketing."""
+#: intervals of [0, 2 pi) :func:`theta_roots` brackets the balance's roots on: a method constant, not a setting.
+#: The grid only brackets the sign changes of M_G - M_T; Brent's method takes each root to round-off, so the
+#: roots do not depend on it as long as no two lie in one interval (2 pi / 4096 rad)
+THETA_BRACKETS = 4096
+
+
+def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str | None = None) -> list[float]:
+    """All theta in [0, 2 pi) with M_G(U, theta) = M_T(mu_0) (eq. balance), by bracketing on
+    :data:`THETA_BRACKETS` intervals."""
     mg = generator_torque_of(p, mg_form)
     target = turbine_torque_st(mu_0, p)
-    grid = np.linspace(0.0, TWO_PI, n_grid + 1)
+    grid = np.linspace(0.0, TWO_PI, THETA_BRACKETS + 1)
     g = mg(U, grid, p) - target
     roots = []
-    for i in range(n_grid):
+    for i in range(THETA_BRACKETS):
         if g[i] == 0.0:
             roots.append(float(grid[i]))
         elif g[i] * g[i + 1] < 0.0:
@@ -117,11 +124,12 @@ def theta_roots(U: float, mu_0: float, p: Parameters, mg_form: str | None = None
     return roots
 
 
-def find_equilibria(gamma: float, p: Parameters, mg_form: str | None = None, tol: float = 1e-10) -> list[Equilibrium]:
+def find_equilibria(gamma: float, p: Parameters, mg_form: str | None = None, *, tol: float) -> list[Equilibrium]:
     """Every equilibrium with theta in [0, 2 pi) at U = gamma U_nom, refined and classified.
 
     mu_0 comes from :func:`hpu.analysis.balance.solve_balance` (clamped and balanced by theta where it
-    saturates). Index 0 is the root nearest the balance angle (theta_0 unless mu_0 saturates).
+    saturates). Index 0 is the root nearest the balance angle (theta_0 unless mu_0 saturates). Each is refined
+    to the relative residual ``tol`` (config ``analysis.stability.residual_tol``).
     """
     bal = operating_point(gamma, p, mg_form)
     if bal.status != "ok":

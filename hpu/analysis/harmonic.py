@@ -191,7 +191,13 @@ class Cycle:
         return float(np.max(np.abs(np.delete(m, i))))
 
 
-def shoot(x0, T0, U, mu_0, P, k, eps, scale, rtol: float, tol: float, max_iter: int = 25) -> Cycle:
+#: Newton steps :func:`shoot` takes at most: a method constant, not a setting (the accuracy is ``newton_tol``).
+#: A converging solve stops well before it; one that has not converged by then is reported as failed with its
+#: residual
+SHOOT_MAX_STEPS = 25
+
+
+def shoot(x0, T0, U, mu_0, P, k, eps, scale, rtol: float, tol: float) -> Cycle:
     """Newton on (x0 with s(0) fixed, T): phi_T(x0) = x0 for the homotopy at ``eps`` (DOP853, variational equation)."""
     n = len(x0)
     atol = np.concatenate([rtol * scale, np.full(n * n, rtol)])
@@ -208,7 +214,7 @@ def shoot(x0, T0, U, mu_0, P, k, eps, scale, rtol: float, tol: float, max_iter: 
     x, T = np.array(x0, dtype=float), float(T0)
     free = [j for j in range(n) if j != 1]
     res = np.inf
-    for _ in range(max_iter):
+    for _ in range(SHOOT_MAX_STEPS):
         sol = flow(x, T)
         if sol.status != 0 or not np.all(np.isfinite(sol.y[:, -1])):
             return Cycle(eps, x, T, np.inf, np.array([]), np.nan, "failed", f"integration: {sol.message}")
@@ -229,7 +235,7 @@ def shoot(x0, T0, U, mu_0, P, k, eps, scale, rtol: float, tol: float, max_iter: 
             return Cycle(eps, x, T, res, np.array([]), np.nan, "failed", "Newton: period became non-positive")
     else:
         return Cycle(
-            eps, x, T, res, np.array([]), np.nan, "failed", f"Newton: residual {res:.2e} after {max_iter} steps"
+            eps, x, T, res, np.array([]), np.nan, "failed", f"Newton: residual {res:.2e} after {SHOOT_MAX_STEPS} steps"
         )
     t = np.linspace(0.0, T, 2049)
     sol = flow(x, T, t_eval=t)

@@ -88,10 +88,12 @@ class HiddenSettings:
     paper_start: tuple[float, ...]
     osc_tol: float
     eq_tol: float
+    residual_tol: float  # analysis.stability.residual_tol: the equilibria's refinement
 
     @classmethod
     def from_config(cls, config: dict) -> "HiddenSettings":
-        """From the whole config (the keys of ``analysis.cycles.hidden``, ``analysis.solver`` and ``analysis.transients``).
+        """From the whole config (the keys of ``analysis.cycles.hidden``, ``analysis.solver``, ``analysis.transients``
+        and ``analysis.stability.residual_tol``).
 
         The gammas are the grid ``gamma_grid`` ({start, stop, num}, :func:`hpu.analysis.sweeps.gamma_grid`).
         """
@@ -114,6 +116,7 @@ class HiddenSettings:
             paper_start=tuple(float(v) for v in tc["initial_state"]),
             osc_tol=float(tc["classify"]["osc_tol"]),
             eq_tol=float(tc["classify"]["eq_tol"]),
+            residual_tol=float(an["stability"]["residual_tol"]),
         )
 
     def tasks(self) -> list[tuple[str, float]]:
@@ -154,17 +157,17 @@ def hidden_initial_conditions(
     offset by each of ``slip_offsets`` (speeds far from synchronism, both signs; not in a small
     neighbourhood of the equilibrium).
     ``hc`` is a :class:`HiddenSettings` or a mapping with ``s_offsets``, ``slip_offsets``,
-    ``manifold_offset`` and ``state_scale``.
+    ``manifold_offset``, ``state_scale`` and ``residual_tol``.
     """
     if isinstance(hc, Mapping):
         s_offsets, manifold_offset, scale = hc["s_offsets"], hc["manifold_offset"], hc["state_scale"]
-        slip_offsets = hc["slip_offsets"]
+        slip_offsets, residual_tol = hc["slip_offsets"], hc["residual_tol"]
     else:
         s_offsets, manifold_offset, scale = hc.s_offsets, hc.manifold_offset, hc.state_scale
-        slip_offsets = hc.slip_offsets
+        slip_offsets, residual_tol = hc.slip_offsets, hc.residual_tol
     scale = np.asarray(scale, float)
     P = pack(p)
-    eqs = equilibria(gamma, p, P)
+    eqs = equilibria(gamma, p, P, residual_tol=residual_tol)
     balance = operating_point(gamma, p)
     U, mu_0 = balance.U, balance.mu_0
     op = next((e for e in eqs if e["operating"]), None)
@@ -227,7 +230,7 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1)
         p = build_parameters(config).replace(deadband=db)
         P = pack(p)
         balance = operating_point(g, p)
-        eqs = equilibria(g, p, P)
+        eqs = equilibria(g, p, P, residual_tol=hs.residual_tol)
         op = next((e for e in eqs if e["operating"]), None)
         pts = cycle_points.get(round(g, 6), [])
         task = {
@@ -264,7 +267,7 @@ def hidden_chunk(config: dict, chunk: int, cycle_points: dict, threads: int = 1)
     rows = []
     for (task, name, near_eq, _), res in zip(runs, results, strict=True):
         g, p, P, op, X = task["g"], task["p"], task["P"], task["op"], res["X"]
-        end = classify_end(X, g, p, hs.state_scale, WINDOW_SAMPLES, hs.osc_tol, hs.eq_tol)
+        end = classify_end(X, g, p, hs.state_scale, WINDOW_SAMPLES, hs.osc_tol, hs.eq_tol, task["eqs"])
         turns = rotation_turns(X)
         if is_rotating(turns):  # never an oscillation, nor undecided: the angle rotates
             end["settled"] = POLE_SLIP

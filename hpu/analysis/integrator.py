@@ -490,7 +490,15 @@ _dopri_model = _specialise(rhs_into, "_dopri_model")
 _dopri_aug = _specialise(rhs_aug_into, "_dopri_aug", aug=True)
 
 
-def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf, max_steps=50_000_000):
+#: the most steps (accepted + rejected) a run of :func:`integrate` or an ensemble takes, and the same for
+#: :func:`flow_and_monodromy` (its steps cost 10 times more): method constants, not settings. They only stop a
+#: run that has gone astray (no run of the pipeline comes near them); such a run ends with status "step budget exhausted"
+#: and its reason, and no result is read from it
+MAX_STEPS = 50_000_000
+MAX_STEPS_VARIATIONAL = 5_000_000
+
+
+def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf):
     """Integrate system (model) from ``x0`` over ``[0, t_end]`` with DOPRI5 (compiled).
 
     Parameters
@@ -532,7 +540,7 @@ def integrate(x0, t_end, U, mu_0, P, rtol, atol, t_out=None, h0=0.0, hmax=np.inf
         float(h0),
         float(hmax),
         t_out,
-        int(max_steps),
+        MAX_STEPS,
     )
     return y, Y, _info(ns, nr, st, nc, 0.0, gres)
 
@@ -544,7 +552,7 @@ def _info(ns, nr, st, nc, salt, gres) -> dict:
             "max_saltation": float(salt), "max_event_residual": float(gres)}  # fmt: skip
 
 
-def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_000_000):
+def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None):
     """The flow phi(T, x0) and its derivative d phi / d x0 (variational equations).
 
     At a periodic orbit of period T this derivative is the monodromy matrix, whose
@@ -559,7 +567,19 @@ def flow_and_monodromy(x0, T, U, mu_0, P, rtol, atol, t_out=None, max_steps=5_00
     atol_aug = np.concatenate([atol, float(rtol) * (atol[:, None] / atol[None, :]).ravel()])
     t_out = np.zeros(0) if t_out is None else np.ascontiguousarray(t_out, dtype=float)
     y, Y, ns, nr, st, _, _, nc, salt, gres = _dopri_aug(
-        y0, 0.0, float(T), float(T), float(U), float(mu_0), P, float(rtol), atol_aug, 0.0, np.inf, t_out, int(max_steps)
+        y0,
+        0.0,
+        float(T),
+        float(T),
+        float(U),
+        float(mu_0),
+        P,
+        float(rtol),
+        atol_aug,
+        0.0,
+        np.inf,
+        t_out,
+        MAX_STEPS_VARIATIONAL,
     )
     info = _info(ns, nr, st, nc, salt, gres)
     return y[:n], y[n:].reshape(n, n), Y[:, :n], info

@@ -66,17 +66,24 @@ def _zero_state_offset(x):
     return z
 
 
-def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float = 1e-10, max_iter: int = 20):
+#: Newton steps :func:`refine` takes at most: a method constant, not a setting (the accuracy is ``tol``). From
+#: the balance's closed form Newton meets the tolerance in a few steps; a start that has not by then is
+#: reported as not converged, with its residual
+REFINE_MAX_STEPS = 20
+
+
+def refine(x0: np.ndarray, U: float, mu_0: float, P: np.ndarray, tol: float):
     """Newton iteration on rhs(x) = 0 in scaled coordinates z = x / max(|x0|, 1).
 
     Returns (x, relative residual, iterations). theta_D keeps its branch (mod 2 pi).
-    A start already within ``tol`` is returned unchanged.
+    ``tol``: the relative residual to reach (config ``analysis.stability.residual_tol``), in at most
+    :data:`REFINE_MAX_STEPS` steps. A start already within ``tol`` is returned unchanged.
     """
     sc = np.maximum(np.abs(x0), 1.0)
     x = x0.copy()
     res = relative_residual(x, U, mu_0, P)
     it = 0
-    while res > tol and it < max_iter:
+    while res > tol and it < REFINE_MAX_STEPS:
         f = rhs(x, U, mu_0, P)
         Jz = jacobian(x, U, mu_0, P) * sc[None, :]
         dz = np.linalg.lstsq(Jz, -f, rcond=None)[0]

@@ -68,10 +68,10 @@ def start_outcomes(p: Parameters, solver, sc: ScenarioSettings, sv: dict) -> lis
         for mu_0_phase in sv["mu_0_phases"]:
             reading("mu_0_phase").check(mu_0_phase)
             _, summary = scenario(p, x0, phases, method, sc.rtol, solver.state_scale, dt_out, cl, solver,
-                                  mu_0_phase=mu_0_phase)  # fmt: skip
+                                  mu_0_phase=mu_0_phase, residual_tol=sc.residual_tol)  # fmt: skip
             start = " ".join(f"{v:.6g}" for v in x0)
             rows += [{"reading": name, "mu_0_phase": mu_0_phase, "start": start} | r
-                     | {"n_equilibria": len(equilibria_at_mu_0(r["gamma"], r["mu_0"], p))} for r in summary]  # fmt: skip
+                     | {"n_equilibria": len(equilibria_at_mu_0(r["gamma"], r["mu_0"], p, residual_tol=sc.residual_tol))} for r in summary]  # fmt: skip
     return rows
 
 
@@ -98,7 +98,7 @@ def phase_a_basin_map(p: Parameters, scale, sc: ScenarioSettings, basin: dict, t
     TH, SS = np.meshgrid(th, ss, indexing="ij")
     X0 = np.zeros((TH.size, 9))
     X0[:, 0], X0[:, 1] = TH.ravel(), SS.ravel()
-    eqs = equilibria(gamma, p)
+    eqs = equilibria(gamma, p, residual_tol=sc.residual_tol)
     S = np.asarray(scale, float)
     runs = run_to_answer(
         X0, duration, op.U, op.mu_0, pack(p), sc.rtol, sc.rtol * S, [[(e["x"], e["max_re"]) for e in eqs]] * len(X0),

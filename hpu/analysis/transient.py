@@ -114,31 +114,33 @@ def simulate(x0, t_end, U, mu_0, P, method: str, rtol: float, atol, dt_out: floa
     )
 
 
-def equilibria(gamma: float, p: Parameters, P=None) -> list[dict]:
+def equilibria(gamma: float, p: Parameters, P=None, *, residual_tol: float) -> list[dict]:
     """All equilibria on theta in [0, 2 pi) at U = gamma U_nom, sorted by theta.
 
     A view of :func:`hpu.analysis.equilibria.find_equilibria` (refined, classified). Each dict: theta,
     theta_D, x (state), max_re (largest real part of the Jacobian's eigenvalues), operating
-    (True for the operating equilibrium). ``P`` is accepted for call compatibility.
+    (True for the operating equilibrium). ``P`` is accepted for call compatibility. ``residual_tol``:
+    the relative residual each is refined to (config ``analysis.stability.residual_tol``).
     """
     rows = [
         {"theta": e.theta, "theta_D": float(e.x[0]), "x": e.x, "max_re": e.max_real, "operating": e.index == 0}
-        for e in find_equilibria(gamma, p)
+        for e in find_equilibria(gamma, p, tol=residual_tol)
     ]
     return sorted(rows, key=lambda r: r["theta"])
 
 
-def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters) -> list[dict]:
+def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters, *, residual_tol: float) -> list[dict]:
     """All equilibria at U = gamma U_nom for a given set point ``mu_0`` (not the balance's), as :func:`equilibria`.
 
     The roots of the balance M_G(U, theta) = M_T(mu_0) (:func:`hpu.analysis.equilibria.theta_roots`),
-    refined by Newton; ``operating`` marks the one nearest the operating angle at ``gamma`` (the
+    refined by Newton to the relative residual ``residual_tol`` (config ``analysis.stability.residual_tol``);
+    ``operating`` marks the one nearest the operating angle at ``gamma`` (the
     operating branch; the scenario's reading ``model.reading.mu_0_phase: kept``).
     """
     op, P = operating_point(gamma, p), pack(p)
     rows = []
     for theta in theta_roots(op.U, mu_0, p):
-        x, _, _ = refine(steady_state(op.U, theta - p.theta_0, mu_0, p), op.U, mu_0, P)
+        x, _, _ = refine(steady_state(op.U, theta - p.theta_0, mu_0, p), op.U, mu_0, P, tol=residual_tol)
         max_re = float(np.max(sorted_eigenvalues(jacobian(x, op.U, mu_0, P)).real))
         rows.append({"theta": float(np.mod(p.theta_0 + x[0], 2 * np.pi)), "theta_D": float(x[0]), "x": x,
                      "max_re": max_re, "operating": False})  # fmt: skip
@@ -148,15 +150,15 @@ def equilibria_at_mu_0(gamma: float, mu_0: float, p: Parameters) -> list[dict]:
 
 
 def classify_end(
-    X: np.ndarray, gamma: float, p: Parameters, scale, window: int, osc_tol: float, eq_tol: float, eqs=None
+    X: np.ndarray, gamma: float, p: Parameters, scale, window: int, osc_tol: float, eq_tol: float, eqs: list[dict]
 ) -> dict:
     """Where a trajectory settled, from its last ``window`` samples.
 
     An oscillation when the peak-to-peak of s over the window exceeds ``osc_tol`` and did
     not shrink by more than ``DECAY_TREND`` from the window before; else the equilibrium
     (theta mod 2 pi compared with :func:`equilibria`) within the scaled distance ``eq_tol``;
-    a "decaying oscillation" when it is still farther; else "undecided". ``eqs`` (rows as
-    :func:`equilibria` gives them) replaces the equilibria at ``gamma``, e.g. for another mu_0.
+    a "decaying oscillation" when it is still farther; else "undecided". ``eqs``: the equilibria
+    (rows as :func:`equilibria` gives them) at ``gamma``, or at another mu_0 (:func:`equilibria_at_mu_0`).
     """
     tail = X[-window:]
     ptp_s = float(np.ptp(tail[:, 1]))
@@ -183,7 +185,7 @@ def classify_end(
         row["settled"] = "oscillation"
         return row
     best = None
-    for eq in equilibria(gamma, p) if eqs is None else eqs:
+    for eq in eqs:
         y = x_end.copy()
         y[0] = np.mod(p.theta_0 + y[0], 2 * np.pi) - p.theta_0
         d = float(np.max(np.abs((y - eq["x"]) / np.asarray(scale))))
@@ -254,6 +256,8 @@ def scenario(
     solver: Solver,
     cycle_points=None,
     mu_0_phase: str = "resolved",
+    *,
+    residual_tol: float,
 ):
     """The paper's scenario: phases (label, gamma, duration) run one after the other.
 
@@ -262,7 +266,8 @@ def scenario(
     the phase's end is then classified against the equilibria at that mu_0 and no cycle is
     shot, as :func:`confirm_cycle` holds mu_0 at the balance); the state carries over. A phase
     that ends oscillating is checked by shooting (:func:`confirm_cycle`); ``cycle_points(gamma)``
-    may supply states on computed cycles.
+    may supply states on computed cycles. ``residual_tol``: the equilibria's refinement
+    (config ``analysis.stability.residual_tol``).
     Returns (DataFrame of the time series, list of per-phase summaries).
     """
     import pandas as pd
@@ -277,7 +282,8 @@ def scenario(
     for label, gamma, duration in phases:
         op = operating_point(gamma, p)
         U, mu_0 = op.U, (mu_0_kept if kept else op.mu_0)
-        eqs = equilibria_at_mu_0(gamma, mu_0, p) if kept else None
+        eqs = (equilibria_at_mu_0(gamma, mu_0, p, residual_tol=residual_tol) if kept
+               else equilibria(gamma, p, residual_tol=residual_tol))  # fmt: skip
         t, X, info = simulate(x, duration, U, mu_0, P, method, rtol, atol, dt_out)
         df = pd.DataFrame(X, columns=list(STATE_NAMES))
         df.insert(0, "t", t_start + t)
@@ -366,13 +372,14 @@ def brute_force_amplitude(
     rtol: float,
     scale,
     rel_change: float,
-    window_periods: float = 3.0,
-    period: float = 0.424,
+    window_periods: float,
+    period: float,
 ) -> dict:
     """Peak-to-peak of s and theta_D after a long transient, integrated until it stops changing.
 
     The transient runs in pieces of ``chunk`` seconds; after each piece the peak-to-peak
-    over the last ``window_periods`` periods is measured (dense output every period/400);
+    over the last ``window_periods`` periods (config ``analysis.cycles.brute_force.window_periods``) of
+    ``period`` seconds is measured (dense output every period/400);
     it stops when two successive measurements differ by less than ``rel_change`` relatively,
     or at ``t_max`` (status "not converged").
     """
@@ -441,10 +448,12 @@ class ScenarioSettings:
     operating_method: str
     operating_dt_out: float
     mu_0_phase: str  # model.reading.mu_0_phase
+    residual_tol: float  # analysis.stability.residual_tol: the equilibria a phase's end is classified against
 
     @classmethod
-    def from_config(cls, transients_cfg: dict, mu_0_phase: str = "resolved") -> "ScenarioSettings":
-        """The settings from config ``analysis.transients`` and the reading ``mu_0_phase``."""
+    def from_config(cls, transients_cfg: dict, residual_tol: float, mu_0_phase: str = "resolved") -> "ScenarioSettings":
+        """The settings from config ``analysis.transients``, ``analysis.stability.residual_tol`` and the reading
+        ``mu_0_phase``."""
         tc = transients_cfg
         os_ = tc["operating_start"]
         return cls(
@@ -458,6 +467,7 @@ class ScenarioSettings:
             operating_method=os_["method"],
             operating_dt_out=os_["dt_out"],
             mu_0_phase=_reading("mu_0_phase").check(mu_0_phase),
+            residual_tol=float(residual_tol),
         )
 
 
@@ -474,12 +484,12 @@ def run_scenario(p: Parameters, solver: Solver, sc: ScenarioSettings, start: str
     phases = list(sc.phases)
     if start == "paper":
         return scenario(p, list(sc.initial_state), phases, sc.method, sc.rtol, scale, sc.dt_out, cl, solver,
-                        cycle_points, sc.mu_0_phase)  # fmt: skip
+                        cycle_points, sc.mu_0_phase, residual_tol=sc.residual_tol)  # fmt: skip
     if start == "operating":
         phases = [(lab, g, d) for (lab, g, _), d in zip(phases, sc.operating_durations, strict=True)]
         x0 = operating_point(phases[0][1], p).x
         return scenario(p, x0, phases, sc.operating_method, sc.rtol, scale, sc.operating_dt_out, cl, solver,
-                        cycle_points, sc.mu_0_phase)  # fmt: skip
+                        cycle_points, sc.mu_0_phase, residual_tol=sc.residual_tol)  # fmt: skip
     raise ValueError(f"run_scenario: start {start!r} is not one of 'paper', 'operating'")
 
 

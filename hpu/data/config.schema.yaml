@@ -419,13 +419,14 @@ properties:
           brute_force:
             type: object
             additionalProperties: false
-            required: [gammas, t_max, chunk, rel_change, rtol]
+            required: [gammas, t_max, chunk, rel_change, rtol, window_periods]
             properties:
               gammas: {$ref: '#/$defs/gamma_list'}
               t_max: {$ref: '#/$defs/duration'}
               chunk: {$ref: '#/$defs/duration'}
               rel_change: {$ref: '#/$defs/tolerance'}
               rtol: {$ref: '#/$defs/tolerance'}
+              window_periods: {$ref: '#/$defs/positive_number'}
           convergence_gammas: {$ref: '#/$defs/gamma_list'}
           hidden:
             type: object

@@ -58,7 +58,13 @@ rule hidden_chunk:
         f"{RESULTS}/benchmarks/hidden_chunk_{{chunk}}.tsv"
     priority: 1  # the longest chain of the rebuild (cycle_branch -> chunks -> Fig. amplituda): started first
     params:
-        config=view("analysis.solver", "analysis.transients", "analysis.cycles.hidden", "model"),
+        config=view(
+            "analysis.solver",
+            "analysis.transients",
+            "analysis.cycles.hidden",
+            "analysis.stability.residual_tol",
+            "model",
+        ),
         parameters=built(model__reading__deadband=config["analysis"]["cycles"]["hidden"]["deadbands"]),
     script:
         "../scripts/hidden_chunk.py"

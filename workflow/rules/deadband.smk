@@ -38,6 +38,7 @@ rule deadband_manifolds:
         config=view(
             "analysis.deadband",
             "analysis.solver",
+            "analysis.stability.residual_tol",
             "analysis.transients.classify",
             "analysis.transients.initial_state",
             "analysis.cycles.hidden.events",
@@ -63,6 +64,7 @@ rule deadband_basin:
         config=view(
             "analysis.deadband",
             "analysis.solver",
+            "analysis.stability.residual_tol",
             "analysis.transients.classify",
             "analysis.cycles.hidden.events",
             "model",

@@ -15,7 +15,13 @@ rule start_vector_outcomes:  # the scenario from each reading, its macros and au
     log:
         f"{RESULTS}/logs/start_vector.log",
     params:
-        config=view("analysis.start_vector", "analysis.transients", "analysis.solver", "model"),
+        config=view(
+            "analysis.start_vector",
+            "analysis.transients",
+            "analysis.solver",
+            "analysis.stability.residual_tol",
+            "model",
+        ),
         parameters=PARAMETERS,
     script:
         "../scripts/start_vector.py"
@@ -36,6 +42,7 @@ rule start_vector_basin_run:  # the basin map, its figure and macros
             "analysis.start_vector.basin",
             "analysis.transients",
             "analysis.solver",
+            "analysis.stability.residual_tol",
             "model",
         ),
         parameters=PARAMETERS,

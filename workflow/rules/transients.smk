@@ -25,7 +25,7 @@ rule scenario:
     benchmark:
         f"{RESULTS}/benchmarks/scenario.tsv"
     params:
-        config=view("analysis.solver", "analysis.transients", "model"),
+        config=view("analysis.solver", "analysis.transients", "analysis.stability.residual_tol", "model"),
         parameters=PARAMETERS,
     script:
         "../scripts/scenario.py"

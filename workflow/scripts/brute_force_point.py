@@ -20,6 +20,6 @@ for gamma, out in zip(bf["gammas"], snakemake.output, strict=True):
     x0 = operating_point(gamma, p).x.copy()
     x0[1] += 0.01  # documented start: the operating equilibrium with s offset by 0.01
     row = brute_force_amplitude(
-        gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], scale, bf["rel_change"], period=period
+        gamma, p, x0, bf["t_max"], bf["chunk"], bf["rtol"], scale, bf["rel_change"], bf["window_periods"], period
     )
     write_csv(pd.DataFrame([row | {"method": "brute_force", "period": period}]), out)

@@ -15,7 +15,10 @@ from hpu.workflow import script_config
 config = script_config(snakemake)
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period", *STATE_NAMES))
 p, solver = build_parameters(config), Solver.from_config(config["analysis"]["solver"])
-settings = ScenarioSettings.from_config(config["analysis"]["transients"], default_reading(config)["mu_0_phase"])
+an = config["analysis"]
+settings = ScenarioSettings.from_config(
+    an["transients"], an["stability"]["residual_tol"], default_reading(config)["mu_0_phase"]
+)
 out = snakemake.output
 for start, series_out, summary_out in (
     ("paper", out.series, out.summary),

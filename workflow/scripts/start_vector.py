@@ -12,6 +12,8 @@ from hpu.workflow import script_config
 
 config, out = script_config(snakemake), snakemake.output  # (injected by Snakemake)
 p, solver = build_parameters(config), Solver.from_config(config["analysis"]["solver"])
-settings = ScenarioSettings.from_config(config["analysis"]["transients"])
+settings = ScenarioSettings.from_config(
+    config["analysis"]["transients"], config["analysis"]["stability"]["residual_tol"]
+)
 write_csv(pd.DataFrame(start_outcomes(p, solver, settings, config["analysis"]["start_vector"])), out.outcomes)
 write_outcomes_tex(out.outcomes, snakemake.input.manifest, out)

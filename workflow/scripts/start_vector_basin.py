@@ -8,7 +8,9 @@ from hpu.report.sections.start_vector import write_basin
 from hpu.workflow import script_config
 
 config, out = script_config(snakemake), snakemake.output  # (injected by Snakemake)
-settings = ScenarioSettings.from_config(config["analysis"]["transients"])
+settings = ScenarioSettings.from_config(
+    config["analysis"]["transients"], config["analysis"]["stability"]["residual_tol"]
+)
 sv = config["analysis"]["start_vector"]["basin"]
 basin = phase_a_basin_map(build_parameters(config), config["analysis"]["solver"]["state_scale"], settings, sv,
                           threads=snakemake.threads)  # fmt: skip

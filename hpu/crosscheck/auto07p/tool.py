@@ -96,7 +96,12 @@ class AutoModel:
         return x_eq + self.scaling.c * np.asarray(y)
 
 
-def run(am: AutoModel, constants: dict, restart: str | None = None, timeout: float = 600.0) -> AutoRun:
+#: seconds one AUTO-07p run may take before it is stopped: a guard, not a setting. A run of the pipeline
+#: takes seconds; one that hangs is stopped (subprocess.TimeoutExpired) and no result is read from it
+AUTO_TIMEOUT_S = 600.0
+
+
+def run(am: AutoModel, constants: dict, restart: str | None = None) -> AutoRun:
     """Run AUTO-07p once with ``constants``; ``restart`` is the fort.8 text to restart from.
 
     NDIM is always the model's state dimension, ``am.p.n_states``.
@@ -110,7 +115,7 @@ def run(am: AutoModel, constants: dict, restart: str | None = None, timeout: flo
         (wd / "fort.3").write_text(restart)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     t0 = time.perf_counter()
-    res = subprocess.run([str(am.exe)], cwd=wd, capture_output=True, text=True, timeout=timeout, env=env)
+    res = subprocess.run([str(am.exe)], cwd=wd, capture_output=True, text=True, timeout=AUTO_TIMEOUT_S, env=env)
     wall = time.perf_counter() - t0
     if res.returncode != 0:
         raise AutoError(f"AUTO-07p exited with {res.returncode}: {res.stderr[-2000:]}{res.stdout[-2000:]}")
