@@ -163,6 +163,7 @@ analysis:
       radius_factors: [0.1, 0.5, 1.0]   # neighbourhood radius as a multiple of the initial scaled distance
       t_end: 1000.0
       rtol: 1.0e-8
+      dt_out: 0.05             # output step the distances d_0, d_end are read at
       chunks: 1                # Snakemake chunk jobs; the 34 runs take under a second, so more chunks would only repeat the start-up (and, with a cold numba cache, the compile of the batch integrator)
   cycles:                      # periodic orbits by shooting and pseudo-arclength continuation
     hopf_search: {start: 0.80, stop: 0.96, num: 33}

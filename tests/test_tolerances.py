@@ -190,7 +190,6 @@ REMAINDER = {
     "analysis/deadband.py:refolded:n_fit",
     "analysis/deadband_basin.py:manifold_curves:n_out",
     "analysis/transient.py:confirm_cycle:period_guess",
-    "analysis/transient.py:transient_stability:dt_out",
     "crosscheck/auto07p/continuation.py:collocation_peak_to_peak:refine",
     "crosscheck/auto07p/equations.py:build:gamma_start",
 }

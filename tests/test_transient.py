@@ -20,6 +20,7 @@ CLAIMS = published_claims(Path(__file__).parents[1] / "paper" / "published.yaml"
 PUBLISHED_ABC = {ph: {"equilibrium": "stable", "cycle": "cycle"}[CLAIMS[f"scenario_{ph}"]["value"]] for ph in "ABC"}
 SOLVER = Solver.from_config(load_config()["analysis"]["solver"])
 SCALE = list(SOLVER.state_scale)
+DT_OUT = load_config()["analysis"]["transients"]["stability_test"]["dt_out"]
 CLASSIFY = {"window": 400, "osc_tol": 1e-5, "eq_tol": 1e-3}
 
 
@@ -57,7 +58,7 @@ def test_equilibria_include_the_operating_one(p):
 
 
 def test_transient_test_grows_only_where_the_equilibrium_is_unstable(p):
-    rows = {g: transient_stability(g, p, 1e-4, [0.1], 1000.0, 1e-8, SCALE) for g in (0.80, 0.88, 0.95)}
+    rows = {g: transient_stability(g, p, 1e-4, [0.1], 1000.0, 1e-8, SCALE, DT_OUT) for g in (0.80, 0.88, 0.95)}
     assert rows[0.88]["grows_after_100s"] and not rows[0.80]["grows_after_100s"] and not rows[0.95]["grows_after_100s"]
 
 

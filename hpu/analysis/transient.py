@@ -320,14 +320,15 @@ def scenario(
 
 
 def transient_stability(
-    gamma: float, p: Parameters, delta: float, radius_factors, t_end: float, rtol: float, scale, dt_out: float = 0.05
+    gamma: float, p: Parameters, delta: float, radius_factors, t_end: float, rtol: float, scale, dt_out: float
 ) -> dict:
     """The paper's transient test: from x_eq + delta (in s), integrate ``t_end`` s; does x leave the neighbourhood?
 
     The distance is the scaled max-norm |(x - x_eq) / scale| (``analysis.solver.state_scale``);
     the neighbourhood has radius ``factor * d_0`` with d_0 the initial distance, for each factor.
     Reported: d_0, the distance over the last 10 s (d_end), their ratio (growth), and for each
-    factor whether the trajectory left (d_end > factor d_0).
+    factor whether the trajectory left (d_end > factor d_0). ``dt_out``: the output step the distances are
+    read at (config ``analysis.transients.stability_test.dt_out``).
     """
     P = pack(p)
     op = operating_point(gamma, p)
@@ -503,6 +504,7 @@ class StabilityTest:
     radius_factors: tuple[float, ...]
     t_end: float
     rtol: float
+    dt_out: float
     chunks: int
 
     @classmethod
@@ -515,6 +517,7 @@ class StabilityTest:
             radius_factors=tuple(st["radius_factors"]),
             t_end=st["t_end"],
             rtol=st["rtol"],
+            dt_out=float(st["dt_out"]),
             chunks=int(st["chunks"]),
         )
 
@@ -546,7 +549,7 @@ def stability_chunk(p: Parameters, scale, st: StabilityTest, chunk: int, threads
         runs.append((len(rows), db, g, op.U, op.mu_0, pack(q), op.x, x0))
         rows.append(None)
     if runs:
-        n = int(round(st.t_end / 0.05))
+        n = int(round(st.t_end / st.dt_out))
         t = np.linspace(0.0, st.t_end, n + 1)
         _, Y, infos = integrate_batch(
             np.array([r[7] for r in runs]), st.t_end, np.array([r[3] for r in runs]),

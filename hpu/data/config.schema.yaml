@@ -395,7 +395,7 @@ properties:
           stability_test:
             type: object
             additionalProperties: false
-            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, chunks]
+            required: [gamma_grid, deadbands, delta, radius_factors, t_end, rtol, dt_out, chunks]
             properties:
               gamma_grid: {$ref: '#/$defs/gamma_grid'}
               deadbands: {type: array, minItems: 1, items: {enum: [respected, neglected]}}
@@ -403,6 +403,7 @@ properties:
               radius_factors: {type: array, minItems: 1, maxItems: 1000, items: {$ref: '#/$defs/positive_number'}}
               t_end: {$ref: '#/$defs/duration'}
               rtol: {$ref: '#/$defs/tolerance'}
+              dt_out: {$ref: '#/$defs/positive_number'}
               chunks: {type: integer, minimum: 1, maximum: 1000}
       cycles:
         type: object
