@@ -89,6 +89,7 @@ model:
 analysis:
   balance:                     # Sec. "Operating modes": Figs. pic_statics, mu_0U, pic_static, PU
     statics_gammas: [1.0, 0.9, 0.8, 0.1]   # the four lines of Fig. pic_statics
+    statics_n_theta: 721       # samples of theta over [0, 2 pi] on each line of Fig. pic_statics (every 0.5 degree)
     gamma_grid: {start: 0.02, stop: 1.6, num: 159}
   consistent:                  # hpu.model.consistent.comparison_tables: both variants side by side
     gamma_grid: {start: 0.05, stop: 1.5, num: 146}   # equilibria at theta_0 and instability intervals, both variants

@@ -182,7 +182,6 @@ NOT_SETTINGS = {
 #: issue 30's remainder: settings still held as defaults in code, to move to config.yaml (each entry must still
 #: exist, so that the list shrinks as they move; a default not listed here or in NOT_SETTINGS fails the test)
 REMAINDER = {
-    "analysis/balance.py:statics_curves:n_theta",
     "analysis/cycle_branch.py:orbit_samples:n_periods",
     "analysis/cycle_branch.py:orbit_samples:n",
     "analysis/cycles.py:orbit_at_gamma:n_sub",

@@ -196,12 +196,12 @@ def balance_table(gammas, p: Parameters, mg_form: str | None = None):
     return pd.DataFrame(rows)
 
 
-def statics_curves(gammas, p: Parameters, n_theta: int = 721, mg_form: str | None = None):
+def statics_curves(gammas, p: Parameters, n_theta: int, mg_form: str | None = None):
     """Fig. pic_statics: M_G(gamma U_nom, theta) over theta in [0, 2 pi) and the levels M_T(mu_0(gamma)).
 
     Lines i (M_G against theta) and i' (the turbine-torque level at the balance mu_0) for
-    each gamma; their intersections are the balance angles (the equilibria in theta).
-    Returns (curves, levels) DataFrames.
+    each gamma; their intersections are the balance angles (the equilibria in theta), at ``n_theta`` angles
+    from 0 to 2 pi (config ``analysis.balance.statics_n_theta``). Returns (curves, levels) DataFrames.
     """
     import pandas as pd
 

@@ -251,9 +251,10 @@ properties:
       balance:
         type: object
         additionalProperties: false
-        required: [statics_gammas, gamma_grid]
+        required: [statics_gammas, statics_n_theta, gamma_grid]
         properties:
           statics_gammas: {$ref: '#/$defs/gamma_list'}
+          statics_n_theta: {type: integer, minimum: 2, maximum: 1000000}
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
       consistent:
         description: "comparison of the faithful and consistent variants (hpu.model.consistent.comparison_tables)"

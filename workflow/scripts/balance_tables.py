@@ -13,7 +13,7 @@ from hpu.workflow import script_config
 cfg, out = script_config(snakemake), snakemake.output  # (injected by Snakemake)
 bal, p = cfg["analysis"]["balance"], build_parameters(cfg)
 table = balance_table(gamma_grid(bal["gamma_grid"]), p)
-curves, levels = statics_curves(bal["statics_gammas"], p)
+curves, levels = statics_curves(bal["statics_gammas"], p, bal["statics_n_theta"])
 for df, name in ((table, "balance"), (curves, "curves"), (levels, "levels")):
     write_csv(df, out[name])
 write_csv(inconsistency_numbers(cfg), out.numbers, float_format=FLOAT_FORMAT)
