@@ -19,7 +19,7 @@ HIDDEN_COLUMNS = {
     "deadband": "deadband",
     "outcome": "outcome",
     "where": r"at $\gamma$",
-    "n_gammas": r"grid $\gamma$ values",
+    "n_gammas": r"no.\ of $\gamma$",
     "ptp_s": "max p-p $s$",
 }
 #: the outcomes of the search, in the table's order (the first: where the operating equilibrium is locally stable)
