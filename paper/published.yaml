@@ -109,7 +109,7 @@ families:
     evidence: [sec:transients]
   - id: no_hidden
     claim: 'no hidden oscillations are found'
-    conditions: 'deadband neglected (the paper''s model); with the deadband kept a stable cycle coexists with the stable equilibrium (Section~\ref{sec:deadband})'
+    conditions: 'none found by the search with the deadband neglected, as the paper''s Jacobian drops it; with the deadband kept, as its equations print it, a stable cycle coexists with the stable equilibrium: a hidden attractor (Section~\ref{sec:deadband})'
     evidence: [tab:hidden]
   - id: equilibria_count
     claim: 'the system has 0, 1, 2, 3 or 4 equilibria on $[0,2\pi)$'
@@ -525,7 +525,7 @@ claims:
     value: 0
     unit: "hidden attractors"
     tolerance: exact
-    check: {function: no_hidden, inputs: {attractors: results/cycles/hidden_search.csv}, args: {where: {deadband: neglected}}}
+    check: {function: no_hidden, inputs: {attractors: results/cycles/hidden_search.csv}, args: {where: {deadband: neglected}, printed: {deadband: respected}}}
   - id: mu0_saturates_small
     group: stability
     claim_kind: result

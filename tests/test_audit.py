@@ -489,7 +489,11 @@ def test_no_hidden(manifest, config, tmp_path):
     df = pd.DataFrame({"gamma": [0.8, 0.88, 0.88], "class": ["none", "self-excited", "hidden"],
                        "deadband": ["neglected", "neglected", "respected"]})  # fmt: skip
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
-    assert evaluate(c, config).status == "reproduced"  # the claim is about the deadband-neglected model
+    # none in the deadband-neglected model of the default reading, one in the equations as printed (deadband
+    # kept): the claim holds only under the reading chosen to reproduce the window
+    assert evaluate(c, config).status == "depends on reading"
+    df.loc[2, "class"] = "self-excited"
+    assert evaluate(at(claim(manifest, "no_hidden"), tmp_path, attractors=df), config).status == "reproduced"
     df.loc[0, "class"] = "hidden"
     c = at(claim(manifest, "no_hidden"), tmp_path, attractors=df)
     assert evaluate(c, config).status == "deviates"

@@ -340,7 +340,7 @@ def test_clean_build_audit_recomputed(e2e_build, config):
             continue
         assert within(float(c["value"]), ours, tolerance_of(c)), f"{row['id']}: {ours} vs {c['value']}"
         n += 1
-    assert n >= 8  # at least the derived parameters that reproduce
+    assert n >= 6  # at least the six derived reactances (r_rq and T_rq need an assumed T_q'': depends on reading)
     prov = (tmp_path / "results" / "tex" / "provenance.tex").read_text()
     assert r"1970-01-01 00:00 UTC (SOURCE\_DATE\_EPOCH)" in prov
 

@@ -193,7 +193,9 @@ def check_derived_parameter(claim, inputs, config) -> Outcome:
         status = "depends on reading" if any(h == "within" for h, _ in notes) else "deviates"
         return Outcome(out.ours, status, "printed formula misses; " + "; ".join(n for _, n in notes), ours)
     if a.get("assumes"):
-        return Outcome(out.ours, out.status, f"{out.reason}; needs the assumed {a['assumes']}", ours)
+        # a value the paper does not print (taken from elsewhere) makes it hold: the rubric's "depends on reading"
+        status = "depends on reading" if out.status == "reproduced" else out.status
+        return Outcome(out.ours, status, f"{out.reason}; needs the assumed {a['assumes']}", ours)
     return out
 
 

@@ -385,12 +385,16 @@ def check_no_hidden(claim, inputs, config) -> Outcome:
     g = df["gamma"].astype(float)
     span = f" in [{num(g.min(), 4)}, {num(g.max(), 4)}]" if len(g) else ""
     slips = int((df[cls].astype(str) == "pole slipping").sum()) if cls else 0
-    return Outcome(
-        f"{n_hidden} hidden",
-        "reproduced" if n_hidden == 0 else "deviates",
-        f"searched at {df['gamma'].nunique()} values of gamma{span}{where}; {slips} (gamma, reading) rows end rotating (pole slipping)",
-        float(n_hidden),
-    )
+    reason = f"searched at {df['gamma'].nunique()} values of gamma{span}{where}; {slips} (gamma, reading) rows end rotating (pole slipping)"
+    status = "reproduced" if n_hidden == 0 else "deviates"
+    printed = claim["check"].get("args", {}).get("printed")  # the reading as the paper's equations print it
+    if status == "reproduced" and printed and cls:
+        full = _ok_rows(read_table(inputs["attractors"], required=("gamma",)))
+        n_printed = int((_where(full, printed)[cls].astype(str) == "hidden").sum())
+        if n_printed:  # none where the default reading drops the deadband; some under the equations as printed
+            status = "depends on reading"
+            reason += f"; {n_printed} hidden under " + ", ".join(f"{k} = {v}" for k, v in printed.items())
+    return Outcome(f"{n_hidden} hidden", status, reason, float(n_hidden))
 
 
 def check_mu0_saturates_small(claim, inputs, config) -> Outcome:
