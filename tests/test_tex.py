@@ -29,6 +29,7 @@ def test_fmt():
         (0.99996, "1.0000"),
         (1.0000001, "1.000"),
         (0.8776, "0.8776"),
+        (9.99999e-8, "\\ensuremath{1.000\\times 10^{-7}}"),  # the mantissa rounds up to 10: one power up
     ],
 )
 def test_fmt_pads_no_zeros_of_exact_settings(x, text):

@@ -165,7 +165,9 @@ def consistent_inputs(config: dict) -> dict:
         "reading": dict(config["model"]["reading"]),
         "generator": parameter_values(config, "generator"),
         "turbine": parameter_values(config, "turbine"),
-        "base": parameter_values(config, "base"),
+        # of the base group only the rated power: the consistent bases are P_rated / cos(phi_rated), not the
+        # faithful model's S_b, so a change of S_b must not re-run the consistent model's analyses
+        "base": {"P_rated": parameter_values(config, "base")["P_rated"]},
         "consistent": consistent_values(config),
     }
 

@@ -165,13 +165,13 @@ def _hopf_macros(hopf: pd.DataFrame, no_hopf: str, cfg: dict, lsq: tuple, tol: f
     )
     v["pub_lsq_centre"] = 0.5 * (float(lsq[0]) + float(lsq[1]))
     v["pub_lsq_width"] = float(lsq[1]) - float(lsq[0])
-    v["hopf_centre"], v["hopf_width"] = float("nan"), float("nan")
+    v["hopf_centre"], v["hopf_width_err"] = float("nan"), float("nan")
     if len(hopf) >= 2:
         g1, g2 = float(hopf["gamma"].iloc[0]), float(hopf["gamma"].iloc[-1])
         v["hopf_err"] = interval_error(g1, g2, lsq)
         v["hopf_reproduced"] = "reproduced" if v["hopf_err"] <= tol else "not reproduced"
-        # the fit of T_c sets the width; the centre is what it leaves free
-        v["hopf_centre"], v["hopf_width"] = 0.5 * (g1 + g2), g2 - g1
+        # the fit of T_c sets the width (its distance from the published width); the centre is what it leaves free
+        v["hopf_centre"], v["hopf_width_err"] = 0.5 * (g1 + g2), abs((g2 - g1) - v["pub_lsq_width"])
     return v
 
 

@@ -58,6 +58,9 @@ def fmt(x, digits: int = 4) -> str:
     if -3 <= exp < 6:
         return _unpad(f"{x:.{max(digits - 1 - exp, 0)}f}", x)
     mant = x / 10**exp
+    if abs(float(f"{mant:.{digits - 1}f}")) >= 10.0:  # 9.9999e-8 rounds to 10.000: one power up, 1.000e-7
+        exp += 1
+        mant = x / 10**exp
     text = _unpad(f"{mant:.{digits - 1}f}", mant)
     power = f"{text}\\times 10^{{{exp}}}" if text != "1" else f"10^{{{exp}}}"
     return TeX(f"\\ensuremath{{{power}}}")  # LaTeX already: macros() passes it through
