@@ -23,7 +23,7 @@ equation) is linearized on a gamma grid, and the set where it is unstable is
 reported as intervals. Endpoints are interpolated linearly in the real part of the
 rightmost eigenvalue (method ``eig``) or are grid midpoints (``routh_hurwitz``,
 whose verdict is boolean); at the configured governor they are refined by bisection on the
-method's verdict (:func:`refined_edge`). Precise Hopf points are in :mod:`hpu.analysis.hopf`.
+method's verdict (:func:`hpu.analysis.hopf.boundary_by_bisection`). Precise Hopf points are in :mod:`hpu.analysis.hopf`.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from hpu.analysis.equilibria import putative_state
-from hpu.analysis.hopf import hopf_points, scan_critical
+from hpu.analysis.hopf import boundary_by_bisection, hopf_points, scan_critical
 from hpu.analysis.linear import (
     PRINTED_ENTRIES,
     charpoly_from_eigenvalues,
@@ -184,33 +184,13 @@ def run_cases(cases: list[dict], gammas: np.ndarray, parameters_of, residual_tol
               edge_governor: tuple[float, float], edge_xtol: float) -> list[dict]:  # fmt: skip
     """Rows of :func:`run_case` for ``cases``, which share their unrefined evaluation points
     (:func:`evaluation_points`); the cases at the governor ``edge_governor`` = (T_c, sigma), the
-    configured one, get their interval ends refined to ``edge_xtol`` (:func:`refined_edge`)."""
+    configured one, get their interval ends refined to ``edge_xtol`` (:func:`hpu.analysis.hopf.boundary_by_bisection`)."""
     cache: dict = {}
     rows = []
     for case in cases:
         at = (case["T_c"], case["sigma"]) == tuple(float(v) for v in edge_governor)
         rows += run_case(case, gammas, parameters_of, residual_tol, cache, edge_xtol if at else None)
     return rows
-
-
-def refined_edge(verdict_at, lo: float, hi: float, xtol: float) -> float:
-    """The end of an instability interval between grid points ``lo`` < ``hi``, where the verdict
-    ``verdict_at(gamma)`` (True = unstable) differs: bisection to a bracket shorter than ``xtol``, its midpoint.
-
-    Bisection on the verdict itself (not Brent's method on a real part): for Routh--Hurwitz the
-    verdict is what the method gives, and for eig it is the sign of the largest real part; a
-    bisection of n steps evaluates the point n times, the same on every machine.
-    """
-    v_lo = verdict_at(lo)
-    if verdict_at(hi) == v_lo:
-        raise ValueError(f"refined_edge: the verdict is {v_lo} at both ends of [{lo}, {hi}]")
-    while hi - lo >= xtol:
-        mid = 0.5 * (lo + hi)
-        if verdict_at(mid) == v_lo:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
 
 
 def point_verdicts(gamma: float, p: Parameters, point: str, residual_tol: float) -> dict[str, bool]:
@@ -235,7 +215,7 @@ def run_case(
     :func:`case_overrides`); a case whose parameters or scan fail gives rows with status "failed".
     ``residual_tol``, ``cache``: see :func:`evaluation_points`. The interval ends are grid
     midpoints (Routh--Hurwitz) or linear interpolations of the largest real part (eig); with
-    ``edge_xtol`` each is refined by :func:`refined_edge` on the method's own verdict instead
+    ``edge_xtol`` each is refined by :func:`hpu.analysis.hopf.boundary_by_bisection` on the method's own verdict instead
     (config ``analysis.stability.readings_map.edge_xtol``; the column ``edges`` says which).
     """
     try:
@@ -251,7 +231,7 @@ def run_case(
         if edge_xtol is not None:
 
             def root(lo, hi, method=method):
-                return refined_edge(
+                return boundary_by_bisection(
                     lambda g: point_verdicts(g, p, case["point"], residual_tol)[method], lo, hi, edge_xtol
                 )
 
