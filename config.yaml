@@ -379,7 +379,6 @@ analysis:
       mu_max: {keys: {parameters.governor.mu_max: 1.0}, range: [0.865, 1.0], unit: p.u., source: "ours (Q_max = 358 m^3/s reached) against full gate (IEEE Working Group 1992)"}
       mu_min: {keys: {parameters.governor.mu_min: 1.0}, range: [0.0, 0.05], unit: p.u., source: "assumption: fully closed vanes to a 5 % minimum opening; the paper prints none"}
       z: {keys: {parameters.governor.z: 1.0}, range: [0.0006, 0.002], unit: p.u., source: "Sec. governor: the text's 30 mHz (0.0006 of 50 Hz) against the printed z = 0.002"}
-    joint: {values: [T_c, sigma], num: 9}   # both governor values together on a num x num grid of their ranges
   deadband:                    # the deadband cycle family, bistability, unstable manifolds, basin (hpu.analysis.deadband); in `all`
     gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # where the family, the equilibrium and the manifold runs are reported
     rtol: 1.0e-10              # shooting tolerance of the deadband cycles (switching events located: the residual reaches newton_tol with margin, floor.csv)

@@ -13,7 +13,7 @@ import pytest
 from scipy.optimize import brentq
 
 from hpu.analysis.operating import operating_point
-from hpu.analysis.uncertainty import interval_at_ends, joint_interval, uncertainty_values
+from hpu.analysis.uncertainty import interval_at_ends, uncertainty_values
 from hpu.config import apply_overrides
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import build_parameters
@@ -80,18 +80,21 @@ def test_S_b_matters_under_the_base_power_reading(base_config):
     assert a / b == pytest.approx(711.111 / 640.0, rel=1e-12)
 
 
-def test_joint_grid_and_macros(base_config, ends):
-    joint = pd.DataFrame(joint_interval(base_config))
-    n = base_config["analysis"]["uncertainty"]["joint"]["num"]
-    assert len(joint) == n * n
-    m = uncertainty_end_macros(ends.reset_index(), joint)
-    # the joint box contains the one-at-a-time ranges: its extremes are at least as wide
-    assert m["unc joint g1 min"] <= ends.loc[("T_c", "lo"), "gamma_1"] + 1e-12
-    assert m["unc joint g2 max"] >= ends.loc[("sigma", "hi"), "gamma_2"] - 1e-12
-    assert 0 < m["unc joint n closed"] < n * n
+def test_the_governor_box_gives_the_joint_ranges_and_contains_the_low_T_c_end(base_config, ends):
+    """T_c and sigma varied together are the attribution's governor box (one computation, read by the codim-2
+    section): on a 3 x 3 box its point (T_c = 3 s, sigma = 1) is the one-at-a-time low end of T_c, computed there
+    by another stage on another gamma grid, and the joint ranges contain it."""
+    from hpu.analysis.attribution import Attribution, governor_box
 
-
-def test_an_unknown_joint_value_is_named(config):
-    config["analysis"]["uncertainty"]["joint"]["values"] = ["T_c", "tau"]
-    with pytest.raises(ValueError, match=r"analysis\.uncertainty\.joint\.values: 'tau'"):
-        joint_interval(config)
+    cfg = apply_overrides(base_config, {"analysis.attribution.governor_box.num": 3})
+    ana = cfg["analysis"]
+    s = Attribution.from_config(ana["attribution"], ana["stability"]["hopf"])
+    box = pd.DataFrame(governor_box(cfg, [], s, ana["stability"]["hopf"]["xtol"], ana["stability"]["residual_tol"]))
+    lo = ana["codim2"]["uncertainty"]["T_c"]["range"][0]
+    point = box[np.isclose(box["T_c"], lo, rtol=1e-12) & np.isclose(box["sigma"], 1.0, rtol=1e-12)].iloc[0]
+    assert point["gamma_1"] == pytest.approx(ends.loc[("T_c", "lo"), "gamma_1"], abs=1e-7)
+    assert point["gamma_2"] == pytest.approx(ends.loc[("T_c", "lo"), "gamma_2"], abs=1e-7)
+    m = uncertainty_end_macros(ends.reset_index(), box)
+    assert m["unc joint num"] == 3 and m["unc joint n"] == 9
+    assert m["unc joint g1 min"] <= point["gamma_1"] and m["unc joint g2 max"] >= point["gamma_2"]
+    assert 0 < m["unc joint n closed"] < 9

@@ -8,7 +8,7 @@ stage that reports the number uses. The numbers and the functions that compute t
 * the Hopf points of the operating equilibrium (:func:`hpu.analysis.hopf.find_hopf_points`
   on ``analysis.stability.hopf.gamma_grid``);
 * the period and the peak-to-peak of s of the limit cycle at point B, solved at point B's
-  gamma by :func:`hpu.analysis.cycles.newton_orbit` from the nearest computed orbit of the
+  gamma by :func:`hpu.analysis.cycle_branch.cycle_at` from the nearest computed orbit of the
   cycles stage;
 * the classes of the hidden-oscillation search at one (deadband, gamma) task
   (:func:`hpu.analysis.hidden.hidden_chunk`, :func:`hpu.analysis.hidden.classify_hidden`);
@@ -34,8 +34,8 @@ import pandas as pd
 
 from hpu.analysis.attribution import case_parameters
 from hpu.analysis.consistent import equilibrium_scan, instability_interval_rows
-from hpu.analysis.cycle_branch import nearest_cycle
-from hpu.analysis.cycles import Solver, newton_orbit
+from hpu.analysis.cycle_branch import cycle_at, nearest_cycle
+from hpu.analysis.cycles import Solver
 from hpu.analysis.deadband import DeadbandSettings, refolded
 from hpu.analysis.hidden import classify_hidden, hidden_chunk
 from hpu.analysis.hopf import find_hopf_points
@@ -127,9 +127,7 @@ def hopf_numbers(config: dict, grid=None) -> dict[str, float]:
 
 def cycle_numbers(config: dict, orbits: pd.DataFrame, gamma_B: float) -> dict[str, float]:
     """Period and peak-to-peak of s of the cycle at ``gamma_B``, solved from the nearest orbit of ``orbits``."""
-    (g0, T0, x0) = nearest_cycle(orbits, gamma_B)[0]
-    o = newton_orbit(np.asarray(x0, float), T0, gamma_B, build_parameters(config),
-                     Solver.from_config(config["analysis"]["solver"]))  # fmt: skip
+    o = cycle_at(orbits, gamma_B, build_parameters(config), Solver.from_config(config["analysis"]["solver"]))
     if o.status != "ok":
         return {"cycle_B_period": np.nan, "cycle_B_ptp_s": np.nan}
     return {"cycle_B_period": o.T, "cycle_B_ptp_s": o.amplitude_s}

@@ -285,19 +285,33 @@ def nearest_cycle(orbits, gamma: float) -> list[tuple[float, float, np.ndarray]]
     ]
 
 
+def cycle_at(orbits, gamma: float, p: Parameters, solver: Solver) -> Orbit:
+    """The cycle at exactly ``gamma``: shooting (:func:`hpu.analysis.cycles.newton_orbit`) from the computed
+    orbit nearest ``gamma`` (:func:`nearest_cycle`; ValueError if ``orbits`` is empty). The branch's orbits
+    sit at the continuation's steps, not at a given gamma; its ``status`` says whether the shooting converged."""
+    near = nearest_cycle(orbits, gamma)
+    if not near:
+        raise ValueError(f"no computed orbit to start the cycle at gamma = {gamma} from")
+    _, T0, x0 = near[0]
+    return newton_orbit(np.asarray(x0, float), T0, gamma, p, solver)
+
+
 def orbit_samples(orbits, gamma: float, p: Parameters, solver: Solver, n_periods: float = 3.0, n: int = 1200):
-    """The computed periodic orbit nearest ``gamma`` (a row of results/cycles/orbits.parquet), sampled
-    over ``n_periods`` periods for a portrait, and the operating equilibrium at its gamma.
+    """The periodic orbit at ``gamma`` (:func:`cycle_at`), sampled over ``n_periods`` periods for a portrait,
+    and the operating equilibrium at ``gamma``.
 
     Returns a DataFrame with the states (:data:`hpu.model.equations.STATE_NAMES`), ``t``, ``gamma``,
     ``period`` and ``kind``: ``n`` rows of kind "orbit" (integrated from the orbit's initial state with
-    ``solver``'s tolerances) and one of kind "equilibrium" (the operating point, ``t`` nan).
+    ``solver``'s tolerances) and one of kind "equilibrium" (the operating point, ``t`` nan). ValueError when
+    the shooting does not converge.
     """
-    orbit = orbits.iloc[int((orbits["gamma"] - gamma).abs().argmin())]
-    g, T = float(orbit["gamma"]), float(orbit["period"])
+    orbit = cycle_at(orbits, gamma, p, solver)
+    if orbit.status != "ok":
+        raise ValueError(f"the cycle at gamma = {gamma} did not converge: {orbit.reason}")
+    g, T = float(gamma), float(orbit.T)
     op = operating_point(g, p)
     t = np.linspace(0.0, n_periods * T, n)
-    x0 = orbit[list(STATE_NAMES)].to_numpy(dtype=float)
+    x0 = np.asarray(orbit.x0, dtype=float)
     _, X, _ = integrate(x0, t[-1], op.U, op.mu_0, pack(p), solver.rtol, solver.rtol * solver.scale, t_out=t)
     rows = pd.DataFrame(X, columns=list(STATE_NAMES)).assign(t=t, kind="orbit")
     eq = pd.DataFrame([op.x], columns=list(STATE_NAMES)).assign(t=np.nan, kind="equilibrium")

@@ -9,13 +9,11 @@ with the value at each end of its range, the others nominal, through the same co
 :func:`hpu.model.params.build_parameters` chain as every stage; so a value that cannot move the
 linear interval under the default reading (z when the deadband is neglected, S_b when T_J = J
 numerically, T_q'' with the printed derived parameters, the limits that do not act at an
-equilibrium) is shown not to by computation. :func:`joint_interval` does the same on a grid of
-two values varied together (T_c and sigma).
+equilibrium) is shown not to by computation. T_c and sigma varied together are the attribution's
+governor box (:func:`hpu.analysis.attribution.governor_box`), not recomputed here.
 """
 
 from __future__ import annotations
-
-import numpy as np
 
 from hpu.analysis.sweeps import gamma_grid
 from hpu.config import apply_overrides
@@ -65,22 +63,4 @@ def interval_at_ends(config: dict) -> list[dict]:
             rows.append({"value": name, "end": end, "x": float(value), "unit": spec["unit"], "gamma_1": g1,
                          "gamma_2": g2, "n_hopf": n, "d_gamma_1": g1 - g1_0, "d_gamma_2": g2 - g2_0,
                          "gamma_1_nominal": g1_0, "gamma_2_nominal": g2_0})  # fmt: skip
-    return rows
-
-
-def joint_interval(config: dict) -> list[dict]:
-    """The Hopf interval on the grid ``analysis.uncertainty.joint`` of two values varied together."""
-    unc = config["analysis"]["uncertainty"]
-    grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
-    values = uncertainty_values(config)
-    for k in unc["joint"]["values"]:
-        if k not in values:
-            raise ValueError(f"analysis.uncertainty.joint.values: {k!r} is not one of {', '.join(values)}")
-    (a, spec_a), (b, spec_b) = ((k, values[k]) for k in unc["joint"]["values"])
-    n = int(unc["joint"]["num"])
-    rows = []
-    for va in np.linspace(*spec_a["range"], n):
-        for vb in np.linspace(*spec_b["range"], n):
-            g1, g2, m = hopf_interval(config, _end_overrides(spec_a, va) | _end_overrides(spec_b, vb), grid, xtol)
-            rows.append({a: float(va), b: float(vb), "gamma_1": g1, "gamma_2": g2, "n_hopf": m})
     return rows

@@ -647,7 +647,7 @@ properties:
         description: "the Hopf interval at the ends of the plausible ranges of the unpublished values (hpu.analysis.uncertainty)"
         type: object
         additionalProperties: false
-        required: [gamma_grid, xtol, values, joint]
+        required: [gamma_grid, xtol, values]
         properties:
           gamma_grid: {$ref: '#/$defs/gamma_grid'}
           xtol: {type: number, exclusiveMinimum: 0}
@@ -663,13 +663,6 @@ properties:
                 range: {type: array, items: {type: number, minimum: 0}, minItems: 2, maxItems: 2}
                 unit: {type: string}
                 source: {type: string, minLength: 1}
-          joint:
-            type: object
-            additionalProperties: false
-            required: [values, num]
-            properties:
-              values: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
-              num: {type: integer, minimum: 2, maximum: 20}
       deadband:
         description: "the deadband system (hpu.analysis.deadband, hpu.analysis.deadband_basin)"
         type: object

@@ -181,6 +181,8 @@ def accident_macros(
             "acc J eq": TeX(sci(inertia["J_eq"], 3)),
             "acc T J phys": TeX(fmt(inertia["T_J_phys"], 4)),  # as the inconsistencies table prints it
             "acc J ratio": inertia["J_ratio"],
+            # the same swing on the model's own inertia J_eq = J / J_ratio: the torque scales with the inertia
+            "acc cyc torque model ratio": torque["torque_ratio"] / inertia["J_ratio"],
         }
     )
     if attraction is not None:

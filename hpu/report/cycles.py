@@ -199,7 +199,7 @@ def cycles_macros(values: dict, hidden: pd.DataFrame) -> str:
     v["hidden hidden oscillations"] = count_noun(v["hidden n hidden"], "oscillation", "oscillations")
     v["hidden self oscillations"] = count_noun(v["hidden n self"], "oscillation", "oscillations")
     n_neglected = int(((hidden["deadband"] == "neglected") & (hidden["class"] == HIDDEN)).sum()) if len(hidden) else 0
-    v["hidden neglected hidden"] = ("no oscillation is hidden" if n_neglected == 0 else
+    v["hidden neglected hidden"] = ("this search finds no hidden oscillation" if n_neglected == 0 else
                                     f"{count_noun(n_neglected, 'oscillation', 'oscillations')} {'is' if n_neglected == 1 else 'are'} hidden")  # fmt: skip
     v.update(count_phrases(v, ("n cont failed",), ("failure", "failures")))
     n_st, n_un = int(v.get("resp n stable", 0)), int(v.get("resp n unstable", 0))

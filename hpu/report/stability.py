@@ -128,7 +128,22 @@ def _equilibria_macros(eq: pd.DataFrame, put: pd.DataFrame) -> dict:
     v["put_residual_min"] = float(put["residual"].min()) if len(put) else float("nan")
     put_op = put[put["index"] == 0]
     v["put_op_unstable_n"] = int((put_op["stability"] == "unstable").sum())
+    v["put_count_sentence"] = _count_difference(counts, put.groupby("gamma").size())
     return v
+
+
+def _count_difference(refined: pd.Series, putative: pd.Series) -> str:
+    """The sentence that says where the printed closed forms give another number of points than the model."""
+    putative = putative.reindex(refined.index, fill_value=0)
+    differ = refined[refined != putative].index
+    if not len(differ):
+        return TeX("They are as many as the model's equilibria at every $\\gamma$.")
+    n = int((refined - putative).sum())
+    where = "; ".join(
+        f"{int(putative[g])} at $\\gamma={fmt(g)}$, where the model has {int(refined[g])}" for g in differ
+    )
+    more = "fewer" if n > 0 else "more"
+    return TeX(f"The printed closed forms give {count_noun(abs(n), 'point', 'points')} {more} than the model: {where}.")
 
 
 def _hopf_macros(hopf: pd.DataFrame, no_hopf: str, cfg: dict, lsq: tuple, tol: float) -> dict:
@@ -388,6 +403,8 @@ def _tables(hopf, no_hopf: str, pj, lin, rm_all, lsq: tuple, raw: tuple, tol: fl
         hp = pd.DataFrame(
             [{"gamma": "none", "omega": "", "period": "", "dRe_dgamma": "", "l1": "", "criticality": no_hopf}]
         )
+    else:  # four digits of the derivative and of l1: their difference steps (h_transversal, h_forms) limit them
+        hp = hp.assign(**{c: hp[c].map(lambda x: fmt(float(x), 4)) for c in ("dRe_dgamma", "l1")})
     texts["hopf_table"] = tabular(
         hp,
         {

@@ -1,5 +1,5 @@
 """Report pieces of the uncertainty statement: functions of
-``results/uncertainty/ends.csv`` and ``results/uncertainty/joint.csv``."""
+``results/uncertainty/ends.csv`` and the governor box ``results/attribution/governor_box.csv``."""
 
 from __future__ import annotations
 
@@ -42,8 +42,9 @@ def uncertainty_table(ends: pd.DataFrame, sources: dict[str, str]) -> str:
                    raw_cols=("value", "range", "at_lo", "at_hi", "shift", "source"))  # fmt: skip
 
 
-def uncertainty_end_macros(ends: pd.DataFrame, joint: pd.DataFrame) -> dict[str, object]:
-    """The nominal interval, the values that do not move it, and the joint (T_c, sigma) ranges."""
+def uncertainty_end_macros(ends: pd.DataFrame, box: pd.DataFrame) -> dict[str, object]:
+    """The nominal interval, the values that do not move it, and the interval's ranges with T_c and sigma
+    varied together: the faithful rows of the attribution's governor box (``case == "faithful"``)."""
     m: dict[str, object] = {"unc nominal g1": float(ends["gamma_1_nominal"].iloc[0]),
                             "unc nominal g2": float(ends["gamma_2_nominal"].iloc[0])}  # fmt: skip
     fixed = []
@@ -54,8 +55,9 @@ def uncertainty_end_macros(ends: pd.DataFrame, joint: pd.DataFrame) -> dict[str,
             fixed.append(VALUE_WORDS.get(name, name))
     m["unc n fixed"] = len(fixed)
     m["unc fixed list"] = ", ".join(fixed[:-1]) + (" and " if len(fixed) > 1 else "") + (fixed[-1] if fixed else "")
+    joint = box[box["case"] == "faithful"]
     w = joint[joint["n_hopf"] >= 2]
-    a, b = (c for c in joint.columns if c not in ("gamma_1", "gamma_2", "n_hopf"))
+    a, b = "T_c", "sigma"
     m |= {"unc joint n": len(joint), "unc joint n closed": int(len(joint) - len(w)),
           "unc joint g1 min": float(w["gamma_1"].min()), "unc joint g1 max": float(w["gamma_1"].max()),
           "unc joint g2 min": float(w["gamma_2"].min()), "unc joint g2 max": float(w["gamma_2"].max()),

@@ -8,7 +8,7 @@ CODIM2 = f"{RESULTS}/codim2"
 rule codim2:  # the continued Hopf curves, and the section's macros, figure and uncertainty table
     input:
         ends=f"{RESULTS}/uncertainty/ends.csv",
-        joint=f"{RESULTS}/uncertainty/joint.csv",
+        governor_box=f"{RESULTS}/attribution/governor_box.csv",  # T_c and sigma varied together
     output:
         curves=f"{CODIM2}/curves.csv",
         events=f"{CODIM2}/events.csv",

@@ -52,6 +52,7 @@ rule transients_report:  # the section: its figures, the gathered stability test
         series_operating=f"{RESULTS}/transients/scenario_operating.parquet",
         summary_operating=f"{RESULTS}/transients/scenario_operating_summary.csv",
         chunks=expand(f"{RESULTS}/transients/stability_test/chunk_{{chunk}}.csv", chunk=STABILITY_CHUNKS),
+        equilibria=f"{RESULTS}/stability/equilibria.csv",  # the eigenvalues of the equilibria the phases settle on
     output:
         **{f"fig_{label.replace('.', '_')}": figure(label) for label in SCENARIO_FIGURES},
         fig_scenario_operating=figure("scenario_operating"),
@@ -60,7 +61,13 @@ rule transients_report:  # the section: its figures, the gathered stability test
     log:
         f"{RESULTS}/logs/transients_report.log",
     params:
-        config=view("parameters.generator.cos_theta_0", "analysis.transients.stability_test"),
+        config=view(
+            "parameters.generator.cos_theta_0",
+            "analysis.transients.stability_test",
+            "analysis.transients.rtol",
+            "analysis.transients.classify",
+            "analysis.transients.operating_start.dt_out",
+        ),
         figures=SCENARIO_FIGURES,
     script:
         "../scripts/transients_report.py"

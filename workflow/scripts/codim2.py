@@ -11,5 +11,10 @@ config, out = script_config(snakemake), snakemake.output  # (injected by Snakema
 tables = codim2_tables(config)
 for name in ("curves", "events"):
     write_csv(pd.DataFrame(tables[name]), out[name])
-files = {"curves": out.curves, "events": out.events, "ends": snakemake.input.ends, "joint": snakemake.input.joint}
+files = {
+    "curves": out.curves,
+    "events": out.events,
+    "ends": snakemake.input.ends,
+    "governor_box": snakemake.input.governor_box,
+}
 write_section(config, files, out)  # the section reads the curves just written

@@ -1,12 +1,11 @@
-"""The Hopf interval at the ends of the plausible ranges of the unpublished values, each alone and
-(T_c, sigma) jointly. Thin: calls hpu.analysis.uncertainty."""
+"""The Hopf interval at the ends of the plausible ranges of the unpublished values, each alone (the
+governor values together: the attribution's governor box). Thin: calls hpu.analysis.uncertainty."""
 
 import pandas as pd
 
-from hpu.analysis.uncertainty import interval_at_ends, joint_interval
+from hpu.analysis.uncertainty import interval_at_ends
 from hpu.io import write_csv
 from hpu.workflow import script_config
 
 config = script_config(snakemake)  # (injected by Snakemake)
 write_csv(pd.DataFrame(interval_at_ends(config)), snakemake.output.ends)
-write_csv(pd.DataFrame(joint_interval(config)), snakemake.output.joint)

@@ -14,7 +14,7 @@ from hpu.report.uncertainty import uncertainty_end_macros, uncertainty_table
 def write_section(config: dict, inp, out) -> None:
     """Write ``out["macros"]``, Fig. codim2, ``out["uncertainty_table"]`` and ``out["uncertainty_macros"]``.
 
-    ``inp`` maps ``curves``, ``events`` (results/codim2) and ``ends``, ``joint`` (results/uncertainty) to files.
+    ``inp`` maps ``curves``, ``events`` (results/codim2) and ``ends`` (results/uncertainty) and ``governor_box`` (results/attribution) to files.
     """
     ana = config["analysis"]["codim2"]
     curves = read_table(inp["curves"], ("reading", "parameter", "branch", "s", "gamma", "a", "l1"))
@@ -25,7 +25,7 @@ def write_section(config: dict, inp, out) -> None:
     ends = read_table(
         inp["ends"], ("value", "end", "x", "unit", "gamma_1", "gamma_2", "n_hopf", "d_gamma_1", "d_gamma_2")
     )
-    joint = read_table(inp["joint"], ("gamma_1", "gamma_2", "n_hopf"))
+    box = read_table(inp["governor_box"], ("T_c", "sigma", "case", "gamma_1", "gamma_2", "n_hopf"))
     sources = {k: v["source"] for k, v in uncertainty_values(config).items()}
     write_text(uncertainty_table(ends, sources), out["uncertainty_table"])
-    write_text(macros(uncertainty_end_macros(ends, joint)), out["uncertainty_macros"])
+    write_text(macros(uncertainty_end_macros(ends, box)), out["uncertainty_macros"])

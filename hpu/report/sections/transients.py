@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 
 from hpu.analysis.transient import StabilityTest
 from hpu.io import read_table, write_csv, write_text
 from hpu.model.states import STATE_NAMES
 from hpu.report.plots import save_figure
-from hpu.report.tex import count_phrases, macros
+from hpu.report.tex import TeX, count_phrases, fmt, macros
 from hpu.report.transients_figures import operating_scenario_figure, scenario_figure
 
 
@@ -28,7 +29,7 @@ def write_section(config: dict, inp, out, figures: dict[str, tuple[str, str]]) -
     config : dict
         The rule's config view (``parameters.generator.cos_theta_0``, ``analysis.transients.stability_test``).
     inp, out : Snakemake's input and output
-        ``inp``: ``series``, ``summary``, ``series_operating``, ``summary_operating``, ``chunks``.
+        ``inp``: ``series``, ``summary``, ``series_operating``, ``summary_operating``, ``chunks``, ``equilibria``.
     figures : dict
         Paper label -> (phase, kind) of each scenario figure (output :func:`figure_key`).
     """
@@ -46,8 +47,15 @@ def write_section(config: dict, inp, out, figures: dict[str, tuple[str, str]]) -
     )
     stab = read_table(out.stability, required=("deadband", "gamma", "grows_after_100s"))
     st = StabilityTest.from_config(config["analysis"]["transients"]["stability_test"])
+    tr = config["analysis"]["transients"]
+    eq = read_table(inp.equilibria, required=("point", "gamma", "theta", "status", "crit_re", "crit_im"))
     values = {
         **transient_macros(summary, summary_op, stab, st),
+        **settled_equilibrium_macros(summary, eq, "scen"),
+        **settled_cycle_macros(
+            op, summary_op, "B", int(tr["classify"]["window"]), float(tr["operating_start"]["dt_out"])
+        ),
+        "trans rtol": float(tr["rtol"]),
         "stab radius first": st.radius_factors[0],
         "stab radius last": st.radius_factors[-1],
     }
@@ -55,6 +63,50 @@ def write_section(config: dict, inp, out, figures: dict[str, tuple[str, str]]) -
         count_phrases(values, ("stab neglected left r1p0 n", "stab respected n grows"), ("grid point", "grid points"))
     )
     write_text(macros(values), out.macros)
+
+
+def settled_equilibrium_macros(summary: pd.DataFrame, equilibria: pd.DataFrame, prefix: str) -> dict:
+    """The rightmost eigenvalue (``crit_re``, ``crit_im``: results/stability/equilibria.csv) of the refined
+    equilibrium each phase settles on, or decays towards: at the phase's gamma, the one nearest its
+    ``equilibrium_theta`` (mod 2 pi), and its decay time -1/Re. NaN where the phase's gamma is not on the
+    equilibria's grid or the phase settles on none."""
+    out: dict[str, object] = {}
+    ok = equilibria[(equilibria["point"] == "refined") & (equilibria["status"] == "ok")]
+    for _, r in summary.iterrows():
+        key = f"{prefix} {r['phase']} eq"
+        at = ok[np.isclose(ok["gamma"], float(r["gamma"]), rtol=0.0, atol=1e-9)]
+        theta = float(r["equilibrium_theta"])
+        if not len(at) or not math.isfinite(theta):
+            out |= {f"{key} re": float("nan"), f"{key} im": float("nan"), f"{key} decay": float("nan")}
+            continue
+        d = np.abs(np.angle(np.exp(1j * (at["theta"].to_numpy(dtype=float) - theta))))
+        e = at.iloc[int(np.argmin(d))]
+        out |= {f"{key} re": float(e["crit_re"]), f"{key} im": abs(float(e["crit_im"])),
+                f"{key} decay": -1.0 / float(e["crit_re"])}  # fmt: skip
+    return out
+
+
+def settled_cycle_macros(series: pd.DataFrame, summary: pd.DataFrame, phase: str, window: int, dt_out: float) -> dict:
+    """Whether a phase that ends on a cycle has stopped approaching it: the largest relative change of the
+    peak-to-peak of s between windows of ``window`` samples (the classifier's, config
+    ``analysis.transients.classify.window``) in the second half of the phase and its last window, and the output
+    samples per period of the cycle (``dt_out``: the run's output step). NaN where the phase ends on no cycle."""
+    key = f"op {phase}"
+    row = summary[summary["phase"] == phase]
+    period = float(row["cycle_period"].iloc[0]) if len(row) and "cycle_period" in row else float("nan")
+    s = series.loc[series["phase"] == phase, "s"].to_numpy(dtype=float)
+    half = s[len(s) // 2 :]
+    n = len(half) // window
+    if n < 2 or not math.isfinite(period):
+        return {f"{key} ptp drift": float("nan"), f"{key} half duration": float("nan"),
+                f"{key} samples per period": float("nan"), f"{key} dt out": dt_out}  # fmt: skip
+    ptp = np.array([np.ptp(half[len(half) - (i + 1) * window : len(half) - i * window]) for i in range(n)])
+    return {
+        f"{key} ptp drift": float(np.max(np.abs(ptp / ptp[0] - 1.0))),
+        f"{key} half duration": float(len(half) * dt_out),
+        f"{key} samples per period": period / dt_out,
+        f"{key} dt out": dt_out,
+    }
 
 
 def _gamma_range(gammas) -> tuple[float, float]:
@@ -81,7 +133,8 @@ def _phase_macros(summary, prefix: str) -> dict:
         if str(r.get("cycle_status", "")) in ("stable", "unstable"):
             out[f"{ph} cycle"] = f"a {r['cycle_status']} cycle"
             out[f"{ph} cycle amp s"] = float(r["cycle_amplitude_s"])
-            out[f"{ph} cycle floquet"] = float(r["cycle_max_abs_floquet"])
+            # five digits: the multiplier sits within 1e-3 of 1, and its time constant -T/ln|mu| is quoted
+            out[f"{ph} cycle floquet"] = TeX(f"\\ensuremath{{{fmt(float(r['cycle_max_abs_floquet']), 5)}}}")
             out[f"{ph} cycle rel diff"] = float(r["cycle_ptp_rel_diff"])
         else:
             out[f"{ph} cycle"] = "no cycle"
