@@ -73,6 +73,10 @@ def states_figure(d: pd.DataFrame, title: str, width: float = 0.9):
     return fig
 
 
+#: points drawn per output step in the phase projections (cubic interpolation in t)
+PROJECTION_REFINE = 8
+
+
 def projection_figure(d: pd.DataFrame, title: str, theta_D_eq: float | None, width: float = 0.32):
     """The phase's trajectory projected onto (theta_D, s), coloured by the time since the phase's start
     on a log scale (light: early, dark: late; a thin colour bar under the panel gives the scale), with
@@ -80,16 +84,21 @@ def projection_figure(d: pd.DataFrame, title: str, theta_D_eq: float | None, wid
     the paper's (theta_D, mu_D, s) the governor state mu_D is a lagged image of s, and at this size a
     3-D view hides the end state behind the transient."""
     from matplotlib.collections import LineCollection
+    from scipy.interpolate import CubicSpline
 
     fig, ax = figure(width=width, height=3.0)
-    th, s_ = d["theta_D"].to_numpy(), d["s"].to_numpy()
-    t = d["t"].to_numpy()
+    t0 = d["t"].to_numpy()
+    # drawn through the output samples by cubic interpolation in t: at ~8 samples per period of the
+    # 2.4 Hz mode straight chords would draw polygons; the samples themselves are unchanged
+    t = np.linspace(t0[0], t0[-1], (len(t0) - 1) * PROJECTION_REFINE + 1)
+    th, s_ = (CubicSpline(t0, d[c].to_numpy())(t) for c in ("theta_D", "s"))
     seg = np.stack([np.column_stack([th[:-1], s_[:-1]]), np.column_stack([th[1:], s_[1:]])], axis=1)
     from matplotlib.colors import LogNorm
 
     tau = t[:-1] - t[0] + (t[1] - t[0])  # time since the start of the phase, > 0 for the log scale
     lc = LineCollection(seg, cmap="cividis_r", linewidths=0.4, norm=LogNorm(vmin=float(tau[0]), vmax=float(tau[-1])))
     lc.set_array(tau)
+    lc.set_rasterized(True)  # the many segments as an image inside the vector PDF (axes and text stay vector)
     ax.add_collection(lc)
     ax.autoscale_view()
     ax.plot(th[0], s_[0], "o", mfc="none", color="k", ms=4, label="start")

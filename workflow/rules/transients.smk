@@ -65,6 +65,7 @@ rule transients_report:  # the section: its figures, the gathered stability test
             "parameters.generator.cos_theta_0",
             "analysis.transients.stability_test",
             "analysis.transients.rtol",
+            "analysis.transients.dt_out",
             "analysis.transients.classify",
             "analysis.transients.operating_start.dt_out",
         ),

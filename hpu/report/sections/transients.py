@@ -56,6 +56,7 @@ def write_section(config: dict, inp, out, figures: dict[str, tuple[str, str]]) -
             op, summary_op, "B", int(tr["classify"]["window"]), float(tr["operating_start"]["dt_out"])
         ),
         "trans rtol": float(tr["rtol"]),
+        "trans dt out": float(tr["dt_out"]),
         "stab radius first": st.radius_factors[0],
         "stab radius last": st.radius_factors[-1],
     }
