@@ -2,27 +2,40 @@
 
 A range end by a direct Hopf-point computation (Brent's method on the largest real part of the
 Jacobian's eigenvalues at the operating point, not hpu.analysis.hopf), and the values that cannot
-move the default reading's linear interval checked through what they feed (T_J, the Jacobian).
+move the default reading's linear interval checked through what they feed (T_J, the Jacobian); the
+printed inputs -+ half a unit of their last digit against the same direct computation and the manifest.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from scipy.optimize import brentq
 
 from hpu.analysis.operating import operating_point
-from hpu.analysis.uncertainty import interval_at_ends, uncertainty_values
+from hpu.analysis.uncertainty import interval_at_digits, interval_at_ends, uncertainty_values
 from hpu.config import apply_overrides
 from hpu.model.equations import jacobian, pack
 from hpu.model.params import build_parameters
-from hpu.report.uncertainty import uncertainty_end_macros
+from hpu.report.manifest import load_manifest, printed_inputs
+from hpu.report.uncertainty import digits_macros, uncertainty_end_macros
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def ends(base_config) -> pd.DataFrame:
     return pd.DataFrame(interval_at_ends(base_config)).set_index(["value", "end"])
+
+
+@pytest.fixture(scope="module")
+def digits(base_config) -> pd.DataFrame:
+    manifest = load_manifest(ROOT / base_config["analysis"]["audit"]["manifest"])
+    return pd.DataFrame(interval_at_digits(base_config, printed_inputs(manifest)))
 
 
 def _max_real(gamma: float, p) -> float:
@@ -98,3 +111,38 @@ def test_the_governor_box_gives_the_joint_ranges_and_contains_the_low_T_c_end(ba
     assert m["unc joint num"] == 3 and m["unc joint n"] == 9
     assert m["unc joint g1 min"] <= point["gamma_1"] and m["unc joint g2 max"] >= point["gamma_2"]
     assert 0 < m["unc joint n closed"] < 9
+
+
+def test_the_digits_are_those_of_the_manifests_printed_inputs(base_config, digits):
+    """Every claim of kind input checked by config_value, at both ends, and nothing else (the manifest read
+    here by plain YAML), each end at printed value -+ tolerance."""
+    claims = yaml.safe_load((ROOT / base_config["analysis"]["audit"]["manifest"]).read_text())["claims"]
+    want = {c["id"]: c for c in claims if c["claim_kind"] == "input" and c["check"]["function"] == "config_value"}
+    assert set(digits["input"]) == set(want) and len(digits) == 2 * len(want)
+    for _, r in digits.iterrows():
+        c = want[r["input"]]
+        assert (r["group"], r["name"]) == (c["check"]["args"]["group"], c["check"]["args"]["name"])
+        assert r["x"] == float(c["value"]) + {"lo": -1, "hi": 1}[r["end"]] * float(
+            c["tolerance"]
+        )  # YAML 1.1: 5e+04 is text
+
+
+def test_a_perturbed_digit_agrees_with_a_direct_hopf_computation(base_config, digits):
+    """x_q = 0.97 - 0.005 (a nonzero shift): Parameters rebuilt by hand, Hopf points by Brent on the largest
+    real part of the Jacobian's eigenvalues."""
+    row = digits[(digits["input"] == "param_x_q") & (digits["end"] == "lo")].iloc[0]
+    cfg = apply_overrides(base_config, {"parameters.generator.x_q": 0.97 - 0.005})
+    g1, g2 = _direct_hopf(build_parameters(cfg), [(0.83, 0.86), (0.88, 0.91)])
+    assert abs(row["d_gamma_1"]) > 1e-3
+    assert (row["gamma_1"], row["gamma_2"]) == pytest.approx((g1, g2), abs=1e-7)
+
+
+def test_the_window_closes_at_the_low_digit_of_cos_theta_0(base_config, digits):
+    """cos(theta_0) = 0.9 - 0.05: the operating equilibrium is stable over the grid (no Hopf point), and the
+    macros say the window does not survive."""
+    row = digits[(digits["input"] == "param_cos_theta_0") & (digits["end"] == "lo")].iloc[0]
+    assert row["n_hopf"] == 0
+    p = build_parameters(apply_overrides(base_config, {"parameters.generator.cos_theta_0": 0.85}))
+    assert max(_max_real(g, p) for g in np.linspace(0.80, 0.96, 81)) < 0.0
+    m = digits_macros(digits)
+    assert m["unc digits survives"] == "no" and "0.85" in m["unc digits survive sentence"]

@@ -11,6 +11,10 @@ linear interval under the default reading (z when the deadband is neglected, S_b
 numerically, T_q'' with the printed derived parameters, the limits that do not act at an
 equilibrium) is shown not to by computation. T_c and sigma varied together are the attribution's
 governor box (:func:`hpu.analysis.attribution.governor_box`), not recomputed here.
+
+:func:`interval_at_digits` does the same for the printed inputs (C, k, r, x_q, ...): each at its printed
+value minus and plus half a unit of its last printed digit (the manifest's ``value`` and ``tolerance``,
+given as ``inputs``), the others nominal, on the same grid and xtol.
 """
 
 from __future__ import annotations
@@ -62,5 +66,30 @@ def interval_at_ends(config: dict) -> list[dict]:
             g1, g2, n = hopf_interval(config, cases[f"{name}_{end}"], grid, xtol)
             rows.append({"value": name, "end": end, "x": float(value), "unit": spec["unit"], "gamma_1": g1,
                          "gamma_2": g2, "n_hopf": n, "d_gamma_1": g1 - g1_0, "d_gamma_2": g2 - g2_0,
+                         "gamma_1_nominal": g1_0, "gamma_2_nominal": g2_0})  # fmt: skip
+    return rows
+
+
+def digit_cases(inputs: list[dict]) -> dict[str, dict]:
+    """The config overrides of each printed input (``{id, group, name, value, tolerance}``) at value -+
+    tolerance, named ``<id>_<lo|hi>`` (also the rule's parameter cases)."""
+    return {f"{c['id']}_{end}": {f"parameters.{c['group']}.{c['name']}": float(c["value"]) + sign * float(c["tolerance"])}
+            for c in inputs for end, sign in (("lo", -1.0), ("hi", 1.0))}  # fmt: skip
+
+
+def interval_at_digits(config: dict, inputs: list[dict]) -> list[dict]:
+    """One row per (printed input, end): the input, its printed value and tolerance, the value set, the
+    Hopf interval and its shift from the nominal interval (grid and xtol of ``analysis.uncertainty``)."""
+    unc = config["analysis"]["uncertainty"]
+    grid, xtol = gamma_grid(unc["gamma_grid"]), float(unc["xtol"])
+    g1_0, g2_0, _ = hopf_interval(config, {}, grid, xtol)
+    rows, cases = [], digit_cases(inputs)
+    for c in inputs:
+        for end in ("lo", "hi"):
+            ((key, x),) = cases[f"{c['id']}_{end}"].items()
+            g1, g2, n = hopf_interval(config, {key: x}, grid, xtol)
+            rows.append({"input": c["id"], "group": c["group"], "name": c["name"], "printed": float(c["value"]),
+                         "tolerance": float(c["tolerance"]), "end": end, "x": x, "gamma_1": g1, "gamma_2": g2,
+                         "n_hopf": n, "d_gamma_1": g1 - g1_0, "d_gamma_2": g2 - g2_0,
                          "gamma_1_nominal": g1_0, "gamma_2_nominal": g2_0})  # fmt: skip
     return rows

@@ -126,6 +126,14 @@ def published_claims(path: str | Path) -> dict[str, dict]:
     return {c["id"]: c for c in load_manifest(path)["claims"]}
 
 
+def printed_inputs(manifest: dict) -> list[dict]:
+    """The printed inputs that config.yaml holds (``claim_kind: input``, ``check: config_value``), in manifest
+    order: ``{id, group, name, value, tolerance}`` (tolerance: half a unit of the last printed digit)."""
+    return [{"id": c["id"], **{k: c["check"]["args"][k] for k in ("group", "name")}, "value": c["value"],
+             "tolerance": c["tolerance"]}
+            for c in manifest["claims"] if c["claim_kind"] == "input" and c["check"]["function"] == "config_value"]  # fmt: skip
+
+
 def manifest_inputs(manifest: dict) -> list[str]:
     """Every results file named by a check (sorted, unique)."""
     return sorted({p for c in manifest["claims"] for p in c["check"].get("inputs", {}).values()})

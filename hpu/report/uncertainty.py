@@ -1,13 +1,14 @@
 """Report pieces of the uncertainty statement: functions of
-``results/uncertainty/ends.csv`` and the governor box ``results/attribution/governor_box.csv``."""
+``results/uncertainty/ends.csv``, ``results/uncertainty/digits.csv`` (the printed inputs -+ half a unit of
+their last digit) and the governor box ``results/attribution/governor_box.csv``."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from hpu.report.tables import texify
-from hpu.report.tex import fmt, num, tabular
+from hpu.report.tables import SYMBOLS, texify
+from hpu.report.tex import TeX, fmt, num, tabular
 
 #: how the table names each value (LaTeX)
 VALUE_WORDS = {"T_c": r"$T_c$", "sigma": r"$\sigma$", "T_q_pp": r"$T_q''$", "S_b": r"$S_b$",
@@ -64,4 +65,74 @@ def uncertainty_end_macros(ends: pd.DataFrame, box: pd.DataFrame) -> dict[str, o
           "unc joint num": int(joint[a].nunique()),
           "unc joint a lo": float(joint[a].min()), "unc joint a hi": float(joint[a].max()),
           "unc joint b lo": float(joint[b].min()), "unc joint b hi": float(joint[b].max())}  # fmt: skip
+    return m
+
+
+def _digit_shifts(digits: pd.DataFrame) -> pd.DataFrame:
+    """One row per printed input: its largest |d gamma_1|, |d gamma_2| over both ends (inf where the window
+    closes at an end), in the manifest's order."""
+    rows = []
+    for name, g in digits.groupby("input", sort=False):
+        open_ = bool(g["n_hopf"].min() >= 2)
+        d1 = float(np.abs(g["d_gamma_1"]).max()) if open_ else np.inf
+        d2 = float(np.abs(g["d_gamma_2"]).max()) if open_ else np.inf
+        rows.append({"input": name, "name": g["name"].iloc[0], "d1": d1, "d2": d2, "open": open_})
+    return pd.DataFrame(rows)
+
+
+def _shift_cells(row: pd.Series) -> tuple[str, str]:
+    if row["n_hopf"] < 2:
+        return r"\multicolumn{2}{c}{no window}", None
+    return f"${fmt(1e3 * row['d_gamma_1'], 2)}$", f"${fmt(1e3 * row['d_gamma_2'], 2)}$"
+
+
+def digits_table(digits: pd.DataFrame) -> str:
+    """The printed inputs that move the Hopf interval, sorted by their largest |d gamma|: printed value -+ half a
+    unit of its last digit and the shifts (in 1e-3) of gamma_1, gamma_2 at each end."""
+    s = _digit_shifts(digits)
+    s = s.assign(key=np.maximum(s["d1"], s["d2"])).query("key > 0").sort_values("key", ascending=False, kind="stable")
+    lines = [r"\begin{tabular}{@{}llrrrr@{}}", r"\toprule",
+             r"input & printed & \multicolumn{2}{c}{$10^3\,\Delta\gamma_{1,2}$ at $-$} & "
+             r"\multicolumn{2}{c@{}}{$10^3\,\Delta\gamma_{1,2}$ at $+$} \\", r"\midrule"]  # fmt: skip
+    for _, r in s.iterrows():
+        g = digits[digits["input"] == r["input"]]
+        lo, hi = g[g["end"] == "lo"].iloc[0], g[g["end"] == "hi"].iloc[0]
+        cells = [c for c in (*_shift_cells(lo), *_shift_cells(hi)) if c is not None]
+        printed = f"${fmt(lo['printed'], 6)}\\pm{fmt(lo['tolerance'], 1)}$"
+        lines.append(" & ".join([SYMBOLS.get(r["name"], texify(r["name"])), printed, *cells]) + r" \\")
+    return "\n".join([*lines, r"\bottomrule", r"\end{tabular}"]) + "\n"
+
+
+def _two_digits(x: float) -> float:
+    """A shift to two significant digits (the text's precision of a shift)."""
+    return float(f"{float(x):.2g}")
+
+
+def digits_macros(digits: pd.DataFrame) -> dict[str, object]:
+    """The largest shift of gamma_1 and of gamma_2 over the printed inputs' ends where the window persists,
+    the input of each, the next input's largest shift, whether the window persists at every end (and a
+    sentence naming where it closes), and the number of inputs that do not move it."""
+    s = _digit_shifts(digits)
+    sym = {r["input"]: SYMBOLS.get(r["name"], texify(r["name"])) for _, r in s.iterrows()}
+    w = digits[digits["n_hopf"] >= 2]
+    m: dict[str, object] = {"unc digits n": len(s), "unc digits n fixed": int(((s["d1"] == 0) & (s["d2"] == 0)).sum())}
+    for k, col in (("g1", "d_gamma_1"), ("g2", "d_gamma_2")):
+        row = w.loc[w[col].abs().idxmax()]
+        m |= {f"unc digits max {k}": _two_digits(abs(row[col])), f"unc digits max {k} input": TeX(sym[row["input"]])}
+    k = "g1" if m["unc digits max g1"] >= m["unc digits max g2"] else "g2"
+    m |= {"unc digits max": m[f"unc digits max {k}"], "unc digits max input": m[f"unc digits max {k} input"]}
+    top = {m["unc digits max g1 input"], m["unc digits max g2 input"]}
+    rest = s[[sym[i] not in top for i in s["input"]]]
+    nxt = rest.loc[np.maximum(rest["d1"], rest["d2"]).idxmax()]
+    m |= {
+        "unc digits next input": TeX(sym[nxt["input"]]),
+        "unc digits next max": _two_digits(max(nxt["d1"], nxt["d2"])),
+    }
+    closed = digits[digits["n_hopf"] < 2]
+    m["unc digits survives"] = "yes" if closed.empty else "no"
+    where = [f"with {sym[r['input']]} at ${fmt(r['x'], 6)}$" for _, r in closed.iterrows()]
+    m["unc digits survive sentence"] = TeX(
+        "The window persists at every perturbed end." if not where
+        else "The window closes " + ", ".join(where) + " (no Hopf point on the grid)."
+    )  # fmt: skip
     return m

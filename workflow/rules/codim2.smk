@@ -8,6 +8,7 @@ CODIM2 = f"{RESULTS}/codim2"
 rule codim2:  # the continued Hopf curves, and the section's macros, figure and uncertainty table
     input:
         ends=f"{RESULTS}/uncertainty/ends.csv",
+        digits=f"{RESULTS}/uncertainty/digits.csv",  # the printed inputs -+ half a unit of their last digit
         governor_box=f"{RESULTS}/attribution/governor_box.csv",  # T_c and sigma varied together
     output:
         curves=f"{CODIM2}/curves.csv",
@@ -16,6 +17,7 @@ rule codim2:  # the continued Hopf curves, and the section's macros, figure and 
         figure=figure("codim2"),
         uncertainty_table=f"{TEX}/uncertainty_table.tex",
         uncertainty_macros=f"{TEX}/macros_uncertainty.tex",
+        digits_table=f"{TEX}/digits_table.tex",
     log:
         f"{RESULTS}/logs/codim2.log",
     benchmark:
@@ -49,10 +51,11 @@ rule uncertainty_tex:  # target: the uncertainty table and macros
     input:
         rules.codim2.output.uncertainty_table,
         rules.codim2.output.uncertainty_macros,
+        rules.codim2.output.digits_table,
 
 
 REPORT_INPUTS.extend([f"{TEX}/macros_codim2.tex", f"{FIG}/codim2.pdf"])
-REPORT_INPUTS.extend([f"{TEX}/uncertainty_table.tex", f"{TEX}/macros_uncertainty.tex"])
+REPORT_INPUTS.extend([f"{TEX}/uncertainty_table.tex", f"{TEX}/macros_uncertainty.tex", f"{TEX}/digits_table.tex"])
 
 
 # AUTO-07p's two-parameter continuation of the same curves (~1 min; needs AUTO-07p and gfortran, else

@@ -15,6 +15,7 @@ files = {
     "curves": out.curves,
     "events": out.events,
     "ends": snakemake.input.ends,
+    "digits": snakemake.input.digits,
     "governor_box": snakemake.input.governor_box,
 }
 write_section(config, files, out)  # the section reads the curves just written
