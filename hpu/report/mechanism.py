@@ -281,3 +281,48 @@ def amplitude_macros(peaks: pd.DataFrame, published: float, tolerance: float) ->
         else f"{n_in} of the {len(g)} definitions put the peak within the tolerance of the published value."
     )
     return v
+
+
+#: macro tags of the models of the quasi-steady study (hpu.analysis.quasi_steady)
+QS_TAGS = {"full": "qs_full", "quasi_steady": "qs", "quasi_steady_omega_1": "qs_omega_1"}
+
+
+def quasi_steady_macros(scan: pd.DataFrame, hopf: pd.DataFrame) -> dict:
+    """Macros ``qs_...`` of the faithful model with a quasi-steady stator (``results/mechanism/quasi_steady*.csv``).
+
+    The window is the full model's [first, last] Hopf point. For each model (full, and each
+    reduction): the number of its Hopf points, whether it has a window, its ends, the largest real
+    part of its critical pair over the full model's window (and that pair's frequency and gamma),
+    the largest real part of its rightmost eigenvalue of any kind over the whole grid, and a phrase
+    saying whether the window survives; ``qs_conclusion``, a sentence on what the quasi-steady
+    stator (with the speed voltages) shows.
+    """
+    f = hopf[hopf["model"] == "full"]["gamma"].sort_values().to_numpy()
+    low, high = (float(f[0]), float(f[-1])) if len(f) >= 2 else (math.nan, math.nan)
+    v: dict = {"qs_gamma_min": float(scan["gamma"].min()), "qs_gamma_max": float(scan["gamma"].max())}
+    for model, tag in QS_TAGS.items():
+        s, h = scan[scan["model"] == model], hopf[hopf["model"] == model]["gamma"].sort_values().to_numpy()
+        survives = len(h) >= 2
+        v[f"{tag}_n_hopf"] = int(len(h))
+        v[f"{tag}_survives"] = "yes" if survives else "no"
+        v[f"{tag}_gamma_low"], v[f"{tag}_gamma_high"] = (float(h[0]), float(h[-1])) if survives else (math.nan,) * 2
+        w = s[(s["gamma"] >= low) & (s["gamma"] <= high)]
+        r = w.loc[w["re"].idxmax()] if len(w) else None
+        v[f"{tag}_window_max_re"] = math.nan if r is None else float(r["re"])
+        v[f"{tag}_window_max_re_freq"] = math.nan if r is None else float(r["freq_Hz"])
+        v[f"{tag}_window_max_re_gamma"] = math.nan if r is None else float(r["gamma"])
+        v[f"{tag}_abscissa_max"] = float(s["abscissa_re"].max())
+        v[f"{tag}_outcome"] = "survives" if survives else "vanishes"
+        v[f"{tag}_verdict"] = TeX(
+            rf"survives, for $\gamma\in[{fmt(h[0], 4)}, {fmt(h[-1], 4)}]$"
+            if survives
+            else rf"vanishes: the reduced critical mode stays damped over the full model's window (real part at "
+            rf"most ${fmt(v[f'{tag}_window_max_re'], 3)}$\,1/s, at ${fmt(v[f'{tag}_window_max_re_freq'], 3)}$\,Hz)"
+        )
+    v["qs_conclusion"] = TeX(
+        "The window does not need the stator-flux dynamics."
+        if v["qs_n_hopf"] >= 2
+        else r"The window needs the stator-flux dynamics, i.e.\ the stator-flux mode that the mechanical "
+        r"$\omega_0$ places near the swing mode."
+    )
+    return v

@@ -42,7 +42,7 @@ REPORT_INPUTS.extend(
 )
 
 
-rule mechanism:  # the model-only studies: GD^2 reading, theta_0 + pi, T_c/sigma, root loci (one job)
+rule mechanism:  # the model-only studies: GD^2 reading, theta_0 + pi, T_c/sigma, root loci, quasi-steady stator (one job)
     output:
         gd2=f"{RESULTS}/attribution/gd2.csv",
         antipodal=f"{RESULTS}/attribution/antipodal.csv",
@@ -51,6 +51,8 @@ rule mechanism:  # the model-only studies: GD^2 reading, theta_0 + pi, T_c/sigma
         extra_macros=f"{TEX}/macros_extra_readings.tex",
         rows=f"{RESULTS}/mechanism/root_locus.csv",
         events=f"{RESULTS}/mechanism/root_locus_events.csv",
+        qs_scan=f"{RESULTS}/mechanism/quasi_steady.csv",
+        qs_hopf=f"{RESULTS}/mechanism/quasi_steady_hopf.csv",
         root_locus_macros=f"{TEX}/macros_root_locus.tex",
         faithful=figure("root_locus_faithful"),
         consistent=figure("root_locus_consistent"),
@@ -63,6 +65,8 @@ rule mechanism:  # the model-only studies: GD^2 reading, theta_0 + pi, T_c/sigma
             "analysis.extra_readings",
             "analysis.root_locus",
             "analysis.stability.residual_tol",
+            "analysis.stability.hopf.gamma_grid",
+            "analysis.stability.hopf.xtol",
             "analysis.stability.hopf.h_transversal",
             "analysis.stability.hopf.h_forms",
             "model",
@@ -92,6 +96,8 @@ rule root_locus:
     input:
         rules.mechanism.output.rows,
         rules.mechanism.output.events,
+        rules.mechanism.output.qs_scan,
+        rules.mechanism.output.qs_hopf,
         rules.mechanism.output.root_locus_macros,
         rules.mechanism.output.faithful,
         rules.mechanism.output.consistent,

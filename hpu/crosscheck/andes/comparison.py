@@ -18,11 +18,11 @@ from scipy.optimize import brentq
 from hpu.analysis.hopf import sign_changes
 from hpu.analysis.integrator import integrate
 from hpu.analysis.operating import critical_mode, participation_factors
+from hpu.analysis.quasi_steady import REDUCTIONS, STATOR, reduced_jacobian
 from hpu.analysis.sweeps import gamma_grid
 from hpu.crosscheck.andes.mapping import (
     ANDES_EM,
     HPU_VARIANTS,
-    STATOR,
     AndesMissing,
     SmibPoint,
     andes_missing_reason,
@@ -97,21 +97,6 @@ def swing_mode(A: np.ndarray, em_index: tuple[int, int]) -> tuple[complex, float
     return complex(lam[j]), float(em[j])
 
 
-def reduced_jacobian(J: np.ndarray, omega_1: bool = False) -> np.ndarray:
-    """The linearisation with the stator transients removed (d psi_d/dt = d psi_q/dt = 0).
-
-    The quasi-steady reduction J_11 - J_12 J_22^-1 J_21 with the stator fluxes as the fast
-    states; ``omega_1`` also drops the speed voltages (d/ds of the stator rows, omega = 1 in the
-    stator as in ANDES's Flux0). Returns the 7 x 7 matrix over the other states (order kept).
-    """
-    J = J.copy()
-    if omega_1:
-        J[list(STATOR), STATE_NAMES.index("s")] = 0.0
-    fast = list(STATOR)
-    slow = [i for i in range(J.shape[0]) if i not in fast]
-    return J[np.ix_(slow, slow)] - J[np.ix_(slow, fast)] @ np.linalg.solve(J[np.ix_(fast, fast)], J[np.ix_(fast, slow)])
-
-
 def hpu_jacobian(p: Parameters, op: SmibPoint, x_e: float) -> np.ndarray:
     """hpu's Jacobian at the operating point (machine with the line)."""
     pl = with_line(p, x_e)
@@ -126,7 +111,7 @@ def hpu_swing_modes(p: Parameters, gamma: float, x_e: float) -> dict[str, comple
         op = smib_operating_point(gamma, q, x_e)
         J = hpu_jacobian(q, op, x_e)
         if reduction is not None:
-            J = reduced_jacobian(J, omega_1=reduction.endswith("omega_1"))
+            J = reduced_jacobian(J, omega_1=REDUCTIONS[reduction])
         out[name] = swing_mode(J, (0, 1))[0]
     return out
 

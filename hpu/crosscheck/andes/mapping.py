@@ -14,18 +14,16 @@ import pandas as pd
 
 from hpu.analysis.balance import turbine_torque_st
 from hpu.analysis.operating import operating_point
+from hpu.analysis.quasi_steady import STATOR  # noqa: F401  (the package's interface)
 from hpu.config import parameter_values
 from hpu.crosscheck.optional import andes_missing_reason  # noqa: F401  (the package's interface)
 from hpu.model.consistent import variant_config
 from hpu.model.equations import steady_currents
 from hpu.model.params import Parameters, build_parameters
-from hpu.model.states import STATE_NAMES
 
 logger = logging.getLogger(__name__)
 
 GEN_BUS, INF_BUS = 1, 2
-#: hpu's stator flux states (removed in the quasi-steady reduction)
-STATOR = (STATE_NAMES.index("psi_d"), STATE_NAMES.index("psi_q"))
 #: ANDES state names of the electromechanical states
 ANDES_EM = ("delta GENROU G1", "omega GENROU G1")
 #: hpu variants of the small-signal comparison: (name, machine as mapped (x''_q = x''_d), reduction)

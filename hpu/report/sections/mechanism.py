@@ -1,5 +1,6 @@
 """The mechanism section's model-only studies: the printed J read as GD^2, the equilibrium near
-theta_0 + pi, the T_c/sigma dependence, and the root loci of both variants (tables, macros, figures)."""
+theta_0 + pi, the T_c/sigma dependence, the root loci of both variants and the faithful model with a
+quasi-steady stator (tables, macros, figures)."""
 
 from __future__ import annotations
 
@@ -7,11 +8,13 @@ import pandas as pd
 
 from hpu.analysis.extra_readings import antipodal_rows, gd2_rows
 from hpu.analysis.governor_ratio import ratio_tables
+from hpu.analysis.quasi_steady import quasi_steady_tables
 from hpu.analysis.root_locus import root_locus_tables
 from hpu.analysis.sweeps import gamma_grid
 from hpu.io import read_table, write_csv, write_text
 from hpu.report.mechanism import (
     extra_readings_macros,
+    quasi_steady_macros,
     ratio_macros,
     root_locus_figure,
     root_locus_macros,
@@ -35,14 +38,21 @@ def write_extra_readings(config: dict, out) -> None:
 
 
 def write_root_locus(config: dict, out) -> None:
-    """Write ``out.rows``, ``out.events``, ``out.root_locus_macros`` and the figures ``out.faithful``,
-    ``out.consistent`` (PDF, PNG) (config ``analysis.root_locus`` and ``model``)."""
+    """Write ``out.rows``, ``out.events``, the quasi-steady stator's ``out.qs_scan``, ``out.qs_hopf``,
+    ``out.root_locus_macros`` (both studies) and the figures ``out.faithful``, ``out.consistent``
+    (PDF, PNG) (config ``analysis.root_locus``, ``analysis.stability.hopf`` and ``model``)."""
     tables = root_locus_tables(config)
     write_csv(pd.DataFrame(tables["rows"]), out.rows)
     write_csv(pd.DataFrame(tables["events"]), out.events)
+    qs = quasi_steady_tables(config)
+    write_csv(pd.DataFrame(qs["scan"]), out.qs_scan)
+    write_csv(pd.DataFrame(qs["hopf"], columns=["model", "gamma", "freq_Hz", "direction"]), out.qs_hopf)
     df, ev = read_table(out.rows), read_table(out.events)
     windows = {v: unstable_window(d) for v, d in df.groupby("variant")}
     f_max = config["analysis"]["root_locus"]["freq_max_Hz"]
-    write_text(macros(root_locus_macros(df, ev, windows, f_max)), out.root_locus_macros)
+    m = root_locus_macros(df, ev, windows, f_max) | quasi_steady_macros(
+        read_table(out.qs_scan), read_table(out.qs_hopf)
+    )
+    write_text(macros(m), out.root_locus_macros)
     for v in ("faithful", "consistent"):
         save_figure(root_locus_figure(df[df["variant"] == v], ev[ev["variant"] == v], windows[v], f_max), *out[v])
