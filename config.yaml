@@ -20,7 +20,7 @@ parameters:
     x_q_pp: {value: 0.31, unit: p.u., source: "Table 1 (x_q'')"}
     T_r:   {value: 8.21, unit: s, source: "Table 1"}
     T_d_pp: {value: 0.143, unit: s, source: "Table 1 (T_d'')"}
-    T_q_pp: {value: 0.243, unit: s, source: "assumption: renatyv/hydropower-model GenModel.m (the authors' group, later public MATLAB model)", note: "Not printed in the paper, but r_rq needs it."}
+    T_q_pp: {value: 0.243, unit: s, source: "assumption: renatyv/hydropower-model GenModel.m (GitHub user renatyv: a later public MATLAB model of the unit, authorship not stated)", note: "Not printed in the paper, but r_rq needs it."}
     J:     {value: 25.5e+6, unit: kg m^2, source: "Table 1"}
     E_r:   {value: 530.0, unit: "p.u. (printed also as V)", source: "Table 1 ('530 [V]') and parameter list ('530 [p.u.]')", note: "Used as a plain number beside U in volts."}
     U_nom: {value: 15750.0, unit: V, source: "Table 1 (15.75 kV); used in volts in Figs. U2-0.8U3"}

@@ -93,11 +93,11 @@ families:
   - id: scenario
     verdict: scenario_family
     claim: 'scenario: stable equilibrium at A ($\gamma=1$), stable limit cycle at B ($0.89$), stable equilibrium at C ($0.7$)'
-    conditions: 'the start vector decides all three: from the printed $(0,1,0,\dots,0)$ the rotor slips to a second stable equilibrium near $\theta_0+\pi$; from the operating equilibrium, $s=0$ or the absolute-angle reading the story holds'
+    conditions: 'the start vector decides all three: from the printed $(0,1,0,\dots,0)$ the rotor slips to a second stable equilibrium near $\theta_0+\pi$; the story holds only from starts the paper does not print (the operating equilibrium, $s=0$, the absolute-angle vector), with $\mu_0$ re-solved at each phase'
     evidence: [sec:transients, tab:start-audit]
   - id: hopf_cycle
     claim: 'a small stable limit cycle is born at the loss of stability; the cycle at B is stable'
-    conditions: 'both Hopf points supercritical ($l_1<0$), the cycle at B orbitally stable (default reading)'
+    conditions: 'deadband neglected (default reading): both Hopf points supercritical ($l_1<0$), the cycle at B orbitally stable; with the deadband kept, as the equations print it, the equilibrium never loses stability and the stable cycle is born in a fold of cycles (Section~\ref{sec:deadband})'
     evidence: [tab:hopf, fig:amplituda]
   - id: amplitude_peak
     claim: 'the amplitude of the oscillations is largest at $\gamma=0.89$'
@@ -105,7 +105,7 @@ families:
     evidence: [fig:amplituda]
   - id: transient_interval
     claim: 'the 1000\,s transients give $[0.85,0.91]$'
-    conditions: 'under every criterion of the test (the distance growing over the run; leaving a neighbourhood of \hpuStabRadiusFirst{} to \hpuStabRadiusLast{} times the start distance) the unstable set lies inside the Hopf interval, while the published one is wider than it'
+    conditions: 'under every criterion of the test (the distance growing over the run; leaving a neighbourhood of \hpuStabRadiusFirst{} to \hpuStabRadiusLast{} times the start distance) the unstable set lies inside the Hopf interval, while the published one is wider than it; by the literal criterion, leaving the start''s own neighbourhood, the test is unstable at \hpuStabNeglectedLeftROnePZeroNPhrase'
     evidence: [sec:transients]
   - id: no_hidden
     claim: 'no hidden oscillations are found'
@@ -121,7 +121,7 @@ families:
     evidence: [sec:local]
   - id: mu0_allowed
     claim: '$\mu_0(U)$ does not saturate for the allowed $U$'
-    conditions: '$\gamma\in[0.7,1]$, with our assumed $\mu_{max}$'
+    conditions: '$\gamma\in[0.7,1]$: $\mu_0$ stays below our assumed $\mu_{max}$, a stop the paper does not print'
     evidence: [sec:balance]
   - id: mu0_small
     claim: '$\mu_0$ saturates for sufficiently small $U$'
@@ -139,7 +139,7 @@ families:
     # no verdict member: the combination rule makes the family not checkable (the placement on the
     # chart cannot be checked), whatever its member accident_window, the power band, gives
     claim: 'the instability interval corresponds to the interval $[S_1,S_2]$ of the operational zones, where unit~2 ran at 475\,MW before the accident; A, B, C lie on that chart'
-    conditions: 'not checkable: the chart and its boundaries $S_1$, $S_2$ are not public. Read as a power band (power $\propto\mu_0$ at $\theta_0$, rated power put at $\gamma=1$, our choice) the window touches the 475\,MW only at the lower end that the fit of $T_c$ placed; on the model''s own power scale it lies far below'
+    conditions: 'not checkable: the chart is the paper''s Fig.~1, which its source as available to us does not contain (empty \texttt{\textbackslash includegraphics}), and its boundaries $S_1$, $S_2$ come from report No.~1008, which is not public. Read as a power band (power $\propto\mu_0$ at $\theta_0$, rated power put at $\gamma=1$, our choice) the window touches the 475\,MW only at the lower end that the fit of $T_c$ placed; on the model''s own power scale it lies far below'
     evidence: [sec:accident, fig:zones_1]
   - id: full_scale_tests
     claim: 'the results are consistent with the full-scale tests of 1988'
@@ -389,7 +389,7 @@ claims:
     value: 0
     unit: "saturated points"
     tolerance: exact
-    check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/balance.csv}, args: {gamma_min: 0.7, gamma_max: 1.0}}
+    check: {function: mu0_not_saturated, inputs: {mu_0: results/balance/balance.csv}, args: {gamma_min: 0.7, gamma_max: 1.0, assumes: mu_max}}
   - id: interval_lsq_rh
     group: stability
     claim_kind: result
@@ -439,7 +439,7 @@ claims:
     value: true
     unit: "-"
     tolerance: exact
-    check: {function: hopf_supercritical, inputs: {hopf: results/stability/hopf_points.csv}}
+    check: {function: hopf_supercritical, inputs: {hopf: results/stability/hopf_points.csv, readings: results/stability/readings_map.csv}, args: {printed: {deadband: respected}}}
   # ---------------------------------------------------------------- transients and cycles
   - id: interval_transient
     group: transients
@@ -566,7 +566,7 @@ claims:
     value: true
     unit: "-"
     tolerance: exact
-    check: {function: not_checkable, args: {reason: "the chart and its zone boundaries (report No. 1008) are not public; A, B, C as powers are in Sec. 5"}}
+    check: {function: not_checkable, args: {reason: "the chart is the paper's Fig. 1, absent from its source as available to us, and its zone boundaries (report No. 1008) are not public; A, B, C as powers are in Sec. 5"}}
   - id: full_scale_tests
     group: accident
     claim_kind: result

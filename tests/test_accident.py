@@ -70,21 +70,27 @@ def test_family_verdict_member_decides():
     assert family_verdicts(df, manifest)["status"].tolist() == ["depends on reading"]
 
 
-def _outcomes(tmp_path, printed_B):
+def _outcomes(tmp_path, printed_B, printed_B_kept="decaying oscillation"):
     rows = []
-    for reading, B in (("printed", printed_B), ("operating", "oscillation")):
-        rows += [(reading, "resolved", "A", "equilibrium", True), (reading, "resolved", "B", B, False),
-                 (reading, "resolved", "C", "equilibrium", True)]  # fmt: skip
+    for reading, mu, B in (("printed", "resolved", printed_B), ("printed", "kept", printed_B_kept),
+                           ("operating", "resolved", "oscillation")):  # fmt: skip
+        rows += [(reading, mu, "A", "equilibrium", True), (reading, mu, "B", B, False),
+                 (reading, mu, "C", "equilibrium", True)]  # fmt: skip
     path = tmp_path / "outcomes.csv"
     write_csv(pd.DataFrame(rows, columns=["reading", "mu_0_phase", "phase", "settled", "operating"]), path)
     return {"outcomes": path}
 
 
 def test_scenario_family_from_the_start_vector(tmp_path):
+    """Reproduced from the printed start under the default mu_0 reading; depends on reading when the printed
+    start needs the other mu_0 reading (a choice the paper leaves open); deviates when only a start the paper
+    does not print gives it (it replaces the printed vector rather than reading it), naming that start."""
     claim = {"value": True}
     assert check_scenario_family(claim, _outcomes(tmp_path, "oscillation"), {}).status == "reproduced"
+    kept = check_scenario_family(claim, _outcomes(tmp_path, "decaying oscillation", "oscillation"), {})
+    assert kept.status == "depends on reading"
     out = check_scenario_family(claim, _outcomes(tmp_path, "decaying oscillation"), {})
-    assert out.status == "depends on reading" and "operating" in out.reason
+    assert out.status == "deviates" and "operating" in out.reason and "not from the printed start" in out.reason
 
 
 @pytest.mark.parametrize("load, status", [(500.0, "depends on reading"), (300.0, "deviates")])

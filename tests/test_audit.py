@@ -260,15 +260,35 @@ def test_hopf_interval(manifest, config, tmp_path):
     assert evaluate(c, config).status == "deviates"
 
 
+def _printed_deadband_map(config, verdict: str) -> pd.DataFrame:
+    """A readings map whose one row is the default reading with the deadband kept, at the configured governor."""
+    from hpu.model.readings import MAP_AXES, default_reading
+
+    gov = config["parameters"]["governor"]
+    row = {k: v for k, v in default_reading(config).items() if k in MAP_AXES} | {"deadband": "respected"}
+    row |= {"T_c": gov["T_c"]["value"], "sigma": gov["sigma"]["value"], "point": "refined", "method": "eig"}
+    return pd.DataFrame([row | {"verdict": verdict, "status": "ok"}])
+
+
 def test_hopf_supercritical(manifest, config, tmp_path):
+    """Supercritical Hopf points under the default reading: reproduced when the equations as printed (the
+    deadband kept) also lose stability, depends on reading when they do not (the rubric), deviates when one
+    Hopf point is subcritical."""
+    hopf = pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, -2e-3]})
     c = at(
-        claim(manifest, "hopf_supercritical"),
-        tmp_path,
-        hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, -2e-3]}),
+        claim(manifest, "hopf_supercritical"), tmp_path, hopf=hopf, readings=_printed_deadband_map(config, "interval")
     )
     assert evaluate(c, config).status == "reproduced"
     c = at(
-        claim(manifest, "hopf_supercritical"), tmp_path, hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, 2e-3]})
+        claim(manifest, "hopf_supercritical"), tmp_path, hopf=hopf, readings=_printed_deadband_map(config, "all_stable")
+    )
+    out = evaluate(c, config)
+    assert out.status == "depends on reading" and "no Hopf point under deadband = respected" in out.reason
+    c = at(
+        claim(manifest, "hopf_supercritical"),
+        tmp_path,
+        hopf=pd.DataFrame({"gamma": [0.86, 0.89], "l1": [-1e-3, 2e-3]}),
+        readings=_printed_deadband_map(config, "all_stable"),
     )
     assert evaluate(c, config).status == "deviates"
 
@@ -376,7 +396,8 @@ def test_mu0_not_saturated(manifest, config, tmp_path):
         }
     )
     c = at(claim(manifest, "mu0_not_saturated"), tmp_path, mu_0=df)
-    assert evaluate(c, config).status == "reproduced"
+    out = evaluate(c, config)  # the stop it stays below is our assumption (the paper prints no mu_max)
+    assert out.status == "depends on reading" and "needs the assumed mu_max" in out.reason
     df.loc[2, "saturated"] = "mu_max"
     c = at(claim(manifest, "mu0_not_saturated"), tmp_path, mu_0=df)
     assert evaluate(c, config).status == "deviates"

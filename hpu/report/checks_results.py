@@ -38,6 +38,7 @@ import numpy as np
 import pandas as pd
 
 from hpu.io import ResultsFileError, read_table
+from hpu.model.readings import MAP_AXES, default_reading
 from hpu.report.checks import (
     Outcome,
     _bool,
@@ -81,7 +82,29 @@ def check_hopf_supercritical(claim, inputs, config) -> Outcome:
     n_sup = int(np.sum(l1 < 0))
     text = f"{n_sup} of {l1.size} supercritical" if l1.size else "no Hopf point"
     ok = l1.size > 0 and n_sup == l1.size
-    return Outcome(text, "reproduced" if ok else "deviates", "sign of the first Lyapunov coefficient l1", float(n_sup))
+    status, reason = ("reproduced" if ok else "deviates"), "sign of the first Lyapunov coefficient l1"
+    printed = claim["check"].get("args", {}).get("printed")  # the reading as the paper's equations print it
+    if ok and printed and "readings" in inputs and not _printed_reading_unstable(inputs["readings"], printed, config):
+        # no loss of stability under the equations as printed: the rubric's "depends on reading"
+        status = "depends on reading"
+        reason += "; no Hopf point under " + ", ".join(f"{k} = {v}" for k, v in printed.items())
+    return Outcome(text, status, reason, float(n_sup))
+
+
+def _printed_reading_unstable(readings_map, printed: dict, config) -> bool:
+    """Whether the readings map's row of the default reading with ``printed`` overrides, at the configured
+    governor (refined equilibrium, eigenvalues), has an unstable interval (so a Hopf point) on its grid."""
+    df = _ok_rows(read_table(readings_map, required=("T_c", "sigma", "point", "method", "verdict")))
+    want = default_reading(config) | {k: str(v) for k, v in printed.items()}
+    gov = config["parameters"]["governor"]
+    sel = (df["point"] == "refined") & (df["method"] == "eig")
+    sel &= np.isclose(df["T_c"], float(gov["T_c"]["value"])) & np.isclose(df["sigma"], float(gov["sigma"]["value"]))
+    for axis in MAP_AXES:
+        sel &= df[axis].astype(str) == want[axis]
+    rows = df[sel]
+    if rows.empty:
+        raise ResultsFileError(f"readings_map has no row of the reading {want} at the configured governor")
+    return bool((rows["verdict"].astype(str) != "all_stable").any())
 
 
 def _readings(claim, inputs):
@@ -271,12 +294,11 @@ def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
     n_sat = int((sat != "").sum())
     rng = f"mu_0 in [{num(sel['mu_0'].min(), 3)}, {num(sel['mu_0'].max(), 3)}]" if len(sel) else "no rows"
     ok = len(sel) > 0 and n_sat == 0
-    return Outcome(
-        f"{n_sat} of {len(sel)} saturated",
-        "reproduced" if ok else "deviates",
-        f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}",
-        float(n_sat),
-    )
+    status, reason = ("reproduced" if ok else "deviates"), f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}"
+    if ok and a.get("assumes"):
+        # the stop it does not reach is a value the paper does not print: the rubric's "depends on reading"
+        status, reason = "depends on reading", f"{reason}; needs the assumed {a['assumes']}"
+    return Outcome(f"{n_sat} of {len(sel)} saturated", status, reason, float(n_sat))
 
 
 #: words of the transient stage for what a trajectory does, mapped to the paper's outcomes
@@ -426,8 +448,10 @@ def check_mu0_saturates_small(claim, inputs, config) -> Outcome:
 def check_scenario_family(claim, inputs, config) -> Outcome:
     """The scenario A -> B -> C as one family: under which readings of the start vector and of mu_0
     between the phases (``results/start_vector/outcomes.csv``) phase A and C settle on the operating
-    equilibrium and phase B oscillates. Reproduced when the printed start does it, depends on
-    reading when only another reading does, deviates when none does."""
+    equilibrium and phase B oscillates. Reproduced when the printed start does it; depends on reading
+    when the printed start does it only under the other reading of mu_0 (a choice the paper leaves
+    open); deviates otherwise, even where another start does it: the paper prints its start vector
+    unambiguously, so another start replaces it rather than reads it (the reason names those starts)."""
     df = read_table(inputs["outcomes"], required=("reading", "mu_0_phase", "phase", "settled", "operating"))
     holds = []
     for (reading, mu_phase), d in df.groupby(["reading", "mu_0_phase"], sort=False):
@@ -442,10 +466,14 @@ def check_scenario_family(claim, inputs, config) -> Outcome:
 
         if _eq(by["A"]) and OUTCOME_WORDS.get(str(by["B"]["settled"])) == "cycle" and _eq(by["C"]):
             holds.append(f"{reading} ({mu_phase} mu_0)")
-    printed = any(h.startswith("printed ") for h in holds)
-    status = "reproduced" if printed else ("depends on reading" if holds else "deviates")
+    default_mu = default_reading(config)["mu_0_phase"]
+    printed = [h for h in holds if h.startswith("printed ")]
+    if printed:
+        status = "reproduced" if f"printed ({default_mu} mu_0)" in printed else "depends on reading"
+    else:
+        status = "deviates"
     ours = "A eq., B cycle, C eq." if holds else "not from any start"
-    reason = ("holds from the starts " + ", ".join(holds)) if holds else "no reading of the start vector gives it"
+    reason = ("holds from the starts " + ", ".join(holds)) if holds else "no start gives it"
     if not printed:
         reason += "; not from the printed start (0, 1, 0, ..., 0)"
     return Outcome(ours if printed else ("other starts only" if holds else ours), status, reason, float(len(holds)))

@@ -24,26 +24,28 @@ def _fold(folds: pd.DataFrame, side: str) -> pd.Series | None:
     return f.iloc[0] if len(f) else None
 
 
-def basin_width_s(basin: pd.DataFrame) -> tuple[float, float, float]:
-    """(s_lo, s_hi, spacing): the run of starts along s, at the theta_D0 nearest 0, around s_0 = 0
-    that reach the operating equilibrium (the equilibrium's basin measured along s; NaN without one)."""
+def basin_extent(basin: pd.DataFrame, along: str, across: str) -> tuple[float, float, float, bool]:
+    """(lo, hi, spacing, censored): the run of starts along ``along`` (``s_0`` or ``theta_D0``), at the value
+    of ``across`` nearest 0, around ``along`` = 0 that reach the operating equilibrium (the equilibrium's
+    basin measured along that line; NaN without one). ``censored``: the run reaches an end of the map, so
+    the basin extends at least that far and the map does not measure it."""
     nan = float("nan")
     if not len(basin):
-        return nan, nan, nan
-    th = basin["theta_D0"].unique()
-    col = basin[basin["theta_D0"] == th[np.argmin(np.abs(th))]].sort_values("s_0")
-    s = col["s_0"].to_numpy(float)
+        return nan, nan, nan, False
+    th = basin[across].unique()
+    col = basin[basin[across] == th[np.argmin(np.abs(th))]].sort_values(along)
+    s = col[along].to_numpy(float)
     eq = (col["attractor"] == "operating equilibrium").to_numpy()
     spacing = float(np.min(np.diff(s))) if len(s) > 1 else nan
     i = int(np.argmin(np.abs(s)))
     if not eq[i]:
-        return nan, nan, spacing
+        return nan, nan, spacing, False
     lo, hi = i, i
     while lo > 0 and eq[lo - 1]:
         lo -= 1
     while hi < len(s) - 1 and eq[hi + 1]:
         hi += 1
-    return float(s[lo]), float(s[hi]), spacing
+    return float(s[lo]), float(s[hi]), spacing, bool(lo == 0 or hi == len(s) - 1)
 
 
 #: the report's words for how an arm of the family ended, by the start of its ``end`` text
@@ -210,8 +212,12 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     m["db basin frac trend"] = float((basin["decided_by"] == "trend").mean()) if len(basin) else nan
     other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "undecided"]) if len(basin) else []
     m["db basin frac other"] = float(np.mean(other)) if len(basin) else nan
-    lo, hi, ds = basin_width_s(basin)
+    lo, hi, ds, censored = basin_extent(basin, "s_0", "theta_D0")
     m["db basin s lo"], m["db basin s hi"], m["db basin ds"] = lo, hi, ds
+    m["db basin width censored"] = str(int(censored))  # a flag for \ifnum: the run fills the map along s
+    th_lo, th_hi, dth, th_censored = basin_extent(basin, "theta_D0", "s_0")
+    m["db basin theta lo"], m["db basin theta hi"], m["db basin dtheta"] = th_lo, th_hi, dth
+    m["db basin theta censored"] = str(int(th_censored))
     m["db basin width s"] = hi - lo
     m["db basin width ok"] = str(int(np.isfinite(hi - lo)))  # a flag for \ifnum: a start at s_0 ~ 0 returned
     m["db basin width over z"] = (hi - lo) / (2 * m["db half z"]) if m["db half z"] > 0 else nan
