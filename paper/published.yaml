@@ -87,7 +87,7 @@ families:
   # family's verdict is that of its `verdict` member if given, else the combination of its members'
   # statuses (hpu.report.audit.family_status). claim and conditions are LaTeX.
   - id: window
-    claim: 'the operating equilibrium is unstable for $\gamma\in[0.86,0.90]$ (least squares, then Routh--Hurwitz)'
+    claim: 'the operating equilibrium is unstable for $\gamma\in[0.86,0.9]$ (least squares, then Routh--Hurwitz)'
     conditions: 'closed-form flux, deadband neglected, $T_J=J$ in the mixed units, $T_c$ calibrated to this interval ($\sigma=1$), printed $T_{rd}$; gone with the deadband kept, with a dimensioned $T_J$, for larger $T_c$, and when any one of \hpuAttAppliedRemoves{} is corrected'
     evidence: [tab:hopf, sec:local, sec:attribution]
   - id: scenario
