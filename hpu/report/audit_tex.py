@@ -124,7 +124,7 @@ def transcription_tex(df: pd.DataFrame) -> str:
     lines = _audit_longtable(
         rest,
         r"Transcription checks: the printed inputs (transcribed into \texttt{config.yaml}, not reproduced) "
-        r"and the field facts the paper quotes, with the model's value beside them (no verdict; not part of the score).",
+        r"and the field facts the paper quotes, with the model's value beside them (the status says which reading uses each value; none is a verdict or part of the score).",
         "tab:transcription",
         transcription_status,
     )
