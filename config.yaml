@@ -143,6 +143,7 @@ analysis:
     newton_max_iter: 30
     fd_gamma: 1.0e-6           # central-difference step of the gamma column
     samples_per_period: 2048   # dense output per period for the amplitudes
+    period_guess: 0.4237       # s; the period the shooting from a transient's end state starts Newton at (hpu.analysis.transient.confirm_cycle): about that of the cycles near the Hopf points
   transients:                  # Sec. "Analysis of transient processes": scenario A -> B -> C, Figs. U2 ... 0.8U3
     initial_state: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]   # (theta_D, s, Q, psi_d, psi_q, psi_r, psi_rd, psi_rq, mu_D), as printed
     phases:
@@ -182,6 +183,7 @@ analysis:
       rtol: 1.0e-9
       window_periods: 3.0       # periods after each chunk over which the peak-to-peak is measured
     convergence_gammas: [0.868, 0.8775, 0.886]
+    portrait: {periods: 3.0, samples: 1200}   # Fig. cycle_B: the orbit at point B integrated over `periods` periods, at `samples` evenly spaced times
     hidden:                    # search for coexisting attractors where the equilibrium is locally stable
       gamma_grid: {start: 0.80, stop: 0.95, num: 31}   # every 0.005 across the paper's window [0.8571, 0.8974] and beyond it on both sides (contains analysis.convergence.hidden.gamma)
       deadbands: [neglected, respected]
@@ -213,6 +215,7 @@ analysis:
     nmx_equilibria: 5000       # step limit of the equilibrium run (it stops at gamma_min, RL0, long before)
     stop_margin: 1.0e-3        # the cycle run stops this fraction of the Hopf-to-Hopf distance before the other Hopf point (RL0/RL1): near a Hopf point gamma - gamma_H ~ amplitude^2, so AUTO may step over a narrower window
     start_margin: 1.0e-3       # ... and its window reaches this far in gamma beyond the Hopf point it starts from; these four: the values typed into hpu.crosscheck.auto07p.continuation before issue 30, unchanged
+    ptp_refine: 40             # points per mesh interval at which the collocation polynomials of AUTO's orbits are evaluated for their peak-to-peak amplitudes (hpu.crosscheck.auto07p.collocation_peak_to_peak's default before issue 30, unchanged)
     match_gamma: 1.0e-9        # an hpu orbit and an AUTO row are the same point when their gammas differ by at most this (hpu shoots at AUTO's gammas; hpu.crosscheck.auto07p.continuation.compare_amplitude's default before issue 30, unchanged)
     agreement: {hopf_gamma: 1.0e-6, period: 1.0e-6, amplitude: 1.0e-4}   # what the cross-check requires: |AUTO - hpu| of the Hopf gammas, and the relative differences of the periods and the amplitudes (hpu.crosscheck.auto07p.crosscheck.TOLERANCES before issue 30, unchanged)
     hopf_curve:                # AUTO's two-parameter Hopf curves (HB, ISW=2; hpu.crosscheck.auto_codim2, rule codim2_auto07p)
@@ -399,6 +402,7 @@ analysis:
       t_end: 600.0             # s, longest basin run (event termination; 600 s is the earliest a run can be called settled)
       rtol: 1.0e-6             # DOPRI5 tolerance of the basin runs (only the attractor reached is read)
       manifold_t: 6000.0       # s of each unstable-manifold curve drawn on the map (long enough to reach the equilibrium)
+      manifold_samples: 30000  # samples of each of those curves (results/deadband/manifolds.csv), every 0.2 s over manifold_t
     confirm:                   # each fold confirmed by direct runs of SciPy (not hpu's integrator), switching events located by SciPy
       method: LSODA
       delta: 2.0e-3            # runs at fold -+ delta (inside: the cycle persists) and fold +- delta (outside: it decays)

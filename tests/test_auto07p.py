@@ -156,7 +156,7 @@ def auto_result(request, tmp_path_factory):
     _need_auto()
     p = build_parameters(load_config(overrides=CROSS_CHECK_READINGS[request.param]))
     s = auto07p.AutoSettings.from_config(load_config()["analysis"]["auto07p"])
-    am = auto07p.build(p, tmp_path_factory.mktemp(f"auto_{request.param}"))
+    am = auto07p.build(p, tmp_path_factory.mktemp(f"auto_{request.param}"), s.gamma_max)
     eq, hopf = auto07p.continue_equilibria(am, s)
     return request.param, p, am, s, eq, hopf
 
@@ -268,7 +268,7 @@ def test_auto_cycles_agree_with_hpu_continuation():
     import tempfile
 
     with tempfile.TemporaryDirectory() as wd:
-        am = auto07p.build(p, wd)
+        am = auto07p.build(p, wd, s.gamma_max)
         eq, hopf = auto07p.continue_equilibria(am, s)
         h = hopf.sort_values("gamma", ascending=False)
         g_hi, g_lo = h["gamma"].iloc[0], h["gamma"].iloc[1]

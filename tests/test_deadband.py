@@ -287,7 +287,7 @@ def test_built_folds_against_local_bisection(e2e_build, setting, cycle, side):
     k = np.flatnonzero((X[:-1, 1] < 0) & (X[1:, 1] >= 0))[0]
     start = newton_orbit(X[k], cycle.T, GAMMA, p, sv)  # the same cycle, its point at s = 0
     assert start.status == "ok" and start.amplitude_s == pytest.approx(cycle.amplitude_s, rel=1e-6)
-    last = orbit_at_gamma(start.x0, start.T, GAMMA, fold - sign * 2e-3, p, sv, n_sub=8)
+    last = orbit_at_gamma(start.x0, start.T, GAMMA, fold - sign * 2e-3, p, sv)
     assert last.status == "ok"
     step = sign * 5e-4
     while abs(step) > 1e-6:  # march outwards; halve the step at each loss of the cycle (a bisection of the edge)

@@ -179,20 +179,6 @@ NOT_SETTINGS = {
     "model/states.py:state_names:n_sections": "the rigid column's one section (the structure of the default model)",
 }
 
-#: issue 30's remainder: settings still held as defaults in code, to move to config.yaml (each entry must still
-#: exist, so that the list shrinks as they move; a default not listed here or in NOT_SETTINGS fails the test)
-REMAINDER = {
-    "analysis/cycle_branch.py:orbit_samples:n_periods",
-    "analysis/cycle_branch.py:orbit_samples:n",
-    "analysis/cycles.py:orbit_at_gamma:n_sub",
-    "analysis/deadband.py:folds:n_fit",
-    "analysis/deadband.py:refolded:n_fit",
-    "analysis/deadband_basin.py:manifold_curves:n_out",
-    "analysis/transient.py:confirm_cycle:period_guess",
-    "crosscheck/auto07p/continuation.py:collocation_peak_to_peak:refine",
-    "crosscheck/auto07p/equations.py:build:gamma_start",
-}
-
 
 def numeric_defaults(rel: str) -> list[str]:
     """``path:function:argument`` of each numeric default (not a boolean) of a public function (its name
@@ -220,10 +206,10 @@ def signature_defaults() -> set[str]:
 
 def test_no_public_function_has_a_numeric_default():
     """A setting is read from config.yaml and passed in: a public function of analysis, crosscheck or model with a
-    numeric default is one that is not (issue 30), unless it is listed as no setting or as the known remainder."""
+    numeric default is one that is not (issue 30), unless it is listed as no setting."""
     found = signature_defaults()
-    assert not found - set(NOT_SETTINGS) - REMAINDER, "numeric defaults: pass the value from config.yaml"
-    assert not (set(NOT_SETTINGS) | REMAINDER) - found, "stale entries: the default is gone, drop it from the list"
+    assert not found - set(NOT_SETTINGS), "numeric defaults: pass the value from config.yaml"
+    assert not set(NOT_SETTINGS) - found, "stale entries: the default is gone, drop it from the list"
 
 
 def test_the_signature_scan_sees_defaults(tmp_path, monkeypatch):

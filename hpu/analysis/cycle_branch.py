@@ -296,9 +296,10 @@ def cycle_at(orbits, gamma: float, p: Parameters, solver: Solver) -> Orbit:
     return newton_orbit(np.asarray(x0, float), T0, gamma, p, solver)
 
 
-def orbit_samples(orbits, gamma: float, p: Parameters, solver: Solver, n_periods: float = 3.0, n: int = 1200):
+def orbit_samples(orbits, gamma: float, p: Parameters, solver: Solver, n_periods: float, n: int):
     """The periodic orbit at ``gamma`` (:func:`cycle_at`), sampled over ``n_periods`` periods for a portrait,
-    and the operating equilibrium at ``gamma``.
+    and the operating equilibrium at ``gamma`` (config ``analysis.cycles.portrait``: ``periods`` and ``samples``,
+    Fig. cycle_B).
 
     Returns a DataFrame with the states (:data:`hpu.model.equations.STATE_NAMES`), ``t``, ``gamma``,
     ``period`` and ``kind``: ``n`` rows of kind "orbit" (integrated from the orbit's initial state with

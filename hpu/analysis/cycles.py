@@ -44,6 +44,7 @@ class Solver:
     newton_max_iter: int
     fd_gamma: float
     samples_per_period: int
+    period_guess: float  # s, the period Newton's shooting from a transient's end state starts at
 
     @property
     def scale(self) -> np.ndarray:
@@ -65,6 +66,7 @@ class Solver:
             newton_max_iter=int(solver_cfg["newton_max_iter"]),
             fd_gamma=float(solver_cfg["fd_gamma"]),
             samples_per_period=int(solver_cfg["samples_per_period"]),
+            period_guess=float(solver_cfg["period_guess"]),
         )
 
     def halved(self) -> "Solver":
@@ -490,8 +492,14 @@ def continue_branch(
     return branch
 
 
-def orbit_at_gamma(x0, T, gamma_from: float, gamma_to: float, p: Parameters, solver: Solver, n_sub: int = 8, P=None):
-    """Natural-parameter continuation of an orbit from ``gamma_from`` to ``gamma_to`` in ``n_sub`` steps.
+#: first steps of :func:`orbit_at_gamma` from one gamma to another: a step control of the continuation, not a
+#: setting (each step is halved on failure, and the answer is the orbit shot at the target gamma to the solver's
+#: tolerance, whatever the path to it)
+ORBIT_SUBSTEPS = 8
+
+
+def orbit_at_gamma(x0, T, gamma_from: float, gamma_to: float, p: Parameters, solver: Solver, P=None):
+    """Natural-parameter continuation of an orbit from ``gamma_from`` to ``gamma_to`` in :data:`ORBIT_SUBSTEPS` steps.
 
     Each step is a shooting solve (:func:`newton_orbit`) started from the previous orbit; the
     step is halved (down to 1/64 of the first) when Newton fails, e.g. on the steep part of
@@ -499,7 +507,7 @@ def orbit_at_gamma(x0, T, gamma_from: float, gamma_to: float, p: Parameters, sol
     """
     P = pack(p) if P is None else P
     x, T, g = np.asarray(x0, float), float(T), float(gamma_from)
-    dg = (gamma_to - gamma_from) / n_sub
+    dg = (gamma_to - gamma_from) / ORBIT_SUBSTEPS
     min_dg = abs(dg) / 64
     o = None
     # 1e-14: round-off of the accumulated steps in gamma (~1), not a setting

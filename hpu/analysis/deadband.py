@@ -55,6 +55,7 @@ class DeadbandSettings:
     basin_t_end: float
     basin_rtol: float
     manifold_t: float
+    manifold_samples: int
     confirm_method: str
     confirm_delta: float
     confirm_t_end: float
@@ -86,6 +87,7 @@ class DeadbandSettings:
             basin_t_end=float(b["t_end"]),
             basin_rtol=float(b["rtol"]),
             manifold_t=float(b["manifold_t"]),
+            manifold_samples=int(b["manifold_samples"]),
             confirm_method=str(cfg["confirm"]["method"]),
             confirm_delta=float(cfg["confirm"]["delta"]),
             confirm_t_end=float(cfg["confirm"]["t_end"]),
@@ -264,22 +266,27 @@ def _vertex(a, g, near) -> tuple[float, float]:
     return float(np.polyval(c, a_f)), float(a_f)
 
 
-def folds(family: list[Orbit], n_fit: int = 9) -> list[dict]:
+#: points of the parabola through each fold of :func:`folds`: the definition of the fold's estimate and of its
+#: ``resolution`` (the change with the nearest ``FOLD_FIT_POINTS // 2 + 1``), a method, not a setting
+FOLD_FIT_POINTS = 9
+
+
+def folds(family: list[Orbit]) -> list[dict]:
     """The two turning points of gamma along the family (folds of cycles), each refined by a parabola.
 
     At the family's largest and smallest gamma, gamma is fitted (least squares) as a quadratic
-    in the peak-to-peak amplitude of s through the ``n_fit`` points nearest in amplitude (within 0.003
+    in the peak-to-peak amplitude of s through the :data:`FOLD_FIT_POINTS` points nearest in amplitude (within 0.003
     in gamma); its vertex gives the fold's gamma and amplitude. ``resolution`` is the change of the
-    vertex's gamma when the fit takes only the nearest ``n_fit // 2 + 1`` points (the interpolation's
+    vertex's gamma when the fit takes only the nearest ``FOLD_FIT_POINTS // 2 + 1`` points (the interpolation's
     share of the error; the points themselves are converged far below it).
     """
     ok = [o for o in family if o.status == "ok"]
     g = np.array([o.gamma for o in ok])
     a = np.array([o.amplitude_s for o in ok])
     out = []
-    for side, (i, order) in zip(("min", "max"), fold_neighbours(g, a, n_fit), strict=True):
-        g_f, a_f = _vertex(a, g, order[:n_fit])
-        g_half, _ = _vertex(a, g, order[: n_fit // 2 + 1]) if len(order) >= 3 else (np.nan, np.nan)
+    for side, (i, order) in zip(("min", "max"), fold_neighbours(g, a, FOLD_FIT_POINTS), strict=True):
+        g_f, a_f = _vertex(a, g, order[:FOLD_FIT_POINTS])
+        g_half, _ = _vertex(a, g, order[: FOLD_FIT_POINTS // 2 + 1]) if len(order) >= 3 else (np.nan, np.nan)
         out.append({"kind": "fold of cycles", "side": side, "gamma": g_f, "amplitude_s": a_f,
                     "resolution": float(abs(g_f - g_half)), "gamma_point": float(g[i]),
                     "amplitude_point": float(a[i]), "floquet_point": float(ok[i].max_abs_floquet)})  # fmt: skip
@@ -298,7 +305,7 @@ def fold_neighbours(g: np.ndarray, a: np.ndarray, n_fit: int) -> list[tuple[int,
     return out
 
 
-def refolded(family, p: Parameters, solver: Solver, st: DeadbandSettings, n_fit: int = 9) -> list[dict]:
+def refolded(family, p: Parameters, solver: Solver, st: DeadbandSettings) -> list[dict]:
     """The two folds recomputed at the settings ``solver`` and ``st`` from a computed family.
 
     ``family`` is results/deadband/family.csv. The points nearest each fold (:func:`fold_neighbours`)
@@ -313,11 +320,11 @@ def refolded(family, p: Parameters, solver: Solver, st: DeadbandSettings, n_fit:
     sides = [
         [newton_orbit(ok.loc[k, names].to_numpy(float), float(ok.loc[k, "period"]), float(ok.loc[k, "gamma"]), p, sv)
          for k in side]
-        for _, side in fold_neighbours(ok["gamma"].to_numpy(float), ok["amplitude_s"].to_numpy(float), n_fit)
+        for _, side in fold_neighbours(ok["gamma"].to_numpy(float), ok["amplitude_s"].to_numpy(float), FOLD_FIT_POINTS)
     ]  # fmt: skip
     if min(sum(o.status == "ok" for o in side) for side in sides) < 3:
         return []
-    return folds(sides[0] + sides[1], n_fit)
+    return folds(sides[0] + sides[1])
 
 
 def orbit_s_extent(o: Orbit, p: Parameters, sv: Solver) -> tuple[float, float, dict]:

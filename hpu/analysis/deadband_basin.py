@@ -230,10 +230,10 @@ def deadband_basin_map(p, st: DeadbandSettings, scale, classify: dict, events, c
     return rows
 
 
-def manifold_curves(p, st: DeadbandSettings, scale, *, residual_tol: float, n_out: int = 30000) -> list[dict]:
+def manifold_curves(p, st: DeadbandSettings, scale, *, residual_tol: float) -> list[dict]:
     """The saddles' unstable manifolds at ``basin_gamma``: (theta_D, s) samples of runs from both sides.
 
-    Starts from :func:`saddle_starts` at the smallest offset; ``manifold_t`` seconds of each run (results/deadband/manifolds.csv, one row per sample).
+    Starts from :func:`saddle_starts` at the smallest offset; ``manifold_t`` seconds of each run at ``manifold_samples`` times (results/deadband/manifolds.csv, one row per sample).
     """
     p = respected(p)
     P = pack(p)
@@ -243,7 +243,7 @@ def manifold_curves(p, st: DeadbandSettings, scale, *, residual_tol: float, n_ou
     ]
     if not ics:
         return []
-    t = np.linspace(0.0, st.manifold_t, n_out)
+    t = np.linspace(0.0, st.manifold_t, st.manifold_samples)
     _, Y, _ = integrate_batch(np.array([x for _, x in ics]), st.manifold_t, op.U, op.mu_0, P, st.run_rtol,
                               st.run_rtol * np.asarray(scale, float), t_out=t)  # fmt: skip
     return [

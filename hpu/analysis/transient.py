@@ -213,9 +213,10 @@ NO_CYCLE = {
 }
 
 
-def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, candidates=(), ptp_end=None) -> dict:
+def confirm_cycle(x_end, gamma, p, P, solver, candidates=(), ptp_end=None) -> dict:
     """Shooting (:func:`hpu.analysis.cycles.newton_orbit`) from the end state of an oscillating run.
 
+    Newton starts at the period ``solver.period_guess`` (config ``analysis.solver.period_guess``).
     Near a Hopf point the cycle attracts so weakly that Newton from a transient's end state
     may not converge; then each of ``candidates``, computed cycles ``(gamma_c, period_c, x_c)`` (e.g.
     of the continuation at a nearby gamma), is continued to ``gamma``
@@ -226,7 +227,7 @@ def confirm_cycle(x_end, gamma, p, P, solver, period_guess: float = 0.4237, cand
     reasons = []
     for name, cand in tried:
         if cand is None:
-            o = newton_orbit(x_end, period_guess, gamma, p, solver, P=P)
+            o = newton_orbit(x_end, solver.period_guess, gamma, p, solver, P=P)
         else:  # (gamma_c, period_c, x_c): continue the computed cycle to this gamma
             o = orbit_at_gamma(cand[2], cand[1], cand[0], gamma, p, solver, P=P)
         if o.status == "ok" and o.amplitude_s > 1e-6:

@@ -349,7 +349,7 @@ properties:
       solver:
         type: object
         additionalProperties: false
-        required: [rtol, state_scale, newton_tol, newton_max_iter, fd_gamma, samples_per_period]
+        required: [rtol, state_scale, newton_tol, newton_max_iter, fd_gamma, samples_per_period, period_guess]
         properties:
           rtol: {$ref: '#/$defs/tolerance'}
           state_scale: {type: array, minItems: 9, maxItems: 9, items: {$ref: '#/$defs/positive_number'}}
@@ -357,6 +357,7 @@ properties:
           newton_max_iter: {type: integer, minimum: 1, maximum: 100}
           fd_gamma: {type: number, exclusiveMinimum: 0, maximum: 0.01}
           samples_per_period: {type: integer, minimum: 64, maximum: 100000}
+          period_guess: {type: number, exclusiveMinimum: 0, maximum: 1000}   # s
       transients:
         type: object
         additionalProperties: false
@@ -409,7 +410,7 @@ properties:
       cycles:
         type: object
         additionalProperties: false
-        required: [hopf_search, start_amplitudes, ds, max_points, weight_gamma, gamma_bounds, amplitude_stop, brute_force, convergence_gammas, hidden]
+        required: [hopf_search, start_amplitudes, ds, max_points, weight_gamma, gamma_bounds, amplitude_stop, brute_force, convergence_gammas, portrait, hidden]
         properties:
           hopf_search: {$ref: '#/$defs/gamma_grid'}
           start_amplitudes: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/$defs/positive_number'}}
@@ -430,6 +431,14 @@ properties:
               rtol: {$ref: '#/$defs/tolerance'}
               window_periods: {$ref: '#/$defs/positive_number'}
           convergence_gammas: {$ref: '#/$defs/gamma_list'}
+          portrait:
+            description: "Fig. cycle_B: the orbit at point B sampled over `periods` periods (hpu.analysis.cycle_branch.orbit_samples)"
+            type: object
+            additionalProperties: false
+            required: [periods, samples]
+            properties:
+              periods: {$ref: '#/$defs/positive_number'}
+              samples: {type: integer, minimum: 2, maximum: 1000000}
           hidden:
             type: object
             additionalProperties: false
@@ -514,7 +523,7 @@ properties:
         additionalProperties: false
         required: [readings, gamma_min, gamma_max, n_gammas, n_shooting, ntst, ncol, eps, epss,
                    ds_equilibria, ds_cycles, dsmax_cycles, nmx_cycles, ds_min, nmx_equilibria, stop_margin,
-                   start_margin, match_gamma, agreement,
+                   start_margin, ptp_refine, match_gamma, agreement,
                    hopf_curve, shooting]
         properties:
           readings:
@@ -541,6 +550,7 @@ properties:
           nmx_equilibria: {type: integer, minimum: 1, maximum: 100000}
           stop_margin: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           start_margin: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          ptp_refine: {type: integer, minimum: 2, maximum: 10000}
           match_gamma: {$ref: '#/$defs/tolerance'}
           agreement:
             type: object
@@ -682,7 +692,7 @@ properties:
           basin:
             type: object
             additionalProperties: false
-            required: [gamma, n_s, n_theta_D, s_range, theta_D_range, t_end, rtol, manifold_t]
+            required: [gamma, n_s, n_theta_D, s_range, theta_D_range, t_end, rtol, manifold_t, manifold_samples]
             properties:
               gamma: {$ref: '#/$defs/gamma'}
               n_s: {type: integer, minimum: 2, maximum: 2000}
@@ -692,6 +702,7 @@ properties:
               t_end: {type: number, minimum: 600, maximum: 1.0e+6}
               rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-4}
               manifold_t: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+              manifold_samples: {type: integer, minimum: 2, maximum: 1000000}
           confirm:
             description: "each fold confirmed by direct SciPy runs on both sides (hpu.analysis.deadband.fold_confirmations)"
             type: object

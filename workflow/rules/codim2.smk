@@ -91,6 +91,7 @@ rule codim2_auto07p:
                     "nmx_equilibria",
                     "stop_margin",
                     "start_margin",
+                    "ptp_refine",
                     "hopf_curve",
                 )
             ),

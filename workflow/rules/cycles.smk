@@ -95,7 +95,7 @@ rule cycles_report:  # the section: amplitude curve, hidden search gathered, Fig
     benchmark:
         f"{RESULTS}/benchmarks/cycles_report.tsv"
     params:
-        config=view("analysis.amplitude_definitions", "analysis.solver", "model"),
+        config=view("analysis.amplitude_definitions", "analysis.cycles.portrait", "analysis.solver", "model"),
         parameters=PARAMETERS,  # the stable cycle at point B is shot again (Fig. cycle_B)
         # point B of the paper's scenario (the published gamma of the cycle claim)
         gamma_B=lambda wc: next(c for c in _MANIFEST["claims"] if c["id"] == "cycle_B_stable")["check"]["args"]["gamma"],

@@ -1,5 +1,7 @@
 """Brute-force amplitude at each gamma of analysis.cycles.brute_force (one CSV per point). Thin."""
 
+import sys
+
 import pandas as pd
 
 from hpu.analysis.operating import operating_point
@@ -15,7 +17,9 @@ bf, scale, p = (
     build_parameters(config),
 )
 orbits = read_table(snakemake.input.orbits, required=("gamma", "period"))
-period = float(orbits["period"].median()) if len(orbits) else 0.424
+if orbits.empty:  # the peak-to-peak is measured over window_periods of the computed cycles' period
+    sys.exit(f"hpu: {snakemake.input.orbits} holds no periodic orbit; the brute force needs their period")
+period = float(orbits["period"].median())
 for gamma, out in zip(bf["gammas"], snakemake.output, strict=True):
     x0 = operating_point(gamma, p).x.copy()
     x0[1] += 0.01  # documented start: the operating equilibrium with s offset by 0.01

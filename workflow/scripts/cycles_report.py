@@ -11,6 +11,12 @@ from hpu.workflow import script_config
 cfg, inp, out = script_config(snakemake), snakemake.input, snakemake.output  # (injected by Snakemake)
 write_section(cfg, inp, out)
 p, solver = build_parameters(cfg), Solver.from_config(cfg["analysis"]["solver"])
-write_csv(orbit_samples(read_table(inp.orbits), snakemake.params.gamma_B, p, solver), out.cycle_B)  # point B
+portrait = cfg["analysis"]["cycles"]["portrait"]  # point B
+write_csv(
+    orbit_samples(
+        read_table(inp.orbits), snakemake.params.gamma_B, p, solver, portrait["periods"], portrait["samples"]
+    ),
+    out.cycle_B,
+)
 write_cycle_B(out.cycle_B, out.cycle_B_figure)
 write_amplitude_definitions(cfg, p, solver, inp, out)

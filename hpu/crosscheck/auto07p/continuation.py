@@ -42,6 +42,7 @@ class AutoSettings:
     nmx_equilibria: int  # step limit of the equilibrium run
     stop_margin: float  # the cycle run stops this fraction of the Hopf-to-Hopf distance before the other Hopf point
     start_margin: float  # ... and its window reaches this far in gamma beyond the Hopf point it starts from
+    ptp_refine: int  # points per mesh interval at which the amplitudes' collocation polynomials are evaluated
 
     @classmethod
     def from_config(cls, section: dict, **window: float) -> "AutoSettings":
@@ -77,11 +78,11 @@ def continue_equilibria(am: AutoModel, s: AutoSettings) -> tuple[AutoRun, pd.Dat
     return r, pd.DataFrame(hopf, columns=["gamma", "omega", "label"])
 
 
-def collocation_peak_to_peak(sol: Solution, scale: np.ndarray, component: int, refine: int = 40) -> float:
+def collocation_peak_to_peak(sol: Solution, scale: np.ndarray, component: int, refine: int) -> float:
     """max - min over the period of component ``component`` of x - x_eq (= c y), on the collocation polynomials.
 
     AUTO stores NCOL+1 equally spaced points per mesh interval; the degree-NCOL polynomial
-    through them is evaluated at ``refine`` points per interval.
+    through them is evaluated at ``refine`` points per interval (config ``analysis.auto07p.ptp_refine``).
     """
     v = sol.y[:, component] * scale[component]
     k = sol.ncol
@@ -162,8 +163,8 @@ def continue_cycles(
         row = {
             "gamma": float(sol.par[0]),
             "period": float(sol.par[10]),
-            "amplitude_s": collocation_peak_to_peak(sol, am.scaling.c, 1),
-            "amplitude_theta": collocation_peak_to_peak(sol, am.scaling.c, 0),
+            "amplitude_s": collocation_peak_to_peak(sol, am.scaling.c, 1, s.ptp_refine),
+            "amplitude_theta": collocation_peak_to_peak(sol, am.scaling.c, 0, s.ptp_refine),
             "max_abs_floquet": nontrivial_floquet(mult) if mult is not None else np.nan,
             "stable": bool(stable.get(key, False)),
             "label": sol.label,

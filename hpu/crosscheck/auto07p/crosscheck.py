@@ -178,7 +178,7 @@ def crosscheck(p: Parameters, reading: str, s: CrossCheckSettings, workdir: str 
     :func:`reference_hopf_points` on ``s.hopf_grid`` (Brent to ``s.xtol``). If AUTO does not find exactly
     two Hopf points, the cycle tables are empty and the Hopf table says so.
     """
-    am = build(p, Path(workdir))
+    am = build(p, Path(workdir), s.auto.gamma_max)
     eq, hopf_auto = continue_equilibria(am, s.auto)
     ref = reference_hopf_points(p, s.hopf_grid, s.xtol, s.auto.gamma_min, s.auto.gamma_max, s.residual_tol)
     hopf = pd.concat(

@@ -223,7 +223,7 @@ end subroutine PVLS
 def build(
     p: Parameters,
     workdir: str | os.PathLike,
-    gamma_start: float = 1.0,
+    gamma_start: float,
     name: str = "hpu",
     edit: Callable[[str], str] | None = None,
     source: str | None = None,
@@ -233,7 +233,8 @@ def build(
     ``edit``, if given, rewrites the equations file before it is compiled (e.g. another free
     parameter, :func:`hpu.crosscheck.auto_codim2.two_parameter_source`). ``source``: the equations
     file :func:`equations_file` of ``p`` and ``gamma_start`` if the caller has it (it is generated
-    otherwise; the generation, SymPy's, costs seconds).
+    otherwise; the generation, SymPy's, costs seconds). ``gamma_start``: where the equilibrium continuation starts
+    (the top of its window, ``AutoSettings.gamma_max`` of the caller).
     """
     require_auto()
     workdir = Path(workdir).resolve()
