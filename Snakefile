@@ -3,14 +3,10 @@
 #
 # This file only includes the stages and names the targets; the science lives
 # in the hpu package, the settings in config.yaml. `snakemake -n` shows the plan.
-
-
-from hpu.config import config_file_or_exit
-
-config_file_or_exit("config.yaml")  # hpu's reader first: its errors name the file and line, Snakemake's do not
-
-
-configfile: "config.yaml"
+#
+# config.yaml (then each --configfile, then --config) is read by workflow/rules/common.smk with hpu's
+# strict reader, whose errors name the file and line; not by a `configfile:` directive, whose second,
+# YAML 1.1 reading of the file cost a fifth of a second of every `snakemake -n`.
 
 
 report: "workflow/report/workflow.rst"  # Snakemake's HTML report: snakemake --report results/report/hpu-report.html

@@ -15,19 +15,22 @@ from __future__ import annotations
 
 import copy
 import functools
+import hashlib
 import json
 import math
 import os
-import sys
+import pickle
 from importlib import resources
 from pathlib import Path
-
-import jsonschema
+from typing import TYPE_CHECKING
 
 # ConfigError and parameter_values live in the model layer (no YAML there); callers import them from here too
 from hpu.model.entries import ConfigError, parameter_values
 from hpu.model.readings import schema_fragment
 from hpu.yaml12 import load_yaml  # the strict YAML 1.2 reader (hpu.config.load_yaml for its callers)
+
+if TYPE_CHECKING:  # jsonschema is imported when a config is validated, not when it is read (snakemake -n)
+    import jsonschema
 
 #: The file the CLI and :func:`load_config` read by default, in the working directory.
 DEFAULT_CONFIG = "config.yaml"
@@ -51,20 +54,6 @@ def read_config_file(path: str | Path) -> dict:
     if not isinstance(data, dict):
         raise ConfigError(f"config file {name}: the top level must be a mapping")
     return data
-
-
-def config_file_or_exit(path: str | Path) -> None:
-    """Read ``path`` strictly (:func:`read_config_file`) or exit with status 2 and one line on stderr.
-
-    The Snakefile calls this before its ``configfile:`` directive, so that a broken ``config.yaml``
-    (not UTF-8, a tab, a syntax error) is reported with the file and the line, not as Snakemake's
-    traceback or its "Config file is not valid JSON or YAML" without either.
-    """
-    try:
-        read_config_file(path)
-    except ConfigError as err:
-        print(f"hpu: invalid configuration: {err}", file=sys.stderr)
-        raise SystemExit(2) from None
 
 
 def merge_overlay(config: dict, overlay: dict) -> dict:
@@ -101,31 +90,44 @@ def _is_integer(checker, instance) -> bool:
     return isinstance(instance, int) and not isinstance(instance, bool)
 
 
-#: Draft 2020-12 with "integer" meaning a true integer (the draft also accepts 161.0).
-_Validator = jsonschema.validators.extend(
-    jsonschema.Draft202012Validator,
-    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer),
-)
+@functools.cache
+def _validator_class():
+    """Draft 2020-12 with "integer" meaning a true integer (the draft also accepts 161.0)."""
+    import jsonschema
+
+    return jsonschema.validators.extend(
+        jsonschema.Draft202012Validator,
+        type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer),
+    )
 
 
 @functools.cache
 def _validator():
-    return _Validator(load_schema())
+    return _validator_class()(load_schema())
 
 
-class _IntegerAsNumber(jsonschema.ValidationError):
+@functools.cache
+def _integer_as_number():
     """Not an error: an integer where a schema type applies; the message is that type ("number", "integer")."""
+    import jsonschema
+
+    class _IntegerAsNumber(jsonschema.ValidationError):
+        """Not an error: an integer where a schema type applies; the message is that type."""
+
+    return _IntegerAsNumber
 
 
 def _find_integers(validator, types, instance, schema):
     kinds = [types] if isinstance(types, str) else types
     if isinstance(instance, int) and not isinstance(instance, bool):
-        yield _IntegerAsNumber("integer" if "integer" in kinds else "number")
+        yield _integer_as_number()("integer" if "integer" in kinds else "number")
 
 
 @functools.cache
 def _number_finder():
-    return jsonschema.validators.extend(_Validator, {"type": _find_integers})(load_schema())
+    import jsonschema
+
+    return jsonschema.validators.extend(_validator_class(), {"type": _find_integers})(load_schema())
 
 
 def normalise_numbers(config: dict) -> dict:
@@ -137,7 +139,7 @@ def normalise_numbers(config: dict) -> dict:
     """
     found: dict[tuple, set[str]] = {}
     for err in _number_finder().iter_errors(config):
-        if isinstance(err, _IntegerAsNumber) and err.absolute_path:
+        if isinstance(err, _integer_as_number()) and err.absolute_path:
             found.setdefault(tuple(err.absolute_path), set()).add(err.message)
     for path in (p for p, kinds in found.items() if kinds == {"number"}):  # "integer" anywhere: an integer
         *parents, last = path
@@ -444,25 +446,65 @@ def load_config_with_overlay(overlay=None, overrides: dict | None = None) -> dic
     return validate_config(config)
 
 
-def layered_config(files: list[str | Path], command_line: dict | None = None) -> dict:
+def layered_config(
+    files: list[str | Path], command_line: dict | None = None, cache: tuple[str | Path, str] | None = None
+) -> dict:
     """The config of a Snakemake run, re-read strictly and validated.
 
-    ``files`` are the config files in the order Snakemake merges them (the Snakefile's
-    ``configfile:``, then each ``--configfile``); ``command_line`` is the ``--config``
+    ``files`` are the config files in the order Snakemake merges them (the workflow's
+    config.yaml, then each ``--configfile``); ``command_line`` is the ``--config``
     mapping, merged last, whose ``set`` entry is expanded (:func:`expand_set_key`).
     Snakemake reads YAML 1.1 and merges duplicate keys silently; this reading does neither.
+    ``cache`` (a directory, the fingerprint of the validating code): :func:`validated_cached`.
     """
     config: dict = {}
     for f in files:
         merge_overlay(config, read_config_file(f))
     merge_overlay(config, dict(command_line or {}))
-    return validate_config(expand_set_key(config))
+    config = expand_set_key(config)
+    return validate_config(config) if cache is None else validated_cached(config, *cache)
+
+
+def validated_cached(config: dict, cache_dir: str | Path, code: str) -> dict:
+    """:func:`validate_config` of ``config``, kept in ``cache_dir`` by what it depends on.
+
+    The key hashes ``code`` (the fingerprint of this module, the schema and all they import,
+    :meth:`hpu.fingerprint.CodeIndex.of_modules`), jsonschema's version and ``repr(config)``
+    (which tells 6 from 6.0 and keeps the keys' order), so an equal config validated by the same
+    code is read back (a pickle of the normalised config) instead of validated again: most of the
+    cost of ``snakemake -n`` otherwise. An invalid config is never kept; it raises each time.
+    """
+    from importlib.metadata import version
+
+    key = hashlib.sha256(f"{code}\0{version('jsonschema')}\0{config!r}".encode()).hexdigest()[:32]
+    path = Path(cache_dir) / f"{key}.pickle"
+    try:
+        return pickle.loads(path.read_bytes())
+    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ValueError):
+        pass
+    out = validate_config(config)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}")
+        tmp.write_bytes(pickle.dumps(out))
+        os.replace(tmp, path)  # atomic: a concurrent invocation never reads half a file
+    except OSError:
+        pass  # a cache only
+    return out
 
 
 def parse_value(text: str, key: str):
     """A ``key=value`` override's value, parsed as a YAML scalar (YAML 1.2 numbers, ``8`` -> 8)."""
-    shown = text if len(text) <= 60 else f"{text[:40]}...({len(text)} characters)"
-    return load_yaml(text, f"the value {shown!r} of {key}")
+    try:
+        return copy.deepcopy(_parsed(text))  # the rules' digests parse the same few values a hundred times
+    except ConfigError:
+        shown = text if len(text) <= 60 else f"{text[:40]}...({len(text)} characters)"
+        return load_yaml(text, f"the value {shown!r} of {key}")  # raises, naming the key
+
+
+@functools.lru_cache(maxsize=4096)
+def _parsed(text: str):
+    return load_yaml(text, "a value")
 
 
 def apply_overrides(config: dict, overrides: dict) -> dict:
@@ -471,7 +513,7 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
     A key naming a parameter entry (``parameters.governor.T_c``) sets its ``value``.
     Values given as strings are parsed as YAML scalars (``"8"`` -> 8).
     """
-    config = copy.deepcopy(config)
+    config = copy_tree(config)
     for dotted in overrides:  # an entry named twice: as its key and as its key's value
         if f"{dotted}.value" in overrides:
             raise ConfigError(f"config key {dotted}: given twice, as {dotted} and as {dotted}.value; give one")
@@ -492,6 +534,16 @@ def apply_overrides(config: dict, overrides: dict) -> dict:
         else:
             node[last] = value
     return config
+
+
+def copy_tree(config):
+    """A deep copy of ``config`` (plain data read from YAML): a pickle round trip, the same copy as
+    :func:`copy.deepcopy` at a fifth of its cost (the rules' digests copy the config about 60 times a
+    ``snakemake -n``); :func:`copy.deepcopy` for what pickle cannot copy."""
+    try:
+        return pickle.loads(pickle.dumps(config, protocol=pickle.HIGHEST_PROTOCOL))
+    except (pickle.PicklingError, TypeError, AttributeError):
+        return copy.deepcopy(config)
 
 
 def apply_overrides_validated(config: dict, overrides: dict) -> dict:

@@ -71,6 +71,10 @@ def imported_names(source: str, module: str = "__main__", is_package: bool = Fal
     return names
 
 
+#: entries (module, source hash) kept in the imports cache: about 20 checkouts' worth of hpu's modules
+IMPORTS_CACHE_SIZE = 4096
+
+
 class CodeIndex:
     """The hpu package's modules, their sources and import graph, read once.
 
@@ -128,8 +132,12 @@ class CodeIndex:
                 names = sorted(imported_names(self.text[name], name, path.name == "__init__.py"))
             imports[key] = names
             edges[name] = {m for m in names if m in self.files} | self.data_of(name)
-        if imports != cached:
-            self._write_imports_cache(imports)
+        # keep the other checkouts' entries (the cache is shared: two trees run in turn must not evict each
+        # other's modules), the newest last, at most IMPORTS_CACHE_SIZE of them
+        merged = {k: v for k, v in cached.items() if k not in imports} | imports
+        merged = dict(list(merged.items())[-IMPORTS_CACHE_SIZE:])
+        if merged != cached:
+            self._write_imports_cache(merged)
         return edges
 
     def _read_imports_cache(self) -> dict:

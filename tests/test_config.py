@@ -157,3 +157,41 @@ def test_apply_overrides_validated(base_config):
     assert ok["model"]["reading"]["penstock_length"] == "table"
     with pytest.raises(ConfigError, match=r"parameters\.governor\.T_c\.value: value -5 is invalid"):
         apply_overrides_validated(base_config, {"parameters.governor.T_c": -5})
+
+
+def test_a_validated_config_is_read_back_from_the_cache(base_config, tmp_path, monkeypatch):
+    """hpu.config.validated_cached: the same normalised config as validate_config, read back for an equal config
+    and the same code; another code fingerprint or another value validates again; an invalid config is never
+    kept and raises each time."""
+    import hpu.config as hc
+
+    cfg = copy.deepcopy(dict(base_config))
+    cfg["parameters"]["governor"]["T_c"]["value"] = 6  # an integer where a number is meant: normalised to 6.0
+    want = validate_config(copy.deepcopy(cfg))
+    assert hc.validated_cached(copy.deepcopy(cfg), tmp_path, "code-1") == want
+    assert len(list(tmp_path.glob("*.pickle"))) == 1
+    calls = []
+    monkeypatch.setattr(hc, "validate_config", lambda c: calls.append(1) or want)
+    got = hc.validated_cached(copy.deepcopy(cfg), tmp_path, "code-1")
+    assert got == want and got["parameters"]["governor"]["T_c"]["value"] == 6.0 and not calls
+    hc.validated_cached(copy.deepcopy(cfg), tmp_path, "code-2")  # the validating code changed
+    assert calls == [1]
+    monkeypatch.undo()
+    bad = copy.deepcopy(cfg)
+    bad["parameters"]["governor"]["T_c"]["value"] = -1.0
+    for _ in range(2):
+        with pytest.raises(ConfigError, match="T_c"):
+            hc.validated_cached(copy.deepcopy(bad), tmp_path, "code-1")
+    assert len(list(tmp_path.glob("*.pickle"))) == 2
+
+
+def test_an_override_value_is_parsed_once_and_copied(base_config):
+    """parse_value keeps each text's parsed value (the digests parse the same values many times) but hands out
+    copies, and a bad value still names its key."""
+    from hpu.config import parse_value
+
+    a = parse_value("[1, 2]", "x.y")
+    a.append(3)
+    assert parse_value("[1, 2]", "x.y") == [1, 2]
+    with pytest.raises(ConfigError, match="x.y"):
+        parse_value("[1, 2", "x.y")

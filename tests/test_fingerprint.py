@@ -91,6 +91,24 @@ def test_the_governor_reaches_the_integrating_scripts_not_the_schematics():
     assert "hpu.model.governor" not in index.modules_of_script(scripts / "compile_schematic.py")
 
 
+def test_imports_cache_is_shared_by_two_trees(tmp_path, monkeypatch):
+    """Two checkouts with different code, parsed in turn, find each other's modules in the one cache: the second
+    tree's index does not evict the first's (else every `snakemake -n` of either parses hpu again)."""
+    import hpu.fingerprint as fp
+
+    cache = tmp_path / "imports.json"
+    _package(tmp_path / "a", FILES)
+    _package(tmp_path / "b", FILES | {"hpu/sub/c.py": "from hpu import other\n\ndef h():\n    return other.X\n"})
+    first = CodeIndex(tmp_path / "a" / "hpu", imports_cache=cache).of_modules(["hpu.sub.a"])
+    CodeIndex(tmp_path / "b" / "hpu", imports_cache=cache).of_modules(["hpu.sub.a"])
+
+    def parse(*args, **kwargs):
+        raise AssertionError("a module was parsed again: its imports were not in the cache")
+
+    monkeypatch.setattr(fp, "imported_names", parse)
+    assert CodeIndex(tmp_path / "a" / "hpu", imports_cache=cache).of_modules(["hpu.sub.a"]) == first
+
+
 def test_imports_cache_follows_an_edited_module(tmp_path):
     """The cached import graph (keyed by each module's source hash) sees a new import at once."""
     _package(tmp_path, FILES)
@@ -127,6 +145,7 @@ with SnakemakeApi(OutputSettings(quiet={"all"})) as api:
                       config_settings=ConfigSettings(configfiles=[Path("tests/config.test.yaml")]))
     wf.list_rules()  # parses the Snakefile and every rule file, builds no DAG
 print(sorted({m.split(".")[0] for m in sys.modules} & {"numba", "scipy", "matplotlib", "control"}))
+print("jsonschema" in sys.modules)
 """
 
 
@@ -142,9 +161,13 @@ def test_parsing_the_snakefile_is_light_and_writes_nothing_into_the_tree(tmp_pat
     env = env_for(work) | {"XDG_CACHE_HOME": str(tmp_path / "cache")}
     proc = subprocess.run([sys.executable, "-c", PARSE], cwd=work, env=env, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert proc.stdout.strip().splitlines()[-1] == "[]", proc.stdout
+    assert proc.stdout.strip().splitlines()[-2:] == ["[]", "True"], proc.stdout  # the config validated, once
     assert not (work / ".snakemake" / "hpu-imports.json").exists()
     assert (tmp_path / "cache" / "hpu" / "imports.json").exists()
+    assert len(list((tmp_path / "cache" / "hpu" / "valid-configs").glob("*.pickle"))) == 1
+    again = subprocess.run([sys.executable, "-c", PARSE], cwd=work, env=env, capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert again.stdout.strip().splitlines()[-2:] == ["[]", "False"], again.stdout  # read back: no jsonschema
 
 
 DIGESTS = """

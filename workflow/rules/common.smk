@@ -5,20 +5,30 @@ import sys
 from pathlib import Path
 
 from hpu.config import ConfigError, layered_config
+from hpu.fingerprint import CodeIndex, use_keyed_numba_cache, user_cache_dir
+
+# hpu's sources and import graph, read once per invocation; the imports of each module are kept by its
+# source hash in the user's cache (shared by checkouts, never written into one)
+CODE = CodeIndex(imports_cache=user_cache_dir() / "imports.json")
+
+
+WORKFLOW_CONFIG = "config.yaml"  # in the working directory, as a `configfile:` would read it
 
 
 def _strict_config():
-    """Re-read the files Snakemake loaded (config.yaml, then each --configfile) with hpu's strict
-    YAML 1.2 reader (duplicate keys refused), merge --config over them, and validate."""
+    """Read config.yaml, then each --configfile, with hpu's strict YAML 1.2 reader (duplicate keys
+    refused), merge --config over them, and validate."""
     if sum(a.startswith(("set=", "--config=set=")) for a in sys.argv) > 1:
         raise ConfigError("--config set=... is given twice; join the overrides with ';' in one set=\"a=1;b=2\"")
     cli_files = [Path(f).absolute() for f in workflow.config_settings.configfiles]
-    own = (
+    own = (  # the workflow's own config.yaml (the Snakefile has no `configfile:`), unless replaced or given again
         []
         if workflow.config_settings.replace_workflow_config
-        else [f for f in workflow.configfiles if Path(f).absolute() not in cli_files]
+        else [f for f in [WORKFLOW_CONFIG] if Path(f).absolute() not in cli_files]
     )
-    return layered_config(own + cli_files, dict(workflow.config_settings.config))
+    # a config validated before by the same code is read back from the user's cache (hpu.config.validated_cached)
+    cache = (user_cache_dir() / "valid-configs", CODE.of_modules(["hpu.config"]))
+    return layered_config(own + cli_files, dict(workflow.config_settings.config), cache)
 
 
 try:
@@ -46,7 +56,6 @@ REPORT_INPUTS = []
 #                                                      added to every script rule by add_code_fingerprints
 # Scripts read them through hpu.workflow.script_config (a key not in the view is an error).
 from hpu.crosscheck.optional import tool_status
-from hpu.fingerprint import CodeIndex, use_keyed_numba_cache, user_cache_dir
 from hpu.rule_params import (
     attribution_digest,
     comparison_digest,
@@ -74,9 +83,6 @@ PARAMETERS = lazy(parameters_digest, config)  # the active readings
 # (a consistent Parameters solves for its targets: once per `snakemake -n`, not once per rule)
 ATTRIBUTION_DIGESTS = lazy(attribution_digest, config)
 VARIANT_DIGESTS = lazy(comparison_digest, config)
-# hpu's sources and import graph, read once per invocation; the imports of each module are kept by its
-# source hash in the user's cache (shared by checkouts, never written into one)
-CODE = CodeIndex(imports_cache=user_cache_dir() / "imports.json")
 use_keyed_numba_cache(CODE)  # NUMBA_CACHE_DIR keyed by the fingerprint of the compiled code and all it calls
 
 
