@@ -114,13 +114,44 @@ def _class_counts(classes) -> dict:
     return {f"db n class {key}": int((classes["class"] == label).sum()) if len(classes) else 0 for label, key in labels}
 
 
+def deadband_basin_macros(basin: pd.DataFrame, half_z: float) -> dict:
+    """The basin map's macros (results/deadband/basin.csv): its status (one status row when its precondition
+    failed: the reason is stated in the report), the fractions per attractor, and the equilibrium's extent
+    along s and along theta_D0 (:func:`basin_extent`); ``half_z``: half the deadband width."""
+    from hpu.analysis.deadband_basin import PRECONDITION_FAILED
+
+    nan = float("nan")
+    m: dict[str, object] = {}
+    status = basin["status"] if "status" in basin else pd.Series("ok", index=basin.index)
+    failed = basin[status == PRECONDITION_FAILED]
+    basin = basin[status == "ok"]
+    m["db basin ok"] = str(int(len(failed) == 0 and len(basin) > 0))  # a flag for \ifnum in the section
+    m["db basin status"] = str(failed["reason"].iloc[0]) if len(failed) else "none"
+    m["db n failed preconditions"] = int(len(failed))
+    m["db basin n"] = int(len(basin))
+    for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("undecided", "undecided")):
+        m[f"db basin frac {key}"] = float((basin["attractor"] == label).mean()) if len(basin) else nan
+    m["db window gap"] = WINDOW_GAP
+    m["db basin frac trend"] = float((basin["decided_by"] == "trend").mean()) if len(basin) else nan
+    other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "undecided"]) if len(basin) else []
+    m["db basin frac other"] = float(np.mean(other)) if len(basin) else nan
+    lo, hi, ds, censored = basin_extent(basin, "s_0", "theta_D0")
+    m["db basin s lo"], m["db basin s hi"], m["db basin ds"] = lo, hi, ds
+    m["db basin width censored"] = str(int(censored))  # a flag for \ifnum: the run fills the map along s
+    th_lo, th_hi, dth, th_censored = basin_extent(basin, "theta_D0", "s_0")
+    m["db basin theta lo"], m["db basin theta hi"], m["db basin dtheta"] = th_lo, th_hi, dth
+    m["db basin theta censored"] = str(int(th_censored))
+    m["db basin width s"] = hi - lo
+    m["db basin width ok"] = str(int(np.isfinite(hi - lo)))  # a flag for \ifnum: a start at s_0 ~ 0 returned
+    m["db basin width over z"] = (hi - lo) / (2 * half_z) if half_z > 0 else nan
+    return m
+
+
 def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude, basin_gamma, stability_test,
                     confirm=None) -> dict[str, object]:  # fmt: skip
     """The numbers of the deadband section (``basin_gamma``: where the cycles' multipliers are quoted;
     ``stability_test``: ``analysis.transients.stability_test``, whose ``delta`` is the s offset of the
     paper's transient test of stability)."""
-    from hpu.analysis.deadband_basin import PRECONDITION_FAILED
-
     nan = float("nan")
     m: dict[str, object] = {"db basin gamma": float(basin_gamma)}
     at = grid[((grid["gamma"] - basin_gamma).abs() < 1e-9) & (grid["status"] == "ok")]
@@ -198,29 +229,7 @@ def deadband_macros(family, folds, grid, floor, fates, classes, basin, amplitude
     offs = sorted((float(c[5:]) for c in fates.columns if c.startswith("fate_")), reverse=True) if len(fates) else []
     m["db offsets"] = "$" + ", ".join(_power(o) for o in offs) + "$" if offs else "none"
     m["db offsets small"] = " and ".join(f"${_power(o)}$" for o in offs[-2:]) if offs else "none"
-    # basin (one status row when its precondition failed: the reason is stated in the report)
-    status = basin["status"] if "status" in basin else pd.Series("ok", index=basin.index)
-    failed = basin[status == PRECONDITION_FAILED]
-    basin = basin[status == "ok"]
-    m["db basin ok"] = str(int(len(failed) == 0 and len(basin) > 0))  # a flag for \ifnum in the section
-    m["db basin status"] = str(failed["reason"].iloc[0]) if len(failed) else "none"
-    m["db n failed preconditions"] = int(len(failed))
-    m["db basin n"] = int(len(basin))
-    for label, key in (("cycle", "cycle"), ("operating equilibrium", "operating"), ("undecided", "undecided")):
-        m[f"db basin frac {key}"] = float((basin["attractor"] == label).mean()) if len(basin) else nan
-    m["db window gap"] = WINDOW_GAP
-    m["db basin frac trend"] = float((basin["decided_by"] == "trend").mean()) if len(basin) else nan
-    other = ~basin["attractor"].isin(["cycle", "operating equilibrium", "undecided"]) if len(basin) else []
-    m["db basin frac other"] = float(np.mean(other)) if len(basin) else nan
-    lo, hi, ds, censored = basin_extent(basin, "s_0", "theta_D0")
-    m["db basin s lo"], m["db basin s hi"], m["db basin ds"] = lo, hi, ds
-    m["db basin width censored"] = str(int(censored))  # a flag for \ifnum: the run fills the map along s
-    th_lo, th_hi, dth, th_censored = basin_extent(basin, "theta_D0", "s_0")
-    m["db basin theta lo"], m["db basin theta hi"], m["db basin dtheta"] = th_lo, th_hi, dth
-    m["db basin theta censored"] = str(int(th_censored))
-    m["db basin width s"] = hi - lo
-    m["db basin width ok"] = str(int(np.isfinite(hi - lo)))  # a flag for \ifnum: a start at s_0 ~ 0 returned
-    m["db basin width over z"] = (hi - lo) / (2 * m["db half z"]) if m["db half z"] > 0 else nan
+    m |= deadband_basin_macros(basin, m["db half z"])
     # the paper's 1000 s test starts at s = delta: inside the deadband the governor never acts
     m["db stab delta"] = float(stability_test["delta"])
     m["db stab inside"] = str(int(float(stability_test["delta"]) < m["db half z"]))
