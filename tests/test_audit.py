@@ -284,6 +284,9 @@ def test_hopf_supercritical(manifest, config, tmp_path):
     )
     out = evaluate(c, config)
     assert out.status == "depends on reading" and "no Hopf point under deadband = respected" in out.reason
+    other = _printed_deadband_map(config, "all_stable").assign(deadband="neglected")  # the reading not mapped
+    out = evaluate(at(claim(manifest, "hopf_supercritical"), tmp_path, hopf=hopf, readings=other), config)
+    assert out.status == "reproduced" and "not in the readings map" in out.reason
     c = at(
         claim(manifest, "hopf_supercritical"),
         tmp_path,

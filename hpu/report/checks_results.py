@@ -84,16 +84,21 @@ def check_hopf_supercritical(claim, inputs, config) -> Outcome:
     ok = l1.size > 0 and n_sup == l1.size
     status, reason = ("reproduced" if ok else "deviates"), "sign of the first Lyapunov coefficient l1"
     printed = claim["check"].get("args", {}).get("printed")  # the reading as the paper's equations print it
-    if ok and printed and "readings" in inputs and not _printed_reading_unstable(inputs["readings"], printed, config):
-        # no loss of stability under the equations as printed: the rubric's "depends on reading"
-        status = "depends on reading"
-        reason += "; no Hopf point under " + ", ".join(f"{k} = {v}" for k, v in printed.items())
+    if ok and printed and "readings" in inputs:
+        words = ", ".join(f"{k} = {v}" for k, v in printed.items())
+        unstable = _printed_reading_unstable(inputs["readings"], printed, config)
+        if unstable is None:  # a build whose map does not vary that reading (the small test config)
+            reason += f"; {words} not in the readings map at the configured governor"
+        elif not unstable:  # no loss of stability under the equations as printed: the rubric's "depends on reading"
+            status = "depends on reading"
+            reason += f"; no Hopf point under {words}"
     return Outcome(text, status, reason, float(n_sup))
 
 
-def _printed_reading_unstable(readings_map, printed: dict, config) -> bool:
+def _printed_reading_unstable(readings_map, printed: dict, config) -> bool | None:
     """Whether the readings map's row of the default reading with ``printed`` overrides, at the configured
-    governor (refined equilibrium, eigenvalues), has an unstable interval (so a Hopf point) on its grid."""
+    governor (refined equilibrium, eigenvalues), has an unstable interval (so a Hopf point) on its grid;
+    None when the map has no such row."""
     df = _ok_rows(read_table(readings_map, required=("T_c", "sigma", "point", "method", "verdict")))
     want = default_reading(config) | {k: str(v) for k, v in printed.items()}
     gov = config["parameters"]["governor"]
@@ -102,9 +107,7 @@ def _printed_reading_unstable(readings_map, printed: dict, config) -> bool:
     for axis in MAP_AXES:
         sel &= df[axis].astype(str) == want[axis]
     rows = df[sel]
-    if rows.empty:
-        raise ResultsFileError(f"readings_map has no row of the reading {want} at the configured governor")
-    return bool((rows["verdict"].astype(str) != "all_stable").any())
+    return None if rows.empty else bool((rows["verdict"].astype(str) != "all_stable").any())
 
 
 def _readings(claim, inputs):
