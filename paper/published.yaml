@@ -540,7 +540,7 @@ claims:
     group: transients
     claim_kind: result
     family: scenario
-    claim: "scenario A -> B -> C (equilibrium, cycle, equilibrium) under some reading of the start vector"
+    claim: "scenario A -> B -> C (equilibrium, cycle, equilibrium) from the printed start or another start"
     location: "Sec. 9, items 1-3 and Figs. 12-17"
     value: true
     unit: "-"
