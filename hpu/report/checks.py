@@ -192,11 +192,16 @@ def check_derived_parameter(claim, inputs, config) -> Outcome:
                 notes.append((hit, f"{v}: {num(vv, 5)} ({hit} tol.)"))
         status = "depends on reading" if any(h == "within" for h, _ in notes) else "deviates"
         return Outcome(out.ours, status, "printed formula misses; " + "; ".join(n for _, n in notes), ours)
-    if a.get("assumes"):
-        # a value the paper does not print (taken from elsewhere) makes it hold: the rubric's "depends on reading"
-        status = "depends on reading" if out.status == "reproduced" else out.status
-        return Outcome(out.ours, status, f"{out.reason}; needs the assumed {a['assumes']}", ours)
-    return out
+    return needs_assumed(out, a)
+
+
+def needs_assumed(out: Outcome, args: dict) -> Outcome:
+    """``out`` under the rubric's rule for ``args.assumes``: a claim that holds only with a value the paper
+    does not print (taken from elsewhere, or our stop) depends on reading, and the reason names that value."""
+    if not args.get("assumes"):
+        return out
+    status = "depends on reading" if out.status == "reproduced" else out.status
+    return Outcome(out.ours, status, f"{out.reason}; needs the assumed {args['assumes']}", out.value)
 
 
 def check_omega_0(claim, inputs, config) -> Outcome:

@@ -48,6 +48,7 @@ from hpu.report.checks import (
     _stable_flags,
     _where,
     default_rows,
+    needs_assumed,
     tolerance_of,
     within,
 )
@@ -297,11 +298,9 @@ def check_mu0_not_saturated(claim, inputs, config) -> Outcome:
     n_sat = int((sat != "").sum())
     rng = f"mu_0 in [{num(sel['mu_0'].min(), 3)}, {num(sel['mu_0'].max(), 3)}]" if len(sel) else "no rows"
     ok = len(sel) > 0 and n_sat == 0
-    status, reason = ("reproduced" if ok else "deviates"), f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}"
-    if ok and a.get("assumes"):
-        # the stop it does not reach is a value the paper does not print: the rubric's "depends on reading"
-        status, reason = "depends on reading", f"{reason}; needs the assumed {a['assumes']}"
-    return Outcome(f"{n_sat} of {len(sel)} saturated", status, reason, float(n_sat))
+    reason = f"gamma in [{a['gamma_min']}, {a['gamma_max']}]: {rng}"
+    out = Outcome(f"{n_sat} of {len(sel)} saturated", "reproduced" if ok else "deviates", reason, float(n_sat))
+    return needs_assumed(out, a)  # the stop it does not reach is a value the paper does not print
 
 
 #: words of the transient stage for what a trajectory does, mapped to the paper's outcomes
